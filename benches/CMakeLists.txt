@@ -1,0 +1,3 @@
+# Benchmark executables: they print their figures; nothing here is a test.
+add_executable(bench_tick bench_tick.cpp)
+target_link_libraries(bench_tick PRIVATE inpipe_sim inpipe_config)

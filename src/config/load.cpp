@@ -1,0 +1,269 @@
+#include "config/load.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <sstream>
+
+#include "config/embedded_default.hpp"
+#include "config/load_detail.hpp"
+#include "config/units.hpp"
+#include "core/error.hpp"
+
+namespace inpipe::config {
+namespace {
+
+using namespace detail;
+
+const std::string kEmbedded = "<embedded default>";
+constexpr double kRobotRoom_m = 0.3;  // pipe length kept free beyond the goal for the robot itself
+
+// Returns a file's text, or throws InputError(path, "", "cannot open file<context>").
+using ReadFile = std::function<std::string(const std::string& path, const std::string& context)>;
+
+std::string read_disk(const std::string& path, const std::string& context) {
+  std::error_code ec;
+  std::ifstream in(path, std::ios::binary);
+  if (!in || std::filesystem::is_directory(path, ec)) throw InputError(path, "", "cannot open file" + context);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A scenario quantity may be given under one of several keys: base + suffix, the suffix naming
+// the unit (inclination_deg | inclination_rad). It is stored in SI.
+struct UnitKey {
+  std::string suffix;
+  Unit unit;
+};
+using UnitKeys = std::vector<UnitKey>;
+const Unit kDeg{"deg", M_PI, 180, "rad"};
+const Unit kInch{"in", 254, 10000, "m"};
+const UnitKeys kMeters{{"_m", si_unit("m")}};
+const UnitKeys kDiameter{{"_m", si_unit("m")}, {"_in", kInch}};
+const UnitKeys kAngle{{"_deg", kDeg}, {"_rad", si_unit("rad")}};
+const UnitKeys kRate{{"_deg_s", {"deg/s", M_PI, 180, "rad/s"}}, {"_rad_s", si_unit("rad/s")}};
+const UnitKeys kSpeed{{"_mps", si_unit("m/s")}};
+const UnitKeys kSeconds{{"_s", si_unit("s")}};
+const UnitKeys kTorque{{"_Nm", si_unit("N m")}};
+const UnitKeys kPlain{{"", si_unit("")}};
+
+// Reads `base` from whichever of its unit keys is given into `si`, checking `range`. When none is
+// given, `si` keeps its default, unless the quantity is `required`.
+void quantity(const Map& m, const std::string& base, const UnitKeys& units, const Range& range, double& si,
+              bool required = false) {
+  std::vector<std::string> keys;
+  for (const UnitKey& u : units) keys.push_back(base + u.suffix);
+  const std::string given = m.one_of(keys);
+  if (given.empty()) {
+    if (required) m.where().fail("missing " + base + "; give one of " + join(keys));
+    return;
+  }
+  const Unit& unit = units[std::find(keys.begin(), keys.end(), given) - keys.begin()].unit;
+  const YAML::Node& n = *m.find(given);
+  const double v = unit.to_si(to_double(n, m.at(given)));
+  if (!range.contains(v))
+    m.at(given).fail("must be " + range.describe(unit) + ", got " + n.Scalar() +
+                     (unit.name.empty() ? "" : " " + unit.name));
+  si = v;
+}
+
+void integer(const Map& m, const std::string& key, int lo, int hi, int& value) {
+  if (const YAML::Node* n = m.find(key)) value = static_cast<int>(to_integer(*n, m.at(key), lo, hi));
+}
+
+std::string choice(const Map& m, const std::string& key, const std::vector<std::string>& allowed) {
+  const std::string s = to_text(m.need(key), m.at(key));
+  if (std::find(allowed.begin(), allowed.end(), s) == allowed.end())
+    m.at(key).fail("\"" + s + "\" is not allowed; allowed: " + join(allowed));
+  return s;
+}
+
+// An optional top-level section.
+std::optional<Map> section(const Map& root, const std::string& key, std::vector<std::string> allowed) {
+  const YAML::Node* n = root.find(key);
+  if (!n) return std::nullopt;
+  return Map(*n, root.at(key), std::move(allowed));
+}
+
+std::string resolve(const std::string& base_dir, const std::string& path) {
+  std::filesystem::path p(path);
+  if (p.is_relative() && !base_dir.empty()) p = std::filesystem::path(base_dir) / p;
+  return p.lexically_normal().string();
+}
+
+void read_robot(const Map& root, const std::string& base_dir, const ReadFile& read, Scenario& s) {
+  const Map m(root.need("robot", "give robot: {file: PATH} or robot: {inline: <robot document>}"),
+              root.at("robot"), {"file", "inline", "arm_module"});
+  const std::string source = m.one_of({"file", "inline"});
+  if (source.empty())
+    m.where().fail("give one of file (a robot file, relative to this file's directory) or inline (a robot document)");
+  if (source == "inline") {
+    s.robot = parse_robot(*m.find("inline"), m.at("inline"));
+    s.robot_file = s.source_file;
+  } else {
+    s.robot_file = resolve(base_dir, to_text(*m.find("file"), m.at("file")));
+    const std::string text = read(s.robot_file, " (robot.file of " + s.source_file +
+                                                    "; a relative path is resolved against its directory)");
+    s.robot = parse_robot(parse_document(text, s.robot_file), Where{s.robot_file, ""});
+  }
+  if (m.find("arm_module")) {
+    std::vector<std::string> names{"auto"};
+    for (const robot::ArmModule& a : s.robot.arm_modules) names.push_back(a.name);
+    s.arm_module = choice(m, "arm_module", names);
+  }
+}
+
+void read_pipe(const Map& m, PipeConfig& p) {
+  quantity(m, "inner_diameter", kDiameter, closed(9, 22, kInch), p.inner_diameter_m, true);
+  quantity(m, "length", kMeters, open_closed(0, 1000, si_unit("m")), p.length_m);
+  quantity(m, "inclination", kAngle, closed(0, 90, kDeg), p.inclination_rad);
+  integer(m, "segments_around", 16, 1024, p.segments_around);
+  quantity(m, "ring_spacing", kMeters, open_closed(0, 0.5, si_unit("m")), p.ring_spacing_m);
+  quantity(m, "chunk_length", kMeters, open_closed(0, 100, si_unit("m")), p.chunk_length_m);
+  quantity(m, "wall_friction", kPlain, open_closed(0, 2, si_unit("")), p.wall_friction);
+}
+
+void read_flow(const Map& m, FlowConfig& f) {
+  const Range range = closed(0, 3, si_unit("m/s"));
+  if (const YAML::Node* n = m.find("speed_mps")) {
+    f.speed_fitted = n->IsScalar() && n->Scalar() == "fitted";
+    if (f.speed_fitted) {
+      f.speed_mps = 0.0;
+    } else {
+      if (!is_number(*n)) m.at("speed_mps").fail("expected a number " + range.describe(si_unit("m/s")) + " or \"fitted\"");
+      quantity(m, "speed", kSpeed, range, f.speed_mps);
+    }
+  }
+  if (m.find("direction"))
+    f.direction = choice(m, "direction", {"against", "with"}) == "against" ? FlowDirection::against : FlowDirection::with;
+}
+
+void read_goal(const Map& m, GoalConfig& g) {
+  quantity(m, "distance", kMeters, open_closed(0, 1000, si_unit("m")), g.distance_m);
+  // 1.56 m/s: the research group's stated top speed.
+  quantity(m, "speed", kSpeed, open_closed(0, 1.56, si_unit("m/s")), g.speed_mps);
+  quantity(m, "timeout", kSeconds, open_closed(0, 1e5, si_unit("s")), g.timeout_s);
+}
+
+void read_start(const Map& m, StartConfig& st) {
+  quantity(m, "axial_position", kMeters, non_negative(si_unit("m")), st.axial_position_m);
+  quantity(m, "settle", kSeconds, non_negative(si_unit("s")), st.settle_s);
+  quantity(m, "roll", kAngle, closed(-60, 60, kDeg), st.roll_rad);
+  quantity(m, "pitch", kAngle, closed(-60, 60, kDeg), st.pitch_rad);
+  quantity(m, "yaw", kAngle, closed(-60, 60, kDeg), st.yaw_rad);
+}
+
+void read_sim(const Map& m, SimConfig& sim) {
+  integer(m, "tick_hz", 100, 20000, sim.tick_hz);
+  integer(m, "control_every_ticks", 1, 1000, sim.control_every_ticks);
+  integer(m, "record_every_ticks", 1, 100000, sim.record_every_ticks);
+  if (const YAML::Node* n = m.find("seed")) sim.seed = to_uint64(*n, m.at("seed"));
+  integer(m, "solver_iterations", 1, 1000, sim.solver_iterations);
+}
+
+void read_sensors(const Map& m, SensorConfig& se) {
+  quantity(m, "imu_angle_noise", kAngle, non_negative(si_unit("rad")), se.imu_angle_noise_rad);
+  quantity(m, "imu_rate_noise", kRate, non_negative(si_unit("rad/s")), se.imu_rate_noise_rad_s);
+  quantity(m, "speed_noise", kSpeed, non_negative(si_unit("m/s")), se.speed_noise_mps);
+}
+
+void read_controller(const Map& m, ControllerConfig& c) {
+  quantity(m, "max_angle", kAngle, positive(si_unit("rad")), c.max_angle_rad);
+  quantity(m, "max_rate", kRate, positive(si_unit("rad/s")), c.max_rate_rad_s);
+  quantity(m, "max_speed_error", kSpeed, positive(si_unit("m/s")), c.max_speed_error_mps);
+  quantity(m, "max_speed_error_integral", kMeters, positive(si_unit("m")), c.max_speed_error_integral_m);
+  quantity(m, "max_torque", kTorque, positive(si_unit("N m")), c.max_torque_Nm);
+}
+
+void read_monitor(const Map& m, MonitorConfig& mo) {
+  quantity(m, "unstable_angle", kAngle, positive(si_unit("rad")), mo.unstable_angle_rad);
+  quantity(m, "stuck_window", kSeconds, positive(si_unit("s")), mo.stuck_window_s);
+  quantity(m, "stuck_min_progress", kMeters, positive(si_unit("m")), mo.stuck_min_progress_m);
+  quantity(m, "lost_contact", kSeconds, positive(si_unit("s")), mo.lost_contact_s);
+  quantity(m, "transient", kSeconds, positive(si_unit("s")), mo.transient_s);
+  quantity(m, "max_speed", kSpeed, positive(si_unit("m/s")), mo.max_speed_mps);
+}
+
+void read_rescue(const Map& m, RescueConfig& r) {
+  if (!m.find("mode")) return;
+  const std::string mode = to_text(*m.find("mode"), m.at("mode"));
+  if (mode == "reactive" || mode == "predictive")
+    m.at("mode").fail("\"" + mode + "\" is not implemented yet; allowed: off");
+  if (mode != "off") m.at("mode").fail("\"" + mode + "\" is not allowed; allowed: off");
+  r.mode = RescueMode::off;
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& file, const std::string& base_dir,
+                        const ReadFile& read) {
+  const Map root(parse_document(text, file), Where{file, ""},
+                 {"name", "robot", "pipe", "flow", "goal", "start", "sim", "sensors", "controller", "monitor", "rescue"});
+  Scenario s;
+  s.source_file = file;
+  if (const YAML::Node* n = root.find("name")) {
+    s.name = to_text(*n, root.at("name"));
+    if (s.name.empty()) root.at("name").fail("must be a non-empty name");
+  }
+  read_robot(root, base_dir, read, s);
+  if (const auto m = section(root, "pipe", {"inner_diameter_m", "inner_diameter_in", "length_m", "inclination_deg",
+                                            "inclination_rad", "segments_around", "ring_spacing_m",
+                                            "chunk_length_m", "wall_friction"}))
+    read_pipe(*m, s.pipe);
+  if (const auto m = section(root, "flow", {"speed_mps", "direction"})) read_flow(*m, s.flow);
+  if (const auto m = section(root, "goal", {"distance_m", "speed_mps", "timeout_s"})) read_goal(*m, s.goal);
+  if (const auto m = section(root, "start", {"axial_position_m", "settle_s", "roll_deg", "roll_rad", "pitch_deg",
+                                             "pitch_rad", "yaw_deg", "yaw_rad"}))
+    read_start(*m, s.start);
+  if (const auto m = section(root, "sim", {"tick_hz", "control_every_ticks", "record_every_ticks", "seed",
+                                           "solver_iterations"}))
+    read_sim(*m, s.sim);
+  if (const auto m = section(root, "sensors", {"imu_angle_noise_deg", "imu_angle_noise_rad", "imu_rate_noise_deg_s",
+                                               "imu_rate_noise_rad_s", "speed_noise_mps"}))
+    read_sensors(*m, s.sensors);
+  if (const auto m = section(root, "controller", {"max_angle_deg", "max_angle_rad", "max_rate_deg_s", "max_rate_rad_s",
+                                                  "max_speed_error_mps", "max_speed_error_integral_m",
+                                                  "max_torque_Nm"}))
+    read_controller(*m, s.controller);
+  if (const auto m = section(root, "monitor", {"unstable_angle_deg", "unstable_angle_rad", "stuck_window_s",
+                                               "stuck_min_progress_m", "lost_contact_s", "transient_s",
+                                               "max_speed_mps"}))
+    read_monitor(*m, s.monitor);
+  if (const auto m = section(root, "rescue", {"mode"})) read_rescue(*m, s.rescue);
+
+  const double end_m = s.start.axial_position_m + s.goal.distance_m;
+  if (!(end_m <= s.pipe.length_m - kRobotRoom_m))
+    root.at("goal.distance_m")
+        .fail("start.axial_position_m + goal.distance_m (" + exact_number(end_m) +
+              " m) must be <= pipe.length_m - 0.3 m (" + exact_number(s.pipe.length_m - kRobotRoom_m) +
+              " m), leaving room for the robot");
+  return s;
+}
+
+}  // namespace
+
+Scenario load_scenario_file(const std::string& path) {
+  return parse_scenario(read_disk(path, ""), path, std::filesystem::path(path).parent_path().string(), read_disk);
+}
+
+Scenario load_scenario_text(const std::string& yaml, const std::string& display_name, const std::string& base_dir) {
+  return parse_scenario(yaml, display_name, base_dir, read_disk);
+}
+
+Scenario default_scenario() {
+  // The embedded scenario names ../../robots/smartcrawler.yaml, resolved in a virtual tree.
+  const std::string robot_path = kEmbedded + "/robots/smartcrawler.yaml";
+  const ReadFile read = [&](const std::string& path, const std::string&) {
+    check(path == robot_path, "the embedded default scenario names the embedded robot file");
+    return std::string(kEmbeddedRobot);
+  };
+  return parse_scenario(kEmbeddedScenario, kEmbedded, kEmbedded + "/benches/scenarios", read);
+}
+
+robot::RobotParams load_robot_file(const std::string& path) {
+  return parse_robot(parse_document(read_disk(path, ""), path), Where{path, ""});
+}
+
+}  // namespace inpipe::config

@@ -1,0 +1,24 @@
+#pragma once
+// Strict loading of scenarios and robot files. Every problem is an inpipe::InputError naming the file,
+// the dotted key path and what is allowed: unknown or repeated keys, wrong types, units a key does
+// not accept, values out of range. Nothing is defaulted silently: a missing scenario key takes the
+// default of scenario.hpp, and the resolved file (write.hpp) spells it out.
+#include <string>
+
+#include "config/scenario.hpp"
+#include "robot/params.hpp"
+
+namespace inpipe::config {
+
+// Relative robot.file paths are resolved against the scenario file's directory.
+Scenario load_scenario_file(const std::string& path);
+// `display_name` is the file named in errors and Scenario::source_file; `base_dir` resolves robot.file.
+Scenario load_scenario_text(const std::string& yaml, const std::string& display_name,
+                            const std::string& base_dir);
+// benches/scenarios/default.yaml with robots/smartcrawler.yaml, compiled in at build time.
+// Its source_file is "<embedded default>".
+Scenario default_scenario();
+
+robot::RobotParams load_robot_file(const std::string& path);
+
+}  // namespace inpipe::config

@@ -1,0 +1,130 @@
+#include "config/load_detail.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <regex>
+
+#include "core/error.hpp"
+
+namespace inpipe::config::detail {
+namespace {
+
+std::string describe(const YAML::Node& n) {
+  if (n.IsMap()) return "a map";
+  if (n.IsSequence()) return "a list";
+  if (!n.IsScalar()) return "null";
+  return (n.Tag() == "?" ? "" : "the quoted string ") + ("\"" + n.Scalar() + "\"");
+}
+
+// The digits of a plain YAML scalar that matches `pattern`, without a leading '+'.
+std::string plain_digits(const YAML::Node& n, const std::regex& pattern) {
+  if (!n.IsScalar() || n.Tag() != "?" || !std::regex_match(n.Scalar(), pattern)) return "";
+  const std::string& s = n.Scalar();
+  return s[0] == '+' ? s.substr(1) : s;
+}
+
+template <typename T>
+bool parse_number(const std::string& s, T& out) {
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && end == s.data() + s.size();
+}
+
+const std::regex& number_pattern() {
+  static const std::regex pattern(R"([-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?)");
+  return pattern;
+}
+
+}  // namespace
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+void Where::fail(const std::string& what_is_allowed) const {
+  throw InputError(file, path, what_is_allowed);
+}
+
+YAML::Node parse_document(const std::string& text, const std::string& file) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(file, "", "line " + std::to_string(e.mark.line + 1) + ", column " +
+                                   std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+  if (docs.size() > 1)
+    throw InputError(file, "", "expected one YAML document, found " + std::to_string(docs.size()));
+  return docs.empty() ? YAML::Node() : docs.front();
+}
+
+Map::Map(const YAML::Node& node, Where where, std::vector<std::string> allowed)
+    : where_(std::move(where)) {
+  if (!node.IsMap()) where_.fail("expected a map with keys " + join(allowed) + ", got " + describe(node));
+  for (const auto& kv : node) {
+    if (!kv.first.IsScalar()) where_.fail("map keys must be plain strings");
+    const std::string& key = kv.first.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+      at(key).fail("unknown key; allowed keys are: " + join(allowed));
+    if (!entries_.emplace(key, kv.second).second) at(key).fail("duplicate key; give each key once");
+  }
+}
+
+const YAML::Node* Map::find(const std::string& key) const {
+  const auto it = entries_.find(key);
+  return it == entries_.end() ? nullptr : &it->second;
+}
+
+const YAML::Node& Map::need(const std::string& key, const std::string& what) const {
+  const YAML::Node* n = find(key);
+  if (!n) at(key).fail("missing; " + what);
+  return *n;
+}
+
+std::string Map::one_of(const std::vector<std::string>& keys) const {
+  std::string given;
+  for (const std::string& k : keys) {
+    if (!find(k)) continue;
+    if (!given.empty()) at(k).fail("both " + given + " and " + k + " are given; give only one of " + join(keys));
+    given = k;
+  }
+  return given;
+}
+
+bool is_number(const YAML::Node& n) { return !plain_digits(n, number_pattern()).empty(); }
+
+double to_double(const YAML::Node& n, const Where& w) {
+  const std::string digits = plain_digits(n, number_pattern());
+  double v = 0.0;
+  if (digits.empty()) w.fail("expected a number, got " + describe(n));
+  if (!parse_number(digits, v)) w.fail("number out of the range of a double: " + n.Scalar());
+  return v;
+}
+
+long long to_integer(const YAML::Node& n, const Where& w, long long lo, long long hi) {
+  static const std::regex pattern("[-+]?[0-9]+");
+  const std::string allowed = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  long long v = 0;
+  const std::string digits = plain_digits(n, pattern);
+  if (digits.empty()) w.fail("expected " + allowed + ", got " + describe(n));
+  if (!parse_number(digits, v) || v < lo || v > hi) w.fail("must be " + allowed + ", got " + n.Scalar());
+  return v;
+}
+
+std::uint64_t to_uint64(const YAML::Node& n, const Where& w) {
+  static const std::regex pattern(R"(\+?[0-9]+)");
+  const std::string allowed = "an integer in [0, 18446744073709551615]";
+  std::uint64_t v = 0;
+  const std::string digits = plain_digits(n, pattern);
+  if (digits.empty()) w.fail("expected " + allowed + ", got " + describe(n));
+  if (!parse_number(digits, v)) w.fail("must be " + allowed + ", got " + n.Scalar());
+  return v;
+}
+
+std::string to_text(const YAML::Node& n, const Where& w) {
+  if (!n.IsScalar()) w.fail("expected a string, got " + describe(n));
+  return n.Scalar();
+}
+
+}  // namespace inpipe::config::detail

@@ -1,0 +1,121 @@
+// The robot document: every parameter is {value, unit, source, note}; all are required.
+// Problems are reported in file order (robot_children); cross-field checks follow the whole document,
+// except the module radii, checked against body.radius as they are read.
+#include <cmath>
+#include <set>
+
+#include "config/load_detail.hpp"
+#include "config/robot_schema.hpp"
+#include "core/error.hpp"
+
+namespace inpipe::config::detail {
+namespace {
+
+using robot::RobotParams;
+
+std::string join_path(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
+}
+
+robot::Source parse_source(const YAML::Node& n, const Where& w) {
+  const std::string s = to_text(n, w);
+  if (s == "paper") return robot::Source::paper;
+  if (s == "inferred") return robot::Source::inferred;
+  if (s == "assumed") return robot::Source::assumed;
+  w.fail("source must be paper, inferred or assumed, got \"" + s + "\"");
+}
+
+// Reads {value, unit, source, note} at `w` (robot-relative key `key`), checks its unit and range,
+// records its provenance and returns the value in SI.
+double read_param(const YAML::Node& node, const Where& w, const std::string& key, const Dimension& dim,
+                  const Range& range, RobotParams& r) {
+  const Map m(node, w, {"value", "unit", "source", "note"});
+  const std::string every = "a robot parameter is {value, unit, source, note}";
+  const double value = to_double(m.need("value", every), m.at("value"));
+  const std::string unit_name = to_text(m.need("unit", every), m.at("unit"));
+  const robot::Source source = parse_source(m.need("source", every), m.at("source"));
+  const std::string note = to_text(m.need("note", every), m.at("note"));
+  if (note.empty()) m.at("note").fail("must say where the value comes from (non-empty text)");
+
+  const Unit* unit = nullptr;
+  std::string allowed;
+  for (const Unit& u : dim.units) {
+    if (u.name == unit_name) unit = &u;
+    allowed += (allowed.empty() ? "\"" : ", \"") + u.name + "\"";
+  }
+  if (!unit) m.at("unit").fail("\"" + unit_name + "\" is not a unit of " + dim.what + "; allowed: " + allowed);
+  const double si = unit->to_si(value);
+  if (!range.contains(si))
+    w.fail("must be " + range.describe(*unit) + ", got " + m.need("value").Scalar() +
+           (unit_name == "1" ? "" : " " + unit_name));
+  r.provenance.push_back({key, value, unit_name, source, note});
+  return si;
+}
+
+void read_modules(const YAML::Node& node, const Where& w, RobotParams& r) {
+  if (!node.IsSequence() || node.size() == 0)
+    w.fail("expected a non-empty list of {name, pivot_radius} (one entry per arm module size)");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const Where wi = w.index(i);
+    const Map m(node[i], wi, {"name", "pivot_radius"});
+    robot::ArmModule module;
+    module.name = to_text(m.need("name"), m.at("name"));
+    if (module.name.empty() || !names.insert(module.name).second)
+      m.at("name").fail("module names must be non-empty and unique; \"" + module.name + "\" is not");
+    const std::string key = "arm.modules[" + std::to_string(i) + "].pivot_radius";
+    module.pivot_radius_m = read_param(m.need("pivot_radius"), m.at("pivot_radius"), key,
+                                       length_dimension(), any_value(), r);
+    if (!(module.pivot_radius_m > r.body_radius_m))
+      m.at("pivot_radius").fail("must be greater than body.radius (" + exact_number(r.body_radius_m) +
+                                " m), got " + exact_number(module.pivot_radius_m) + " m");
+    r.arm_modules.push_back(module);
+  }
+}
+
+void read_section(const YAML::Node& node, const Where& w, const std::string& prefix, RobotParams& r) {
+  const std::vector<std::string> keys = robot_children(prefix);
+  const Map m(node, w, keys);
+  for (const std::string& key : keys) {
+    const std::string rel = join_path(prefix, key);
+    const YAML::Node& child = m.need(key, "every robot parameter is required");
+    if (rel == "name") {
+      r.name = to_text(child, m.at(key));
+      if (r.name.empty()) m.at(key).fail("must be a non-empty name");
+    } else if (rel == "arm.modules") {
+      read_modules(child, m.at(key), r);
+    } else if (const RobotParam* p = find_robot_param(rel)) {
+      p->field(r) = read_param(child, m.at(key), rel, *p->dim, p->range, r);
+    } else {
+      read_section(child, m.at(key), rel, r);
+    }
+  }
+}
+
+}  // namespace
+
+robot::RobotParams parse_robot(const YAML::Node& doc, const Where& where) {
+  RobotParams r;
+  read_section(doc, where, "", r);
+
+  if (!(r.theta_min_rad < r.theta_max_rad))
+    where.key("spring.theta_max").fail("must be greater than spring.theta_min (0 < theta_min < theta_max < 90 deg)");
+  if (std::abs(r.spring_a_m - r.arm_length_m) > 1e-9)
+    where.key("spring.a").fail("must equal arm.length within 1e-9 m (both are OB in the paper); spring.a = " +
+                               exact_number(r.spring_a_m) + " m, arm.length = " + exact_number(r.arm_length_m) + " m");
+  if (r.drag_speed1_mps == r.drag_speed2_mps)
+    where.key("drag.speed2").fail("must differ from drag.speed1 (two distinct points of the drag law)");
+  if (!(r.drag_force2_N > r.drag_force1_N))
+    where.key("drag.force2").fail("must be greater than drag.force1 (" + exact_number(r.drag_force1_N) + " N)");
+
+  // Derived: the rescue actuator's continuous output torque, with gearbox losses.
+  r.rescue_motor.stall_torque_Nm =
+      r.rescue_motor_nominal_torque_Nm * r.rescue_motor.gear_ratio * r.rescue_motor.gearbox_efficiency;
+  r.provenance.push_back({"rescue.motor.stall_torque", r.rescue_motor.stall_torque_Nm, "N m",
+                          robot::Source::inferred,
+                          "rescue.motor.nominal_torque x gear_ratio x efficiency: the motor's continuous "
+                          "torque at the output shaft, with gearbox losses"});
+  return r;
+}
+
+}  // namespace inpipe::config::detail

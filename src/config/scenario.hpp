@@ -1,0 +1,102 @@
+#pragma once
+// A scenario: everything one run needs, resolved to concrete values (Drake-style).
+// Loaded strictly from YAML by config/load.hpp; written back out resolved by config/write.hpp,
+// and that resolved file alone replays the run bit for bit.
+// Units are in the names; angles are stored in radians even when the file says degrees.
+#include <cstdint>
+#include <string>
+
+#include "robot/params.hpp"
+
+namespace inpipe::config {
+
+enum class FlowDirection { against, with };  // relative to the robot's direction of travel
+enum class RescueMode { off };                // reactive / predictive arrive with the rescue issue
+
+struct PipeConfig {
+  double inner_diameter_m = 0.3556;   // 14 in nominal (assumed default: the group's 14-inch PVC tests)
+  double length_m = 4.0;
+  double inclination_rad = 0.0;       // 0 horizontal .. pi/2 vertical riser, climbing in travel direction
+  int segments_around = 64;
+  double ring_spacing_m = 0.05;
+  double chunk_length_m = 1.0;        // mesh chunking (cost per tick independent of length)
+  double wall_friction = 1.0;         // Bullet coefficient; contact friction = wheel_friction * this
+};
+
+struct FlowConfig {
+  bool speed_fitted = true;           // true: use the drag fit's flow speed (resolved file says so)
+  double speed_mps = 0.0;             // resolved value (filled from the fit when speed_fitted)
+  FlowDirection direction = FlowDirection::against;
+};
+
+struct GoalConfig {
+  double distance_m = 3.0;            // distance to drive after the settle phase
+  double speed_mps = 0.2;             // velocity reference
+  double timeout_s = 40.0;            // sim time limit, settle phase included
+};
+
+struct StartConfig {
+  double axial_position_m = 0.5;      // along the pipe, of the body centre
+  double settle_s = 1.0;              // stabilize at zero speed before driving
+  double roll_rad = 0.0;
+  double pitch_rad = 0.0;             // initial deviation (paper's phi)
+  double yaw_rad = 0.0;               // initial deviation (paper's psi)
+};
+
+struct SimConfig {
+  int tick_hz = 1000;
+  int control_every_ticks = 1;
+  int record_every_ticks = 10;
+  std::uint64_t seed = 1;
+  int solver_iterations = 30;
+};
+
+struct SensorConfig {
+  double imu_angle_noise_rad = 0.0;      // white noise std per control sample
+  double imu_rate_noise_rad_s = 0.0;
+  double speed_noise_mps = 0.0;
+};
+
+struct ControllerConfig {
+  // Bryson's-rule tolerances for the LQR weights (assumed; see docs).
+  double max_angle_rad = 0.0349066;      // 2 deg
+  double max_rate_rad_s = 0.349066;      // 20 deg/s
+  double max_speed_error_mps = 0.01;
+  double max_speed_error_integral_m = 0.01;
+  double max_torque_Nm = 0.3;
+};
+
+struct MonitorConfig {
+  double unstable_angle_rad = 0.5235988; // 30 deg: |pitch| or |yaw| beyond -> unstable
+  double stuck_window_s = 5.0;           // less progress than stuck_min_progress_m in this window
+  double stuck_min_progress_m = 0.02;
+  double lost_contact_s = 0.5;           // any wheel out of contact this long -> lost_contact
+  double transient_s = 2.0;              // after drive start; max angles are measured after it
+  double max_speed_mps = 5.0;            // beyond -> physics_fault (explosion)
+};
+
+struct RescueConfig {
+  RescueMode mode = RescueMode::off;
+};
+
+struct Scenario {
+  std::string name = "default";
+  std::string source_file;               // where it was loaded from ("<embedded default>" if none)
+  std::string robot_file;                // where the robot came from (informational)
+  robot::RobotParams robot;
+  std::string arm_module = "auto";       // name of robot.arm_modules entry, or "auto"
+  PipeConfig pipe;
+  FlowConfig flow;
+  GoalConfig goal;
+  StartConfig start;
+  SimConfig sim;
+  SensorConfig sensors;
+  ControllerConfig controller;
+  MonitorConfig monitor;
+  RescueConfig rescue;
+};
+
+std::string to_string(FlowDirection d);
+std::string to_string(RescueMode m);
+
+}  // namespace inpipe::config

@@ -1,0 +1,289 @@
+#include "physics/world.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <btBulletDynamicsCommon.h>
+#include <BulletCollision/CollisionDispatch/btInternalEdgeUtility.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+static_assert(sizeof(btScalar) == sizeof(double),
+              "inpipe needs double-precision Bullet (pkg-config bullet-float64)");
+
+namespace inpipe::physics {
+
+namespace {
+
+btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+
+// Contacts against the wall mesh get their normals corrected at internal edges, so that a wheel
+// rolling across a triangle edge does not see the edge as a bump (NOTES: internal edges).
+// Bullet only offers a global callback; it is stateless, so sharing it between worlds is safe.
+bool adjust_internal_edge_contacts(btManifoldPoint& cp, const btCollisionObjectWrapper* w0,
+                                   int part0, int index0, const btCollisionObjectWrapper* w1,
+                                   int part1, int index1) {
+  const auto is_mesh = [](const btCollisionObjectWrapper* w) {
+    return w->getCollisionObject()->getCollisionShape()->getShapeType() ==
+           TRIANGLE_MESH_SHAPE_PROXYTYPE;
+  };
+  if (is_mesh(w0)) {
+    btAdjustInternalEdgeContacts(cp, w0, w1, part0, index0);
+  } else if (is_mesh(w1)) {
+    btAdjustInternalEdgeContacts(cp, w1, w0, part1, index1);
+  }
+  return true;
+}
+
+// A wheel sphere inside the faceted wall has, besides the touching point, up to three cached
+// manifold points on neighbouring triangles 0.2-1.6 mm away that carry no impulse but cost solver
+// rows. Only points closer than this reach the solver: measured 1-2 points per wheel instead of 4,
+// about 40% fewer instructions per tick, and the same trajectory to within the solver's tolerance
+// (see benches/README.md).
+constexpr double kContactProcessingThreshold_m = 2.0e-4;
+
+struct WallChunk {
+  std::vector<btScalar> vertices;
+  std::vector<int> indices;
+  std::unique_ptr<btTriangleIndexVertexArray> array;
+  std::unique_ptr<btBvhTriangleMeshShape> shape;
+  std::unique_ptr<btTriangleInfoMap> edge_info;
+  std::unique_ptr<btCollisionObject> object;
+};
+
+}  // namespace
+
+struct PhysicsWorld::Impl {
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+
+  std::vector<WallChunk> wall;
+  std::unique_ptr<btMultiBody> body;
+  std::unique_ptr<btCapsuleShapeX> body_shape;
+  std::unique_ptr<btSphereShape> wheel_shape;
+  std::unique_ptr<btMultiBodyLinkCollider> base_collider;
+  std::array<std::unique_ptr<btMultiBodyLinkCollider>, 3> wheel_colliders;
+  std::array<std::unique_ptr<btMultiBodyJointLimitConstraint>, 3> limits;
+
+  ~Impl() {
+    for (auto& l : limits)
+      if (l) world->removeMultiBodyConstraint(l.get());
+    for (auto& c : wheel_colliders)
+      if (c) world->removeCollisionObject(c.get());
+    if (base_collider) world->removeCollisionObject(base_collider.get());
+    if (body) world->removeMultiBody(body.get());
+    for (auto& w : wall) world->removeCollisionObject(w.object.get());
+  }
+};
+
+PhysicsWorld::PhysicsWorld(const MultibodySpec& r, const WallSpec& wall, const StepSpec& step,
+                           const InitialState& init)
+    : impl_(std::make_unique<Impl>()), step_(step) {
+  Impl& m = *impl_;
+  m.world = std::make_unique<btMultiBodyDynamicsWorld>(&m.dispatcher, &m.broadphase, &m.solver,
+                                                       &m.collision_config);
+  m.world->setGravity(bt(step.gravity_W));
+  m.world->getSolverInfo().m_numIterations = step.solver_iterations;
+  gContactAddedCallback = adjust_internal_edge_contacts;
+
+  // Wall: one static BVH triangle mesh per chunk, with internal-edge information.
+  m.wall.resize(wall.chunks.size());
+  for (std::size_t c = 0; c < wall.chunks.size(); ++c) {
+    const Mesh& mesh = wall.chunks[c];
+    WallChunk& w = m.wall[c];
+    w.vertices.reserve(mesh.vertices_W.size() * 3);
+    for (const auto& v : mesh.vertices_W) {
+      w.vertices.push_back(v.x());
+      w.vertices.push_back(v.y());
+      w.vertices.push_back(v.z());
+    }
+    w.indices.reserve(mesh.triangles.size() * 3);
+    for (const auto& t : mesh.triangles) w.indices.insert(w.indices.end(), t.begin(), t.end());
+    w.array = std::make_unique<btTriangleIndexVertexArray>(
+        static_cast<int>(mesh.triangles.size()), w.indices.data(), 3 * sizeof(int),
+        static_cast<int>(mesh.vertices_W.size()), w.vertices.data(), 3 * sizeof(btScalar));
+    w.shape = std::make_unique<btBvhTriangleMeshShape>(w.array.get(), true);
+    w.edge_info = std::make_unique<btTriangleInfoMap>();
+    btGenerateInternalEdgeInfo(w.shape.get(), w.edge_info.get());
+    w.object = std::make_unique<btCollisionObject>();
+    w.object->setCollisionShape(w.shape.get());
+    w.object->setFriction(wall.friction);
+    w.object->setRollingFriction(0.0);
+    w.object->setSpinningFriction(0.0);
+    w.object->setCollisionFlags(w.object->getCollisionFlags() |
+                                btCollisionObject::CF_STATIC_OBJECT |
+                                btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+    m.world->addCollisionObject(w.object.get(), btBroadphaseProxy::StaticFilter,
+                                btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+  }
+
+  // Robot multibody: base + 3 arms + 3 wheels. No sleeping.
+  m.body = std::make_unique<btMultiBody>(6, r.base_mass_kg, bt(r.base_inertia_kgm2), false, false);
+  btMultiBody* mb = m.body.get();
+  for (int i = 0; i < 3; ++i) {
+    const ArmSpec& arm = r.arms[i];
+    // Arm frame axes in the body frame: (x, u_i, w_i) with u_i radial at mu_i, w_i = x cross u_i,
+    // i.e. Rx(mu_i). Bullet wants the rotation that maps parent coordinates into this frame.
+    const btQuaternion parent_to_arm(btVector3(1, 0, 0), -arm.mu_rad);
+    // The arm lies along -x at beta = 0; rotating about -w_i raises it toward +u_i.
+    mb->setupRevolute(i, r.arm_mass_kg, bt(r.arm_inertia_kgm2), -1, parent_to_arm,
+                      btVector3(0, 0, -1), bt(arm.pivot_B),
+                      btVector3(-r.arm_com_from_pivot_m, 0, 0), true);
+    // Wheel on the arm tip; its axle is +w_i so that a positive rate rolls the robot forward.
+    mb->setupRevolute(3 + i, r.wheel_mass_kg, bt(r.wheel_inertia_kgm2), i, btQuaternion::getIdentity(),
+                      btVector3(0, 0, 1),
+                      btVector3(-(r.arm_length_m - r.arm_com_from_pivot_m), 0, 0),
+                      btVector3(0, 0, 0), true);
+  }
+  mb->finalizeMultiDof();
+  // Bullet's biasing defaults, overridden (NOTES): hidden damping, speed clamp, sleeping.
+  mb->setLinearDamping(0.0);
+  mb->setAngularDamping(0.0);
+  mb->setMaxCoordinateVelocity(1.0e6);
+  mb->setCanSleep(false);
+  mb->setHasSelfCollision(false);
+  mb->setUseGyroTerm(true);
+
+  // Initial state.
+  const Eigen::Quaterniond q_WB(init.X_WB.rotation());
+  mb->setBasePos(bt(init.X_WB.translation()));
+  mb->setWorldToBaseRot(btQuaternion(q_WB.x(), q_WB.y(), q_WB.z(), q_WB.w()).inverse());
+  mb->setBaseVel(bt(init.v_WB_W));
+  mb->setBaseOmega(btVector3(0, 0, 0));
+  for (int i = 0; i < 3; ++i) {
+    mb->setJointPos(i, init.beta_rad[i]);
+    mb->setJointVel(i, 0.0);
+    mb->setJointPos(3 + i, 0.0);
+    mb->setJointVel(3 + i, 0.0);
+  }
+
+  // Colliders: capsule hull, sphere wheels (NOTES: spheres roll smoothly on meshes). Arms have none.
+  const double cyl = std::max(0.0, r.body_length_m - 2.0 * r.body_radius_m);
+  m.body_shape = std::make_unique<btCapsuleShapeX>(r.body_radius_m, cyl);
+  m.base_collider = std::make_unique<btMultiBodyLinkCollider>(mb, -1);
+  m.base_collider->setCollisionShape(m.body_shape.get());
+  m.base_collider->setFriction(r.body_friction);
+  m.base_collider->setContactProcessingThreshold(kContactProcessingThreshold_m);
+  m.base_collider->setActivationState(DISABLE_DEACTIVATION);
+  m.world->addCollisionObject(m.base_collider.get(), btBroadphaseProxy::DefaultFilter,
+                              btBroadphaseProxy::StaticFilter);
+  mb->setBaseCollider(m.base_collider.get());
+  m.wheel_shape = std::make_unique<btSphereShape>(r.wheel_radius_m);
+  for (int i = 0; i < 3; ++i) {
+    auto& col = m.wheel_colliders[i];
+    col = std::make_unique<btMultiBodyLinkCollider>(mb, 3 + i);
+    col->setCollisionShape(m.wheel_shape.get());
+    col->setFriction(r.wheel_friction);
+    col->setRollingFriction(0.0);
+    col->setSpinningFriction(0.0);
+    col->setContactProcessingThreshold(kContactProcessingThreshold_m);
+    col->setActivationState(DISABLE_DEACTIVATION);
+    m.world->addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter,
+                                btBroadphaseProxy::StaticFilter);
+    mb->getLink(3 + i).m_collider = col.get();
+  }
+  m.world->addMultiBody(mb);
+  for (int i = 0; i < 3; ++i) {
+    m.limits[i] = std::make_unique<btMultiBodyJointLimitConstraint>(mb, i, r.beta_min_rad,
+                                                                   r.beta_max_rad);
+    m.world->addMultiBodyConstraint(m.limits[i].get());
+  }
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_v;
+  mb->forwardKinematics(scratch_q, scratch_v);
+  mb->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
+}
+
+PhysicsWorld::~PhysicsWorld() = default;
+
+void PhysicsWorld::add_arm_torque(int arm, double torque_Nm) { impl_->body->addJointTorque(arm, torque_Nm); }
+void PhysicsWorld::add_wheel_torque(int wheel, double torque_Nm) {
+  impl_->body->addJointTorque(3 + wheel, torque_Nm);
+}
+void PhysicsWorld::add_base_force_W(const Eigen::Vector3d& f) { impl_->body->addBaseForce(bt(f)); }
+
+void PhysicsWorld::step() {
+  // maxSubSteps = 0: Bullet runs exactly one internal step of dt (no interpolation).
+  const int n = impl_->world->stepSimulation(step_.dt_s, 0, step_.dt_s);
+  if (n != 1) throw std::logic_error("Bullet ran " + std::to_string(n) + " steps in one tick");
+  ++steps_;
+}
+
+RobotState PhysicsWorld::read_state() const {
+  const btMultiBody* mb = impl_->body.get();
+  RobotState s;
+  const btQuaternion q = mb->getWorldToBaseRot().inverse();
+  s.X_WB = Eigen::Isometry3d::Identity();
+  s.X_WB.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
+  s.X_WB.translation() = eig(mb->getBasePos());
+  s.v_WB_W = eig(mb->getBaseVel());
+  s.w_WB_W = eig(mb->getBaseOmega());
+  for (int i = 0; i < 3; ++i) {
+    s.beta_rad[i] = mb->getJointPos(i);
+    s.beta_rate_rad_s[i] = mb->getJointVel(i);
+    s.wheel_angle_rad[i] = mb->getJointPos(3 + i);
+    s.wheel_rate_rad_s[i] = mb->getJointVel(3 + i);
+    s.wheel_centre_W[i] = eig(impl_->wheel_colliders[i]->getWorldTransform().getOrigin());
+    s.arm_pivot_W[i] = eig(mb->localPosToWorld(i, mb->getLink(i).m_dVector * -1.0));
+  }
+  return s;
+}
+
+std::array<WheelContact, 3> PhysicsWorld::read_wheel_contacts() const {
+  std::array<WheelContact, 3> out{};
+  const Impl& m = *impl_;
+  const int n = m.dispatcher.getNumManifolds();
+  for (int k = 0; k < n; ++k) {
+    const btPersistentManifold* pm = m.dispatcher.getManifoldByIndexInternal(k);
+    for (int i = 0; i < 3; ++i) {
+      const btCollisionObject* wheel = m.wheel_colliders[i].get();
+      if (pm->getBody0() != wheel && pm->getBody1() != wheel) continue;
+      btVector3 lateral(0, 0, 0);
+      for (int p = 0; p < pm->getNumContacts(); ++p) {
+        const btManifoldPoint& cp = pm->getContactPoint(p);
+        if (cp.getAppliedImpulse() <= 0.0) continue;  // a point the solver did not push on
+        ++out[i].points;
+        out[i].normal_force_N += cp.getAppliedImpulse() / step_.dt_s;
+        lateral += (cp.m_appliedImpulseLateral1 * cp.m_lateralFrictionDir1 +
+                    cp.m_appliedImpulseLateral2 * cp.m_lateralFrictionDir2) / step_.dt_s;
+      }
+      out[i].friction_force_N += lateral.length();
+    }
+  }
+  return out;
+}
+
+BodyContact PhysicsWorld::read_body_contact() const {
+  BodyContact out;
+  const Impl& m = *impl_;
+  const int n = m.dispatcher.getNumManifolds();
+  for (int k = 0; k < n; ++k) {
+    const btPersistentManifold* pm = m.dispatcher.getManifoldByIndexInternal(k);
+    if (pm->getBody0() != m.base_collider.get() && pm->getBody1() != m.base_collider.get()) continue;
+    for (int p = 0; p < pm->getNumContacts(); ++p) {
+      const btManifoldPoint& cp = pm->getContactPoint(p);
+      if (cp.getAppliedImpulse() <= 0.0) continue;
+      ++out.points;
+      out.normal_force_N += cp.getAppliedImpulse() / step_.dt_s;
+    }
+  }
+  return out;
+}
+
+bool PhysicsWorld::state_is_finite() const {
+  const btMultiBody* mb = impl_->body.get();
+  bool ok = std::isfinite(mb->getBasePos().length2()) && std::isfinite(mb->getBaseVel().length2()) &&
+            std::isfinite(mb->getBaseOmega().length2());
+  for (int i = 0; i < mb->getNumLinks(); ++i)
+    ok = ok && std::isfinite(mb->getJointPos(i)) && std::isfinite(mb->getJointVel(i));
+  return ok;
+}
+
+}  // namespace inpipe::physics

@@ -1,0 +1,122 @@
+#pragma once
+// The only module that includes Bullet. One PhysicsWorld is one run's Bullet world: the pipe wall
+// (static triangle meshes with internal-edge information) and the robot as a btMultiBody.
+// It is not shared between threads. Double-precision Bullet (bullet-float64) is required.
+//
+// The multibody: base = central processor; links 0..2 = arms on revolute joints at the pivots O_i;
+// links 3..5 = wheels on revolute joints at the arm tips (wheel i+3 on arm i).
+// Arm joint coordinate = beta (the paper's angle between the arm and the robot's axis, Fig. 2):
+// beta = 0 is the arm lying along -x (trailing), increasing beta raises the wheel toward the wall.
+// Wheel joint coordinate: positive rate rolls the robot forward (+x) when the wheel touches the wall.
+//
+// Phased use, once per tick: add_* (actuate) -> step() (exactly one Bullet step) -> read_* (observe).
+// Bullet clears applied forces and torques after every step; callers re-apply them every tick.
+#include <array>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace inpipe::physics {
+
+struct Mesh {
+  std::vector<Eigen::Vector3d> vertices_W;
+  std::vector<std::array<int, 3>> triangles;  // wound so the normal faces into the pipe
+};
+
+struct WallSpec {
+  std::vector<Mesh> chunks;
+  double friction = 1.0;
+};
+
+struct ArmSpec {
+  double mu_rad = 0.0;               // angle of the arm's plane about the body x axis (eq. 20)
+  Eigen::Vector3d pivot_B = Eigen::Vector3d::Zero();  // O_i relative to the base centre of mass
+};
+
+struct MultibodySpec {
+  double base_mass_kg = 0.0;
+  Eigen::Vector3d base_inertia_kgm2 = Eigen::Vector3d::Zero();  // principal, body axes
+  double body_radius_m = 0.0;        // capsule collider along body x
+  double body_length_m = 0.0;        // overall length (tip to tip)
+  double body_friction = 0.0;
+  std::array<ArmSpec, 3> arms;
+  double arm_length_m = 0.0;         // pivot to wheel axle
+  double arm_mass_kg = 0.0;
+  double arm_com_from_pivot_m = 0.0;
+  Eigen::Vector3d arm_inertia_kgm2 = Eigen::Vector3d::Zero();   // principal, arm frame (along, radial, axis)
+  double beta_min_rad = 0.0;         // fold stop
+  double beta_max_rad = 0.0;         // raised stop
+  double wheel_radius_m = 0.0;       // sphere collider (NOTES: smooth on meshes)
+  double wheel_mass_kg = 0.0;
+  Eigen::Vector3d wheel_inertia_kgm2 = Eigen::Vector3d::Zero(); // principal, wheel frame (.., .., axle)
+  double wheel_friction = 0.0;
+};
+
+struct StepSpec {
+  double dt_s = 0.001;
+  int solver_iterations = 30;
+  Eigen::Vector3d gravity_W = Eigen::Vector3d(0.0, -9.81, 0.0);
+};
+
+struct InitialState {
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  // base pose
+  std::array<double, 3> beta_rad{};                      // arm angles
+  Eigen::Vector3d v_WB_W = Eigen::Vector3d::Zero();      // base velocity
+};
+
+struct RobotState {
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d v_WB_W = Eigen::Vector3d::Zero();      // base CoM velocity, world
+  Eigen::Vector3d w_WB_W = Eigen::Vector3d::Zero();      // base angular velocity, world
+  std::array<double, 3> beta_rad{}, beta_rate_rad_s{};
+  std::array<double, 3> wheel_angle_rad{}, wheel_rate_rad_s{};
+  std::array<Eigen::Vector3d, 3> wheel_centre_W;
+  std::array<Eigen::Vector3d, 3> arm_pivot_W;
+};
+
+struct WheelContact {
+  int points = 0;                    // manifold points carrying a positive normal impulse
+  double normal_force_N = 0.0;       // sum of applied normal impulses / dt
+  double friction_force_N = 0.0;     // magnitude of the summed lateral impulses / dt
+  bool in_contact() const { return points > 0 && normal_force_N > 0.0; }
+};
+
+struct BodyContact {
+  int points = 0;                    // hull against the wall
+  double normal_force_N = 0.0;
+};
+
+class PhysicsWorld {
+ public:
+  PhysicsWorld(const MultibodySpec& robot, const WallSpec& wall, const StepSpec& step,
+               const InitialState& initial);
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  // Actuate (valid for the next step only).
+  void add_arm_torque(int arm, double torque_Nm);
+  void add_wheel_torque(int wheel, double torque_Nm);
+  void add_base_force_W(const Eigen::Vector3d& force_N);
+
+  // Exactly one Bullet step of dt; throws std::logic_error if Bullet ran another number of steps.
+  void step();
+
+  // Observe.
+  RobotState read_state() const;
+  std::array<WheelContact, 3> read_wheel_contacts() const;
+  BodyContact read_body_contact() const;
+  bool state_is_finite() const;
+  std::int64_t steps_taken() const { return steps_; }
+  double dt_s() const { return step_.dt_s; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  StepSpec step_;
+  std::int64_t steps_ = 0;
+};
+
+}  // namespace inpipe::physics

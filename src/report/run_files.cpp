@@ -1,0 +1,132 @@
+#include "report/run_files.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "core/euler.hpp"
+
+namespace inpipe::report {
+
+namespace {
+// Fixed, locale-free number formatting so files are byte-identical across runs and thread counts.
+std::string num(double v, int digits = 9) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+}  // namespace
+
+std::string summary_json(const sim::Assets& a, const sim::RunResult& r) {
+  nlohmann::ordered_json j;
+  j["outcome"] = sim::to_string(r.outcome);
+  j["outcome_detail"] = r.outcome_detail;
+  j["sim_time_s"] = r.sim_time_s;
+  j["wall_time_s"] = r.wall_time_s;
+  j["ticks"] = r.ticks;
+  j["distance_m"] = r.distance_m;
+  j["goal_distance_m"] = a.scenario.goal.distance_m;
+  j["speed_reference_mps"] = a.scenario.goal.speed_mps;
+  j["seed"] = r.seed;
+  j["max_abs_pitch_deg"] = r.max_abs_pitch_deg;
+  j["max_abs_yaw_deg"] = r.max_abs_yaw_deg;
+  j["max_abs_pitch_deg_including_transient"] = r.max_abs_pitch_deg_all;
+  j["max_abs_yaw_deg_including_transient"] = r.max_abs_yaw_deg_all;
+  j["transient_s"] = a.scenario.monitor.transient_s;
+  j["mean_speed_mps"] = r.mean_speed_mps;
+  j["speed_error_fraction"] = r.speed_error_fraction;
+  j["wheel_contact_fraction"] = r.contact_fraction;
+  j["mean_wheel_torque_Nm"] = r.mean_wheel_torque_Nm;
+  j["mean_wheel_current_A"] = r.mean_wheel_current_A;
+  j["max_wheel_current_A"] = r.max_wheel_current_A;
+  j["rescue_mode"] = config::to_string(a.scenario.rescue.mode);
+  j["rescue_activations"] = r.rescue_activations;
+  j["arm_module"] = r.arm_module;
+  j["settled_arm_beta_deg"] = r.settled_beta_deg;
+  j["settled_sag_mm"] = r.settled_sag_mm;
+  j["pipe_inner_diameter_m"] = a.scenario.pipe.inner_diameter_m;
+  j["pipe_inclination_deg"] = rad2deg(a.scenario.pipe.inclination_rad);
+  j["flow_velocity_mps"] = a.flow_velocity_mps;
+  j["tick_hz"] = a.scenario.sim.tick_hz;
+  return j.dump(2) + "\n";
+}
+
+std::string trajectory_csv(const sim::RunResult& r) {
+  std::ostringstream o;
+  o << "tick,t_s,phase,s_m,speed_mps,speed_ref_mps,roll_deg,pitch_deg,yaw_deg,pitch_rate_deg_s,"
+       "yaw_rate_deg_s,offset_y_mm,offset_z_mm";
+  for (int i = 1; i <= 3; ++i)
+    o << ",beta" << i << "_deg,wheel" << i << "_rate_rad_s,wheel" << i << "_torque_Nm,wheel" << i
+      << "_current_A,wheel" << i << "_normal_N,wheel" << i << "_contact,string" << i << "_tension_N";
+  o << ",drag_N,hull_contact\n";
+  for (const auto& s : r.trajectory) {
+    o << s.tick << ',' << num(s.t_s) << ',' << s.phase << ',' << num(s.s_m) << ',' << num(s.speed_mps)
+      << ',' << num(s.speed_ref_mps) << ',' << num(rad2deg(s.roll_rad)) << ','
+      << num(rad2deg(s.pitch_rad)) << ',' << num(rad2deg(s.yaw_rad)) << ','
+      << num(rad2deg(s.pitch_rate_rad_s)) << ',' << num(rad2deg(s.yaw_rate_rad_s)) << ','
+      << num(s.offset_y_m * 1e3) << ',' << num(s.offset_z_m * 1e3);
+    for (int i = 0; i < 3; ++i)
+      o << ',' << num(rad2deg(s.beta_rad[i])) << ',' << num(s.wheel_rate_rad_s[i]) << ','
+        << num(s.wheel_torque_Nm[i]) << ',' << num(s.wheel_current_A[i]) << ','
+        << num(s.normal_force_N[i]) << ',' << s.contact[i] << ',' << num(s.string_tension_N[i]);
+    o << ',' << num(s.drag_N) << ',' << s.hull_contact << '\n';
+  }
+  return o.str();
+}
+
+std::string human_summary(const sim::Assets& a, const sim::RunResult& r) {
+  std::ostringstream o;
+  char line[256];
+  o << "inpipe run: " << a.scenario.name << "\n";
+  std::snprintf(line, sizeof line, "  pipe      %.1f in (%.4f m) inner diameter, %.0f deg incline, arm module %s\n",
+                a.scenario.pipe.inner_diameter_m / 0.0254, a.scenario.pipe.inner_diameter_m,
+                rad2deg(a.scenario.pipe.inclination_rad), r.arm_module.c_str());
+  o << line;
+  std::snprintf(line, sizeof line, "  outcome   %s%s%s\n", sim::to_string(r.outcome).c_str(),
+                r.outcome_detail.empty() ? "" : " - ", r.outcome_detail.c_str());
+  o << line;
+  std::snprintf(line, sizeof line, "  distance  %.3f m of %.3f m in %.2f s sim (%.2f s wall, %.1fx real time)\n",
+                r.distance_m, a.scenario.goal.distance_m, r.sim_time_s, r.wall_time_s,
+                r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0);
+  o << line;
+  std::snprintf(line, sizeof line, "  speed     mean %.4f m/s for %.3f m/s (error %.2f%%)\n", r.mean_speed_mps,
+                a.scenario.goal.speed_mps, 100.0 * r.speed_error_fraction);
+  o << line;
+  std::snprintf(line, sizeof line, "  attitude  max |pitch| %.2f deg, max |yaw| %.2f deg after the %.1f s transient\n",
+                r.max_abs_pitch_deg, r.max_abs_yaw_deg, a.scenario.monitor.transient_s);
+  o << line;
+  std::snprintf(line, sizeof line, "  contact   wheels in contact %.2f%% / %.2f%% / %.2f%% of ticks\n",
+                100 * r.contact_fraction[0], 100 * r.contact_fraction[1], 100 * r.contact_fraction[2]);
+  o << line;
+  std::snprintf(line, sizeof line, "  torque    mean %.3f / %.3f / %.3f N m, current %.2f / %.2f / %.2f A\n",
+                r.mean_wheel_torque_Nm[0], r.mean_wheel_torque_Nm[1], r.mean_wheel_torque_Nm[2],
+                r.mean_wheel_current_A[0], r.mean_wheel_current_A[1], r.mean_wheel_current_A[2]);
+  o << line;
+  std::snprintf(line, sizeof line, "  rescue    %s, %d activations\n", config::to_string(a.scenario.rescue.mode).c_str(),
+                r.rescue_activations);
+  o << line;
+  return o.str();
+}
+
+void write_run_dir(const std::string& dir, const sim::Assets& a, const sim::RunResult& r,
+                   const std::string& resolved_yaml) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir, "--out", "cannot create the output directory: " + ec.message());
+  const auto put = [&](const std::string& name, const std::string& text) {
+    const std::string path = (std::filesystem::path(dir) / name).string();
+    std::ofstream f(path, std::ios::binary);
+    f << text;
+    if (!f) throw InputError(path, "--out", "cannot write the file");
+  };
+  put("summary.json", summary_json(a, r));
+  put("trajectory.csv", trajectory_csv(r));
+  put("resolved.yaml", resolved_yaml);
+}
+
+}  // namespace inpipe::report

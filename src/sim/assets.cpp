@@ -1,0 +1,231 @@
+#include "sim/assets.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "robot/mass_properties.hpp"
+
+namespace inpipe::sim {
+
+namespace {
+
+network::StraightPipeSpec pipe_spec(const config::Scenario& s) {
+  network::StraightPipeSpec p;
+  p.inner_diameter_m = s.pipe.inner_diameter_m;
+  p.length_m = s.pipe.length_m;
+  p.inclination_rad = s.pipe.inclination_rad;
+  p.segments_around = s.pipe.segments_around;
+  p.ring_spacing_m = s.pipe.ring_spacing_m;
+  network::validate(p, s.source_file, "pipe");
+  return p;
+}
+
+StanceGeometry stance_geometry(const robot::RobotParams& r, const robot::ArmModule& m,
+                               double pipe_radius_m) {
+  StanceGeometry g;
+  g.pipe_radius_m = pipe_radius_m;
+  g.pivot_radius_m = m.pivot_radius_m;
+  g.pivot_axial_offset_m = r.pivot_axial_offset_m;
+  g.arm_length_m = r.arm_length_m;
+  g.wheel_radius_m = r.wheel_radius_m;
+  robot::SpringGeometry sg{r.spring_stiffness_N_per_m, r.spring_t_m, r.spring_a_m};
+  // The paper's theta range [theta_min, theta_max] maps to beta (theta grows as the arm folds).
+  g.beta_max_rad = robot::beta_from_theta_rad(sg, r.theta_min_rad);
+  g.beta_min_rad = robot::beta_from_theta_rad(sg, r.theta_max_rad);
+  return g;
+}
+
+// Picks the named module, or with "auto" the module whose settled upper arm is nearest the middle
+// of its range. Refuses a pipe no module spans.
+robot::ArmModule choose_module(const config::Scenario& s, double pipe_radius_m) {
+  const robot::RobotParams& r = s.robot;
+  const std::string key = "robot.arm_module";
+  if (s.arm_module != "auto") {
+    for (const auto& m : r.arm_modules) {
+      if (m.name != s.arm_module) continue;
+      const Stance st = v_stance(stance_geometry(r, m, pipe_radius_m));
+      if (!st.feasible)
+        throw InputError(s.source_file, key,
+                         "arm module '" + m.name + "' cannot span this pipe (inner diameter " +
+                             std::to_string(2.0 * pipe_radius_m) + " m): " + st.reason);
+      return m;
+    }
+    std::string names;
+    for (const auto& m : r.arm_modules) names += (names.empty() ? "" : ", ") + m.name;
+    throw InputError(s.source_file, key, "unknown arm module '" + s.arm_module +
+                                             "'; allowed: auto, " + names);
+  }
+  const robot::ArmModule* best = nullptr;
+  double best_score = std::numeric_limits<double>::infinity();
+  std::ostringstream reasons;
+  for (const auto& m : r.arm_modules) {
+    const StanceGeometry g = stance_geometry(r, m, pipe_radius_m);
+    const Stance st = v_stance(g);
+    if (!st.feasible) {
+      reasons << "\n  module " << m.name << ": " << st.reason;
+      continue;
+    }
+    const double score = std::abs(st.beta_rad[0] - 0.5 * (g.beta_min_rad + g.beta_max_rad));
+    if (score < best_score) {
+      best_score = score;
+      best = &m;
+    }
+  }
+  if (!best)
+    throw InputError(s.source_file, "pipe.inner_diameter_m",
+                     "no arm module of robot '" + r.name + "' spans a pipe of inner diameter " +
+                         std::to_string(2.0 * pipe_radius_m) + " m:" + reasons.str());
+  return *best;
+}
+
+}  // namespace
+
+Assets build_assets(const config::Scenario& s) {
+  const robot::RobotParams& r = s.robot;
+  Assets a{s, network::CompiledStraightPipe(pipe_spec(s)), {}, {}, {}, {}, {}, {}, {}, {}, {},
+           0.0, {}, {}, {}, 0.0, 0.0, 0.0};
+  a.dt_s = 1.0 / s.sim.tick_hz;
+  const double R = 0.5 * s.pipe.inner_diameter_m;
+
+  // Pipe wall mesh, chunked.
+  for (auto& chunk : network::mesh_straight_pipe(a.pipe, s.pipe.chunk_length_m))
+    a.wall.chunks.push_back(physics::Mesh{std::move(chunk.vertices_W), std::move(chunk.triangles)});
+  a.wall.friction = s.pipe.wall_friction;
+
+  // Arm module and settled stance.
+  a.arm_module = choose_module(s, R);
+  a.stance_geometry = stance_geometry(r, a.arm_module, R);
+  a.stance = v_stance(a.stance_geometry);
+  check(a.stance.feasible, "chosen module has a stance");
+
+  a.spring = {r.spring_stiffness_N_per_m, r.spring_t_m, r.spring_a_m};
+
+  // Multibody. Base = central processor: cylinder + two hemispherical ends (eq. 14).
+  const double cyl_len = r.body_length_m - 2.0 * r.body_radius_m;
+  if (cyl_len < 0.0)
+    throw InputError(s.robot_file, "body.length", "must be at least twice body.radius");
+  const double cyl_vol = M_PI * r.body_radius_m * r.body_radius_m * cyl_len;
+  const double hemi_vol = 2.0 / 3.0 * M_PI * std::pow(r.body_radius_m, 3);
+  const double rho = r.body_mass_kg / (cyl_vol + 2.0 * hemi_vol);
+  std::vector<robot::MassComponent> hull;
+  const Eigen::Matrix3d I3 = Eigen::Matrix3d::Identity();
+  hull.push_back(robot::make_component(rho * cyl_vol,
+                                       robot::solid_cylinder_inertia_kgm2(rho * cyl_vol, r.body_radius_m, cyl_len),
+                                       I3, Eigen::Vector3d::Zero()));
+  Eigen::Matrix3d flip = Eigen::Matrix3d::Identity();
+  flip(0, 0) = -1.0;
+  flip(1, 1) = -1.0;  // dome pointing along -x (a proper rotation about z by pi)
+  hull.push_back(robot::solid_hemisphere_component(rho * hemi_vol, r.body_radius_m, I3,
+                                                   Eigen::Vector3d(0.5 * cyl_len, 0, 0)));
+  hull.push_back(robot::solid_hemisphere_component(rho * hemi_vol, r.body_radius_m, flip,
+                                                   Eigen::Vector3d(-0.5 * cyl_len, 0, 0)));
+  const robot::MassProperties body = robot::combine(hull);
+
+  physics::MultibodySpec& mb = a.multibody;
+  mb.base_mass_kg = body.mass_kg;
+  mb.base_inertia_kgm2 = body.inertia_about_com_kgm2.diagonal();  // symmetric: principal = body axes
+  mb.body_radius_m = r.body_radius_m;
+  mb.body_length_m = r.body_length_m;
+  mb.body_friction = r.body_friction;
+  for (int i = 0; i < 3; ++i) {
+    mb.arms[i].mu_rad = 2.0 * M_PI / 3.0 * i;
+    mb.arms[i].pivot_B = pivot_B(a.stance_geometry, i);
+  }
+  mb.arm_length_m = r.arm_length_m;
+  mb.arm_mass_kg = r.arm_mass_kg;
+  mb.arm_com_from_pivot_m = r.arm_com_from_pivot_m;
+  // Arm as a thin rod along its length (inertia about the CoM); the tiny axial term keeps the
+  // tensor positive definite.
+  const double rod = r.arm_mass_kg * r.arm_length_m * r.arm_length_m / 12.0;
+  mb.arm_inertia_kgm2 = Eigen::Vector3d(1e-3 * rod, rod, rod);
+  mb.beta_min_rad = a.stance_geometry.beta_min_rad;
+  mb.beta_max_rad = a.stance_geometry.beta_max_rad;
+  mb.wheel_radius_m = r.wheel_radius_m;
+  mb.wheel_mass_kg = r.wheel_mass_kg;
+  const double disc = r.wheel_mass_kg * r.wheel_radius_m * r.wheel_radius_m;
+  mb.wheel_inertia_kgm2 = Eigen::Vector3d(0.25 * disc, 0.25 * disc, 0.5 * disc);  // axle = z
+  mb.wheel_friction = r.wheel_friction;
+
+  // Motors.
+  const auto motor = [](const robot::GearMotor& m) {
+    robot::GearMotorParams p;
+    p.gear_ratio = m.gear_ratio;
+    p.gearbox_efficiency = m.gearbox_efficiency;
+    p.torque_constant_Nm_per_A = m.torque_constant_Nm_per_A;
+    p.no_load_current_A = m.no_load_current_A;
+    p.stall_torque_Nm = m.stall_torque_Nm;
+    p.no_load_speed_rad_s = m.no_load_speed_rad_s;
+    p.max_continuous_torque_Nm = m.max_continuous_torque_Nm;
+    return p;
+  };
+  a.wheel_motor = motor(r.wheel_motor);
+  a.winch.motor = motor(r.rescue_motor);
+  a.winch.geometry.anchor_from_pivot_m = r.anchor_from_pivot_m;
+  a.winch.geometry.anchor_dorsal_offset_m = r.anchor_dorsal_offset_m;
+  a.winch.geometry.spool_u_m = r.spool_axial_from_pivot_m;
+  a.winch.geometry.spool_w_m = r.spool_radial_from_pivot_m;
+  a.winch.geometry.spool_radius_m = r.spool_radius_m;
+  a.winch.string_stiffness_N_per_m = r.string_stiffness_N_per_m;
+  a.winch.string_damping_N_s_per_m = r.string_damping_N_s_per_m;
+
+  // Flow and gravity.
+  a.drag = robot::fit_drag_through_two_points(r.drag_speed1_mps, r.drag_force1_N, r.drag_speed2_mps,
+                                              r.drag_force2_N);
+  const double flow_speed = s.flow.speed_fitted ? a.drag.flow_speed_mps : s.flow.speed_mps;
+  a.flow_velocity_mps = s.flow.direction == config::FlowDirection::against ? -flow_speed : flow_speed;
+  a.scenario.flow.speed_mps = flow_speed;
+  const double alpha = s.pipe.inclination_rad;
+
+  // The paper's rigid-body model at the settled stance: whole-robot mass and inertia (eq. 14),
+  // contact ring, normal forces (eq. 4 for the upper arm, eq. 5 for the lower ones).
+  std::vector<robot::MassComponent> parts = hull;
+  double contact_radius_sum = 0.0, contact_x_sum = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const double beta = a.stance.beta_rad[i];
+    const Eigen::Vector3d u(0.0, std::cos(mb.arms[i].mu_rad), std::sin(mb.arms[i].mu_rad));
+    const Eigen::Vector3d along(-std::cos(beta), 0.0, 0.0);
+    const Eigen::Vector3d dir = along + std::sin(beta) * u;  // unit arm direction
+    Eigen::Matrix3d R_arm;  // principal axes: along the arm, radial-ish, tangential
+    R_arm.col(0) = dir;
+    R_arm.col(2) = Eigen::Vector3d::UnitX().cross(u);
+    R_arm.col(1) = R_arm.col(2).cross(R_arm.col(0));
+    parts.push_back(robot::make_component(r.arm_mass_kg, mb.arm_inertia_kgm2.asDiagonal().toDenseMatrix(), R_arm,
+                                          mb.arms[i].pivot_B + r.arm_com_from_pivot_m * dir));
+    const Eigen::Vector3d wc = wheel_centre_B(a.stance_geometry, i, beta);
+    Eigen::Matrix3d R_wheel;
+    R_wheel.col(2) = Eigen::Vector3d::UnitX().cross(u);
+    R_wheel.col(0) = Eigen::Vector3d::UnitX();
+    R_wheel.col(1) = R_wheel.col(2).cross(R_wheel.col(0));
+    parts.push_back(robot::make_component(r.wheel_mass_kg, mb.wheel_inertia_kgm2.asDiagonal().toDenseMatrix(),
+                                          R_wheel, wc));
+    contact_radius_sum += std::hypot(wc.y(), wc.z()) + r.wheel_radius_m;
+    contact_x_sum += wc.x();
+  }
+  const robot::MassProperties whole = robot::combine(parts);
+  a.total_mass_kg = whole.mass_kg;
+  control::RigidBodyModelParams& m = a.model;
+  m.mass_kg = whole.mass_kg;
+  m.inertia_G_kgm2 = whole.inertia_about_com_kgm2;
+  m.wheel_radius_m = r.wheel_radius_m;
+  m.contact_radius_m = contact_radius_sum / 3.0;
+  m.contact_axial_offset_m = contact_x_sum / 3.0 - whole.com_B.x();
+  const double radial_load_N = whole.mass_kg * kGravity_mps2 * std::cos(alpha);
+  const double upper = robot::normal_force_N(a.spring, a.stance.beta_rad[0],
+                                             r.arm_mass_kg * kGravity_mps2 * std::cos(alpha));
+  m.normal_force_N = {upper, upper + radial_load_N, upper + radial_load_N};
+  m.gravity_P_mps2 = Eigen::Vector3d(-kGravity_mps2 * std::sin(alpha), -kGravity_mps2 * std::cos(alpha), 0.0);
+  m.drag_coeff_N_s2_per_m2 = a.drag.coeff_N_s2_per_m2;
+  m.flow_velocity_mps = a.flow_velocity_mps;
+
+  a.tuning.max_angle_rad = s.controller.max_angle_rad;
+  a.tuning.max_rate_rad_s = s.controller.max_rate_rad_s;
+  a.tuning.max_speed_error_mps = s.controller.max_speed_error_mps;
+  a.tuning.max_speed_error_integral_m = s.controller.max_speed_error_integral_m;
+  a.tuning.max_torque_Nm = s.controller.max_torque_Nm;
+  a.torque_limit_Nm = r.wheel_motor.stall_torque_Nm;
+  return a;
+}
+
+}  // namespace inpipe::sim

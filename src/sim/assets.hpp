@@ -1,0 +1,49 @@
+#pragma once
+// Assets: everything derived from a scenario before tick 0, built once, immutable, and shared by
+// any number of runs (and threads). A run builds its own Bullet world from them.
+#include <string>
+#include <vector>
+
+#include "config/scenario.hpp"
+#include "control/rigid_body_model.hpp"
+#include "control/stabilizer.hpp"
+#include "network/mesh.hpp"
+#include "network/straight_pipe.hpp"
+#include "physics/world.hpp"
+#include "robot/drag.hpp"
+#include "robot/gear_motor.hpp"
+#include "robot/spring.hpp"
+#include "robot/winch.hpp"
+#include "sim/stance.hpp"
+
+namespace inpipe::sim {
+
+struct Assets {
+  config::Scenario scenario;
+  network::CompiledStraightPipe pipe;
+  physics::WallSpec wall;
+  robot::ArmModule arm_module;
+  StanceGeometry stance_geometry;
+  Stance stance;                        // the settled V stance (arm 1 up)
+  physics::MultibodySpec multibody;
+  robot::SpringGeometry spring;
+  robot::GearMotorParams wheel_motor;
+  robot::RescueWinchParams winch;
+  robot::QuadraticDrag drag;            // fit through the paper's two points
+  double flow_velocity_mps = 0.0;       // signed along pipe x (< 0: against a robot driving +x)
+  Eigen::Vector3d gravity_W = Eigen::Vector3d(0.0, -9.81, 0.0);
+  control::RigidBodyModelParams model;  // the paper's rigid-body model at the settled stance
+  control::StabilizerTuning tuning;
+  double torque_limit_Nm = 0.0;         // controller's hard limit (motor stall torque)
+  double total_mass_kg = 0.0;
+  double dt_s = 0.0;
+};
+
+// Throws InputError (file = scenario source, key path named) when the scenario is physically
+// impossible for the robot, e.g. a pipe the chosen arm module cannot span.
+Assets build_assets(const config::Scenario& scenario);
+
+// Standard gravity [m/s^2].
+constexpr double kGravity_mps2 = 9.81;
+
+}  // namespace inpipe::sim

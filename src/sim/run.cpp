@@ -1,0 +1,306 @@
+#include "sim/run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <memory>
+
+#include "core/error.hpp"
+#include "core/euler.hpp"
+#include "core/rng.hpp"
+
+namespace inpipe::sim {
+
+std::string to_string(Outcome o) {
+  switch (o) {
+    case Outcome::passed: return "passed";
+    case Outcome::stuck: return "stuck";
+    case Outcome::lost_contact: return "lost_contact";
+    case Outcome::unstable: return "unstable";
+    case Outcome::timeout: return "timeout";
+    case Outcome::physics_fault: return "physics_fault";
+  }
+  return "unknown";
+}
+
+// The initial pose: the settled V stance, then the scenario's initial deviation about the body
+// centre; each arm rests where its wheel meets the wall; a wheel that would sink into the wall even
+// when folded pushes the body toward the axis until it does not.
+physics::InitialState initial_state(const Assets& a) {
+  const config::StartConfig& st = a.scenario.start;
+  Eigen::Isometry3d X_PB = Eigen::Isometry3d::Identity();
+  X_PB.linear() = rotation_from_euler123({st.roll_rad, st.pitch_rad, st.yaw_rad});
+  X_PB.translation() = Eigen::Vector3d(0.0, -a.stance.sag_m, 0.0);
+  const StanceGeometry& g = a.stance_geometry;
+  std::array<ArmSolution, 3> arms{};
+  for (int iter = 0; iter < 200; ++iter) {
+    bool moved = false;
+    for (int i = 0; i < 3; ++i) {
+      arms[i] = arm_touching_wall(g, X_PB, i);
+      if (arms[i].penetration_m > 0.0) {
+        const Eigen::Vector3d c = X_PB * wheel_centre_B(g, i, arms[i].beta_rad);
+        const Eigen::Vector3d outward(0.0, c.y(), c.z());
+        X_PB.translation() -= (arms[i].penetration_m + 1e-6) * outward.normalized();
+        moved = true;
+      }
+    }
+    if (!moved) break;
+  }
+  for (int i = 0; i < 3; ++i)
+    if (arms[i].penetration_m > 0.0)
+      throw InputError(a.scenario.source_file, "start",
+                       "the initial deviation cannot be placed in this pipe: wheel " +
+                           std::to_string(i + 1) + " meets the wall even with its arm folded");
+  physics::InitialState init;
+  init.X_WB = a.pipe.frame_at(st.axial_position_m) * X_PB;
+  for (int i = 0; i < 3; ++i) init.beta_rad[i] = arms[i].beta_rad;
+  return init;
+}
+
+physics::StepSpec step_spec(const Assets& a) {
+  physics::StepSpec step;
+  step.dt_s = a.dt_s;
+  step.solver_iterations = a.scenario.sim.solver_iterations;
+  step.gravity_W = a.gravity_W;
+  return step;
+}
+
+namespace {
+
+struct Sensed {
+  double s_m, speed_mps;
+  Euler123 euler;
+  Eigen::Vector3d euler_rates;
+  Eigen::Vector3d offset_P;
+};
+
+Sensed sense(const Assets& a, const physics::RobotState& x) {
+  Sensed out;
+  const Eigen::Vector3d p = x.X_WB.translation();
+  out.s_m = a.pipe.nearest_s(p);
+  const Eigen::Isometry3d X_WP = a.pipe.frame_at(out.s_m);
+  out.offset_P = X_WP.inverse() * p;
+  const Eigen::Matrix3d R_PB = X_WP.linear().transpose() * x.X_WB.linear();
+  out.euler = euler123_from_rotation(R_PB);
+  const Eigen::Vector3d w_B = x.X_WB.linear().transpose() * x.w_WB_W;
+  out.euler_rates = euler123_rate_matrix(out.euler).inverse() * w_B;
+  out.speed_mps = x.v_WB_W.dot(a.pipe.axis_W());
+  return out;
+}
+
+}  // namespace
+
+RunResult run(const Assets& a, const RunHooks& hooks) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const config::Scenario& sc = a.scenario;
+  const double dt = a.dt_s;
+  const int tick_hz = sc.sim.tick_hz;
+
+  physics::PhysicsWorld world(a.multibody, a.wall, step_spec(a), initial_state(a));
+
+  control::Stabilizer stabilizer(a.model, dt * sc.sim.control_every_ticks, 0.0, a.torque_limit_Nm,
+                                 a.tuning);
+  std::vector<robot::RescueWinch> winches;
+  const double slack_length_m = robot::string_length_m(a.winch.geometry, a.multibody.beta_max_rad) + 0.01;
+  for (int i = 0; i < 3; ++i) winches.emplace_back(a.winch, slack_length_m);  // strings start slack
+  Rng noise(derive_seed(sc.sim.seed, static_cast<std::uint64_t>(RngStream::imu_noise)));
+
+  RunResult res;
+  res.seed = sc.sim.seed;
+  res.arm_module = a.arm_module.name;
+  for (int i = 0; i < 3; ++i) res.settled_beta_deg[i] = rad2deg(a.stance.beta_rad[i]);
+  res.settled_sag_mm = a.stance.sag_m * 1e3;
+
+  const std::int64_t settle_ticks = std::llround(sc.start.settle_s * tick_hz);
+  const std::int64_t transient_ticks = std::llround(sc.monitor.transient_s * tick_hz);
+  const std::int64_t timeout_ticks = std::llround(sc.goal.timeout_s * tick_hz);
+  const std::int64_t lost_ticks = std::llround(sc.monitor.lost_contact_s * tick_hz);
+  const std::int64_t stuck_ticks = std::llround(sc.monitor.stuck_window_s * tick_hz);
+  const int control_every = sc.sim.control_every_ticks;
+  const int record_every = sc.sim.record_every_ticks;
+
+  Eigen::Vector3d tau_cmd = Eigen::Vector3d::Zero();
+  std::array<std::int64_t, 3> no_contact_run{}, contact_ticks{};
+  double s_drive_start = 0.0;
+  bool driving = false;
+  std::deque<std::pair<std::int64_t, double>> progress;  // (tick, s) every 100 ticks while driving
+  double speed_sum = 0.0;
+  std::int64_t steady_ticks = 0;
+  std::array<double, 3> torque_sum{}, current_sum{};
+  RunControls controls;
+  controls.winch_target_beta_rad.fill(std::numeric_limits<double>::quiet_NaN());
+  std::array<bool, 3> winch_engaged{};
+  bool done = false;
+  std::int64_t tick = 0;
+
+  for (; !done; ++tick) {
+    const physics::RobotState x = world.read_state();
+    const Sensed sensed = sense(a, x);
+
+    // Phase: settle at zero speed, then drive at the goal speed.
+    if (!driving && tick >= settle_ticks) {
+      driving = true;
+      s_drive_start = sensed.s_m;
+      stabilizer.set_speed_reference(sc.goal.speed_mps);
+    }
+
+    // Control (every control_every ticks), on noisy measurements.
+    if (tick % control_every == 0) {
+      control::StabilizerObservation obs;
+      obs.pitch_rad = sensed.euler.pitch_rad + noise.normal(0.0, sc.sensors.imu_angle_noise_rad);
+      obs.yaw_rad = sensed.euler.yaw_rad + noise.normal(0.0, sc.sensors.imu_angle_noise_rad);
+      obs.pitch_rate_rad_s = sensed.euler_rates.y() + noise.normal(0.0, sc.sensors.imu_rate_noise_rad_s);
+      obs.yaw_rate_rad_s = sensed.euler_rates.z() + noise.normal(0.0, sc.sensors.imu_rate_noise_rad_s);
+      obs.forward_speed_mps = sensed.speed_mps + noise.normal(0.0, sc.sensors.speed_noise_mps);
+      tau_cmd = stabilizer.torques(obs);
+    }
+    if (hooks.before_actuation) hooks.before_actuation(tick, controls);
+
+    // Actuate, every tick: springs, damping, strings, motors, drag.
+    std::array<double, 3> tau_wheel{}, current{}, tension{};
+    Actuation applied;
+    for (int i = 0; i < 3; ++i) {
+      const double beta = x.beta_rad[i], beta_rate = x.beta_rate_rad_s[i];
+      const double target = controls.winch_target_beta_rad[i];
+      if (std::isnan(target)) {
+        if (winch_engaged[i]) winches[i].command_free_length_m(slack_length_m);
+        winch_engaged[i] = false;
+      } else {
+        winches[i].command_arm_angle_rad(target);
+        winch_engaged[i] = true;
+      }
+      tension[i] = winches[i].step(dt, beta, beta_rate);
+      applied.arm_torque_Nm[i] = robot::spring_moment_Nm(a.spring, beta) -
+                                 sc.robot.arm_damping_Nm_s_per_rad * beta_rate +
+                                 winches[i].joint_torque_Nm(tension[i], beta);
+      world.add_arm_torque(i, applied.arm_torque_Nm[i]);
+      tau_wheel[i] = robot::apply_limits_Nm(a.wheel_motor, tau_cmd[i], x.wheel_rate_rad_s[i]);
+      current[i] = robot::winding_current_A(a.wheel_motor, tau_wheel[i], x.wheel_rate_rad_s[i]);
+      world.add_wheel_torque(i, tau_wheel[i]);
+      applied.wheel_torque_Nm[i] = tau_wheel[i];
+    }
+    const double v_rel = sensed.speed_mps - a.flow_velocity_mps;
+    const double drag = robot::drag_force_N(a.drag.coeff_N_s2_per_m2, v_rel);
+    applied.base_force_W_N = drag * a.pipe.axis_W();
+    world.add_base_force_W(applied.base_force_W_N);
+    if (hooks.after_actuation) hooks.after_actuation(tick, applied);
+
+    world.step();
+
+    // Observe after the step: contacts and health.
+    const auto contacts = world.read_wheel_contacts();
+    const double t_s = static_cast<double>(tick + 1) * dt;
+    for (int i = 0; i < 3; ++i) {
+      if (contacts[i].in_contact()) {
+        ++contact_ticks[i];
+        no_contact_run[i] = 0;
+      } else {
+        ++no_contact_run[i];
+      }
+    }
+    const bool steady = driving && tick >= settle_ticks + transient_ticks;
+    const double pitch_deg = std::abs(rad2deg(sensed.euler.pitch_rad));
+    const double yaw_deg = std::abs(rad2deg(sensed.euler.yaw_rad));
+    res.max_abs_pitch_deg_all = std::max(res.max_abs_pitch_deg_all, pitch_deg);
+    res.max_abs_yaw_deg_all = std::max(res.max_abs_yaw_deg_all, yaw_deg);
+    if (steady) {
+      res.max_abs_pitch_deg = std::max(res.max_abs_pitch_deg, pitch_deg);
+      res.max_abs_yaw_deg = std::max(res.max_abs_yaw_deg, yaw_deg);
+      speed_sum += sensed.speed_mps;
+      for (int i = 0; i < 3; ++i) {
+        torque_sum[i] += tau_wheel[i];
+        current_sum[i] += current[i];
+      }
+      ++steady_ticks;
+    }
+    for (int i = 0; i < 3; ++i) res.max_wheel_current_A = std::max(res.max_wheel_current_A, std::abs(current[i]));
+
+    if (tick % record_every == 0) {
+      Sample smp;
+      smp.tick = tick;
+      smp.t_s = static_cast<double>(tick) * dt;
+      smp.s_m = sensed.s_m;
+      smp.speed_mps = sensed.speed_mps;
+      smp.speed_ref_mps = stabilizer.speed_reference_mps();
+      smp.roll_rad = sensed.euler.roll_rad;
+      smp.pitch_rad = sensed.euler.pitch_rad;
+      smp.yaw_rad = sensed.euler.yaw_rad;
+      smp.pitch_rate_rad_s = sensed.euler_rates.y();
+      smp.yaw_rate_rad_s = sensed.euler_rates.z();
+      smp.offset_y_m = sensed.offset_P.y();
+      smp.offset_z_m = sensed.offset_P.z();
+      for (int i = 0; i < 3; ++i) {
+        smp.beta_rad[i] = x.beta_rad[i];
+        smp.wheel_rate_rad_s[i] = x.wheel_rate_rad_s[i];
+        smp.wheel_torque_Nm[i] = tau_wheel[i];
+        smp.wheel_current_A[i] = current[i];
+        smp.normal_force_N[i] = contacts[i].normal_force_N;
+        smp.string_tension_N[i] = tension[i];
+        smp.contact[i] = contacts[i].in_contact() ? 1 : 0;
+      }
+      smp.drag_N = drag;
+      smp.hull_contact = world.read_body_contact().points > 0 ? 1 : 0;
+      smp.phase = driving ? "drive" : "settle";
+      res.trajectory.push_back(std::move(smp));
+    }
+
+    // Monitor: name the outcome.
+    const physics::RobotState after = world.read_state();
+    if (!world.state_is_finite() || after.v_WB_W.norm() > sc.monitor.max_speed_mps) {
+      res.outcome = Outcome::physics_fault;
+      res.outcome_detail = world.state_is_finite() ? "body speed beyond monitor.max_speed_mps"
+                                                   : "non-finite state";
+      done = true;
+    } else if (pitch_deg > rad2deg(sc.monitor.unstable_angle_rad) ||
+               yaw_deg > rad2deg(sc.monitor.unstable_angle_rad)) {
+      res.outcome = Outcome::unstable;
+      res.outcome_detail = "a stabilizing angle passed monitor.unstable_angle";
+      done = true;
+    } else if (std::max({no_contact_run[0], no_contact_run[1], no_contact_run[2]}) > lost_ticks) {
+      res.outcome = Outcome::lost_contact;
+      int w = 0;
+      for (int i = 0; i < 3; ++i)
+        if (no_contact_run[i] > lost_ticks) w = i + 1;
+      res.outcome_detail = "wheel " + std::to_string(w) + " out of contact longer than monitor.lost_contact_s";
+      done = true;
+    } else if (driving && sensed.s_m - s_drive_start >= sc.goal.distance_m) {
+      res.outcome = Outcome::passed;
+      done = true;
+    } else if (tick + 1 >= timeout_ticks) {
+      res.outcome = Outcome::timeout;
+      res.outcome_detail = "goal.timeout_s reached";
+      done = true;
+    }
+    if (!done && driving && (tick - settle_ticks) % 100 == 0) {
+      progress.emplace_back(tick, sensed.s_m);
+      while (progress.size() > 1 && progress[1].first <= tick - stuck_ticks) progress.pop_front();
+      if (progress.front().first <= tick - stuck_ticks &&
+          sensed.s_m - progress.front().second < sc.monitor.stuck_min_progress_m) {
+        res.outcome = Outcome::stuck;
+        res.outcome_detail = "less than monitor.stuck_min_progress_m in monitor.stuck_window_s";
+        done = true;
+      }
+    }
+    res.distance_m = driving ? sensed.s_m - s_drive_start : 0.0;
+    res.sim_time_s = t_s;
+  }
+  res.ticks = tick;
+  res.final_state = world.read_state();
+  for (int i = 0; i < 3; ++i) {
+    res.contact_fraction[i] = static_cast<double>(contact_ticks[i]) / static_cast<double>(tick);
+    if (steady_ticks > 0) {
+      res.mean_wheel_torque_Nm[i] = torque_sum[i] / steady_ticks;
+      res.mean_wheel_current_A[i] = current_sum[i] / steady_ticks;
+    }
+  }
+  if (steady_ticks > 0) {
+    res.mean_speed_mps = speed_sum / steady_ticks;
+    res.speed_error_fraction = std::abs(res.mean_speed_mps - sc.goal.speed_mps) / sc.goal.speed_mps;
+  }
+  res.gains = stabilizer.gains();
+  res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return res;
+}
+
+}  // namespace inpipe::sim

@@ -1,0 +1,85 @@
+#pragma once
+// One run: build a Bullet world from shared assets, then the fixed-step loop
+//   sense -> control (every control_every_ticks) -> actuate (every tick) -> one physics step
+//   -> record (every record_every_ticks) -> monitor.
+// Time is an integer tick; t = tick * dt. Same assets and seed give the same result bit for bit.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sim/assets.hpp"
+
+namespace inpipe::sim {
+
+enum class Outcome { passed, stuck, lost_contact, unstable, timeout, physics_fault };
+std::string to_string(Outcome o);
+
+// One recorded sample of the trajectory (every record_every_ticks).
+struct Sample {
+  std::int64_t tick = 0;
+  double t_s = 0.0;
+  double s_m = 0.0;                 // body centre's arc length along the pipe
+  double speed_mps = 0.0;           // along the pipe axis
+  double speed_ref_mps = 0.0;
+  double roll_rad = 0.0, pitch_rad = 0.0, yaw_rad = 0.0;  // Euler 1-2-3 of R_PB, true values
+  double pitch_rate_rad_s = 0.0, yaw_rate_rad_s = 0.0;
+  double offset_y_m = 0.0, offset_z_m = 0.0;              // body centre off the pipe axis
+  std::array<double, 3> beta_rad{}, wheel_rate_rad_s{}, wheel_torque_Nm{}, wheel_current_A{};
+  std::array<double, 3> normal_force_N{}, string_tension_N{};
+  std::array<int, 3> contact{};
+  double drag_N = 0.0;
+  int hull_contact = 0;
+  std::string phase;
+};
+
+struct RunResult {
+  Outcome outcome = Outcome::timeout;
+  std::string outcome_detail;       // what the monitor saw
+  std::int64_t ticks = 0;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  double distance_m = 0.0;          // driven since the drive phase began
+  std::uint64_t seed = 0;
+  double max_abs_pitch_deg = 0.0;   // after the start-up transient
+  double max_abs_yaw_deg = 0.0;
+  double max_abs_pitch_deg_all = 0.0;  // including the transient
+  double max_abs_yaw_deg_all = 0.0;
+  double mean_speed_mps = 0.0;      // after the transient, while driving
+  double speed_error_fraction = 0.0;  // |mean - ref| / ref
+  std::array<double, 3> contact_fraction{};  // share of ticks in contact, per wheel
+  std::array<double, 3> mean_wheel_torque_Nm{};  // after the transient, while driving
+  std::array<double, 3> mean_wheel_current_A{};
+  double max_wheel_current_A = 0.0;
+  int rescue_activations = 0;
+  std::vector<Sample> trajectory;
+  physics::RobotState final_state;  // the Bullet state after the last tick
+  std::string arm_module;
+  std::array<double, 3> settled_beta_deg{};
+  double settled_sag_mm = 0.0;
+  Eigen::Matrix<double, 3, 6> gains = Eigen::Matrix<double, 3, 6>::Zero();
+};
+
+// Hooks let a caller command actuators the controller does not yet command itself (for example
+// the rescue winches before the rescue controller exists). Called once per tick before actuation.
+struct RunControls {
+  std::array<double, 3> winch_target_beta_rad{};  // NaN = pay out (slack)
+};
+// Everything applied to the Bullet world in one tick (for replaying a run in a bare world).
+struct Actuation {
+  std::array<double, 3> arm_torque_Nm{}, wheel_torque_Nm{};
+  Eigen::Vector3d base_force_W_N = Eigen::Vector3d::Zero();
+};
+struct RunHooks {
+  std::function<void(std::int64_t tick, RunControls&)> before_actuation;
+  std::function<void(std::int64_t tick, const Actuation&)> after_actuation;
+};
+
+// The pose the run starts from (the settled stance plus the scenario's initial deviation).
+// Throws InputError if the deviation cannot be placed in the pipe.
+physics::InitialState initial_state(const Assets& assets);
+physics::StepSpec step_spec(const Assets& assets);
+
+RunResult run(const Assets& assets, const RunHooks& hooks = {});
+
+}  // namespace inpipe::sim

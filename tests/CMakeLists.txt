@@ -1,0 +1,10 @@
+include(GoogleTest)
+# Unit tests mirror src/: tests/unit/<module>/ for every module that is built.
+foreach(m IN LISTS INPIPE_MODULES)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${m}/CMakeLists.txt)
+    add_subdirectory(unit/${m})
+  endif()
+endforeach()
+if("cli" IN_LIST INPIPE_MODULES)
+  add_subdirectory(integration)
+endif()

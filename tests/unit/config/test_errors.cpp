@@ -1,0 +1,202 @@
+// Bad input: every problem is an InputError naming the file, the exact key path and what is allowed.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <unistd.h>
+#include <functional>
+#include <sstream>
+
+#include "config/load.hpp"
+#include "core/error.hpp"
+
+namespace inpipe::config {
+namespace {
+
+const std::string kFixtures = INPIPE_CONFIG_FIXTURES;
+const std::string kRobots = std::string(INPIPE_SOURCE_DIR) + "/robots";
+
+void expect_error(const std::function<void()>& load, const std::string& file, const std::string& key_path,
+                  const std::string& message_part) {
+  try {
+    load();
+    ADD_FAILURE() << "no InputError; expected one at " << file << ": " << key_path;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), file);
+    EXPECT_EQ(e.key_path(), key_path);
+    EXPECT_NE(e.detail().find(message_part), std::string::npos) << "message: " << e.detail();
+  }
+}
+
+// A scenario given as text ("test.yaml"), with the repository's robot unless it names its own.
+void expect_scenario_error(const std::string& yaml, const std::string& key_path, const std::string& message_part) {
+  const std::string text = yaml.find("robot:") == std::string::npos ? "robot: {file: smartcrawler.yaml}\n" + yaml : yaml;
+  expect_error([&] { load_scenario_text(text, "test.yaml", kRobots); }, "test.yaml", key_path, message_part);
+}
+
+// The repository's robot file with `from` replaced by `to`, written to a temporary file.
+std::string robot_variant(const std::string& from, const std::string& to) {
+  std::ifstream in(kRobots + "/smartcrawler.yaml");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  std::string text = buf.str();
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  // One file per test and process: ctest runs the cases of this binary in parallel processes.
+  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
+  const std::string path = testing::TempDir() + "robot_variant_" + info->name() + "_" +
+                           std::to_string(::getpid()) + ".yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+void expect_robot_error(const std::string& from, const std::string& to, const std::string& key_path,
+                        const std::string& message_part) {
+  const std::string path = robot_variant(from, to);
+  expect_error([&] { load_robot_file(path); }, path, key_path, message_part);
+}
+
+TEST(Errors, MalformedYamlGivesLineAndColumn) {
+  const std::string file = kFixtures + "/malformed.yaml";
+  expect_error([&] { load_scenario_file(file); }, file, "", "line 5, column 5: end of map flow not found");
+}
+
+TEST(Errors, MissingScenarioFile) {
+  const std::string file = kFixtures + "/no_such_scenario.yaml";
+  expect_error([&] { load_scenario_file(file); }, file, "", "cannot open file");
+}
+
+TEST(Errors, MissingRobotFileIsResolvedAgainstTheScenarioDirectory) {
+  expect_error([&] { load_scenario_file(kFixtures + "/missing_robot.yaml"); }, kFixtures + "/no_such_robot.yaml",
+               "", "cannot open file (robot.file of " + kFixtures + "/missing_robot.yaml");
+  expect_error([&] { load_robot_file(kFixtures + "/nothing.yaml"); }, kFixtures + "/nothing.yaml", "",
+               "cannot open file");
+}
+
+TEST(Errors, UnknownScenarioKey) {
+  expect_error([&] { load_scenario_file(kFixtures + "/unknown_key.yaml"); }, kFixtures + "/unknown_key.yaml",
+               "pipe.lenght_m", "unknown key; allowed keys are: inner_diameter_m, inner_diameter_in, length_m");
+  expect_scenario_error("colour: red\n", "colour", "allowed keys are: name, robot, pipe");
+}
+
+TEST(Errors, RobotProblemsNameTheRobotFile) {
+  expect_error([&] { load_scenario_file(kFixtures + "/scenario_bad_robot.yaml"); }, kFixtures + "/robot_bad_unit.yaml",
+               "body.mass.unit", "\"mm\" is not a unit of a mass; allowed: \"kg\", \"g\"");
+}
+
+TEST(Errors, UnknownRobotKey) {
+  const std::string file = kFixtures + "/robot_unknown_key.yaml";
+  expect_error([&] { load_robot_file(file); }, file, "body.colour", "allowed keys are: mass, radius, length, friction");
+}
+
+TEST(Errors, MissingNoteOrSource) {
+  const std::string file = kFixtures + "/robot_missing_note.yaml";
+  expect_error([&] { load_robot_file(file); }, file, "body.mass.note", "missing; a robot parameter is {value, unit, source, note}");
+  expect_robot_error("mass:        {value: 0.40, unit: kg, source: assumed, ", "mass: {value: 0.40, unit: kg, ",
+                     "body.mass.source", "missing");
+  expect_robot_error("source: assumed, note: \"small spool on the gearhead shaft\"", "source: guessed, note: \"x\"",
+                     "rescue.spool_radius.source", "paper, inferred or assumed");
+  expect_robot_error("note: \"t = OA, Sec. III-A\"", "note: \"\"", "spring.t.note", "non-empty");
+}
+
+TEST(Errors, UnitNotAllowedForTheKey) {
+  expect_robot_error("stiffness:   {value: 3, unit: N/mm", "stiffness:   {value: 3, unit: N m", "spring.stiffness.unit",
+                     "allowed: \"N/m\", \"N/mm\"");
+  expect_robot_error("{name: 16in, pivot_radius: {value: 105, unit: mm", "{name: 16in, pivot_radius: {value: 105, unit: kg",
+                     "arm.modules[2].pivot_radius.unit", "not a unit of a length");
+}
+
+TEST(Errors, ModulePivotRadiusMustBeOutsideTheBody) {
+  const std::string file = kFixtures + "/robot_pivot_inside_body.yaml";
+  expect_error([&] { load_robot_file(file); }, file, "arm.modules[1].pivot_radius",
+               "must be greater than body.radius (0.04 m), got 0.04 m");
+  expect_robot_error("{name: 18in,", "{name: 14in,", "arm.modules[3].name", "unique");
+  expect_robot_error("modules:\n", "modules: []\n  old_modules:\n", "arm.old_modules", "unknown key");
+}
+
+TEST(Errors, RobotRangesAndCrossChecks) {
+  expect_robot_error("mass:        {value: 0.40,", "mass:        {value: 0,", "body.mass", "must be > 0 kg, got 0 kg");
+  expect_robot_error("efficiency:        {value: 0.7,", "efficiency:        {value: 70,", "wheel.motor.efficiency",
+                     "must be in (0, 1], got 70");
+  expect_robot_error("theta_max:   {value: 66, unit: deg", "theta_max:   {value: 95, unit: deg", "spring.theta_max",
+                     "must be in (0, 90) deg (= (0, 1.5708) rad), got 95 deg");
+  expect_robot_error("theta_max:   {value: 66,", "theta_max:   {value: 15,", "spring.theta_max",
+                     "greater than spring.theta_min");
+  expect_robot_error("a:           {value: 82,", "a:           {value: 83,", "spring.a", "must equal arm.length");
+  expect_robot_error("force2:      {value: 18,", "force2:      {value: 6,", "drag.force2", "greater than drag.force1");
+  expect_robot_error("speed2:      {value: 0.3,", "speed2:      {value: 0,", "drag.speed2", "must differ");
+}
+
+TEST(Errors, WrongType) {
+  expect_scenario_error("goal: {distance_m: abc}\n", "goal.distance_m", "expected a number, got \"abc\"");
+  expect_scenario_error("goal: {distance_m: \"3\"}\n", "goal.distance_m", "expected a number, got the quoted string");
+  expect_scenario_error("goal: {distance_m: [3]}\n", "goal.distance_m", "expected a number, got a list");
+  expect_scenario_error("goal: 3\n", "goal", "expected a map with keys distance_m, speed_mps, timeout_s");
+  expect_scenario_error("name: {a: 1}\n", "name", "expected a string");
+  expect_scenario_error("flow: {speed_mps: fast}\n", "flow.speed_mps", "or \"fitted\"");
+  expect_robot_error("value: 0.40,", "value: heavy,", "body.mass.value", "expected a number");
+}
+
+TEST(Errors, IntegerFieldGivenAFloat) {
+  expect_scenario_error("sim: {tick_hz: 1000.5}\n", "sim.tick_hz", "expected an integer in [100, 20000], got \"1000.5\"");
+  expect_scenario_error("sim: {solver_iterations: 1e2}\n", "sim.solver_iterations", "expected an integer in [1, 1000]");
+  expect_scenario_error("sim: {seed: 1.5}\n", "sim.seed", "expected an integer in [0, 18446744073709551615]");
+  expect_scenario_error("sim: {seed: -1}\n", "sim.seed", "expected an integer in [0, 18446744073709551615]");
+  expect_scenario_error("sim: {seed: 18446744073709551616}\n", "sim.seed", "must be an integer in [0, 18446744073709551615]");
+}
+
+TEST(Errors, ValueOutOfRangeNamesTheRange) {
+  expect_scenario_error("pipe: {inner_diameter_in: 30}\n", "pipe.inner_diameter_in",
+                        "must be in [9, 22] in (= [0.2286, 0.5588] m), got 30 in");
+  expect_scenario_error("pipe: {inner_diameter_m: 0.2}\n", "pipe.inner_diameter_m", "must be in [0.2286, 0.5588] m, got 0.2 m");
+  expect_scenario_error("pipe: {inner_diameter_in: 14, inclination_deg: 91}\n", "pipe.inclination_deg",
+                        "must be in [0, 90] deg (= [0, 1.5708] rad)");
+  expect_scenario_error("pipe: {inner_diameter_in: 14, segments_around: 8}\n", "pipe.segments_around",
+                        "must be an integer in [16, 1024], got 8");
+  expect_scenario_error("goal: {speed_mps: 2}\n", "goal.speed_mps", "must be in (0, 1.56] m/s, got 2 m/s");
+  expect_scenario_error("start: {pitch_deg: -61}\n", "start.pitch_deg", "must be in [-60, 60] deg");
+  expect_scenario_error("sensors: {speed_noise_mps: -0.1}\n", "sensors.speed_noise_mps", "must be >= 0 m/s");
+  expect_scenario_error("controller: {max_torque_Nm: 0}\n", "controller.max_torque_Nm", "must be > 0 N m");
+  expect_scenario_error("flow: {speed_mps: 3.5}\n", "flow.speed_mps", "must be in [0, 3] m/s");
+}
+
+TEST(Errors, BothDegreesAndRadians) {
+  expect_scenario_error("pipe: {inner_diameter_in: 14, inclination_deg: 10, inclination_rad: 0.1}\n",
+                        "pipe.inclination_rad", "both inclination_deg and inclination_rad are given; give only one of inclination_deg, inclination_rad");
+  expect_scenario_error("pipe: {inner_diameter_m: 0.3556, inner_diameter_in: 14}\n", "pipe.inner_diameter_in",
+                        "give only one of");
+  expect_scenario_error("pipe: {length_m: 4}\n", "pipe", "missing inner_diameter; give one of inner_diameter_m, inner_diameter_in");
+}
+
+TEST(Errors, DuplicateKey) {
+  expect_scenario_error("goal: {distance_m: 1, distance_m: 2}\n", "goal.distance_m", "duplicate key");
+  expect_scenario_error("name: a\nname: b\n", "name", "duplicate key");
+}
+
+TEST(Errors, CrossFieldRoomForTheRobot) {
+  expect_scenario_error("pipe: {inner_diameter_in: 14, length_m: 3.5}\n", "goal.distance_m",
+                        "start.axial_position_m + goal.distance_m (3.5 m) must be <= pipe.length_m - 0.3 m (3.2 m)");
+}
+
+TEST(Errors, RobotSection) {
+  expect_error([] { load_scenario_text("name: x\n", "test.yaml", kRobots); }, "test.yaml", "robot", "missing; give robot:");
+  expect_scenario_error("robot: {arm_module: auto}\n", "robot", "give one of file");
+  expect_scenario_error("robot: {file: smartcrawler.yaml, inline: {}}\n", "robot.inline", "give only one of file, inline");
+  expect_scenario_error("robot: {file: smartcrawler.yaml, arm_module: 15in}\n", "robot.arm_module",
+                        "allowed: auto, 12in, 14in, 16in, 18in, 20in, 22in");
+  // An inline robot's problems are in the scenario file, under robot.inline.
+  expect_scenario_error("robot: {inline: {name: x, body: {mass: {value: 1, unit: kg, source: paper}}}}\n",
+                        "robot.inline.body.mass.note", "missing");
+}
+
+TEST(Errors, RescueModesOtherThanOff) {
+  expect_scenario_error("rescue: {mode: reactive}\n", "rescue.mode", "not implemented yet; allowed: off");
+  expect_scenario_error("rescue: {mode: on}\n", "rescue.mode", "allowed: off");
+}
+
+TEST(Errors, MoreThanOneDocument) {
+  expect_scenario_error("name: a\n---\nname: b\n", "", "expected one YAML document, found 2");
+}
+
+}  // namespace
+}  // namespace inpipe::config

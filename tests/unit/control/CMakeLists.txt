@@ -1,0 +1,7 @@
+add_executable(test_control
+  test_rigid_body_model.cpp
+  test_linearize.cpp
+  test_riccati.cpp
+  test_stabilizer.cpp)
+target_link_libraries(test_control PRIVATE inpipe_control GTest::gtest_main)
+gtest_discover_tests(test_control)
