@@ -21,6 +21,7 @@ flow:
 goal:
   distance_m: 3
   speed_mps: 0.2
+  acceleration_mps2: 0.2
   timeout_s: 40
 
 # Body centre 0.5 m into the pipe, aligned; settle 1 s at zero speed before driving.

@@ -48,6 +48,7 @@ const UnitKeys kAngle{{"_deg", kDeg}, {"_rad", si_unit("rad")}};
 const UnitKeys kRate{{"_deg_s", {"deg/s", M_PI, 180, "rad/s"}}, {"_rad_s", si_unit("rad/s")}};
 const UnitKeys kSpeed{{"_mps", si_unit("m/s")}};
 const UnitKeys kSeconds{{"_s", si_unit("s")}};
+const UnitKeys kAcceleration{{"_mps2", si_unit("m/s^2")}};
 const UnitKeys kTorque{{"_Nm", si_unit("N m")}};
 const UnitKeys kPlain{{"", si_unit("")}};
 
@@ -146,6 +147,7 @@ void read_goal(const Map& m, GoalConfig& g) {
   quantity(m, "distance", kMeters, open_closed(0, 1000, si_unit("m")), g.distance_m);
   // 1.56 m/s: the research group's stated top speed.
   quantity(m, "speed", kSpeed, open_closed(0, 1.56, si_unit("m/s")), g.speed_mps);
+  quantity(m, "acceleration", kAcceleration, open_closed(0, 10, si_unit("m/s^2")), g.acceleration_mps2);
   quantity(m, "timeout", kSeconds, open_closed(0, 1e5, si_unit("s")), g.timeout_s);
 }
 
@@ -155,6 +157,7 @@ void read_start(const Map& m, StartConfig& st) {
   quantity(m, "roll", kAngle, closed(-60, 60, kDeg), st.roll_rad);
   quantity(m, "pitch", kAngle, closed(-60, 60, kDeg), st.pitch_rad);
   quantity(m, "yaw", kAngle, closed(-60, 60, kDeg), st.yaw_rad);
+  if (m.find("clamped")) st.clamped = choice(m, "clamped", {"true", "false"}) == "true";
 }
 
 void read_sim(const Map& m, SimConfig& sim) {
@@ -213,9 +216,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
                                             "chunk_length_m", "wall_friction"}))
     read_pipe(*m, s.pipe);
   if (const auto m = section(root, "flow", {"speed_mps", "direction"})) read_flow(*m, s.flow);
-  if (const auto m = section(root, "goal", {"distance_m", "speed_mps", "timeout_s"})) read_goal(*m, s.goal);
+  if (const auto m = section(root, "goal", {"distance_m", "speed_mps", "acceleration_mps2", "timeout_s"})) read_goal(*m, s.goal);
   if (const auto m = section(root, "start", {"axial_position_m", "settle_s", "roll_deg", "roll_rad", "pitch_deg",
-                                             "pitch_rad", "yaw_deg", "yaw_rad"}))
+                                             "pitch_rad", "yaw_deg", "yaw_rad", "clamped"}))
     read_start(*m, s.start);
   if (const auto m = section(root, "sim", {"tick_hz", "control_every_ticks", "record_every_ticks", "seed",
                                            "solver_iterations"}))

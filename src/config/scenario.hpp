@@ -3,6 +3,7 @@
 // Loaded strictly from YAML by config/load.hpp; written back out resolved by config/write.hpp,
 // and that resolved file alone replays the run bit for bit.
 // Units are in the names; angles are stored in radians even when the file says degrees.
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -32,6 +33,7 @@ struct FlowConfig {
 struct GoalConfig {
   double distance_m = 3.0;            // distance to drive after the settle phase
   double speed_mps = 0.2;             // velocity reference
+  double acceleration_mps2 = 0.2;     // the reference ramps from 0 to speed_mps at this rate
   double timeout_s = 40.0;            // sim time limit, settle phase included
 };
 
@@ -41,6 +43,8 @@ struct StartConfig {
   double roll_rad = 0.0;
   double pitch_rad = 0.0;             // initial deviation (paper's phi)
   double yaw_rad = 0.0;               // initial deviation (paper's psi)
+  bool clamped = false;               // base held fixed for the whole run, as on an insertion rig
+                                      // or test stand: arms, wheels and strings still move
 };
 
 struct SimConfig {
@@ -59,15 +63,15 @@ struct SensorConfig {
 
 struct ControllerConfig {
   // Bryson's-rule tolerances for the LQR weights (assumed; see docs).
-  double max_angle_rad = 0.0349066;      // 2 deg
-  double max_rate_rad_s = 0.349066;      // 20 deg/s
+  double max_angle_rad = 2.0 * M_PI / 180.0;
+  double max_rate_rad_s = 20.0 * M_PI / 180.0;
   double max_speed_error_mps = 0.01;
   double max_speed_error_integral_m = 0.01;
   double max_torque_Nm = 0.3;
 };
 
 struct MonitorConfig {
-  double unstable_angle_rad = 0.5235988; // 30 deg: |pitch| or |yaw| beyond -> unstable
+  double unstable_angle_rad = 30.0 * M_PI / 180.0;  // |pitch| or |yaw| beyond -> unstable
   double stuck_window_s = 5.0;           // less progress than stuck_min_progress_m in this window
   double stuck_min_progress_m = 0.02;
   double lost_contact_s = 0.5;           // any wheel out of contact this long -> lost_contact

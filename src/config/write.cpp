@@ -107,13 +107,15 @@ std::string write_resolved_yaml(const Scenario& s) {
   Section(o, "goal")
       ("distance_m", s.goal.distance_m)
       ("speed_mps", s.goal.speed_mps)
+      ("acceleration_mps2", s.goal.acceleration_mps2)
       ("timeout_s", s.goal.timeout_s);
   Section(o, "start")
       ("axial_position_m", s.start.axial_position_m)
       ("settle_s", s.start.settle_s)
       ("roll_rad", s.start.roll_rad)
       ("pitch_rad", s.start.pitch_rad)
-      ("yaw_rad", s.start.yaw_rad);
+      ("yaw_rad", s.start.yaw_rad)
+      ("clamped", std::string(s.start.clamped ? "true" : "false"));
   Section(o, "sim")
       ("tick_hz", s.sim.tick_hz)
       ("control_every_ticks", s.sim.control_every_ticks)

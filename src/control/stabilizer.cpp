@@ -42,6 +42,11 @@ void Stabilizer::design(double speed_mps) {
 
 void Stabilizer::set_speed_reference(double speed_mps) { design(speed_mps); }
 
+void Stabilizer::track_speed_reference(double speed_mps) {
+  speed_reference_mps_ = speed_mps;
+  tau_trim_Nm_ = trim_wheel_torques(params_, speed_mps);
+}
+
 Eigen::Vector3d Stabilizer::torques(const StabilizerObservation& obs) {
   const double speed_error_mps = obs.forward_speed_mps - speed_reference_mps_;
   Eigen::Matrix<double, 6, 1> s;

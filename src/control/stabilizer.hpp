@@ -45,6 +45,9 @@ class Stabilizer {
   // Re-trims and re-designs K at the new reference. The integral is kept (it carries the correction
   // for what the model misses), so the command does not jump beyond the change of trim and gains.
   void set_speed_reference(double speed_mps);
+  // Moves the speed reference (and the trim torques with it) but keeps the gains designed at the
+  // last set_speed_reference: for ramping the reference every control period without a redesign.
+  void track_speed_reference(double speed_mps);
   void reset_integral() { integral_m_ = 0.0; }
 
   // Gains on s = [pitch, yaw, pitch_rate, yaw_rate, v - v_ref, integral] (N m per state unit).

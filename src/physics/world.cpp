@@ -125,7 +125,7 @@ PhysicsWorld::PhysicsWorld(const MultibodySpec& r, const WallSpec& wall, const S
   }
 
   // Robot multibody: base + 3 arms + 3 wheels. No sleeping.
-  m.body = std::make_unique<btMultiBody>(6, r.base_mass_kg, bt(r.base_inertia_kgm2), false, false);
+  m.body = std::make_unique<btMultiBody>(6, r.base_mass_kg, bt(r.base_inertia_kgm2), r.fixed_base, false);
   btMultiBody* mb = m.body.get();
   for (int i = 0; i < 3; ++i) {
     const ArmSpec& arm = r.arms[i];

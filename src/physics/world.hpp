@@ -36,6 +36,7 @@ struct ArmSpec {
 };
 
 struct MultibodySpec {
+  bool fixed_base = false;           // the base is held fixed (a clamp); links still move
   double base_mass_kg = 0.0;
   Eigen::Vector3d base_inertia_kgm2 = Eigen::Vector3d::Zero();  // principal, body axes
   double body_radius_m = 0.0;        // capsule collider along body x

@@ -124,6 +124,7 @@ Assets build_assets(const config::Scenario& s) {
   const robot::MassProperties body = robot::combine(hull);
 
   physics::MultibodySpec& mb = a.multibody;
+  mb.fixed_base = s.start.clamped;
   mb.base_mass_kg = body.mass_kg;
   mb.base_inertia_kgm2 = body.inertia_about_com_kgm2.diagonal();  // symmetric: principal = body axes
   mb.body_radius_m = r.body_radius_m;

@@ -99,11 +99,20 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
 
   physics::PhysicsWorld world(a.multibody, a.wall, step_spec(a), initial_state(a));
 
-  control::Stabilizer stabilizer(a.model, dt * sc.sim.control_every_ticks, 0.0, a.torque_limit_Nm,
-                                 a.tuning);
+  // Gains designed once at the goal speed; the reference then ramps from 0 (settle) to the goal.
+  control::Stabilizer stabilizer(a.model, dt * sc.sim.control_every_ticks, sc.goal.speed_mps,
+                                 a.torque_limit_Nm, a.tuning);
+  stabilizer.track_speed_reference(0.0);
   std::vector<robot::RescueWinch> winches;
-  const double slack_length_m = robot::string_length_m(a.winch.geometry, a.multibody.beta_max_rad) + 0.01;
-  for (int i = 0; i < 3; ++i) winches.emplace_back(a.winch, slack_length_m);  // strings start slack
+  // Strings start just slack (2 mm) at the initial arm angles; paying out releases them to 2 mm
+  // beyond the length at the raised stop, so a released string never holds the arm.
+  constexpr double kSlack_m = 0.002;
+  const double payout_length_m = robot::string_length_m(a.winch.geometry, a.multibody.beta_max_rad) + kSlack_m;
+  {
+    const physics::RobotState x0 = world.read_state();
+    for (int i = 0; i < 3; ++i)
+      winches.emplace_back(a.winch, robot::string_length_m(a.winch.geometry, x0.beta_rad[i]) + kSlack_m);
+  }
   Rng noise(derive_seed(sc.sim.seed, static_cast<std::uint64_t>(RngStream::imu_noise)));
 
   RunResult res;
@@ -142,8 +151,10 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
     if (!driving && tick >= settle_ticks) {
       driving = true;
       s_drive_start = sensed.s_m;
-      stabilizer.set_speed_reference(sc.goal.speed_mps);
     }
+    if (driving && stabilizer.speed_reference_mps() < sc.goal.speed_mps && tick % control_every == 0)
+      stabilizer.track_speed_reference(std::min(
+          sc.goal.speed_mps, sc.goal.acceleration_mps2 * static_cast<double>(tick - settle_ticks + 1) * dt));
 
     // Control (every control_every ticks), on noisy measurements.
     if (tick % control_every == 0) {
@@ -164,7 +175,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
       const double beta = x.beta_rad[i], beta_rate = x.beta_rate_rad_s[i];
       const double target = controls.winch_target_beta_rad[i];
       if (std::isnan(target)) {
-        if (winch_engaged[i]) winches[i].command_free_length_m(slack_length_m);
+        if (winch_engaged[i]) winches[i].command_free_length_m(payout_length_m);
         winch_engaged[i] = false;
       } else {
         winches[i].command_arm_angle_rad(target);

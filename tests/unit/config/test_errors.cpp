@@ -131,7 +131,7 @@ TEST(Errors, WrongType) {
   expect_scenario_error("goal: {distance_m: abc}\n", "goal.distance_m", "expected a number, got \"abc\"");
   expect_scenario_error("goal: {distance_m: \"3\"}\n", "goal.distance_m", "expected a number, got the quoted string");
   expect_scenario_error("goal: {distance_m: [3]}\n", "goal.distance_m", "expected a number, got a list");
-  expect_scenario_error("goal: 3\n", "goal", "expected a map with keys distance_m, speed_mps, timeout_s");
+  expect_scenario_error("goal: 3\n", "goal", "expected a map with keys distance_m, speed_mps, acceleration_mps2, timeout_s");
   expect_scenario_error("name: {a: 1}\n", "name", "expected a string");
   expect_scenario_error("flow: {speed_mps: fast}\n", "flow.speed_mps", "or \"fitted\"");
   expect_robot_error("value: 0.40,", "value: heavy,", "body.mass.value", "expected a number");

@@ -33,6 +33,8 @@ void expect_bit_identical(const Scenario& a, const Scenario& b) {
   same(a.goal.distance_m, b.goal.distance_m, "goal.distance_m");
   same(a.goal.speed_mps, b.goal.speed_mps, "goal.speed_mps");
   same(a.goal.timeout_s, b.goal.timeout_s, "goal.timeout_s");
+  same(a.goal.acceleration_mps2, b.goal.acceleration_mps2, "goal.acceleration_mps2");
+  EXPECT_EQ(a.start.clamped, b.start.clamped);
   same(a.start.axial_position_m, b.start.axial_position_m, "start.axial_position_m");
   same(a.start.settle_s, b.start.settle_s, "start.settle_s");
   same(a.start.roll_rad, b.start.roll_rad, "start.roll_rad");
