@@ -123,7 +123,7 @@ void read_pipe(const Map& m, PipeConfig& p) {
   quantity(m, "length", kMeters, open_closed(0, 1000, si_unit("m")), p.length_m);
   quantity(m, "inclination", kAngle, closed(0, 90, kDeg), p.inclination_rad);
   integer(m, "segments_around", 16, 1024, p.segments_around);
-  quantity(m, "ring_spacing", kMeters, open_closed(0, 0.5, si_unit("m")), p.ring_spacing_m);
+  quantity(m, "ring_spacing", kMeters, open_closed(0, 1.2, si_unit("m")), p.ring_spacing_m);
   quantity(m, "chunk_length", kMeters, open_closed(0, 100, si_unit("m")), p.chunk_length_m);
   quantity(m, "wall_friction", kPlain, open_closed(0, 2, si_unit("")), p.wall_friction);
 }

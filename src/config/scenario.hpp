@@ -19,7 +19,8 @@ struct PipeConfig {
   double length_m = 4.0;
   double inclination_rad = 0.0;       // 0 horizontal .. pi/2 vertical riser, climbing in travel direction
   int segments_around = 64;
-  double ring_spacing_m = 0.05;
+  double ring_spacing_m = 0.25;       // a straight tube is exact along its axis; longer triangles
+                                      // mean fewer collision tests per tick (docs/performance.md)
   double chunk_length_m = 1.0;        // mesh chunking (cost per tick independent of length)
   double wall_friction = 1.0;         // Bullet coefficient; contact friction = wheel_friction * this
 };

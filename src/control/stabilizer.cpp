@@ -12,7 +12,8 @@ Stabilizer::Stabilizer(const RigidBodyModelParams& params, double dt_s, double s
   check(dt_s > 0.0, "stabilizer: dt_s must be > 0");
   check(torque_limit_Nm > 0.0, "stabilizer: torque_limit_Nm must be > 0");
   check(tuning.max_angle_rad > 0.0 && tuning.max_rate_rad_s > 0.0 && tuning.max_speed_error_mps > 0.0 &&
-            tuning.max_speed_error_integral_m > 0.0 && tuning.max_torque_Nm > 0.0,
+            tuning.max_speed_error_integral_m > 0.0 && tuning.max_torque_Nm > 0.0 &&
+            tuning.angle_integral_time_s > 0.0,
         "stabilizer: every tuning tolerance must be > 0");
   design(speed_reference_mps);
 }
@@ -22,18 +23,28 @@ void Stabilizer::design(double speed_mps) {
   tau_trim_Nm_ = trim_wheel_torques(params_, speed_mps);
   plant_ = reduce(linearize(params_, speed_mps, tau_trim_Nm_));
 
-  // ZOH for the plant; the integral row is the accumulator torques() runs: z += dt (v - v_ref).
-  DiscreteModel d = zoh_discretize(plant_.A, plant_.B, dt_s_);
+  // ZOH for the plant; the integral rows are the accumulators torques() runs:
+  // z_v += dt (v - v_ref), z_pitch += dt pitch, z_yaw += dt yaw.
+  const DiscreteModel d6 = zoh_discretize(plant_.A, plant_.B, dt_s_);
+  DiscreteModel d{Eigen::MatrixXd::Zero(kStates, kStates), Eigen::MatrixXd::Zero(kStates, 3)};
+  d.Ad.topLeftCorner(6, 6) = d6.Ad;
+  d.Bd.topRows(6) = d6.Bd;
   d.Ad.row(5).setZero();
   d.Ad(5, 5) = 1.0;
   d.Ad(5, 4) = dt_s_;
   d.Bd.row(5).setZero();
+  d.Ad(6, 6) = 1.0;
+  d.Ad(6, 0) = dt_s_;
+  d.Ad(7, 7) = 1.0;
+  d.Ad(7, 1) = dt_s_;
 
   // Bryson's rule.
   const auto w = [](double tol) { return 1.0 / (tol * tol); };
-  Eigen::VectorXd q(6);
+  const double max_angle_integral = tuning_.max_angle_rad * tuning_.angle_integral_time_s;
+  Eigen::VectorXd q(kStates);
   q << w(tuning_.max_angle_rad), w(tuning_.max_angle_rad), w(tuning_.max_rate_rad_s),
-      w(tuning_.max_rate_rad_s), w(tuning_.max_speed_error_mps), w(tuning_.max_speed_error_integral_m);
+      w(tuning_.max_rate_rad_s), w(tuning_.max_speed_error_mps), w(tuning_.max_speed_error_integral_m),
+      w(max_angle_integral), w(max_angle_integral);
   const Eigen::MatrixXd Q = q.asDiagonal();
   const Eigen::MatrixXd R = Eigen::MatrixXd::Identity(3, 3) * w(tuning_.max_torque_Nm);
   lqr_ = solve_dare(d.Ad, d.Bd, Q, R);
@@ -49,12 +60,17 @@ void Stabilizer::track_speed_reference(double speed_mps) {
 
 Eigen::Vector3d Stabilizer::torques(const StabilizerObservation& obs) {
   const double speed_error_mps = obs.forward_speed_mps - speed_reference_mps_;
-  Eigen::Matrix<double, 6, 1> s;
-  s << obs.pitch_rad, obs.yaw_rad, obs.pitch_rate_rad_s, obs.yaw_rate_rad_s, speed_error_mps, integral_m_;
+  Eigen::Matrix<double, kStates, 1> s;
+  s << obs.pitch_rad, obs.yaw_rad, obs.pitch_rate_rad_s, obs.yaw_rate_rad_s, speed_error_mps, integral_m_,
+      pitch_integral_rad_s_, yaw_integral_rad_s_;
   const Eigen::Vector3d tau = tau_trim_Nm_ - K_ * s;
   const Eigen::Vector3d clamped = tau.cwiseMax(-torque_limit_Nm_).cwiseMin(torque_limit_Nm_);
   // Anti-windup: integrate only while no wheel is saturated.
-  if (clamped == tau) integral_m_ += dt_s_ * speed_error_mps;
+  if (clamped == tau) {
+    integral_m_ += dt_s_ * speed_error_mps;
+    pitch_integral_rad_s_ += dt_s_ * obs.pitch_rad;
+    yaw_integral_rad_s_ += dt_s_ * obs.yaw_rad;
+  }
   return clamped;
 }
 

@@ -20,6 +20,9 @@ struct StabilizerTuning {
   double max_speed_error_mps = 0.01;              // v - v_ref
   double max_speed_error_integral_m = 0.01;       // integral of v - v_ref
   double max_torque_Nm = 0.3;                     // deviation of each wheel torque from trim
+  // The integrals of pitch and yaw are weighted as max_angle_rad * angle_integral_time_s: integral
+  // action on the angles removes the steady tilt a constant unmodelled moment would leave.
+  double angle_integral_time_s = 1.0;
 };
 
 // What the stabilizer reads each control period. Angles are Euler 1-2-3 of R_PB (pipe to body),
@@ -34,6 +37,9 @@ struct StabilizerObservation {
 
 class Stabilizer {
  public:
+  // s = [pitch, yaw, pitch_rate, yaw_rate, v - v_ref, integral of (v - v_ref),
+  //      integral of pitch, integral of yaw]
+  static constexpr int kStates = 8;
   // dt_s: control period (the torques are held over it); torque_limit_Nm: hard limit |tau_i| <= limit.
   Stabilizer(const RigidBodyModelParams& params, double dt_s, double speed_reference_mps,
              double torque_limit_Nm, const StabilizerTuning& tuning = StabilizerTuning{});
@@ -48,10 +54,10 @@ class Stabilizer {
   // Moves the speed reference (and the trim torques with it) but keeps the gains designed at the
   // last set_speed_reference: for ramping the reference every control period without a redesign.
   void track_speed_reference(double speed_mps);
-  void reset_integral() { integral_m_ = 0.0; }
+  void reset_integral() { integral_m_ = pitch_integral_rad_s_ = yaw_integral_rad_s_ = 0.0; }
 
-  // Gains on s = [pitch, yaw, pitch_rate, yaw_rate, v - v_ref, integral] (N m per state unit).
-  const Eigen::Matrix<double, 3, 6>& gains() const { return K_; }
+  // Gains on s (see kStates), N m per state unit.
+  const Eigen::Matrix<double, 3, kStates>& gains() const { return K_; }
   const LqrResult& design() const { return lqr_; }
   const StabilizerPlant& plant() const { return plant_; }
   const Eigen::Vector3d& trim_torques_Nm() const { return tau_trim_Nm_; }
@@ -68,10 +74,12 @@ class Stabilizer {
   double torque_limit_Nm_;
   double speed_reference_mps_ = 0.0;
   double integral_m_ = 0.0;
+  double pitch_integral_rad_s_ = 0.0;
+  double yaw_integral_rad_s_ = 0.0;
   Eigen::Vector3d tau_trim_Nm_;
   StabilizerPlant plant_;
   LqrResult lqr_;
-  Eigen::Matrix<double, 3, 6> K_;
+  Eigen::Matrix<double, 3, kStates> K_;
 };
 
 }  // namespace inpipe::control

@@ -44,9 +44,11 @@ std::optional<Problem> first_problem(const StraightPipeSpec& spec) {
     return Problem{"segments_around",
                    "segments around must be in [16, 1024], got " + std::to_string(spec.segments_around)};
   }
-  const double radius = d / 2.0;
-  if (!(spec.ring_spacing_m > 0.0 && spec.ring_spacing_m <= radius)) {
-    return Problem{"ring_spacing_m", "ring spacing must be in (0, pipe radius] = (0, " + num(radius) +
+  // A straight tube is exact along its axis whatever the ring spacing; long triangles cost fewer
+  // collision tests (docs/performance.md). The limit keeps triangles within a sane aspect ratio.
+  const double max_spacing = 2.0 * d;
+  if (!(spec.ring_spacing_m > 0.0 && spec.ring_spacing_m <= max_spacing)) {
+    return Problem{"ring_spacing_m", "ring spacing must be in (0, 2 x inner diameter] = (0, " + num(max_spacing) +
                                          "] m, got " + num(spec.ring_spacing_m) + " m"};
   }
   return std::nullopt;

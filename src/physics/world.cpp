@@ -1,6 +1,7 @@
 #include "physics/world.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 #include <btBulletDynamicsCommon.h>
@@ -46,58 +47,25 @@ bool adjust_internal_edge_contacts(btManifoldPoint& cp, const btCollisionObjectW
 // (see benches/README.md).
 constexpr double kContactProcessingThreshold_m = 2.0e-4;
 
+}  // namespace
+
 struct WallChunk {
   std::vector<btScalar> vertices;
   std::vector<int> indices;
   std::unique_ptr<btTriangleIndexVertexArray> array;
   std::unique_ptr<btBvhTriangleMeshShape> shape;
   std::unique_ptr<btTriangleInfoMap> edge_info;
-  std::unique_ptr<btCollisionObject> object;
 };
 
-}  // namespace
-
-struct PhysicsWorld::Impl {
-  btDefaultCollisionConfiguration collision_config;
-  btCollisionDispatcher dispatcher{&collision_config};
-  btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
-  std::unique_ptr<btMultiBodyDynamicsWorld> world;
-
-  std::vector<WallChunk> wall;
-  std::unique_ptr<btMultiBody> body;
-  std::unique_ptr<btCapsuleShapeX> body_shape;
-  std::unique_ptr<btSphereShape> wheel_shape;
-  std::unique_ptr<btMultiBodyLinkCollider> base_collider;
-  std::array<std::unique_ptr<btMultiBodyLinkCollider>, 3> wheel_colliders;
-  std::array<std::unique_ptr<btMultiBodyJointLimitConstraint>, 3> limits;
-
-  ~Impl() {
-    for (auto& l : limits)
-      if (l) world->removeMultiBodyConstraint(l.get());
-    for (auto& c : wheel_colliders)
-      if (c) world->removeCollisionObject(c.get());
-    if (base_collider) world->removeCollisionObject(base_collider.get());
-    if (body) world->removeMultiBody(body.get());
-    for (auto& w : wall) world->removeCollisionObject(w.object.get());
-  }
+struct Wall::Impl {
+  std::vector<WallChunk> chunks;
 };
 
-PhysicsWorld::PhysicsWorld(const MultibodySpec& r, const WallSpec& wall, const StepSpec& step,
-                           const InitialState& init)
-    : impl_(std::make_unique<Impl>()), step_(step) {
-  Impl& m = *impl_;
-  m.world = std::make_unique<btMultiBodyDynamicsWorld>(&m.dispatcher, &m.broadphase, &m.solver,
-                                                       &m.collision_config);
-  m.world->setGravity(bt(step.gravity_W));
-  m.world->getSolverInfo().m_numIterations = step.solver_iterations;
-  gContactAddedCallback = adjust_internal_edge_contacts;
-
-  // Wall: one static BVH triangle mesh per chunk, with internal-edge information.
-  m.wall.resize(wall.chunks.size());
-  for (std::size_t c = 0; c < wall.chunks.size(); ++c) {
-    const Mesh& mesh = wall.chunks[c];
-    WallChunk& w = m.wall[c];
+Wall::Wall(const WallSpec& spec) : impl_(std::make_unique<Impl>()), friction_(spec.friction) {
+  impl_->chunks.resize(spec.chunks.size());
+  for (std::size_t c = 0; c < spec.chunks.size(); ++c) {
+    const Mesh& mesh = spec.chunks[c];
+    WallChunk& w = impl_->chunks[c];
     w.vertices.reserve(mesh.vertices_W.size() * 3);
     for (const auto& v : mesh.vertices_W) {
       w.vertices.push_back(v.x());
@@ -112,16 +80,67 @@ PhysicsWorld::PhysicsWorld(const MultibodySpec& r, const WallSpec& wall, const S
     w.shape = std::make_unique<btBvhTriangleMeshShape>(w.array.get(), true);
     w.edge_info = std::make_unique<btTriangleInfoMap>();
     btGenerateInternalEdgeInfo(w.shape.get(), w.edge_info.get());
-    w.object = std::make_unique<btCollisionObject>();
-    w.object->setCollisionShape(w.shape.get());
-    w.object->setFriction(wall.friction);
-    w.object->setRollingFriction(0.0);
-    w.object->setSpinningFriction(0.0);
-    w.object->setCollisionFlags(w.object->getCollisionFlags() |
-                                btCollisionObject::CF_STATIC_OBJECT |
-                                btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
-    m.world->addCollisionObject(w.object.get(), btBroadphaseProxy::StaticFilter,
+    triangles_ += mesh.triangles.size();
+  }
+}
+
+Wall::~Wall() = default;
+
+struct PhysicsWorld::Impl {
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+
+  std::shared_ptr<const Wall> wall;
+  std::vector<std::unique_ptr<btCollisionObject>> wall_objects;
+  std::unique_ptr<btMultiBody> body;
+  std::unique_ptr<btCapsuleShapeX> body_shape;
+  std::unique_ptr<btSphereShape> wheel_shape;
+  std::unique_ptr<btMultiBodyLinkCollider> base_collider;
+  std::array<std::unique_ptr<btMultiBodyLinkCollider>, 3> wheel_colliders;
+  std::array<std::unique_ptr<btMultiBodyJointLimitConstraint>, 3> limits;
+
+  ~Impl() {
+    for (auto& l : limits)
+      if (l) world->removeMultiBodyConstraint(l.get());
+    for (auto& c : wheel_colliders)
+      if (c) world->removeCollisionObject(c.get());
+    if (base_collider) world->removeCollisionObject(base_collider.get());
+    if (body) world->removeMultiBody(body.get());
+    for (auto& w : wall_objects) world->removeCollisionObject(w.get());
+  }
+};
+
+PhysicsWorld::PhysicsWorld(const MultibodySpec& r, std::shared_ptr<const Wall> wall, const StepSpec& step,
+                           const InitialState& init)
+    : impl_(std::make_unique<Impl>()), step_(step) {
+  Impl& m = *impl_;
+  m.world = std::make_unique<btMultiBodyDynamicsWorld>(&m.dispatcher, &m.broadphase, &m.solver,
+                                                       &m.collision_config);
+  m.world->setGravity(bt(step.gravity_W));
+  m.world->getSolverInfo().m_numIterations = step.solver_iterations;
+  // Two friction directions per contact, solved together as a friction cone. Bullet's default
+  // solves one direction (along the sliding velocity) per contact and step, which leaves a wheel's
+  // lateral friction to chance and under-reports the friction force.
+  m.world->getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+  gContactAddedCallback = adjust_internal_edge_contacts;
+
+  // Wall: the shared chunks, each as a static collision object of this world. Bullet's collision
+  // objects take a non-const shape pointer but only read it during collision detection.
+  m.wall = std::move(wall);
+  for (const WallChunk& c : m.wall->impl().chunks) {
+    auto object = std::make_unique<btCollisionObject>();
+    object->setCollisionShape(const_cast<btBvhTriangleMeshShape*>(c.shape.get()));
+    object->setFriction(m.wall->friction());
+    object->setRollingFriction(0.0);
+    object->setSpinningFriction(0.0);
+    object->setCollisionFlags(object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT |
+                              btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+    m.world->addCollisionObject(object.get(), btBroadphaseProxy::StaticFilter,
                                 btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    m.wall_objects.push_back(std::move(object));
   }
 
   // Robot multibody: base + 3 arms + 3 wheels. No sleeping.
@@ -245,16 +264,21 @@ std::array<WheelContact, 3> PhysicsWorld::read_wheel_contacts() const {
     for (int i = 0; i < 3; ++i) {
       const btCollisionObject* wheel = m.wheel_colliders[i].get();
       if (pm->getBody0() != wheel && pm->getBody1() != wheel) continue;
-      btVector3 lateral(0, 0, 0);
+      btVector3 lateral(0, 0, 0), normal(0, 0, 0);
+      // Bullet's normal points from body B toward body A; the force on the wheel points away from
+      // the wall, i.e. along the normal if the wheel is body A.
+      const double sign = pm->getBody0() == wheel ? 1.0 : -1.0;
       for (int p = 0; p < pm->getNumContacts(); ++p) {
         const btManifoldPoint& cp = pm->getContactPoint(p);
         if (cp.getAppliedImpulse() <= 0.0) continue;  // a point the solver did not push on
         ++out[i].points;
         out[i].normal_force_N += cp.getAppliedImpulse() / step_.dt_s;
+        normal += cp.m_normalWorldOnB * (cp.getAppliedImpulse() / step_.dt_s);
         lateral += (cp.m_appliedImpulseLateral1 * cp.m_lateralFrictionDir1 +
                     cp.m_appliedImpulseLateral2 * cp.m_lateralFrictionDir2) / step_.dt_s;
       }
       out[i].friction_force_N += lateral.length();
+      out[i].force_W += sign * (eig(normal) + eig(lateral));
     }
   }
   return out;

@@ -30,6 +30,26 @@ struct WallSpec {
   double friction = 1.0;
 };
 
+// The pipe wall's collision geometry: one BVH triangle mesh per chunk with its internal-edge
+// information. Built once per set of assets (the BVH and edge tables are the expensive part of a
+// world's construction) and shared, read-only, by every PhysicsWorld built from it, on any thread.
+class Wall {
+ public:
+  explicit Wall(const WallSpec& spec);
+  ~Wall();
+  Wall(const Wall&) = delete;
+  Wall& operator=(const Wall&) = delete;
+  double friction() const { return friction_; }
+  std::size_t triangle_count() const { return triangles_; }
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+  double friction_ = 1.0;
+  std::size_t triangles_ = 0;
+};
+
 struct ArmSpec {
   double mu_rad = 0.0;               // angle of the arm's plane about the body x axis (eq. 20)
   Eigen::Vector3d pivot_B = Eigen::Vector3d::Zero();  // O_i relative to the base centre of mass
@@ -81,6 +101,7 @@ struct WheelContact {
   int points = 0;                    // manifold points carrying a positive normal impulse
   double normal_force_N = 0.0;       // sum of applied normal impulses / dt
   double friction_force_N = 0.0;     // magnitude of the summed lateral impulses / dt
+  Eigen::Vector3d force_W = Eigen::Vector3d::Zero();  // total contact force on the wheel, world
   bool in_contact() const { return points > 0 && normal_force_N > 0.0; }
 };
 
@@ -91,7 +112,7 @@ struct BodyContact {
 
 class PhysicsWorld {
  public:
-  PhysicsWorld(const MultibodySpec& robot, const WallSpec& wall, const StepSpec& step,
+  PhysicsWorld(const MultibodySpec& robot, std::shared_ptr<const Wall> wall, const StepSpec& step,
                const InitialState& initial);
   ~PhysicsWorld();
   PhysicsWorld(const PhysicsWorld&) = delete;

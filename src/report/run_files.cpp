@@ -44,6 +44,8 @@ std::string summary_json(const sim::Assets& a, const sim::RunResult& r) {
   j["mean_wheel_torque_Nm"] = r.mean_wheel_torque_Nm;
   j["mean_wheel_current_A"] = r.mean_wheel_current_A;
   j["max_wheel_current_A"] = r.max_wheel_current_A;
+  j["mean_friction_use"] = r.mean_friction_use;
+  j["max_friction_use"] = r.max_friction_use;
   j["rescue_mode"] = config::to_string(a.scenario.rescue.mode);
   j["rescue_activations"] = r.rescue_activations;
   j["arm_module"] = r.arm_module;
@@ -62,8 +64,9 @@ std::string trajectory_csv(const sim::RunResult& r) {
        "yaw_rate_deg_s,offset_y_mm,offset_z_mm";
   for (int i = 1; i <= 3; ++i)
     o << ",beta" << i << "_deg,wheel" << i << "_rate_rad_s,wheel" << i << "_torque_Nm,wheel" << i
-      << "_current_A,wheel" << i << "_normal_N,wheel" << i << "_contact,string" << i << "_tension_N";
-  o << ",drag_N,hull_contact\n";
+      << "_current_A,wheel" << i << "_normal_N,wheel" << i << "_friction_N,wheel" << i << "_contact,string" << i
+      << "_tension_N";
+  o << ",wheel_force_x_N,wheel_force_y_N,wheel_force_z_N,drag_N,hull_contact\n";
   for (const auto& s : r.trajectory) {
     o << s.tick << ',' << num(s.t_s) << ',' << s.phase << ',' << num(s.s_m) << ',' << num(s.speed_mps)
       << ',' << num(s.speed_ref_mps) << ',' << num(rad2deg(s.roll_rad)) << ','
@@ -73,8 +76,10 @@ std::string trajectory_csv(const sim::RunResult& r) {
     for (int i = 0; i < 3; ++i)
       o << ',' << num(rad2deg(s.beta_rad[i])) << ',' << num(s.wheel_rate_rad_s[i]) << ','
         << num(s.wheel_torque_Nm[i]) << ',' << num(s.wheel_current_A[i]) << ','
-        << num(s.normal_force_N[i]) << ',' << s.contact[i] << ',' << num(s.string_tension_N[i]);
-    o << ',' << num(s.drag_N) << ',' << s.hull_contact << '\n';
+        << num(s.normal_force_N[i]) << ',' << num(s.friction_force_N[i]) << ',' << s.contact[i] << ','
+        << num(s.string_tension_N[i]);
+    o << ',' << num(s.wheel_force_P_N.x()) << ',' << num(s.wheel_force_P_N.y()) << ',' << num(s.wheel_force_P_N.z())
+      << ',' << num(s.drag_N) << ',' << s.hull_contact << '\n';
   }
   return o.str();
 }
@@ -106,6 +111,10 @@ std::string human_summary(const sim::Assets& a, const sim::RunResult& r) {
   std::snprintf(line, sizeof line, "  torque    mean %.3f / %.3f / %.3f N m, current %.2f / %.2f / %.2f A\n",
                 r.mean_wheel_torque_Nm[0], r.mean_wheel_torque_Nm[1], r.mean_wheel_torque_Nm[2],
                 r.mean_wheel_current_A[0], r.mean_wheel_current_A[1], r.mean_wheel_current_A[2]);
+  o << line;
+  std::snprintf(line, sizeof line, "  friction  mean use %.2f / %.2f / %.2f of the sliding limit (max %.2f / %.2f / %.2f)\n",
+                r.mean_friction_use[0], r.mean_friction_use[1], r.mean_friction_use[2], r.max_friction_use[0],
+                r.max_friction_use[1], r.max_friction_use[2]);
   o << line;
   std::snprintf(line, sizeof line, "  rescue    %s, %d activations\n", config::to_string(a.scenario.rescue.mode).c_str(),
                 r.rescue_activations);

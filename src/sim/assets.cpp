@@ -84,15 +84,19 @@ robot::ArmModule choose_module(const config::Scenario& s, double pipe_radius_m) 
 
 Assets build_assets(const config::Scenario& s) {
   const robot::RobotParams& r = s.robot;
-  Assets a{s, network::CompiledStraightPipe(pipe_spec(s)), {}, {}, {}, {}, {}, {}, {}, {}, {},
-           0.0, {}, {}, {}, 0.0, 0.0, 0.0};
+  Assets a(s, network::CompiledStraightPipe(pipe_spec(s)));
   a.dt_s = 1.0 / s.sim.tick_hz;
-  const double R = 0.5 * s.pipe.inner_diameter_m;
+  // The wheels meet the meshed wall, whose flat facets lie inside the true circle by up to the
+  // chord sag; the stance and the initial pose use the facets' inscribed radius, so that no wheel
+  // starts inside the wall (a start-up penetration makes a large first-tick impulse).
+  const double R = 0.5 * s.pipe.inner_diameter_m - network::chord_sag_m(0.5 * s.pipe.inner_diameter_m, s.pipe.segments_around);
 
-  // Pipe wall mesh, chunked.
+  // Pipe wall mesh, chunked, compiled once into shared collision geometry.
+  physics::WallSpec wall;
   for (auto& chunk : network::mesh_straight_pipe(a.pipe, s.pipe.chunk_length_m))
-    a.wall.chunks.push_back(physics::Mesh{std::move(chunk.vertices_W), std::move(chunk.triangles)});
-  a.wall.friction = s.pipe.wall_friction;
+    wall.chunks.push_back(physics::Mesh{std::move(chunk.vertices_W), std::move(chunk.triangles)});
+  wall.friction = s.pipe.wall_friction;
+  a.wall = std::make_shared<const physics::Wall>(wall);
 
   // Arm module and settled stance.
   a.arm_module = choose_module(s, R);
@@ -178,6 +182,7 @@ Assets build_assets(const config::Scenario& s) {
   a.flow_velocity_mps = s.flow.direction == config::FlowDirection::against ? -flow_speed : flow_speed;
   a.scenario.flow.speed_mps = flow_speed;
   const double alpha = s.pipe.inclination_rad;
+  a.gravity_W = Eigen::Vector3d(0.0, -kGravity_mps2, 0.0);
 
   // The paper's rigid-body model at the settled stance: whole-robot mass and inertia (eq. 14),
   // contact ring, normal forces (eq. 4 for the upper arm, eq. 5 for the lower ones).

@@ -1,6 +1,7 @@
 #pragma once
 // Assets: everything derived from a scenario before tick 0, built once, immutable, and shared by
 // any number of runs (and threads). A run builds its own Bullet world from them.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,9 +20,13 @@
 namespace inpipe::sim {
 
 struct Assets {
+  // The two members without a default; every other member starts from its initializer below.
+  // (A constructor rather than aggregate initialization: a positional {} there once zeroed gravity.)
+  Assets(config::Scenario s, network::CompiledStraightPipe p) : scenario(std::move(s)), pipe(std::move(p)) {}
+
   config::Scenario scenario;
   network::CompiledStraightPipe pipe;
-  physics::WallSpec wall;
+  std::shared_ptr<const physics::Wall> wall;  // BVH + internal edges, built once, shared
   robot::ArmModule arm_module;
   StanceGeometry stance_geometry;
   Stance stance;                        // the settled V stance (arm 1 up)

@@ -136,7 +136,8 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
   std::deque<std::pair<std::int64_t, double>> progress;  // (tick, s) every 100 ticks while driving
   double speed_sum = 0.0;
   std::int64_t steady_ticks = 0;
-  std::array<double, 3> torque_sum{}, current_sum{};
+  std::array<double, 3> torque_sum{}, current_sum{}, friction_use_sum{};
+  const double mu_contact = sc.robot.wheel_friction * sc.pipe.wall_friction;
   RunControls controls;
   controls.winch_target_beta_rad.fill(std::numeric_limits<double>::quiet_NaN());
   std::array<bool, 3> winch_engaged{};
@@ -216,6 +217,12 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
     res.max_abs_pitch_deg_all = std::max(res.max_abs_pitch_deg_all, pitch_deg);
     res.max_abs_yaw_deg_all = std::max(res.max_abs_yaw_deg_all, yaw_deg);
     if (steady) {
+      for (int i = 0; i < 3; ++i) {
+        if (!contacts[i].in_contact()) continue;
+        const double use = contacts[i].friction_force_N / (mu_contact * contacts[i].normal_force_N);
+        friction_use_sum[i] += use;
+        res.max_friction_use[i] = std::max(res.max_friction_use[i], use);
+      }
       res.max_abs_pitch_deg = std::max(res.max_abs_pitch_deg, pitch_deg);
       res.max_abs_yaw_deg = std::max(res.max_abs_yaw_deg, yaw_deg);
       speed_sum += sensed.speed_mps;
@@ -247,6 +254,8 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
         smp.wheel_torque_Nm[i] = tau_wheel[i];
         smp.wheel_current_A[i] = current[i];
         smp.normal_force_N[i] = contacts[i].normal_force_N;
+        smp.friction_force_N[i] = contacts[i].friction_force_N;
+        smp.wheel_force_P_N += a.pipe.frame_at(sensed.s_m).linear().transpose() * contacts[i].force_W;
         smp.string_tension_N[i] = tension[i];
         smp.contact[i] = contacts[i].in_contact() ? 1 : 0;
       }
@@ -303,6 +312,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
     if (steady_ticks > 0) {
       res.mean_wheel_torque_Nm[i] = torque_sum[i] / steady_ticks;
       res.mean_wheel_current_A[i] = current_sum[i] / steady_ticks;
+      res.mean_friction_use[i] = friction_use_sum[i] / steady_ticks;
     }
   }
   if (steady_ticks > 0) {

@@ -26,7 +26,8 @@ struct Sample {
   double pitch_rate_rad_s = 0.0, yaw_rate_rad_s = 0.0;
   double offset_y_m = 0.0, offset_z_m = 0.0;              // body centre off the pipe axis
   std::array<double, 3> beta_rad{}, wheel_rate_rad_s{}, wheel_torque_Nm{}, wheel_current_A{};
-  std::array<double, 3> normal_force_N{}, string_tension_N{};
+  std::array<double, 3> normal_force_N{}, friction_force_N{}, string_tension_N{};
+  Eigen::Vector3d wheel_force_P_N = Eigen::Vector3d::Zero();  // sum of the wall's forces on the wheels, pipe frame
   std::array<int, 3> contact{};
   double drag_N = 0.0;
   int hull_contact = 0;
@@ -51,13 +52,17 @@ struct RunResult {
   std::array<double, 3> mean_wheel_torque_Nm{};  // after the transient, while driving
   std::array<double, 3> mean_wheel_current_A{};
   double max_wheel_current_A = 0.0;
+  // Friction use: |friction force| / (mu * normal force) of each wheel in contact, with
+  // mu = wheel friction x wall friction (Bullet's combination); 1 means the wheel is at the limit
+  // of sliding. Mean and maximum over the steady ticks (after the transient, while driving).
+  std::array<double, 3> mean_friction_use{}, max_friction_use{};
   int rescue_activations = 0;
   std::vector<Sample> trajectory;
   physics::RobotState final_state;  // the Bullet state after the last tick
   std::string arm_module;
   std::array<double, 3> settled_beta_deg{};
   double settled_sag_mm = 0.0;
-  Eigen::Matrix<double, 3, 6> gains = Eigen::Matrix<double, 3, 6>::Zero();
+  Eigen::Matrix<double, 3, control::Stabilizer::kStates> gains = Eigen::Matrix<double, 3, control::Stabilizer::kStates>::Zero();
 };
 
 // Hooks let a caller command actuators the controller does not yet command itself (for example

@@ -2,3 +2,10 @@
 add_executable(test_integration test_drive.cpp test_oracle.cpp test_recovery.cpp test_determinism.cpp test_rescue_actuator.cpp)
 target_link_libraries(test_integration PRIVATE inpipe_sim inpipe_config inpipe_report GTest::gtest_main)
 gtest_discover_tests(test_integration PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+# The CLI as a user runs it: the real binary, exit codes, stderr and the files it writes.
+add_executable(test_cli test_cli.cpp)
+target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_cli PRIVATE INPIPE_CLI_BINARY="$<TARGET_FILE:inpipe>"
+  INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" INPIPE_CLI_FIXTURES="${PROJECT_SOURCE_DIR}/tests/data/cli")
+add_dependencies(test_cli inpipe)
+gtest_discover_tests(test_cli PROPERTIES LABELS integration)

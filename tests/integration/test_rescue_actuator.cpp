@@ -57,7 +57,9 @@ TEST(RescueActuator, WinchRetractsTheUpperArmAndReleasesIt) {
   // The string never pushes and is slack before the command.
   for (const auto& s : r.trajectory) {
     EXPECT_GE(s.string_tension_N[0], 0.0);
-    if (s.t_s < 0.5) EXPECT_EQ(s.string_tension_N[0], 0.0);
+    if (s.t_s < 0.5) {
+      EXPECT_EQ(s.string_tension_N[0], 0.0);
+    }
   }
 }
 

@@ -98,7 +98,7 @@ TEST(Stabilizer, AntiWindupStopsIntegratingWhileSaturated) {
 TEST(Stabilizer, SpeedReferenceChangeReTrimsAndRedesigns) {
   const RigidBodyModelParams p = realistic_params();
   Stabilizer stab(p, kControlDt_s, 0.2, kTorqueLimit_Nm);
-  const Eigen::Matrix<double, 3, 6> K_02 = stab.gains();
+  const auto K_02 = stab.gains();
   stab.set_speed_reference(0.4);
   EXPECT_EQ(stab.speed_reference_mps(), 0.4);
   EXPECT_LT((stab.trim_torques_Nm() - trim_wheel_torques(p, 0.4)).norm(), 1e-15);

@@ -148,8 +148,8 @@ TEST(StraightPipeValidate, EachBadFieldThrowsInputErrorNamingIt) {
       {"origin inf", [](auto& s) { s.origin_W.y() = INFINITY; }, "origin_W", "finite"},
       {"15 segments", [](auto& s) { s.segments_around = 15; }, "segments_around", "[16, 1024]"},
       {"1025 segments", [](auto& s) { s.segments_around = 1025; }, "segments_around", "[16, 1024]"},
-      {"spacing 0", [](auto& s) { s.ring_spacing_m = 0.0; }, "ring_spacing_m", "(0, 0.1778] m"},
-      {"spacing > R", [](auto& s) { s.ring_spacing_m = 0.1779; }, "ring_spacing_m", "(0, 0.1778] m"},
+      {"spacing 0", [](auto& s) { s.ring_spacing_m = 0.0; }, "ring_spacing_m", "(0, 0.7112] m"},
+      {"spacing > 2 D", [](auto& s) { s.ring_spacing_m = 0.7113; }, "ring_spacing_m", "(0, 0.7112] m"},
   };
   for (const BadCase& c : cases) expect_input_error(c);
 }
@@ -163,7 +163,7 @@ TEST(StraightPipeValidate, LimitsThemselvesAreAllowed) {
         spec.inclination_rad = incl;
         spec.segments_around = n;
         spec.length_m = 1000.0;
-        spec.ring_spacing_m = d / 2;
+        spec.ring_spacing_m = 2 * d;
         EXPECT_NO_THROW(validate(spec, "f", "pipe")) << d << " " << incl << " " << n;
       }
     }

@@ -1,0 +1,383 @@
+// The CLI as a user runs it: the real `inpipe` binary, its exit code, its stderr and the files it
+// writes. Contract (src/cli/main.cpp): exit 0 when the simulation ran (whatever its outcome), 2 for
+// bad input with a message on stderr naming the file and the key path and saying what is allowed,
+// 1 for an internal error.
+//
+// Every test works in its own temporary directory (ctest runs the cases in parallel processes), and
+// the binary runs with that directory as its working directory, so nothing lands in the build tree.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kBinary = INPIPE_CLI_BINARY;
+const std::string kRepo = INPIPE_SOURCE_DIR;
+const std::string kFixtures = INPIPE_CLI_FIXTURES;
+
+std::string fixture(const std::string& name) { return kFixtures + "/" + name; }
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  ASSERT_TRUE(out.good()) << path;
+}
+
+// Single-quotes an argument for /bin/sh.
+std::string sh_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+struct CliResult {
+  int exit_code = -1;  // -1: did not exit normally (signal)
+  std::string out, err;
+  std::string command;
+};
+
+std::ostream& operator<<(std::ostream& o, const CliResult& r) {
+  return o << "command: " << r.command << "\nexit code: " << r.exit_code << "\nstdout:\n"
+           << r.out << "\nstderr:\n" << r.err;
+}
+
+// The value of `key` in the top-level `section` of a resolved YAML file, read as text (yaml-cpp is
+// the config module's private dependency). Empty if absent.
+std::string yaml_value(const std::string& yaml, const std::string& section, const std::string& key) {
+  std::istringstream in(yaml);
+  std::string line;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] != ' ' && line[0] != '#') inside = line == section + ":";
+    const std::string prefix = "  " + key + ": ";
+    if (inside && line.rfind(prefix, 0) == 0) return line.substr(prefix.size());
+  }
+  return "";
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::path(::testing::TempDir()) /
+           ("inpipe_cli_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
+            std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);  // kept on failure, for a look at the files
+  }
+
+  // Runs `inpipe ARGS...` in `cwd` (default: this test's directory), stdout and stderr to files.
+  CliResult run(const std::vector<std::string>& args, const fs::path& cwd = {}) {
+    const int n = ++calls_;
+    const fs::path out = dir_ / ("call" + std::to_string(n) + ".stdout");
+    const fs::path err = dir_ / ("call" + std::to_string(n) + ".stderr");
+    CliResult r;
+    r.command = sh_quote(kBinary);
+    for (const auto& a : args) r.command += " " + sh_quote(a);
+    const std::string shell = "cd " + sh_quote((cwd.empty() ? dir_ : cwd).string()) + " && " + r.command +
+                              " >" + sh_quote(out.string()) + " 2>" + sh_quote(err.string()) + " </dev/null";
+    const int status = std::system(shell.c_str());
+    if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+    r.out = read_text(out);
+    r.err = read_text(err);
+    return r;
+  }
+
+  // Bad input: exit 2, nothing on stdout, nothing written, and stderr names the file and the key
+  // path ("inpipe: error: FILE: KEY.PATH: ...") and contains each of `says` (what is allowed).
+  void expect_bad_input(std::vector<std::string> args, const std::string& file, const std::string& key_path,
+                        const std::vector<std::string>& says) {
+    const fs::path out_dir = dir_ / "out_of_a_bad_run";
+    args.push_back("--out");
+    args.push_back(out_dir.string());
+    const CliResult r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << r;
+    EXPECT_EQ(r.out, "") << r;
+    const std::string names = "inpipe: error: " + file + ": " + key_path + (key_path.empty() ? "" : ": ");
+    EXPECT_EQ(r.err.rfind(names, 0), 0u) << "stderr should start with: " << names << "\n" << r;
+    for (const auto& s : says) EXPECT_NE(r.err.find(s), std::string::npos) << "stderr should say: " << s << "\n" << r;
+    EXPECT_FALSE(fs::exists(out_dir)) << "a bad run wrote " << out_dir;
+  }
+
+  // A command line the CLI refuses before loading anything.
+  void expect_bad_command_line(const std::vector<std::string>& args, const std::string& key,
+                               const std::string& says) {
+    const CliResult r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << r;
+    EXPECT_EQ(r.out, "") << r;
+    const std::string names = "inpipe: error: <command line>: " + key + ": ";
+    EXPECT_EQ(r.err.rfind(names, 0), 0u) << "stderr should start with: " << names << "\n" << r;
+    EXPECT_NE(r.err.find(says), std::string::npos) << "stderr should say: " << says << "\n" << r;
+  }
+
+  fs::path dir_;
+  int calls_ = 0;
+};
+
+// ---- Good path -------------------------------------------------------------------------------------
+
+// summary.json parses and has the documented keys with the right types; returns it.
+nlohmann::json check_summary(const fs::path& dir) {
+  nlohmann::json j;
+  EXPECT_NO_THROW(j = nlohmann::json::parse(read_text(dir / "summary.json"))) << dir / "summary.json";
+  EXPECT_TRUE(j.is_object());
+  for (const char* key : {"outcome", "sim_time_s", "wall_time_s", "distance_m", "seed", "max_abs_pitch_deg",
+                          "max_abs_yaw_deg", "rescue_activations"})
+    EXPECT_TRUE(j.contains(key)) << "summary.json has no " << key;
+  if (!j.is_object()) return j;
+  const std::vector<std::string> outcomes = {"passed", "stuck", "lost_contact", "unstable", "timeout",
+                                             "physics_fault"};
+  EXPECT_TRUE(j.value("outcome", nlohmann::json()).is_string());
+  EXPECT_NE(std::find(outcomes.begin(), outcomes.end(), j.value("outcome", std::string())), outcomes.end())
+      << j.value("outcome", std::string());
+  for (const char* key : {"sim_time_s", "wall_time_s", "distance_m", "max_abs_pitch_deg", "max_abs_yaw_deg"})
+    EXPECT_TRUE(j.value(key, nlohmann::json()).is_number()) << key;
+  EXPECT_GT(j.value("sim_time_s", 0.0), 0.0);
+  EXPECT_GE(j.value("wall_time_s", -1.0), 0.0);
+  EXPECT_GE(j.value("max_abs_pitch_deg", -1.0), 0.0);
+  EXPECT_GE(j.value("max_abs_yaw_deg", -1.0), 0.0);
+  EXPECT_TRUE(j.value("seed", nlohmann::json()).is_number_unsigned()) << j.value("seed", nlohmann::json());
+  EXPECT_TRUE(j.value("rescue_activations", nlohmann::json()).is_number_integer());
+  EXPECT_GE(j.value("rescue_activations", -1), 0);
+  return j;
+}
+
+// trajectory.csv: a header starting with tick,t_s and at least two rows, each with the header's columns.
+void check_trajectory(const fs::path& dir) {
+  std::istringstream in(read_text(dir / "trajectory.csv"));
+  std::string header, row;
+  ASSERT_TRUE(std::getline(in, header)) << "empty trajectory.csv";
+  EXPECT_EQ(header.rfind("tick,t_s,", 0), 0u) << header;
+  const auto columns = std::count(header.begin(), header.end(), ',') + 1;
+  int rows = 0;
+  while (std::getline(in, row)) {
+    ++rows;
+    ASSERT_EQ(std::count(row.begin(), row.end(), ',') + 1, columns) << "row " << rows << ": " << row;
+  }
+  EXPECT_GE(rows, 2);
+}
+
+void expect_same_file(const fs::path& a, const fs::path& b) {
+  const std::string ta = read_text(a), tb = read_text(b);
+  EXPECT_FALSE(ta.empty()) << a;
+  EXPECT_TRUE(ta == tb) << a << " and " << b << " differ (" << ta.size() << " vs " << tb.size() << " bytes)";
+}
+
+// summary.json of a replay equals the original except for the wall-clock time.
+void expect_same_summary_but_wall_time(const fs::path& a, const fs::path& b) {
+  nlohmann::json ja = nlohmann::json::parse(read_text(a / "summary.json"), nullptr, false);
+  nlohmann::json jb = nlohmann::json::parse(read_text(b / "summary.json"), nullptr, false);
+  ASSERT_TRUE(ja.is_object() && jb.is_object());
+  ja.erase("wall_time_s");
+  jb.erase("wall_time_s");
+  EXPECT_EQ(ja, jb);
+}
+
+TEST_F(Cli, DefaultRunWritesTheThreeFilesAndItsResolvedFileReplaysByteForByte) {
+  const fs::path first = dir_ / "first", replay = dir_ / "replay";
+  const CliResult r = run({"run", "--out", first.string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_EQ(r.out, "") << "--quiet prints nothing\n" << r;
+  const nlohmann::json summary = check_summary(first);
+  EXPECT_EQ(summary.value("seed", 0u), 1u) << "the default scenario's seed";
+  check_trajectory(first);
+  const std::string resolved = read_text(first / "resolved.yaml");
+  EXPECT_EQ(yaml_value(resolved, "sim", "seed"), "1") << resolved;
+
+  // The replay contract: the resolved file alone reproduces the run.
+  const CliResult r2 = run({"run", (first / "resolved.yaml").string(), "--out", replay.string()});
+  ASSERT_EQ(r2.exit_code, 0) << r2;
+  EXPECT_NE(r2.out.find("outcome"), std::string::npos) << "without --quiet, a human summary\n" << r2;
+  EXPECT_NE(r2.out.find(replay.string()), std::string::npos) << "the summary names the output directory\n" << r2;
+  expect_same_file(first / "trajectory.csv", replay / "trajectory.csv");
+  expect_same_file(first / "resolved.yaml", replay / "resolved.yaml");
+  expect_same_summary_but_wall_time(first, replay);
+}
+
+TEST_F(Cli, SeedOptionOverridesTheScenarioSeed) {
+  const fs::path out = dir_ / "seed7";
+  const CliResult r = run({"run", "--seed", "7", "--out", out.string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_EQ(check_summary(out).value("seed", 0u), 7u);
+  EXPECT_EQ(yaml_value(read_text(out / "resolved.yaml"), "sim", "seed"), "7");
+}
+
+TEST_F(Cli, SeedChangesTheNoiseAndTheLargestSeedReplays) {
+  // short.yaml has sensor noise, so the seed shows in the trajectory.
+  const fs::path seed1 = dir_ / "seed1", big = dir_ / "big", big_replay = dir_ / "big_replay";
+  const std::string max_seed = std::to_string(std::numeric_limits<std::uint64_t>::max());
+  ASSERT_EQ(run({"run", fixture("short.yaml"), "--out", seed1.string(), "--quiet"}).exit_code, 0);
+  const CliResult r = run({"run", fixture("short.yaml"), "--seed", max_seed, "--out", big.string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_EQ(check_summary(seed1).value("seed", 0u), 1u);
+  EXPECT_EQ(check_summary(big).value("seed", std::uint64_t{0}), std::numeric_limits<std::uint64_t>::max());
+  EXPECT_EQ(yaml_value(read_text(big / "resolved.yaml"), "sim", "seed"), max_seed);
+  check_trajectory(big);
+  EXPECT_NE(read_text(seed1 / "trajectory.csv"), read_text(big / "trajectory.csv"))
+      << "a different seed gives different sensor noise";
+
+  const CliResult r2 = run({"run", (big / "resolved.yaml").string(), "--out", big_replay.string(), "--quiet"});
+  ASSERT_EQ(r2.exit_code, 0) << r2;
+  expect_same_file(big / "trajectory.csv", big_replay / "trajectory.csv");
+  expect_same_file(big / "resolved.yaml", big_replay / "resolved.yaml");
+}
+
+TEST_F(Cli, WithoutOutWritesToOutSlashScenarioNameInTheWorkingDirectory) {
+  const CliResult r = run({"run", fixture("short.yaml"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const fs::path out = dir_ / "out" / "cli_short";
+  for (const char* f : {"summary.json", "trajectory.csv", "resolved.yaml"})
+    EXPECT_TRUE(fs::is_regular_file(out / f)) << out / f;
+}
+
+TEST_F(Cli, RelativeScenarioPathResolvesTheRobotAgainstTheScenarioDirectory) {
+  const fs::path out = dir_ / "relative";
+  const CliResult r = run({"run", "tests/data/cli/short.yaml", "--out", out.string(), "--quiet"}, kRepo);
+  ASSERT_EQ(r.exit_code, 0) << r;
+  check_summary(out);
+}
+
+TEST_F(Cli, HelpAndNoArguments) {
+  const CliResult help = run({"--help"});
+  EXPECT_EQ(help.exit_code, 0) << help;
+  EXPECT_NE(help.out.find("usage: inpipe run"), std::string::npos) << help;
+  const CliResult none = run({});
+  EXPECT_EQ(none.exit_code, 2) << none;
+  EXPECT_NE((none.out + none.err).find("usage: inpipe run"), std::string::npos) << none;
+}
+
+// ---- Bad scenario and robot files --------------------------------------------------------------------
+
+TEST_F(Cli, MalformedYaml) {
+  expect_bad_input({"run", fixture("malformed.yaml")}, fixture("malformed.yaml"), "",
+                   {"line 5, column 5", "end of map flow not found"});
+}
+
+TEST_F(Cli, UnknownScenarioKey) {
+  expect_bad_input({"run", fixture("unknown_key.yaml")}, fixture("unknown_key.yaml"), "goal.distanse_m",
+                   {"unknown key", "allowed keys are: distance_m, speed_mps"});
+}
+
+TEST_F(Cli, UnknownRobotKeyNamesTheRobotFile) {
+  // The repository's robot with one typo, referenced by a scenario in this test's directory.
+  std::string robot = read_text(kRepo + "/robots/smartcrawler.yaml");
+  const std::string from = "    gear_ratio:        {value: 100,";
+  const std::size_t at = robot.find(from);
+  ASSERT_NE(at, std::string::npos) << "robots/smartcrawler.yaml changed; update this test";
+  robot.replace(at, from.size(), "    gear_ratoi:        {value: 100,");
+  const fs::path robot_file = dir_ / "typo_robot.yaml", scenario = dir_ / "typo_scenario.yaml";
+  write_text(robot_file, robot);
+  write_text(scenario, "name: cli_typo_robot\nrobot: {file: typo_robot.yaml}\n"
+                       "pipe: {inner_diameter_in: 14, length_m: 2}\ngoal: {distance_m: 0.2}\nstart: {settle_s: 0.2}\n");
+  expect_bad_input({"run", scenario.string()}, robot_file.string(), "wheel.motor.gear_ratoi",
+                   {"unknown key", "gear_ratio"});
+}
+
+TEST_F(Cli, WrongType) {
+  expect_bad_input({"run", fixture("wrong_type.yaml")}, fixture("wrong_type.yaml"), "goal.distance_m",
+                   {"expected a number, got \"far\""});
+}
+
+TEST_F(Cli, PipeDiameterOutOfRange) {
+  expect_bad_input({"run", fixture("diameter_30in.yaml")}, fixture("diameter_30in.yaml"), "pipe.inner_diameter_in",
+                   {"must be in [9, 22] in", "got 30 in"});
+}
+
+TEST_F(Cli, InclinationOutOfRange) {
+  expect_bad_input({"run", fixture("inclination_95deg.yaml")}, fixture("inclination_95deg.yaml"),
+                   "pipe.inclination_deg", {"must be in [0, 90] deg", "got 95 deg"});
+}
+
+TEST_F(Cli, GoalSpeedOutOfRange) {
+  expect_bad_input({"run", fixture("goal_speed_2mps.yaml")}, fixture("goal_speed_2mps.yaml"), "goal.speed_mps",
+                   {"must be in (0, 1.56] m/s", "got 2 m/s"});
+}
+
+TEST_F(Cli, MissingScenarioFile) {
+  expect_bad_input({"run", fixture("no_such_scenario.yaml")}, fixture("no_such_scenario.yaml"), "",
+                   {"cannot open file"});
+}
+
+TEST_F(Cli, MissingRobotFileIsNamedWithTheScenarioThatRefersToIt) {
+  expect_bad_input({"run", fixture("missing_robot.yaml")}, fixture("no_such_robot.yaml"), "",
+                   {"cannot open file", "robot.file of " + fixture("missing_robot.yaml")});
+}
+
+TEST_F(Cli, PipeNoArmModuleSpans) {
+  // 9 in passes the loader's range check but is smaller than any module's folded reach.
+  expect_bad_input({"run", fixture("pipe_9in.yaml")}, fixture("pipe_9in.yaml"), "pipe.inner_diameter_m",
+                   {"no arm module of robot 'smartcrawler' spans", "module 12in: the pipe is too small"});
+}
+
+TEST_F(Cli, InitialDeviationThatCannotBePlaced) {
+  // sim/run.cpp refuses a start pose (key "start") only when a wheel sinks into the wall with its arm
+  // folded after the body has been pushed toward the axis. With spherical wheels in a straight pipe a
+  // tilt only shrinks the folded wheel ring's cross-section, so any pipe with a V stance also places
+  // every start.roll/pitch/yaw in [-60, 60] deg (a search over 11.5-22 in pipes, all arm modules and
+  // combined deviations found none, e.g. start.pitch_deg 60 in a 12 in pipe runs, outcome unstable).
+  GTEST_SKIP() << "no scenario with the repository's robot triggers the \"start\" placement error";
+}
+
+TEST_F(Cli, OutputDirectoryThatCannotBeCreated) {
+  const fs::path blocker = dir_ / "a_regular_file";
+  write_text(blocker, "x");
+  const CliResult r = run({"run", fixture("short.yaml"), "--out", (blocker / "sub").string(), "--quiet"});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_EQ(r.err.rfind("inpipe: error: " + (blocker / "sub").string() + ": --out: ", 0), 0u) << r;
+  EXPECT_NE(r.err.find("cannot create the output directory"), std::string::npos) << r;
+}
+
+// ---- Bad command lines -----------------------------------------------------------------------------
+
+TEST_F(Cli, UnknownOption) { expect_bad_command_line({"run", "--bogus"}, "--bogus", "unknown option"); }
+
+TEST_F(Cli, NegativeSeed) {
+  expect_bad_command_line({"run", "--seed", "-1"}, "--seed", "expected an integer in [0, 2^64 - 1], got '-1'");
+}
+
+TEST_F(Cli, NonNumericSeed) {
+  expect_bad_command_line({"run", "--seed", "abc"}, "--seed", "expected an integer in [0, 2^64 - 1], got 'abc'");
+}
+
+TEST_F(Cli, SeedBeyond64Bits) {
+  expect_bad_command_line({"run", "--seed", "18446744073709551616"}, "--seed", "got '18446744073709551616'");
+}
+
+TEST_F(Cli, OptionWithoutItsValue) {
+  expect_bad_command_line({"run", fixture("short.yaml"), "--seed"}, "--seed", "needs a value");
+  expect_bad_command_line({"run", "--out"}, "--out", "needs a value");
+}
+
+TEST_F(Cli, TwoScenarioFiles) {
+  expect_bad_command_line({"run", fixture("short.yaml"), fixture("wrong_type.yaml")}, fixture("wrong_type.yaml"),
+                          "only one scenario file");
+}
+
+TEST_F(Cli, UnknownCommand) { expect_bad_command_line({"fly"}, "fly", "unknown command"); }
+
+}  // namespace
