@@ -13,6 +13,7 @@ class InputError : public std::runtime_error {
   // file: the file the value came from ("<embedded default>" or "<command line>" when there is none)
   // key_path: dotted path of the offending entry, e.g. "pipe.inner_diameter_m"
   // what_is_allowed: the message, which must say what is allowed
+  // what() is "FILE: KEY.PATH: MESSAGE", or "FILE: MESSAGE" when key_path is empty.
   InputError(std::string file, std::string key_path, std::string what_is_allowed);
   const std::string& file() const { return file_; }
   const std::string& key_path() const { return key_path_; }

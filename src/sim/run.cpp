@@ -52,6 +52,17 @@ physics::InitialState initial_state(const Assets& a) {
       throw InputError(a.scenario.source_file, "start",
                        "the initial deviation cannot be placed in this pipe: wheel " +
                            std::to_string(i + 1) + " meets the wall even with its arm folded");
+  // The hull (a capsule along body x) must start inside the pipe too. The distance from the axis
+  // is convex along the capsule's segment, so its ends bound it.
+  const double half_segment = 0.5 * a.multibody.body_length_m - a.multibody.body_radius_m;
+  for (const double end : {-half_segment, half_segment}) {
+    const Eigen::Vector3d p = X_PB * Eigen::Vector3d(end, 0.0, 0.0);
+    const double reach = std::hypot(p.y(), p.z()) + a.multibody.body_radius_m;
+    if (reach > g.pipe_radius_m)
+      throw InputError(a.scenario.source_file, "start",
+                       "the initial pose puts the robot's hull " + std::to_string((reach - g.pipe_radius_m) * 1e3) +
+                           " mm inside the pipe wall; reduce start.pitch/yaw or use a larger pipe");
+  }
   physics::InitialState init;
   init.X_WB = a.pipe.frame_at(st.axial_position_m) * X_PB;
   for (int i = 0; i < 3; ++i) init.beta_rad[i] = arms[i].beta_rad;

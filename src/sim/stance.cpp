@@ -39,7 +39,6 @@ Stance v_stance(const StanceGeometry& g) {
   s.sag_m = 0.5 * (-a_low + std::sqrt(4.0 * rc * rc - 3.0 * a_low * a_low));
   const double h_top = rc - g.pivot_radius_m + s.sag_m;
   const double h_max = g.arm_length_m * std::sin(g.beta_max_rad);
-  const double h_min = g.arm_length_m * std::sin(g.beta_min_rad);
   if (h_top > h_max) {
     why << "the pipe is too large: with the lower arms on their fold stop the body sags "
         << s.sag_m * 1e3 << " mm and the upper wheel would need a reach of " << h_top * 1e3
@@ -47,12 +46,8 @@ Stance v_stance(const StanceGeometry& g) {
     s.reason = why.str();
     return s;
   }
-  if (h_top < h_min) {
-    why << "the upper arm would have to fold beyond its stop (reach " << h_top * 1e3 << " mm < "
-        << h_min * 1e3 << " mm)";
-    s.reason = why.str();
-    return s;
-  }
+  // h_top >= h_min always holds here (h_top = rc - R_p + sag >= a_low - R_p + sag), so the upper
+  // arm never needs to fold beyond its stop.
   s.feasible = true;
   s.beta_rad = {std::asin(h_top / g.arm_length_m), g.beta_min_rad, g.beta_min_rad};
   return s;

@@ -7,6 +7,7 @@
 // the binary runs with that directory as its working directory, so nothing lands in the build tree.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -120,6 +121,7 @@ class Cli : public ::testing::Test {
     EXPECT_EQ(r.out, "") << r;
     const std::string names = "inpipe: error: " + file + ": " + key_path + (key_path.empty() ? "" : ": ");
     EXPECT_EQ(r.err.rfind(names, 0), 0u) << "stderr should start with: " << names << "\n" << r;
+    EXPECT_EQ(r.err.find(": : "), std::string::npos) << "no empty key-path field\n" << r;
     for (const auto& s : says) EXPECT_NE(r.err.find(s), std::string::npos) << "stderr should say: " << s << "\n" << r;
     EXPECT_FALSE(fs::exists(out_dir)) << "a bad run wrote " << out_dir;
   }
@@ -135,9 +137,42 @@ class Cli : public ::testing::Test {
     EXPECT_NE(r.err.find(says), std::string::npos) << "stderr should say: " << says << "\n" << r;
   }
 
+  // The repository's robot with its body length set to `length_mm`, written to this test's
+  // directory; returns the file name (relative to that directory, as a scenario there refers to it).
+  std::string robot_with_body_length(int length_mm) {
+    std::string robot = read_text(kRepo + "/robots/smartcrawler.yaml");
+    const std::string from = "  length:      {value: 240, unit: mm,";
+    const std::size_t at = robot.find(from);
+    EXPECT_NE(at, std::string::npos) << "robots/smartcrawler.yaml changed; update this test";
+    if (at != std::string::npos)
+      robot.replace(at, from.size(), "  length:      {value: " + std::to_string(length_mm) + ", unit: mm,");
+    const std::string name = "robot_body_" + std::to_string(length_mm) + "mm.yaml";
+    write_text(dir_ / name, robot);
+    return name;
+  }
+
+  // A scenario whose start pose puts the hull inside the wall: a 600 mm body pitched 60 deg in a
+  // 14 in pipe (its ends reach about 265 mm from the axis, the wall is at 178 mm). The refusal
+  // comes from sim::run, i.e. after the assets are built.
+  fs::path hull_in_the_wall_scenario() {
+    const fs::path scenario = dir_ / "hull_in_the_wall.yaml";
+    write_text(scenario, "name: cli_hull_in_the_wall\nrobot: {file: " + robot_with_body_length(600) +
+                             "}\npipe: {inner_diameter_in: 14, length_m: 3}\ngoal: {distance_m: 0.2}\n"
+                             "start: {axial_position_m: 1, pitch_deg: 60, settle_s: 0.2}\n");
+    return scenario;
+  }
+
   fs::path dir_;
   int calls_ = 0;
 };
+
+// The names in `dir`, sorted.
+std::vector<std::string> list_dir(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
 
 // ---- Good path -------------------------------------------------------------------------------------
 
@@ -253,6 +288,8 @@ TEST_F(Cli, WithoutOutWritesToOutSlashScenarioNameInTheWorkingDirectory) {
   const fs::path out = dir_ / "out" / "cli_short";
   for (const char* f : {"summary.json", "trajectory.csv", "resolved.yaml"})
     EXPECT_TRUE(fs::is_regular_file(out / f)) << out / f;
+  // Exactly these: the check that the directory is writable leaves nothing behind.
+  EXPECT_EQ(list_dir(out), (std::vector<std::string>{"resolved.yaml", "summary.json", "trajectory.csv"}));
 }
 
 TEST_F(Cli, RelativeScenarioPathResolvesTheRobotAgainstTheScenarioDirectory) {
@@ -262,13 +299,21 @@ TEST_F(Cli, RelativeScenarioPathResolvesTheRobotAgainstTheScenarioDirectory) {
   check_summary(out);
 }
 
-TEST_F(Cli, HelpAndNoArguments) {
-  const CliResult help = run({"--help"});
-  EXPECT_EQ(help.exit_code, 0) << help;
-  EXPECT_NE(help.out.find("usage: inpipe run"), std::string::npos) << help;
+TEST_F(Cli, HelpPrintsUsageOnStdout) {
+  for (const char* flag : {"--help", "-h"}) {
+    const CliResult help = run({flag});
+    EXPECT_EQ(help.exit_code, 0) << help;
+    EXPECT_EQ(help.out.rfind("usage: inpipe run", 0), 0u) << help;
+    EXPECT_EQ(help.err, "") << help;
+  }
+}
+
+TEST_F(Cli, NoArgumentsPrintsUsageOnStderr) {
+  // A mistake like any other bad command line: exit 2, stdout clean (it may be piped somewhere).
   const CliResult none = run({});
   EXPECT_EQ(none.exit_code, 2) << none;
-  EXPECT_NE((none.out + none.err).find("usage: inpipe run"), std::string::npos) << none;
+  EXPECT_EQ(none.out, "") << none;
+  EXPECT_EQ(none.err.rfind("usage: inpipe run", 0), 0u) << none;
 }
 
 // ---- Bad scenario and robot files --------------------------------------------------------------------
@@ -321,6 +366,9 @@ TEST_F(Cli, GoalSpeedOutOfRange) {
 TEST_F(Cli, MissingScenarioFile) {
   expect_bad_input({"run", fixture("no_such_scenario.yaml")}, fixture("no_such_scenario.yaml"), "",
                    {"cannot open file"});
+  // No key path, no empty field for it: "FILE: cannot open file", not "FILE: : cannot open file".
+  const CliResult r = run({"run", fixture("no_such_scenario.yaml")});
+  EXPECT_EQ(r.err, "inpipe: error: " + fixture("no_such_scenario.yaml") + ": cannot open file\n") << r;
 }
 
 TEST_F(Cli, MissingRobotFileIsNamedWithTheScenarioThatRefersToIt) {
@@ -335,21 +383,81 @@ TEST_F(Cli, PipeNoArmModuleSpans) {
 }
 
 TEST_F(Cli, InitialDeviationThatCannotBePlaced) {
-  // sim/run.cpp refuses a start pose (key "start") only when a wheel sinks into the wall with its arm
-  // folded after the body has been pushed toward the axis. With spherical wheels in a straight pipe a
-  // tilt only shrinks the folded wheel ring's cross-section, so any pipe with a V stance also places
-  // every start.roll/pitch/yaw in [-60, 60] deg (a search over 11.5-22 in pipes, all arm modules and
-  // combined deviations found none, e.g. start.pitch_deg 60 in a 12 in pipe runs, outcome unstable).
-  GTEST_SKIP() << "no scenario with the repository's robot triggers the \"start\" placement error";
+  // sim/run.cpp refuses a start pose (key "start") in which the hull, a capsule of body.radius and
+  // body.length along the body axis, would start inside the pipe wall. The repository's 240 mm body
+  // fits at any allowed tilt, so this uses a 600 mm body pitched 60 deg in a 14 in pipe.
+  const fs::path scenario = hull_in_the_wall_scenario();
+  expect_bad_input({"run", scenario.string()}, scenario.string(), "start", {"hull"});
 }
 
 TEST_F(Cli, OutputDirectoryThatCannotBeCreated) {
   const fs::path blocker = dir_ / "a_regular_file";
   write_text(blocker, "x");
-  const CliResult r = run({"run", fixture("short.yaml"), "--out", (blocker / "sub").string(), "--quiet"});
+  for (const fs::path& out : {blocker / "sub", blocker}) {
+    const CliResult r = run({"run", fixture("short.yaml"), "--out", out.string(), "--quiet"});
+    EXPECT_EQ(r.exit_code, 2) << r;
+    EXPECT_EQ(r.out, "") << r;
+    EXPECT_EQ(r.err.rfind("inpipe: error: " + out.string() + ": --out: ", 0), 0u) << r;
+    EXPECT_NE(r.err.find("cannot create the output directory"), std::string::npos) << r;
+  }
+  EXPECT_EQ(read_text(blocker), "x");
+}
+
+TEST_F(Cli, OutputDirectoryIsCheckedBeforeTheRobotIsBuiltOrRun) {
+  // A bad --out is reported first, before the input problems found while building the assets
+  // (pipe_9in: no arm module spans the pipe) or while placing the robot (the hull in the wall):
+  // so it cannot have waited for a whole simulation either.
+  const fs::path blocker = dir_ / "a_regular_file", out = blocker / "sub";
+  write_text(blocker, "x");
+  for (const fs::path& scenario : {fs::path(fixture("pipe_9in.yaml")), hull_in_the_wall_scenario()}) {
+    const CliResult r = run({"run", scenario.string(), "--out", out.string(), "--quiet"});
+    EXPECT_EQ(r.exit_code, 2) << r;
+    EXPECT_EQ(r.err.rfind("inpipe: error: " + out.string() + ": --out: cannot create the output directory", 0), 0u)
+        << r;
+  }
+}
+
+TEST_F(Cli, OutputDirectoryThatIsNotWritable) {
+  // A directory that exists but takes no files: before the fix this was found only when the first
+  // file was written after the run, and the error named that file.
+  fs::path out;
+  if (::geteuid() != 0) {
+    out = dir_ / "read_only";
+    fs::create_directories(out);
+    ASSERT_EQ(::chmod(out.c_str(), 0555), 0);
+  } else if (fs::is_directory("/proc")) {
+    out = "/proc";  // root may write anywhere permissions allow; procfs takes no new files
+  } else {
+    GTEST_SKIP() << "running as root without /proc: no unwritable directory to test with";
+  }
+  const CliResult r = run({"run", fixture("short.yaml"), "--out", out.string(), "--quiet"});
+  if (::geteuid() != 0) ::chmod(out.c_str(), 0755);  // so TearDown can remove it
   EXPECT_EQ(r.exit_code, 2) << r;
-  EXPECT_EQ(r.err.rfind("inpipe: error: " + (blocker / "sub").string() + ": --out: ", 0), 0u) << r;
-  EXPECT_NE(r.err.find("cannot create the output directory"), std::string::npos) << r;
+  EXPECT_EQ(r.out, "") << r;
+  EXPECT_EQ(r.err.rfind("inpipe: error: " + out.string() + ": --out: the output directory is not writable", 0), 0u)
+      << r;
+}
+
+TEST_F(Cli, RunRefusedAfterTheOutputCheckLeavesNoDirectoryBehind) {
+  // The output directory is created before the assets are built; a run refused later removes the
+  // directories it created (all levels) and leaves the ones that were there alone.
+  const fs::path fresh = dir_ / "fresh", nested = fresh / "a" / "b";
+  const fs::path existing = dir_ / "existing", populated = dir_ / "populated";
+  fs::create_directories(existing);
+  fs::create_directories(populated);
+  write_text(populated / "keep.txt", "mine");
+  const fs::path hull = hull_in_the_wall_scenario();
+  for (const fs::path& out : {nested, existing, populated}) {
+    for (const fs::path& scenario : {fs::path(fixture("pipe_9in.yaml")), hull}) {
+      const CliResult r = run({"run", scenario.string(), "--out", out.string(), "--quiet"});
+      EXPECT_EQ(r.exit_code, 2) << r;
+    }
+  }
+  EXPECT_FALSE(fs::exists(fresh)) << "a refused run left " << fresh;
+  EXPECT_TRUE(fs::is_directory(existing));
+  EXPECT_TRUE(fs::is_empty(existing));
+  EXPECT_EQ(list_dir(populated), std::vector<std::string>{"keep.txt"});
+  EXPECT_EQ(read_text(populated / "keep.txt"), "mine");
 }
 
 // ---- Bad command lines -----------------------------------------------------------------------------
@@ -371,6 +479,16 @@ TEST_F(Cli, SeedBeyond64Bits) {
 TEST_F(Cli, OptionWithoutItsValue) {
   expect_bad_command_line({"run", fixture("short.yaml"), "--seed"}, "--seed", "needs a value");
   expect_bad_command_line({"run", "--out"}, "--out", "needs a value");
+}
+
+TEST_F(Cli, OptionValueThatIsAnOption) {
+  // `--out --quiet` forgot the directory; it must not become a directory named --quiet.
+  expect_bad_command_line({"run", fixture("short.yaml"), "--out", "--quiet"}, "--out", "needs a value");
+  EXPECT_FALSE(fs::exists(dir_ / "--quiet"));
+  expect_bad_command_line({"run", "--out", "--seed", "7"}, "--out", "needs a value");
+  expect_bad_command_line({"run", fixture("short.yaml"), "--seed", "--quiet"}, "--seed", "needs a value");
+  expect_bad_command_line({"run", "--seed", "--out", "x"}, "--seed", "needs a value");
+  EXPECT_FALSE(fs::exists(dir_ / "x"));
 }
 
 TEST_F(Cli, TwoScenarioFiles) {

@@ -100,11 +100,15 @@ TEST_P(TractionLimited, WheelSlipsAtTheAssumedFriction) {
   const double r_w = config::default_scenario().robot.wheel_radius_m;
   double slip_at_s = -1.0, tilt_at_s = -1.0;
   for (const auto& s : r.trajectory) {
+    if (s.phase != "drive") continue;  // the settle phase's first ticks spin the free wheels
     for (int i = 0; i < 3; ++i)
       if (slip_at_s < 0.0 && s.wheel_rate_rad_s[i] * r_w - s.speed_mps > 0.1) slip_at_s = s.t_s;
     if (tilt_at_s < 0.0 && std::max(std::abs(s.pitch_rad), std::abs(s.yaw_rad)) > deg2rad(2.0)) tilt_at_s = s.t_s;
   }
-  std::printf("[figures]   first wheel slip at %.2f s, attitude beyond 2 deg at %.2f s\n", slip_at_s, tilt_at_s);
+  std::printf("[figures]   first wheel slip at %.2f s, attitude beyond 2 deg at %.2f s, speed reference then %.3f m/s\n",
+              slip_at_s, tilt_at_s,
+              std::min(c.speed_mps, config::default_scenario().goal.acceleration_mps2 *
+                                        (slip_at_s - config::default_scenario().start.settle_s)));
   EXPECT_GT(slip_at_s, 0.0);
   EXPECT_GT(tilt_at_s, 0.0);
   EXPECT_LE(slip_at_s, tilt_at_s);
