@@ -1,7 +1,6 @@
 #include "physics/world.hpp"
 
 #include <cmath>
-#include <cstdlib>
 #include <stdexcept>
 
 #include <btBulletDynamicsCommon.h>
@@ -44,7 +43,7 @@ bool adjust_internal_edge_contacts(btManifoldPoint& cp, const btCollisionObjectW
 // manifold points on neighbouring triangles 0.2-1.6 mm away that carry no impulse but cost solver
 // rows. Only points closer than this reach the solver: measured 1-2 points per wheel instead of 4,
 // about 40% fewer instructions per tick, and the same trajectory to within the solver's tolerance
-// (see benches/README.md).
+// (docs/performance.md).
 constexpr double kContactProcessingThreshold_m = 2.0e-4;
 
 }  // namespace
