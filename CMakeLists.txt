@@ -24,7 +24,7 @@ find_package(GTest REQUIRED)
 
 # INPIPE_MODULES lets a developer configure a subset while other modules are being written,
 # e.g. -DINPIPE_MODULES="core;control". The default is everything.
-set(INPIPE_ALL_MODULES core network robot control config physics sim report cli)
+set(INPIPE_ALL_MODULES core network robot control config physics sim report analysis cli)
 set(INPIPE_MODULES "${INPIPE_ALL_MODULES}" CACHE STRING "modules to build")
 foreach(m IN LISTS INPIPE_MODULES)
   add_subdirectory(src/${m})

@@ -3,7 +3,7 @@
 # Only Debian packages are fetched. Uses sudo when not run as root.
 set -euo pipefail
 packages=(cmake g++ make pkg-config libbullet-dev libeigen3-dev libyaml-cpp-dev
-          nlohmann-json3-dev libgtest-dev)
+          nlohmann-json3-dev libgtest-dev gnuplot-nox)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

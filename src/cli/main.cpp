@@ -1,18 +1,26 @@
 // inpipe: the testbed's one executable.
 //   inpipe run [SCENARIO.yaml] [--seed N] [--out DIR] [--quiet]
-// Exit codes: 0 the simulation ran (whatever its outcome), 2 bad input, 1 internal error.
+//   inpipe statics [--stiffness K_N_per_mm] [--json] [--plot DIR]
+//   inpipe torques [--json] [--plot DIR] [--quick]
+// Exit codes: 0 done (for run: the simulation ran, whatever its outcome), 2 bad input, 1 internal error.
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <vector>
 
+#include "analysis/fig6.hpp"
+#include "analysis/plot.hpp"
+#include "analysis/statics.hpp"
 #include "config/load.hpp"
 #include "config/write.hpp"
 #include "core/error.hpp"
@@ -26,7 +34,15 @@ const char* kUsage =
     "usage: inpipe run [SCENARIO.yaml] [--seed N] [--out DIR] [--quiet]\n"
     "  Without SCENARIO, runs the embedded default (14 in straight horizontal pipe, 3 m at\n"
     "  0.2 m/s against the flow). Writes summary.json, trajectory.csv and resolved.yaml to DIR\n"
-    "  (default: out/<scenario name>).\n";
+    "  (default: out/<scenario name>).\n"
+    "usage: inpipe statics [--stiffness K_N_per_mm] [--json] [--plot DIR]\n"
+    "  The paper's arm statics (Sec. III, eq. 1-5, Fig. 4) for the embedded robot file, with the\n"
+    "  spring stiffness overridable, next to the paper's figures. --json: the report as JSON;\n"
+    "  --plot: F_N against theta and Fig. 4 as PNGs in DIR (needs gnuplot).\n"
+    "usage: inpipe torques [--json] [--plot DIR] [--quick]\n"
+    "  Simulates the paper's Fig. 6 (Sec. IV-C) in the default pipe against the fitted flow: wheel\n"
+    "  torques stopped and driving on 0-90 deg slopes, next to the rigid-body model and the paper,\n"
+    "  and whether friction can carry the traction. --quick: a 2 x 2 grid instead of 4 x 4.\n";
 
 std::uint64_t parse_seed(const std::string& text) {
   if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 20)
@@ -44,9 +60,10 @@ std::uint64_t parse_seed(const std::string& text) {
 // building or placing the robot, or an internal error) leaves no trace: the directories created
 // here are removed again unless keep() was called. Directories that existed before are never
 // touched, and only empty ones are removed.
+// `flag` is the option that named the directory, for the messages.
 class OutputDir {
  public:
-  explicit OutputDir(const std::string& dir) {
+  explicit OutputDir(const std::string& dir, const char* flag = "--out") : flag_(flag) {
     namespace fs = std::filesystem;
     std::error_code ec;
     // The missing directories, deepest first: the ones create_directories will make.
@@ -55,7 +72,7 @@ class OutputDir {
       if (p.parent_path() == p) break;
     }
     if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-      throw inpipe::InputError(dir, "--out", "cannot create the output directory: it exists and is not a directory");
+      throw inpipe::InputError(dir, flag_, "cannot create the output directory: it exists and is not a directory");
     fs::create_directories(dir, ec);
     if (ec) fail(dir, "cannot create the output directory: " + ec.message());
     // Writable: a probe file created exclusively (so it can be no file of the user's) and removed.
@@ -79,9 +96,10 @@ class OutputDir {
   }
   [[noreturn]] void fail(const std::string& dir, const std::string& what) {
     remove_created();
-    throw inpipe::InputError(dir, "--out", what);
+    throw inpipe::InputError(dir, flag_, what);
   }
 
+  const char* flag_;
   std::vector<std::filesystem::path> created_;
   bool keep_ = false;
 };
@@ -128,6 +146,84 @@ int cmd_run(const std::vector<std::string>& args) {
   return 0;
 }
 
+// The value of the option at args[i] (advancing i); a missing value or another option is an error.
+const std::string& option_value(const std::vector<std::string>& args, std::size_t& i) {
+  const std::string& flag = args[i];
+  if (i + 1 >= args.size()) throw inpipe::InputError("<command line>", flag, "needs a value");
+  if (args[i + 1].rfind("--", 0) == 0)
+    throw inpipe::InputError("<command line>", flag, "needs a value, got the option '" + args[i + 1] + "'");
+  return args[++i];
+}
+
+[[noreturn]] void bad_argument(const std::string& a) {
+  if (!a.empty() && a[0] == '-') throw inpipe::InputError("<command line>", a, std::string("unknown option\n") + kUsage);
+  throw inpipe::InputError("<command line>", a, std::string("unexpected argument\n") + kUsage);
+}
+
+std::string plot_dir_value(const std::vector<std::string>& args, std::size_t& i) {
+  const std::string& dir = option_value(args, i);
+  if (dir.empty()) throw inpipe::InputError("<command line>", "--plot", "needs a directory, got an empty string");
+  return dir;
+}
+
+double parse_stiffness(const std::string& text) {
+  const auto bad = [&] {
+    return inpipe::InputError("<command line>", "--stiffness",
+                              "expected a positive number (the spring stiffness in N/mm), got '" + text + "'");
+  };
+  char* end = nullptr;
+  errno = 0;
+  const double k = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno != 0 || !std::isfinite(k) || !(k > 0.0)) throw bad();
+  return k;
+}
+
+int cmd_statics(const std::vector<std::string>& args) {
+  std::optional<double> stiffness;
+  bool json = false;
+  std::string plot_dir;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--stiffness") stiffness = parse_stiffness(option_value(args, i));
+    else if (args[i] == "--json") json = true;
+    else if (args[i] == "--plot") plot_dir = plot_dir_value(args, i);
+    else bad_argument(args[i]);
+  }
+  if (!plot_dir.empty()) inpipe::analysis::require_gnuplot();
+  std::optional<OutputDir> out;
+  if (!plot_dir.empty()) out.emplace(plot_dir, "--plot");
+  const auto report = inpipe::analysis::compute_statics(inpipe::config::default_scenario().robot, stiffness);
+  if (out) {
+    inpipe::analysis::write_statics_plots(report, plot_dir);
+    out->keep();
+  }
+  std::cout << (json ? inpipe::analysis::statics_json(report) : inpipe::analysis::statics_table(report));
+  if (out && !json) std::cout << "\n  plots     " << plot_dir << "/statics_normal_force.png, statics_fig4.png\n";
+  return 0;
+}
+
+int cmd_torques(const std::vector<std::string>& args) {
+  inpipe::analysis::TorqueOptions options;
+  bool json = false;
+  std::string plot_dir;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--json") json = true;
+    else if (args[i] == "--quick") options.grid_points = 2;
+    else if (args[i] == "--plot") plot_dir = plot_dir_value(args, i);
+    else bad_argument(args[i]);
+  }
+  if (!plot_dir.empty()) inpipe::analysis::require_gnuplot();  // before the simulations run
+  std::optional<OutputDir> out;
+  if (!plot_dir.empty()) out.emplace(plot_dir, "--plot");
+  const auto report = inpipe::analysis::compute_torques(inpipe::config::default_scenario(), options);
+  if (out) {
+    inpipe::analysis::write_torques_plots(report, plot_dir);
+    out->keep();
+  }
+  std::cout << (json ? inpipe::analysis::torques_json(report) : inpipe::analysis::torques_table(report));
+  if (out && !json) std::cout << "\n  plot      " << plot_dir << "/torques_fig6.png\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -144,6 +240,8 @@ int main(int argc, char** argv) {
     const std::string cmd = args[0];
     args.erase(args.begin());
     if (cmd == "run") return cmd_run(args);
+    if (cmd == "statics") return cmd_statics(args);
+    if (cmd == "torques") return cmd_torques(args);
     throw inpipe::InputError("<command line>", cmd, std::string("unknown command\n") + kUsage);
   } catch (const inpipe::InputError& e) {
     std::cerr << "inpipe: error: " << e.what() << "\n";

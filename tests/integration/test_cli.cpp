@@ -92,15 +92,16 @@ class Cli : public ::testing::Test {
     if (!HasFailure()) fs::remove_all(dir_);  // kept on failure, for a look at the files
   }
 
-  // Runs `inpipe ARGS...` in `cwd` (default: this test's directory), stdout and stderr to files.
-  CliResult run(const std::vector<std::string>& args, const fs::path& cwd = {}) {
+  // Runs `inpipe ARGS...` in `cwd` (default: this test's directory), stdout and stderr to files;
+  // `env` (e.g. "PATH=/x ") prefixes the command.
+  CliResult run(const std::vector<std::string>& args, const fs::path& cwd = {}, const std::string& env = {}) {
     const int n = ++calls_;
     const fs::path out = dir_ / ("call" + std::to_string(n) + ".stdout");
     const fs::path err = dir_ / ("call" + std::to_string(n) + ".stderr");
     CliResult r;
     r.command = sh_quote(kBinary);
     for (const auto& a : args) r.command += " " + sh_quote(a);
-    const std::string shell = "cd " + sh_quote((cwd.empty() ? dir_ : cwd).string()) + " && " + r.command +
+    const std::string shell = "cd " + sh_quote((cwd.empty() ? dir_ : cwd).string()) + " && " + env + r.command +
                               " >" + sh_quote(out.string()) + " 2>" + sh_quote(err.string()) + " </dev/null";
     const int status = std::system(shell.c_str());
     if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
@@ -497,5 +498,74 @@ TEST_F(Cli, TwoScenarioFiles) {
 }
 
 TEST_F(Cli, UnknownCommand) { expect_bad_command_line({"fly"}, "fly", "unknown command"); }
+
+// ---- statics and torques ----------------------------------------------------------------------------
+
+TEST_F(Cli, StaticsPrintsTheTableWithThePapersFigures) {
+  const CliResult r = run({"statics"});
+  EXPECT_EQ(r.exit_code, 0) << r;
+  EXPECT_EQ(r.err, "") << r;
+  for (const char* says : {"theta with F_N > W_total", "20 - 66 deg", "~2200 N mm", "2316.6 N mm",
+                           "alternative reading", "Fig. 4", "The testbed uses eq. (1)-(4) as printed"})
+    EXPECT_NE(r.out.find(says), std::string::npos) << says << "\n" << r;
+}
+
+TEST_F(Cli, StaticsJsonWithStiffness) {
+  const CliResult r = run({"statics", "--json", "--stiffness", "4.5"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const nlohmann::json j = nlohmann::json::parse(r.out, nullptr, false);
+  ASSERT_TRUE(j.is_object()) << r;
+  for (const char* key : {"curve", "theta_range_deg", "max_spring_moment_Nmm", "rescue_motor_capacity_Nmm",
+                          "stiffness_sweep", "paper"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j.value("stiffness_N_per_mm", 0.0), 4.5);
+}
+
+TEST_F(Cli, StaticsPlotWritesThePngs) {
+  const CliResult r = run({"statics", "--plot", "plots"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  for (const char* png : {"statics_normal_force.png", "statics_fig4.png"}) {
+    std::error_code ec;
+    EXPECT_GT(fs::file_size(dir_ / "plots" / png, ec), 1000u) << png << ": " << ec.message();
+  }
+}
+
+TEST_F(Cli, PlotWithoutGnuplotNamesThePackage) {
+  for (const char* cmd : {"statics", "torques"}) {
+    const CliResult r = run({cmd, "--plot", "plots"}, {}, "PATH=/nonexistent ");
+    EXPECT_EQ(r.exit_code, 2) << r;
+    EXPECT_EQ(r.out, "") << r;
+    EXPECT_EQ(r.err.rfind("inpipe: error: <command line>: --plot: ", 0), 0u) << r;
+    EXPECT_NE(r.err.find("gnuplot-nox"), std::string::npos) << r;
+    EXPECT_FALSE(fs::exists(dir_ / "plots")) << cmd;
+  }
+}
+
+TEST_F(Cli, StaticsBadStiffness) {
+  for (const char* bad : {"abc", "0", "-3", "nan", "inf", "3x", ""})
+    expect_bad_command_line({"statics", "--stiffness", bad}, "--stiffness", "expected a positive number");
+  expect_bad_command_line({"statics", "--stiffness"}, "--stiffness", "needs a value");
+  expect_bad_command_line({"statics", "--stiffness", "--json"}, "--stiffness", "needs a value");
+}
+
+TEST_F(Cli, StaticsAndTorquesRefuseUnknownOptionsAndArguments) {
+  expect_bad_command_line({"statics", "--bogus"}, "--bogus", "unknown option");
+  expect_bad_command_line({"statics", "extra"}, "extra", "unexpected argument");
+  expect_bad_command_line({"torques", "--bogus"}, "--bogus", "unknown option");
+  expect_bad_command_line({"torques", "--plot"}, "--plot", "needs a value");
+}
+
+TEST_F(Cli, TorquesQuickJson) {
+  const CliResult r = run({"torques", "--quick", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const nlohmann::json j = nlohmann::json::parse(r.out, nullptr, false);
+  ASSERT_TRUE(j.is_object()) << r;
+  ASSERT_EQ(j["cases"].size(), 4u);
+  ASSERT_EQ(j["grid"].size(), 4u);
+  for (const auto& c : j["cases"])
+    for (const char* key : {"speed_mps", "slope_deg", "drag_N", "sim_torque_Nm", "model_torque_Nm", "paper_torque_Nm",
+                            "friction_needed", "friction_assumed", "outcome"})
+      EXPECT_TRUE(c.contains(key)) << key;
+}
 
 }  // namespace
