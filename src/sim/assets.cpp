@@ -49,7 +49,7 @@ robot::ArmModule choose_module(const config::Scenario& s, double pipe_radius_m) 
       if (!st.feasible)
         throw InputError(s.source_file, key,
                          "arm module '" + m.name + "' cannot span this pipe (inner diameter " +
-                             std::to_string(2.0 * pipe_radius_m) + " m): " + st.reason);
+                             std::to_string(s.pipe.inner_diameter_m) + " m): " + st.reason);
       return m;
     }
     std::string names;
@@ -76,7 +76,7 @@ robot::ArmModule choose_module(const config::Scenario& s, double pipe_radius_m) 
   if (!best)
     throw InputError(s.source_file, "pipe.inner_diameter_m",
                      "no arm module of robot '" + r.name + "' spans a pipe of inner diameter " +
-                         std::to_string(2.0 * pipe_radius_m) + " m:" + reasons.str());
+                         std::to_string(s.pipe.inner_diameter_m) + " m:" + reasons.str());
   return *best;
 }
 
