@@ -22,10 +22,16 @@ pkg_check_modules(BULLET64 REQUIRED IMPORTED_TARGET bullet-float64)
 enable_testing()
 find_package(GTest REQUIRED)
 
-# INPIPE_MODULES lets a developer configure a subset while other modules are being written,
-# e.g. -DINPIPE_MODULES="core;control". The default is everything.
-set(INPIPE_ALL_MODULES core network robot control config physics sim report analysis cli)
-set(INPIPE_MODULES "${INPIPE_ALL_MODULES}" CACHE STRING "modules to build")
+# INPIPE_ONLY_MODULES lets a developer configure a subset while other modules are being written,
+# e.g. -DINPIPE_ONLY_MODULES="core;control". Empty (the default) builds everything, including
+# modules added after a build directory was first configured.
+set(INPIPE_ALL_MODULES core network robot control config physics sim report analysis view cli)
+set(INPIPE_ONLY_MODULES "" CACHE STRING "build only these modules (empty: all)")
+if(INPIPE_ONLY_MODULES)
+  set(INPIPE_MODULES ${INPIPE_ONLY_MODULES})
+else()
+  set(INPIPE_MODULES ${INPIPE_ALL_MODULES})
+endif()
 foreach(m IN LISTS INPIPE_MODULES)
   add_subdirectory(src/${m})
 endforeach()

@@ -1,5 +1,6 @@
 // inpipe: the testbed's one executable.
-//   inpipe run [SCENARIO.yaml] [--seed N] [--out DIR] [--quiet]
+//   inpipe run [SCENARIO.yaml] [--seed N] [--out DIR] [--quiet] [--view]
+//   inpipe view RUN_DIR [--out FILE.html] [--png FILE.png [--at SECONDS]] [--status]
 //   inpipe statics [--stiffness K_N_per_mm] [--json] [--plot DIR]
 //   inpipe torques [--json] [--plot DIR] [--quick]
 // Exit codes: 0 done (for run: the simulation ran, whatever its outcome), 2 bad input, 1 internal error.
@@ -27,14 +28,20 @@
 #include "report/run_files.hpp"
 #include "sim/assets.hpp"
 #include "sim/run.hpp"
+#include "view/view.hpp"
 
 namespace {
 
 const char* kUsage =
-    "usage: inpipe run [SCENARIO.yaml] [--seed N] [--out DIR] [--quiet]\n"
+    "usage: inpipe run [SCENARIO.yaml] [--seed N] [--out DIR] [--quiet] [--view]\n"
     "  Without SCENARIO, runs the embedded default (14 in straight horizontal pipe, 3 m at\n"
     "  0.2 m/s against the flow). Writes summary.json, trajectory.csv and resolved.yaml to DIR\n"
-    "  (default: out/<scenario name>).\n"
+    "  (default: out/<scenario name>); --view also writes DIR/view.html (see inpipe view).\n"
+    "usage: inpipe view RUN_DIR [--out FILE.html] [--png FILE.png [--at SECONDS]] [--status]\n"
+    "  Writes one self-contained HTML page replaying the run in RUN_DIR (3-D pipe and robot,\n"
+    "  play/pause, speed, timeline, linked plots) to FILE.html (default RUN_DIR/view.html).\n"
+    "  --png: a 1280x800 screenshot of the page at SECONDS (default 0), --status: the page's\n"
+    "  self-check after rendering; both run headless Chromium (Debian package chromium).\n"
     "usage: inpipe statics [--stiffness K_N_per_mm] [--json] [--plot DIR]\n"
     "  The paper's arm statics (Sec. III, eq. 1-5, Fig. 4) for the embedded robot file, with the\n"
     "  spring stiffness overridable, next to the paper's figures. --json: the report as JSON;\n"
@@ -106,7 +113,7 @@ class OutputDir {
 
 int cmd_run(const std::vector<std::string>& args) {
   std::string scenario_path, out_dir;
-  bool have_seed = false, quiet = false;
+  bool have_seed = false, quiet = false, view = false;
   std::uint64_t seed = 0;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -125,6 +132,8 @@ int cmd_run(const std::vector<std::string>& args) {
       if (out_dir.empty()) throw inpipe::InputError("<command line>", "--out", "needs a directory, got an empty string");
     } else if (a == "--quiet") {
       quiet = true;
+    } else if (a == "--view") {
+      view = true;
     } else if (!a.empty() && a[0] == '-') {
       throw inpipe::InputError("<command line>", a, std::string("unknown option\n") + kUsage);
     } else if (scenario_path.empty()) {
@@ -142,7 +151,11 @@ int cmd_run(const std::vector<std::string>& args) {
   const inpipe::sim::RunResult result = inpipe::sim::run(assets);
   inpipe::report::write_run_dir(out_dir, assets, result, inpipe::config::write_resolved_yaml(assets.scenario));
   out.keep();
-  if (!quiet) std::cout << inpipe::report::human_summary(assets, result) << "  output    " << out_dir << "/\n";
+  if (view) inpipe::view::write_html(out_dir, (std::filesystem::path(out_dir) / "view.html").string());
+  if (!quiet) {
+    std::cout << inpipe::report::human_summary(assets, result) << "  output    " << out_dir << "/\n";
+    if (view) std::cout << "  view      " << out_dir << "/view.html\n";
+  }
   return 0;
 }
 
@@ -176,6 +189,65 @@ double parse_stiffness(const std::string& text) {
   const double k = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size() || errno != 0 || !std::isfinite(k) || !(k > 0.0)) throw bad();
   return k;
+}
+
+double parse_at(const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const double t = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno != 0 || !std::isfinite(t) || t < 0.0)
+    throw inpipe::InputError("<command line>", "--at", "expected a time in seconds >= 0, got '" + text + "'");
+  return t;
+}
+
+int cmd_view(const std::vector<std::string>& args) {
+  std::string run_dir, out_file, png_file;
+  std::optional<double> at;
+  bool status = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--out") {
+      out_file = option_value(args, i);
+      if (out_file.empty()) throw inpipe::InputError("<command line>", "--out", "needs a file name, got an empty string");
+    } else if (a == "--png") {
+      png_file = option_value(args, i);
+      if (png_file.empty()) throw inpipe::InputError("<command line>", "--png", "needs a file name, got an empty string");
+    } else if (a == "--at") {
+      at = parse_at(option_value(args, i));
+    } else if (a == "--status") {
+      status = true;
+    } else if (!a.empty() && a[0] == '-') {
+      throw inpipe::InputError("<command line>", a, std::string("unknown option\n") + kUsage);
+    } else if (run_dir.empty()) {
+      run_dir = a;
+    } else {
+      throw inpipe::InputError("<command line>", a, std::string("only one run directory\n") + kUsage);
+    }
+  }
+  if (run_dir.empty()) throw inpipe::InputError("<command line>", "RUN_DIR", std::string("needs a run directory\n") + kUsage);
+  if (at && png_file.empty() && !status)
+    throw inpipe::InputError("<command line>", "--at", "only with --png or --status");
+  if ((!png_file.empty() || status) && inpipe::view::find_chromium().empty())
+    throw inpipe::InputError("<command line>", png_file.empty() ? "--status" : "--png",
+                             "needs Chromium, which is not installed: install the Debian package 'chromium' "
+                             "(scripts/install-deps.sh does)");
+  if (out_file.empty()) out_file = (std::filesystem::path(run_dir) / "view.html").string();
+  inpipe::view::write_html(run_dir, out_file);
+  std::cout << "  view      " << out_file << "\n";
+  if (!png_file.empty()) {
+    inpipe::view::render_png(out_file, png_file, at.value_or(0.0));
+    std::cout << "  png       " << png_file << "\n";
+  }
+  if (status) {
+    const std::string dom = inpipe::view::dump_dom(out_file, at.value_or(0.0));
+    const std::size_t b = dom.find("<div id=\"status\">");
+    const std::size_t e = b == std::string::npos ? b : dom.find("</div>", b);
+    const std::string line = e == std::string::npos ? "status=unknown (the page wrote no status)"
+                                                    : dom.substr(b + 17, e - b - 17);
+    std::cout << "  page      " << line << "\n";
+    if (line.rfind("status=ok ", 0) != 0) return 1;
+  }
+  return 0;
 }
 
 int cmd_statics(const std::vector<std::string>& args) {
@@ -242,6 +314,7 @@ int main(int argc, char** argv) {
     if (cmd == "run") return cmd_run(args);
     if (cmd == "statics") return cmd_statics(args);
     if (cmd == "torques") return cmd_torques(args);
+    if (cmd == "view") return cmd_view(args);
     throw inpipe::InputError("<command line>", cmd, std::string("unknown command\n") + kUsage);
   } catch (const inpipe::InputError& e) {
     std::cerr << "inpipe: error: " << e.what() << "\n";

@@ -9,3 +9,15 @@ target_compile_definitions(test_cli PRIVATE INPIPE_CLI_BINARY="$<TARGET_FILE:inp
   INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" INPIPE_CLI_FIXTURES="${PROJECT_SOURCE_DIR}/tests/data/cli")
 add_dependencies(test_cli inpipe)
 gtest_discover_tests(test_cli PROPERTIES LABELS integration)
+# `inpipe view` as a user runs it: the page, its screenshot in headless Chromium (skipped when
+# Chromium is missing), bad input. libpng decodes the screenshot when the build finds it.
+add_executable(test_view test_view.cpp)
+target_link_libraries(test_view PRIVATE GTest::gtest_main)
+target_compile_definitions(test_view PRIVATE INPIPE_CLI_BINARY="$<TARGET_FILE:inpipe>" INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+find_package(PNG QUIET)
+if(PNG_FOUND)
+  target_link_libraries(test_view PRIVATE PNG::PNG)
+  target_compile_definitions(test_view PRIVATE INPIPE_TEST_HAVE_PNG)
+endif()
+add_dependencies(test_view inpipe)
+gtest_discover_tests(test_view PROPERTIES LABELS integration)

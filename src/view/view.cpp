@@ -1,0 +1,261 @@
+#include "view/view.hpp"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "config/load.hpp"
+#include "core/error.hpp"
+#include "sim/assets.hpp"
+
+namespace inpipe::view {
+
+namespace embedded {
+extern const std::string kThreeJs;
+extern const std::string kPage;
+}  // namespace embedded
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_file(const fs::path& p, const char* what) {
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec))
+    throw InputError(p.string(), "", std::string("no ") + what + " here: a run directory written by `inpipe run --out DIR` holds trajectory.csv, resolved.yaml and summary.json");
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream o;
+  o << f.rdbuf();
+  if (!f && !f.eof()) throw InputError(p.string(), "", "cannot read the file");
+  return o.str();
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',') { out.push_back(cur); cur.clear(); }
+    else if (c != '\r') cur += c;
+  }
+  out.push_back(cur);
+  return out;
+}
+
+// trajectory.csv as columns: every column numeric except `phase`.
+nlohmann::json read_trajectory(const fs::path& path) {
+  const std::string text = read_file(path, "trajectory.csv");
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line) || line.empty()) throw InputError(path.string(), "line 1", "empty file: expected the header of trajectory.csv");
+  const std::vector<std::string> header = split(line);
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < header.size(); ++i) index[header[i]] = i;
+  for (const char* need : {"t_s", "phase", "s_m", "speed_mps", "roll_deg", "pitch_deg", "yaw_deg", "offset_y_mm",
+                           "offset_z_mm", "beta1_deg", "beta2_deg", "beta3_deg"})
+    if (!index.count(need))
+      throw InputError(path.string(), "line 1", std::string("the header has no column '") + need + "' (is this an inpipe trajectory.csv?)");
+  std::vector<nlohmann::json> cols(header.size(), nlohmann::json::array());
+  int lineno = 1;
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty() || line == "\r") continue;
+    const std::vector<std::string> f = split(line);
+    if (f.size() != header.size())
+      throw InputError(path.string(), "line " + std::to_string(lineno),
+                       "expected " + std::to_string(header.size()) + " comma-separated fields, got " + std::to_string(f.size()));
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      if (header[i] == "phase") { cols[i].push_back(f[i]); continue; }
+      char* end = nullptr;
+      errno = 0;
+      const double v = std::strtod(f[i].c_str(), &end);
+      if (f[i].empty() || end != f[i].c_str() + f[i].size() || !std::isfinite(v))
+        throw InputError(path.string(), "line " + std::to_string(lineno),
+                         "column '" + header[i] + "': expected a finite number, got '" + f[i] + "'");
+      cols[i].push_back(v);
+    }
+    ++rows;
+  }
+  if (rows == 0) throw InputError(path.string(), "", "no samples: the file has a header but no rows");
+  nlohmann::json out = nlohmann::json::object();
+  for (std::size_t i = 0; i < header.size(); ++i) out[header[i]] = std::move(cols[i]);
+  return out;
+}
+
+// JSON safe inside <script>: no "</" can close the element.
+std::string script_safe(std::string s) {
+  for (std::size_t p = 0; (p = s.find("</", p)) != std::string::npos; p += 3) s.replace(p, 2, "<\\/");
+  return s;
+}
+
+void replace_once(std::string& s, const std::string& marker, const std::string& with) {
+  const std::size_t p = s.find(marker);
+  if (p == std::string::npos) throw std::logic_error("viewer template lacks " + marker);
+  s.replace(p, marker.size(), with);
+}
+
+std::string file_url(const std::string& path, double t_s) {
+  const std::string abs = fs::absolute(path).lexically_normal().string();
+  std::string url = "file://";
+  static const char* hex = "0123456789ABCDEF";
+  for (unsigned char c : abs) {
+    if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') url += static_cast<char>(c);
+    else { url += '%'; url += hex[c >> 4]; url += hex[c & 15]; }
+  }
+  char q[64];
+  std::snprintf(q, sizeof q, "?t=%.6g", t_s);
+  return url + q;
+}
+
+// Runs chromium with args, stdout to out_file (or /dev/null), a fresh profile, a time limit.
+int run_chromium(std::vector<std::string> args, const std::string& out_file) {
+  const std::string exe = find_chromium();
+  if (exe.empty())
+    throw InputError("<command line>", "--png",
+                     "needs Chromium, which is not installed: install the Debian package 'chromium' "
+                     "(scripts/install-deps.sh does)");
+  std::string profile = (fs::temp_directory_path() / "inpipe-chromium-XXXXXX").string();
+  if (!::mkdtemp(profile.data())) throw std::runtime_error("cannot create a temporary Chromium profile directory");
+  std::vector<std::string> argv = {exe, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                                   "--no-first-run", "--disable-background-networking", "--disable-component-update",
+                                   "--disable-sync", "--enable-unsafe-swiftshader", "--use-angle=swiftshader",
+                                   "--hide-scrollbars", "--user-data-dir=" + profile};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::cout.flush();  // the child must not inherit (and print again) our buffered output
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  if (pid == 0) {
+    std::vector<char*> cargv;
+    for (auto& a : argv) cargv.push_back(a.data());
+    cargv.push_back(nullptr);
+    ::setpgid(0, 0);
+    const char* out = out_file.empty() ? "/dev/null" : out_file.c_str();
+    if (!std::freopen(out, "w", stdout)) ::_exit(126);
+    if (!std::freopen("/dev/null", "w", stderr)) ::_exit(126);
+    ::execv(exe.c_str(), cargv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  for (;;) {
+    const pid_t r = ::waitpid(pid, &status, WNOHANG);
+    if (r == pid) break;
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(-pid, SIGKILL);  // the process group of the Chromium we started
+      ::waitpid(pid, &status, 0);
+      std::error_code ec;
+      fs::remove_all(profile, ec);
+      throw std::runtime_error("Chromium did not finish within 60 s");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::error_code ec;
+  fs::remove_all(profile, ec);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+}  // namespace
+
+std::string build_html(const std::string& run_dir) {
+  std::error_code ec;
+  if (!fs::is_directory(run_dir, ec))
+    throw InputError(run_dir, "", "no such run directory (write one with `inpipe run --out DIR`)");
+  const fs::path dir(run_dir);
+  nlohmann::ordered_json data;
+  const fs::path resolved = dir / "resolved.yaml";
+  read_file(resolved, "resolved.yaml");  // a clear message when it is missing
+  const config::Scenario sc = config::load_scenario_file(resolved.string());
+  const sim::Assets a = sim::build_assets(sc);
+  data["name"] = sc.name;
+  const fs::path summary = dir / "summary.json";
+  if (fs::is_regular_file(summary, ec)) {
+    try {
+      const auto s = nlohmann::json::parse(read_file(summary, "summary.json"));
+      if (s.contains("outcome") && s["outcome"].is_string()) data["outcome"] = s["outcome"];
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(summary.string(), "", std::string("not valid JSON: ") + e.what());
+    }
+  }
+  data["pipe"] = {{"inner_diameter_m", sc.pipe.inner_diameter_m},
+                  {"length_m", sc.pipe.length_m},
+                  {"inclination_deg", sc.pipe.inclination_rad * 180.0 / M_PI}};
+  const auto& g = a.stance_geometry;
+  const auto& w = a.winch.geometry;
+  data["robot"] = {{"body_radius_m", a.multibody.body_radius_m},
+                   {"body_length_m", a.multibody.body_length_m},
+                   {"pivot_radius_m", g.pivot_radius_m},
+                   {"pivot_axial_offset_m", g.pivot_axial_offset_m},
+                   {"arm_length_m", g.arm_length_m},
+                   {"wheel_radius_m", g.wheel_radius_m},
+                   {"winch", {{"anchor_from_pivot_m", w.anchor_from_pivot_m},
+                              {"anchor_dorsal_offset_m", w.anchor_dorsal_offset_m},
+                              {"spool_u_m", w.spool_u_m},
+                              {"spool_w_m", w.spool_w_m}}}};
+  data["columns"] = read_trajectory(dir / "trajectory.csv");
+  std::string page = embedded::kPage;
+  replace_once(page, "@RUN_DATA@", script_safe(data.dump()));
+  replace_once(page, "/*@THREE_JS@*/", script_safe(embedded::kThreeJs));
+  return page;
+}
+
+void write_html(const std::string& run_dir, const std::string& out_file) {
+  const std::string html = build_html(run_dir);
+  std::ofstream f(out_file, std::ios::binary);
+  f << html;
+  f.close();
+  if (!f) throw InputError(out_file, "--out", "cannot write the file");
+}
+
+std::string find_chromium() {
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path ? path : "/usr/bin:/bin");
+  std::string d;
+  while (std::getline(dirs, d, ':')) {
+    for (const char* name : {"chromium", "chromium-browser"}) {
+      const fs::path p = fs::path(d.empty() ? "." : d) / name;
+      if (::access(p.c_str(), X_OK) == 0) return p.string();
+    }
+  }
+  return {};
+}
+
+void render_png(const std::string& html_file, const std::string& png_file, double t_s) {
+  std::error_code ec;
+  fs::remove(png_file, ec);
+  const std::string png_abs = fs::absolute(png_file).string();
+  run_chromium({"--window-size=1280,800", "--screenshot=" + png_abs, file_url(html_file, t_s)}, "");
+  if (!fs::is_regular_file(png_abs, ec) || fs::file_size(png_abs, ec) == 0)
+    throw std::runtime_error("Chromium wrote no screenshot to " + png_abs);
+}
+
+std::string dump_dom(const std::string& html_file, double t_s) {
+  const std::string out = (fs::temp_directory_path() / ("inpipe-dom-" + std::to_string(::getpid()) + ".html")).string();
+  run_chromium({"--window-size=1280,800", "--dump-dom", file_url(html_file, t_s)}, out);
+  std::ifstream f(out, std::ios::binary);
+  std::ostringstream o;
+  o << f.rdbuf();
+  std::error_code ec;
+  fs::remove(out, ec);
+  return o.str();
+}
+
+}  // namespace inpipe::view

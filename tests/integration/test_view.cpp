@@ -1,0 +1,205 @@
+// `inpipe view` as a user runs it: a short run written with `inpipe run --out DIR --view`, then
+// `inpipe view DIR --png shot.png --at 0.5 --status`, which renders the page in headless Chromium.
+// The page reports its own state into <div id="status"> (read back through --dump-dom): no
+// JavaScript error, meshes drawn, and the colours in the 3-D view; the screenshot is decoded
+// (libpng, when the build found it) and must not be a blank canvas.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+
+#ifdef INPIPE_TEST_HAVE_PNG
+#include <png.h>
+#endif
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kBinary = INPIPE_CLI_BINARY;
+const std::string kRepo = INPIPE_SOURCE_DIR;
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
+std::string sh_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+struct Result {
+  int exit_code = -1;
+  std::string out, err, command;
+};
+
+// Runs the binary in dir; env_prefix like "PATH=/x " goes before it.
+Result run_cli(const fs::path& dir, const std::string& args, const std::string& env_prefix = "") {
+  Result r;
+  r.command = "cd " + sh_quote(dir.string()) + " && " + env_prefix + sh_quote(kBinary) + " " + args + " >out.txt 2>err.txt";
+  const int status = std::system(r.command.c_str());
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_text(dir / "out.txt");
+  r.err = read_text(dir / "err.txt");
+  return r;
+}
+
+bool have_chromium() {
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path ? path : "");
+  std::string d;
+  while (std::getline(dirs, d, ':'))
+    for (const char* name : {"chromium", "chromium-browser"})
+      if (!d.empty() && ::access((fs::path(d) / name).c_str(), X_OK) == 0) return true;
+  return false;
+}
+
+class ViewTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / (std::string("inpipe_test_view_") + info->name() + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / "short.yaml") << "name: view_short\n"
+                                       << "robot: {file: " << kRepo << "/robots/smartcrawler.yaml}\n"
+                                       << "goal: {distance_m: 0.2}\n"
+                                       << "start: {settle_s: 0.2}\n";
+  }
+  void TearDown() override {
+    std::error_code ec;
+    if (!HasFailure()) fs::remove_all(dir_, ec);
+  }
+  // A run directory at dir_/run (with view.html).
+  void make_run() {
+    const Result r = run_cli(dir_, "run short.yaml --out run --quiet --view");
+    ASSERT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
+  }
+  fs::path dir_;
+};
+
+TEST_F(ViewTest, RunViewWritesOneSelfContainedPage) {
+  make_run();
+  const std::string html = read_text(dir_ / "run" / "view.html");
+  ASSERT_FALSE(html.empty());
+  EXPECT_NE(html.find("id=\"run-data\""), std::string::npos);
+  EXPECT_NE(html.find("WebGLRenderer"), std::string::npos) << "three.js is not inlined";
+  // Nothing to fetch: no external scripts, styles or images.
+  EXPECT_EQ(html.find("<script src"), std::string::npos);
+  EXPECT_EQ(html.find("<link"), std::string::npos);
+  EXPECT_EQ(html.find("<img"), std::string::npos);
+  // `inpipe view` writes the same page elsewhere with --out.
+  const Result r = run_cli(dir_, "view run --out other.html");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_text(dir_ / "other.html"), html);
+}
+
+TEST_F(ViewTest, ScreenshotShowsTheSceneAndThePageReportsNoError) {
+  if (!have_chromium()) GTEST_SKIP() << "Chromium is not installed (Debian package chromium; scripts/install-deps.sh installs it)";
+  make_run();
+  const Result r = run_cli(dir_, "view run --png shot.png --at 0.5 --status");
+  ASSERT_EQ(r.exit_code, 0) << r.command << "\nstdout: " << r.out << "\nstderr: " << r.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.out, m, std::regex("status=(\\w+) meshes=(\\d+) errors=(\\d+) samples=(\\d+) colours=(-?\\d+)")))
+      << r.out;
+  EXPECT_EQ(m[1].str(), "ok") << r.out;
+  EXPECT_GT(std::stoi(m[2].str()), 0) << r.out;
+  EXPECT_EQ(std::stoi(m[3].str()), 0) << r.out;
+  EXPECT_GT(std::stoi(m[4].str()), 10) << r.out;
+  EXPECT_GT(std::stoi(m[5].str()), 20) << "the 3-D view is (nearly) blank: " << r.out;
+
+  const fs::path shot = dir_ / "shot.png";
+  const std::string png = read_text(shot);
+  ASSERT_GT(png.size(), 24u) << "no screenshot";
+  ASSERT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+#ifdef INPIPE_TEST_HAVE_PNG
+  png_image img{};
+  img.version = PNG_IMAGE_VERSION;
+  ASSERT_TRUE(png_image_begin_read_from_memory(&img, png.data(), png.size())) << img.message;
+  img.format = PNG_FORMAT_RGB;
+  std::string px(PNG_IMAGE_SIZE(img), '\0');
+  ASSERT_TRUE(png_image_finish_read(&img, nullptr, px.data(), 0, nullptr)) << img.message;
+  EXPECT_EQ(img.width, 1280u);
+  EXPECT_EQ(img.height, 800u);
+  // The 3-D view is the top-left 780 x 560: many colours and a spread of brightness.
+  std::set<int> colours;
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  for (unsigned y = 0; y < std::min(560u, img.height); y += 2)
+    for (unsigned x = 0; x < std::min(780u, img.width); x += 2) {
+      const unsigned char* p = reinterpret_cast<const unsigned char*>(px.data()) + 3 * (y * img.width + x);
+      colours.insert((p[0] >> 3) << 10 | (p[1] >> 3) << 5 | (p[2] >> 3));
+      const double v = (p[0] + p[1] + p[2]) / 3.0;
+      sum += v, sum2 += v * v, ++n;
+    }
+  const double mean = sum / n, sd = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+  EXPECT_GT(colours.size(), 50u);
+  EXPECT_GT(sd, 10.0) << "mean brightness " << mean;
+#else
+  EXPECT_GT(png.size(), 30000u) << "the screenshot is suspiciously small for a rendered scene (built without libpng)";
+#endif
+  // Kept next to the test binary for a person to look at.
+  std::error_code ec;
+  fs::copy_file(shot, fs::current_path() / "test_view_shot.png", fs::copy_options::overwrite_existing, ec);
+}
+
+TEST_F(ViewTest, BadInputExitsTwoNamingTheFile) {
+  Result r = run_cli(dir_, "view no_such_dir");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("no_such_dir"), std::string::npos) << r.err;
+
+  make_run();
+  fs::copy(dir_ / "run", dir_ / "broken");
+  std::ofstream(dir_ / "broken" / "trajectory.csv", std::ios::app) << "1,2,3\n";
+  r = run_cli(dir_, "view broken");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("trajectory.csv"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("fields"), std::string::npos) << r.err;
+
+  fs::copy(dir_ / "run", dir_ / "nan");
+  {
+    std::string csv = read_text(dir_ / "nan" / "trajectory.csv");
+    const auto second_line = csv.find('\n') + 1;
+    csv.replace(second_line, csv.find(',', second_line) - second_line, "abc");
+    std::ofstream(dir_ / "nan" / "trajectory.csv", std::ios::binary) << csv;
+  }
+  r = run_cli(dir_, "view nan");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("abc"), std::string::npos) << r.err;
+
+  fs::copy(dir_ / "run", dir_ / "noyaml");
+  fs::remove(dir_ / "noyaml" / "resolved.yaml");
+  r = run_cli(dir_, "view noyaml");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("resolved.yaml"), std::string::npos) << r.err;
+
+  r = run_cli(dir_, "view run --at 1");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  r = run_cli(dir_, "view run --png x.png --at soon");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+}
+
+TEST_F(ViewTest, MissingChromiumExitsTwoNamingThePackage) {
+  make_run();
+  fs::create_directories(dir_ / "emptybin");
+  const Result r = run_cli(dir_, "view run --png shot.png", "PATH=" + sh_quote((dir_ / "emptybin").string()) + " ");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("chromium"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "shot.png"));
+}
+
+}  // namespace
