@@ -120,9 +120,8 @@ PhysicsWorld::PhysicsWorld(const MultibodySpec& r, std::shared_ptr<const Wall> w
                                                        &m.collision_config);
   m.world->setGravity(bt(step.gravity_W));
   m.world->getSolverInfo().m_numIterations = step.solver_iterations;
-  // Two friction directions per contact, solved together as a friction cone. Bullet's default
-  // solves one direction (along the sliding velocity) per contact and step, which leaves a wheel's
-  // lateral friction to chance and under-reports the friction force.
+  // Two friction directions per contact, solved together as a friction cone, stated explicitly.
+  // (Measured: Bullet 3.24's multibody solver gives the same trajectory without the flag.)
   m.world->getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
   gContactAddedCallback = adjust_internal_edge_contacts;
 
