@@ -111,25 +111,34 @@ class OutputDir {
   bool keep_ = false;
 };
 
+// The value of the option at args[i] (advancing i); a missing value or another option is an error.
+const std::string& option_value(const std::vector<std::string>& args, std::size_t& i) {
+  const std::string& flag = args[i];
+  if (i + 1 >= args.size()) throw inpipe::InputError("<command line>", flag, "needs a value");
+  if (args[i + 1].rfind("--", 0) == 0)
+    throw inpipe::InputError("<command line>", flag, "needs a value, got the option '" + args[i + 1] + "'");
+  return args[++i];
+}
+
+// An option's value that names a file or directory: it must not be empty.
+const std::string& path_value(const std::vector<std::string>& args, std::size_t& i, const char* what) {
+  const std::string& flag = args[i];
+  const std::string& v = option_value(args, i);
+  if (v.empty()) throw inpipe::InputError("<command line>", flag, std::string("needs ") + what + ", got an empty string");
+  return v;
+}
+
 int cmd_run(const std::vector<std::string>& args) {
   std::string scenario_path, out_dir;
   bool have_seed = false, quiet = false, view = false;
   std::uint64_t seed = 0;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    const auto value = [&](const char* flag) {
-      if (i + 1 >= args.size()) throw inpipe::InputError("<command line>", flag, "needs a value");
-      // `--out --quiet` is a forgotten value, not a directory named --quiet (write ./--quiet for that).
-      if (args[i + 1].rfind("--", 0) == 0)
-        throw inpipe::InputError("<command line>", flag, "needs a value, got the option '" + args[i + 1] + "'");
-      return args[++i];
-    };
     if (a == "--seed") {
-      seed = parse_seed(value("--seed"));
+      seed = parse_seed(option_value(args, i));
       have_seed = true;
     } else if (a == "--out") {
-      out_dir = value("--out");
-      if (out_dir.empty()) throw inpipe::InputError("<command line>", "--out", "needs a directory, got an empty string");
+      out_dir = path_value(args, i, "a directory");
     } else if (a == "--quiet") {
       quiet = true;
     } else if (a == "--view") {
@@ -159,24 +168,10 @@ int cmd_run(const std::vector<std::string>& args) {
   return 0;
 }
 
-// The value of the option at args[i] (advancing i); a missing value or another option is an error.
-const std::string& option_value(const std::vector<std::string>& args, std::size_t& i) {
-  const std::string& flag = args[i];
-  if (i + 1 >= args.size()) throw inpipe::InputError("<command line>", flag, "needs a value");
-  if (args[i + 1].rfind("--", 0) == 0)
-    throw inpipe::InputError("<command line>", flag, "needs a value, got the option '" + args[i + 1] + "'");
-  return args[++i];
-}
 
 [[noreturn]] void bad_argument(const std::string& a) {
   if (!a.empty() && a[0] == '-') throw inpipe::InputError("<command line>", a, std::string("unknown option\n") + kUsage);
   throw inpipe::InputError("<command line>", a, std::string("unexpected argument\n") + kUsage);
-}
-
-std::string plot_dir_value(const std::vector<std::string>& args, std::size_t& i) {
-  const std::string& dir = option_value(args, i);
-  if (dir.empty()) throw inpipe::InputError("<command line>", "--plot", "needs a directory, got an empty string");
-  return dir;
 }
 
 double parse_stiffness(const std::string& text) {
@@ -207,11 +202,9 @@ int cmd_view(const std::vector<std::string>& args) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--out") {
-      out_file = option_value(args, i);
-      if (out_file.empty()) throw inpipe::InputError("<command line>", "--out", "needs a file name, got an empty string");
+      out_file = path_value(args, i, "a file name");
     } else if (a == "--png") {
-      png_file = option_value(args, i);
-      if (png_file.empty()) throw inpipe::InputError("<command line>", "--png", "needs a file name, got an empty string");
+      png_file = path_value(args, i, "a file name");
     } else if (a == "--at") {
       at = parse_at(option_value(args, i));
     } else if (a == "--status") {
@@ -257,7 +250,7 @@ int cmd_statics(const std::vector<std::string>& args) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--stiffness") stiffness = parse_stiffness(option_value(args, i));
     else if (args[i] == "--json") json = true;
-    else if (args[i] == "--plot") plot_dir = plot_dir_value(args, i);
+    else if (args[i] == "--plot") plot_dir = path_value(args, i, "a directory");
     else bad_argument(args[i]);
   }
   if (!plot_dir.empty()) inpipe::analysis::require_gnuplot();
@@ -280,7 +273,7 @@ int cmd_torques(const std::vector<std::string>& args) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--json") json = true;
     else if (args[i] == "--quick") options.grid_points = 2;
-    else if (args[i] == "--plot") plot_dir = plot_dir_value(args, i);
+    else if (args[i] == "--plot") plot_dir = path_value(args, i, "a directory");
     else bad_argument(args[i]);
   }
   if (!plot_dir.empty()) inpipe::analysis::require_gnuplot();  // before the simulations run
