@@ -66,7 +66,6 @@ int main(int argc, char** argv) {
 
     // Bare Bullet: the same world, the recorded actuation, nothing else.
     std::vector<double> bare_us;
-    bool identical = true;
     physics::RobotState last_bare;
     for (int r = 0; r < repeats; ++r) {
       physics::PhysicsWorld world(assets.multibody, assets.wall, sim::step_spec(assets), sim::initial_state(assets));
@@ -88,7 +87,7 @@ int main(int argc, char** argv) {
       for (int i = 0; i < 3; ++i) eq = eq && x.beta_rad[i] == y.beta_rad[i] && x.wheel_rate_rad_s[i] == y.wheel_rate_rad_s[i];
       return eq;
     };
-    identical = same(last_bare, first.final_state);
+    const bool identical = same(last_bare, first.final_state);
 
     const double dt = assets.dt_s;
     const double full = median(full_us), bare = median(bare_us);
