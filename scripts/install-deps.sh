@@ -3,7 +3,7 @@
 # Only Debian packages are fetched (the build itself fetches three.js with npm, src/view). Uses sudo when not run as root.
 set -euo pipefail
 packages=(cmake g++ make pkg-config libbullet-dev libeigen3-dev libyaml-cpp-dev
-          nlohmann-json3-dev libgtest-dev gnuplot-nox chromium libpng-dev)
+          nlohmann-json3-dev libgtest-dev liboctomap-dev libfcl-dev gnuplot-nox chromium libpng-dev)
 # The viewer's build fetches three.js with npm: Debian's npm only when no npm is on the machine
 # (a Node.js from elsewhere brings its own, which Debian's package would conflict with).
 command -v npm >/dev/null 2>&1 || packages+=(npm)
