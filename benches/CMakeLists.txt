@@ -1,3 +1,5 @@
 # Benchmark executables: they print their figures; nothing here is a test.
 add_executable(bench_tick bench_tick.cpp)
 target_link_libraries(bench_tick PRIVATE inpipe_sim inpipe_config)
+add_executable(bench_mesh bench_mesh.cpp)
+target_link_libraries(bench_mesh PRIVATE inpipe_network)
