@@ -25,7 +25,7 @@ find_package(GTest REQUIRED)
 # INPIPE_ONLY_MODULES lets a developer configure a subset while other modules are being written,
 # e.g. -DINPIPE_ONLY_MODULES="core;control". Empty (the default) builds everything, including
 # modules added after a build directory was first configured.
-set(INPIPE_ALL_MODULES core network robot control config physics sim report analysis view cli)
+set(INPIPE_ALL_MODULES core network obstacles clearance robot control config physics sim report analysis view cli)
 set(INPIPE_ONLY_MODULES "" CACHE STRING "build only these modules (empty: all)")
 if(INPIPE_ONLY_MODULES)
   set(INPIPE_MODULES ${INPIPE_ONLY_MODULES})
