@@ -1,7 +1,10 @@
-# control: stabilizer design and the paper's rigid-body model. Eigen only: no Bullet, YAML or physics.
+# control: stabilizer design, the paper's rigid-body model, odometry and the phase/rescue decision logic. Eigen only: no Bullet, YAML or physics.
 add_library(inpipe_control STATIC
   rigid_body_model.cpp
   linearize.cpp
   riccati.cpp
-  stabilizer.cpp)
+  stabilizer.cpp
+  odometry.cpp
+  phase_machine.cpp
+  rescue_machine.cpp)
 target_link_libraries(inpipe_control PUBLIC inpipe_core)

@@ -2,6 +2,9 @@ add_executable(test_control
   test_rigid_body_model.cpp
   test_linearize.cpp
   test_riccati.cpp
-  test_stabilizer.cpp)
+  test_stabilizer.cpp
+  test_odometry.cpp
+  test_phase_machine.cpp
+  test_rescue_machine.cpp)
 target_link_libraries(test_control PRIVATE inpipe_control GTest::gtest_main)
 gtest_discover_tests(test_control)

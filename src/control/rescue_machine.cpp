@@ -1,0 +1,468 @@
+#include "control/rescue_machine.hpp"
+
+#include <algorithm>
+
+#include "core/error.hpp"
+
+namespace inpipe::control {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Time comparisons allow for rounding of sums of control periods (0.01 is not a binary fraction).
+constexpr double kTimeEps_s = 1e-9;
+constexpr double kWheelAngle_rad[3] = {0.0, 2.0 * M_PI / 3.0, 4.0 * M_PI / 3.0};  // mu_i, eq. (20)
+
+struct Findings {
+  RescueTrigger trigger = RescueTrigger::none;  // the most specific one that holds
+  std::array<bool, 3> arms{};
+};
+
+bool any_of(const std::array<bool, 3>& a) { return a[0] || a[1] || a[2]; }
+
+// Reactive conditions, most specific first: current (names the blocked wheel), arm angle (names the
+// pushed arm), deviation (the arm inferred from the tilt).
+Findings reactive_findings(const RescueParams& p, const RescueState& s, const RescueInput& in) {
+  Findings f;
+  std::array<bool, 3> current{}, pushed{};
+  const bool speed_dropped = in.speed_reference_mps >= p.current_min_speed_reference_mps &&
+                             in.v_est_mps < (1.0 - p.current_speed_drop_fraction) * in.speed_reference_mps;
+  for (int i = 0; i < 3; ++i) {
+    current[i] = speed_dropped && std::abs(in.wheel_current_A[i]) > p.current_threshold_A;
+    pushed[i] = s.beta_baseline_rad[i] - in.arm_angle_rad[i] > p.arm_push_limit_rad;
+  }
+  const double dp = in.pitch_rad - in.pitch_ref_rad, dy = in.yaw_rad - in.yaw_ref_rad;
+  if (any_of(current)) {
+    f = {RescueTrigger::current, current};
+  } else if (any_of(pushed)) {
+    f = {RescueTrigger::arm_angle, pushed};
+  } else if (std::max(std::abs(dp), std::abs(dy)) > p.deviation_threshold_rad) {
+    const int arm = arm_for_deviation(p, dp, dy);
+    if (arm >= 0) {
+      f.trigger = RescueTrigger::deviation;
+      f.arms[arm] = true;
+    }
+  }
+  return f;
+}
+
+struct Prediction {
+  std::array<bool, 3> candidate{};  // an obstacle worth acting on is reported ahead of the wheel
+  std::array<bool, 3> within{};     // ... and it is within its trigger distance
+  std::array<ArmTarget, 3> target{};
+};
+
+Prediction predict(const RescueParams& p, const RescueState& s, const RescueInput& in) {
+  Prediction pr;
+  if (p.mode != RescueMode::predictive) return pr;
+  for (int i = 0; i < 3; ++i) {
+    const WheelClearance& c = in.clearance[i];
+    if (!c.obstacle_ahead || !(c.height_m >= p.min_obstacle_height_m)) continue;
+    pr.candidate[i] = true;
+    pr.target[i] = arm_angle_for_clearance(p.arm, wheel_reach_m(p.arm, s.beta_baseline_rad[i]), c.height_m,
+                                           p.clearance_margin_m);
+    const double d_trig = predictive_trigger_distance_m(p, in.v_est_mps, in.arm_angle_rad[i], pr.target[i].beta_rad);
+    pr.within[i] = c.distance_m <= d_trig;
+  }
+  return pr;
+}
+
+bool is_active(RescueStateKind k) {
+  return k != RescueStateKind::idle && k != RescueStateKind::detect;
+}
+
+void enter(RescueState& s, RescueStateKind k, double t_s) {
+  s.kind = k;
+  s.state_since_s = t_s;
+  s.slow_since_s = kNaN;
+  s.settled_since_s = kNaN;
+}
+
+RescueEvent make_event(const RescueState& s, const RescueInput& in) {
+  RescueEvent e;
+  e.t_s = in.t_s;
+  e.s_m = in.s_est_m;
+  e.arms = s.arms;
+  e.trigger = s.trigger;
+  e.attempt = s.failed_attempts + 1;
+  for (int i = 0; i < 3; ++i) {
+    if (s.arms[i]) {
+      e.target_beta_rad[i] = s.beta_target_rad[i];
+      e.shortfall_m[i] = s.shortfall_m[i];
+    }
+  }
+  return e;
+}
+
+// Starts (or restarts, for a retry) the retraction of the affected arms; logs the event.
+void start_retract(RescueState& s, const RescueInput& in, RescueOutput& o) {
+  enter(s, RescueStateKind::retract, in.t_s);
+  for (int i = 0; i < 3; ++i) {
+    if (s.arms[i]) s.retract_started_s[i] = in.t_s;
+    s.tension_relaxed[i] = false;
+  }
+  s.failure_pending = false;
+  o.event = make_event(s, in);
+}
+
+void set_target(RescueState& s, int i, const ArmTarget& a) {
+  s.beta_target_rad[i] = a.beta_rad;
+  s.shortfall_m[i] = a.shortfall_m;
+}
+
+void activate(const RescueParams& p, RescueState& s, const RescueInput& in, RescueTrigger trigger,
+              const std::array<bool, 3>& arms, const Prediction& pr, RescueOutput& o) {
+  ++s.activations;
+  s.failed_attempts = 0;
+  s.trigger = trigger;
+  s.arms = arms;
+  double nearest_m = 0.0;  // reactive: the obstacle is at the wheel now
+  bool first = true;
+  for (int i = 0; i < 3; ++i) {
+    if (!arms[i]) continue;
+    if (trigger == RescueTrigger::predicted) {
+      set_target(s, i, pr.target[i]);
+      const double d = std::max(0.0, in.clearance[i].distance_m);
+      nearest_m = first ? d : std::min(nearest_m, d);
+      first = false;
+    } else {
+      const WheelClearance& c = in.clearance[i];
+      const double h = c.obstacle_ahead && c.height_m > 0.0 ? c.height_m : p.reactive_height_m;
+      set_target(s, i,
+                 arm_angle_for_clearance(p.arm, wheel_reach_m(p.arm, s.beta_baseline_rad[i]), h, p.clearance_margin_m));
+    }
+  }
+  // Pass ends pass_distance beyond where the (first) obstacle's leading edge is.
+  s.s_pass_end_m = in.s_est_m + nearest_m + p.pass_distance_m;
+  s.v_plan_mps = std::max(p.pass_speed_mps, in.v_est_mps);
+  start_retract(s, in, o);
+}
+
+// Predictive: arms whose obstacle comes within its trigger distance during retract/pass join in.
+void grow_arms(const RescueParams& p, RescueState& s, const RescueInput& in, const Prediction& pr) {
+  for (int i = 0; i < 3; ++i) {
+    if (s.arms[i] || !pr.within[i]) continue;
+    s.arms[i] = true;
+    set_target(s, i, pr.target[i]);
+    s.retract_started_s[i] = in.t_s;
+    s.tension_relaxed[i] = false;
+    s.s_pass_end_m = std::max(s.s_pass_end_m, in.s_est_m + std::max(0.0, in.clearance[i].distance_m) + p.pass_distance_m);
+  }
+}
+
+bool over_budget(const RescueParams& p, const RescueState& s, double t_s) {
+  for (int i = 0; i < 3; ++i) {
+    if (s.arms[i] && t_s - s.retract_started_s[i] > p.max_retracted_time_s[i] + kTimeEps_s) return true;
+  }
+  return false;
+}
+
+enum class FailureKind { obstacle, attitude };
+
+void fail(const RescueParams& p, RescueState& s, const RescueInput& in, FailureKind kind, RescueOutput& o) {
+  ++s.failed_attempts;
+  s.failure_pending = false;
+  if (s.failed_attempts > p.max_retries) {
+    enter(s, RescueStateKind::stuck, in.t_s);
+    o.outcome = RescueOutcome::stuck;
+  } else if (kind == FailureKind::obstacle && p.backup_distance_m > 0.0) {
+    enter(s, RescueStateKind::backup, in.t_s);
+    s.s_failure_m = in.s_est_m;
+  } else {
+    start_retract(s, in, o);
+  }
+}
+
+void update_tension(const RescueParams& p, RescueState& s, const RescueInput& in) {
+  for (int i = 0; i < 3; ++i) {
+    if (!s.arms[i]) continue;
+    const double limit = in.string_tension_limit_N[i];
+    if (!s.tension_relaxed[i] && in.string_tension_N[i] >= limit) s.tension_relaxed[i] = true;
+    if (s.tension_relaxed[i] && in.string_tension_N[i] < p.tension_release_fraction * limit)
+      s.tension_relaxed[i] = false;
+  }
+}
+
+}  // namespace
+
+const char* to_string(RescueStateKind k) {
+  switch (k) {
+    case RescueStateKind::idle: return "idle";
+    case RescueStateKind::detect: return "detect";
+    case RescueStateKind::retract: return "retract";
+    case RescueStateKind::pass: return "pass";
+    case RescueStateKind::extend: return "extend";
+    case RescueStateKind::recover: return "recover";
+    case RescueStateKind::backup: return "backup";
+    case RescueStateKind::stuck: return "stuck";
+  }
+  return "?";
+}
+
+const char* to_string(RescueTrigger t) {
+  switch (t) {
+    case RescueTrigger::none: return "none";
+    case RescueTrigger::deviation: return "deviation";
+    case RescueTrigger::current: return "current";
+    case RescueTrigger::arm_angle: return "arm_angle";
+    case RescueTrigger::predicted: return "predicted";
+  }
+  return "?";
+}
+
+double wheel_reach_m(const ArmReachModel& m, double beta_rad) {
+  return m.pivot_radius_m + m.arm_length_m * std::sin(beta_rad) + m.wheel_radius_m;
+}
+
+ArmTarget arm_angle_for_reach(const ArmReachModel& m, double reach_m) {
+  check(m.arm_length_m > 0.0 && m.beta_min_rad < m.beta_max_rad && m.beta_max_rad <= M_PI / 2.0,
+        "arm reach model: need L > 0 and beta_min < beta_max <= pi/2");
+  ArmTarget a;
+  const double r_min = wheel_reach_m(m, m.beta_min_rad), r_max = wheel_reach_m(m, m.beta_max_rad);
+  if (reach_m <= r_min) {
+    a.beta_rad = m.beta_min_rad;
+    a.clamped = reach_m < r_min;
+    a.shortfall_m = r_min - reach_m;
+  } else if (reach_m >= r_max) {
+    a.beta_rad = m.beta_max_rad;
+    a.clamped = reach_m > r_max;
+  } else {
+    a.beta_rad = std::asin((reach_m - m.pivot_radius_m - m.wheel_radius_m) / m.arm_length_m);
+  }
+  return a;
+}
+
+ArmTarget arm_angle_for_clearance(const ArmReachModel& m, double r_wall_m, double height_m, double margin_m) {
+  return arm_angle_for_reach(m, r_wall_m - height_m - margin_m);
+}
+
+int arm_for_deviation(const RescueParams& p, double pitch_rad, double yaw_rad) {
+  const double ny = yaw_rad, nz = -pitch_rad;  // tilt direction in the body's (y, z)
+  if (ny == 0.0 && nz == 0.0) return -1;
+  int best = 0;
+  double best_score = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    const double score = std::cos(kWheelAngle_rad[i]) * ny + std::sin(kWheelAngle_rad[i]) * nz;
+    if (score > best_score) {
+      best_score = score;
+      best = i;
+    }
+  }
+  if (best == 0) {
+    const double off_upper_rad = std::abs(std::atan2(nz, ny));  // angle from arm 1 (mu = 0)
+    if (off_upper_rad > p.upper_arm_sector_rad) best = nz > 0.0 ? 1 : 2;  // mu = 120 deg is on +z
+  }
+  return best;
+}
+
+double predictive_trigger_distance_m(const RescueParams& p, double v_mps, double beta_now_rad, double beta_target_rad) {
+  const double travel_rad = std::max(0.0, beta_now_rad - beta_target_rad);
+  return p.predict_margin_m + std::max(0.0, v_mps) * travel_rad / p.arm_retract_rate_rad_s;
+}
+
+void validate(const RescueParams& p) {
+  check(p.arm.arm_length_m > 0.0 && p.arm.beta_min_rad < p.arm.beta_max_rad && p.arm.beta_max_rad <= M_PI / 2.0,
+        "rescue: arm model needs L > 0 and beta_min < beta_max <= pi/2");
+  check(p.deviation_threshold_rad > 0.0 && p.current_threshold_A > 0.0 && p.arm_push_limit_rad > 0.0,
+        "rescue: thresholds must be > 0");
+  check(p.current_speed_drop_fraction > 0.0 && p.current_speed_drop_fraction < 1.0,
+        "rescue: current_speed_drop_fraction in (0, 1)");
+  check(p.arm_baseline_time_constant_s > 0.0 && p.detect_confirm_s >= 0.0, "rescue: detection times");
+  check(p.min_obstacle_height_m >= 0.0 && p.predict_margin_m >= 0.0 && p.predict_standoff_m >= 0.0 &&
+            p.predict_brake_mps2 > 0.0 &&
+            p.clearance_margin_m >= 0.0 && p.reactive_height_m > 0.0,
+        "rescue: predictive distances");
+  check(p.arm_retract_rate_rad_s > 0.0 && p.retract_tolerance_rad >= 0.0 && p.retract_timeout_s > 0.0 &&
+            p.tension_relax_rad >= 0.0 && p.tension_release_fraction > 0.0 && p.tension_release_fraction <= 1.0,
+        "rescue: retract parameters");
+  for (double b : p.max_retracted_time_s) check(b > 0.0, "rescue: max_retracted_time_s must be > 0");
+  check(p.pass_speed_mps > 0.0 && p.pass_distance_m >= 0.0 && p.pass_stall_speed_fraction >= 0.0 &&
+            p.pass_stall_s > 0.0,
+        "rescue: pass parameters");
+  check(p.extend_tolerance_rad >= 0.0 && p.extend_timeout_s > 0.0 && p.recover_angle_rad > 0.0 &&
+            p.recover_rate_rad_s > 0.0 && p.recover_hold_s >= 0.0 && p.recover_timeout_s > 0.0,
+        "rescue: extend/recover parameters");
+  check(p.max_retries >= 0 && p.backup_distance_m >= 0.0 && p.backup_speed_mps > 0.0 && p.backup_timeout_s > 0.0,
+        "rescue: failure parameters");
+  check(p.upper_arm_sector_rad >= 0.0 && p.upper_arm_sector_rad <= M_PI / 3.0,
+        "rescue: upper_arm_sector_rad in [0, 60] deg");
+}
+
+RescueStep rescue_step(const RescueParams& p, const RescueState& state, const RescueInput& in) {
+  RescueStep out{state, {}};
+  RescueState& s = out.state;
+  RescueOutput& o = out.output;
+  if (!s.initialized) {
+    s.initialized = true;
+    s.t_prev_s = in.t_s;
+    s.beta_baseline_rad = in.arm_angle_rad;
+    s.state_since_s = in.t_s;
+  }
+  const double dt_s = in.t_s - s.t_prev_s;
+  check(dt_s >= 0.0, "rescue machine: time went backwards");
+  const double t = in.t_s;
+
+  if (p.mode == RescueMode::off) {
+    s.kind = RescueStateKind::idle;
+  } else {
+    const Findings reactive = reactive_findings(p, s, in);
+    const Prediction pr = predict(p, s, in);
+    if (s.kind == RescueStateKind::retract || s.kind == RescueStateKind::pass) update_tension(p, s, in);
+
+    switch (s.kind) {
+      case RescueStateKind::idle: {
+        if (reactive.trigger != RescueTrigger::none || any_of(pr.candidate)) {
+          enter(s, RescueStateKind::detect, t);
+          s.detect_since_s = reactive.trigger != RescueTrigger::none ? t : kNaN;
+        } else {
+          // The baseline follows slow changes only while nothing is detected.
+          const double a = std::min(1.0, dt_s / p.arm_baseline_time_constant_s);
+          for (int i = 0; i < 3; ++i) s.beta_baseline_rad[i] += a * (in.arm_angle_rad[i] - s.beta_baseline_rad[i]);
+        }
+        break;
+      }
+      case RescueStateKind::detect: {
+        const bool reactive_now = reactive.trigger != RescueTrigger::none;
+        if (!reactive_now) {
+          s.detect_since_s = kNaN;
+        } else if (std::isnan(s.detect_since_s)) {
+          s.detect_since_s = t;
+        }
+        if (any_of(pr.within)) {
+          activate(p, s, in, RescueTrigger::predicted, pr.within, pr, o);
+        } else if (reactive_now && t - s.detect_since_s >= p.detect_confirm_s - kTimeEps_s) {
+          activate(p, s, in, reactive.trigger, reactive.arms, pr, o);
+        } else if (!reactive_now && !any_of(pr.candidate)) {
+          enter(s, RescueStateKind::idle, t);
+        }
+        break;
+      }
+      case RescueStateKind::retract: {
+        grow_arms(p, s, in, pr);
+        bool at_target = true;
+        for (int i = 0; i < 3; ++i) {
+          if (s.arms[i] && in.arm_angle_rad[i] > s.beta_target_rad[i] + p.retract_tolerance_rad) at_target = false;
+        }
+        if (over_budget(p, s, t)) {
+          enter(s, RescueStateKind::extend, t);
+          s.failure_pending = true;
+        } else if (at_target) {
+          enter(s, RescueStateKind::pass, t);
+        } else if (t - s.state_since_s >= p.retract_timeout_s - kTimeEps_s) {
+          fail(p, s, in, FailureKind::obstacle, o);
+        }
+        break;
+      }
+      case RescueStateKind::pass: {
+        grow_arms(p, s, in, pr);
+        bool over_obstacle = false;
+        for (int i = 0; i < 3; ++i) {
+          const WheelClearance& c = in.clearance[i];
+          if (s.arms[i] && c.obstacle_ahead && c.distance_m <= 0.0) over_obstacle = true;
+        }
+        if (in.v_est_mps < p.pass_stall_speed_fraction * p.pass_speed_mps) {
+          if (std::isnan(s.slow_since_s)) s.slow_since_s = t;
+        } else {
+          s.slow_since_s = kNaN;
+        }
+        if (over_budget(p, s, t)) {
+          enter(s, RescueStateKind::extend, t);
+          s.failure_pending = true;
+        } else if (in.s_est_m >= s.s_pass_end_m && !over_obstacle) {
+          enter(s, RescueStateKind::extend, t);
+        } else if (!std::isnan(s.slow_since_s) && t - s.slow_since_s >= p.pass_stall_s - kTimeEps_s) {
+          fail(p, s, in, FailureKind::obstacle, o);
+        }
+        break;
+      }
+      case RescueStateKind::extend: {
+        bool back = true;
+        for (int i = 0; i < 3; ++i) {
+          if (s.arms[i] && std::abs(in.arm_angle_rad[i] - s.beta_baseline_rad[i]) > p.extend_tolerance_rad) back = false;
+        }
+        if (back || t - s.state_since_s >= p.extend_timeout_s - kTimeEps_s) {
+          if (s.failure_pending) {
+            fail(p, s, in, FailureKind::obstacle, o);
+          } else {
+            enter(s, RescueStateKind::recover, t);
+          }
+        }
+        break;
+      }
+      case RescueStateKind::recover: {
+        const double dp = in.pitch_rad - in.pitch_ref_rad, dy = in.yaw_rad - in.yaw_ref_rad;
+        const bool settled = std::max(std::abs(dp), std::abs(dy)) <= p.recover_angle_rad &&
+                             std::max(std::abs(in.pitch_rate_rad_s), std::abs(in.yaw_rate_rad_s)) <= p.recover_rate_rad_s;
+        if (!settled) {
+          s.settled_since_s = kNaN;
+        } else if (std::isnan(s.settled_since_s)) {
+          s.settled_since_s = t;
+        }
+        if (settled && t - s.settled_since_s >= p.recover_hold_s - kTimeEps_s) {
+          enter(s, RescueStateKind::idle, t);
+          s.failed_attempts = 0;
+          s.arms = {};
+          s.detect_since_s = kNaN;
+          o.outcome = RescueOutcome::recovered;
+        } else if (t - s.state_since_s >= p.recover_timeout_s - kTimeEps_s) {
+          fail(p, s, in, FailureKind::attitude, o);
+        }
+        break;
+      }
+      case RescueStateKind::backup: {
+        if (in.s_est_m <= s.s_failure_m - p.backup_distance_m || t - s.state_since_s >= p.backup_timeout_s - kTimeEps_s) {
+          start_retract(s, in, o);
+        }
+        break;
+      }
+      case RescueStateKind::stuck:
+        o.outcome = RescueOutcome::stuck;
+        break;
+    }
+
+    // ---- outputs of the state now in force ----
+    switch (s.kind) {
+      case RescueStateKind::retract:
+      case RescueStateKind::pass:
+        for (int i = 0; i < 3; ++i) {
+          if (!s.arms[i]) continue;
+          o.arm_target_rad[i] = s.tension_relaxed[i]
+                                    ? std::min(p.arm.beta_max_rad, in.arm_angle_rad[i] + p.tension_relax_rad)
+                                    : s.beta_target_rad[i];
+        }
+        if (s.kind == RescueStateKind::pass) {
+          o.speed_override_mps = p.pass_speed_mps;
+        } else if (s.trigger == RescueTrigger::predicted) {
+          double nearest = std::numeric_limits<double>::infinity();
+          for (int i = 0; i < 3; ++i) {
+            if (s.arms[i] && in.clearance[i].obstacle_ahead) nearest = std::min(nearest, in.clearance[i].distance_m);
+          }
+          const double room_m = nearest - p.predict_standoff_m;
+          o.speed_override_mps =
+              room_m > 0.0 ? std::min(s.v_plan_mps, std::sqrt(2.0 * p.predict_brake_mps2 * room_m)) : 0.0;
+        } else {
+          o.speed_override_mps = 0.0;
+        }
+        break;
+      case RescueStateKind::extend:
+      case RescueStateKind::recover:
+      case RescueStateKind::stuck:
+        o.speed_override_mps = 0.0;
+        break;
+      case RescueStateKind::backup:
+        o.speed_override_mps = -p.backup_speed_mps;
+        break;
+      case RescueStateKind::idle:
+      case RescueStateKind::detect:
+        break;
+    }
+  }
+
+  o.state = s.kind;
+  o.active = is_active(s.kind);
+  o.activations = s.activations;
+  s.t_prev_s = t;
+  return out;
+}
+
+}  // namespace inpipe::control

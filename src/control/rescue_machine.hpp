@@ -1,0 +1,304 @@
+#pragma once
+// The self-rescue state machine (paper Sec. III and V: three auxiliary gear motors retract the arms
+// through strings; "the feedback for the controller is provided by the current sensors of the main
+// motors"; the mechanism handles large deviations of the stabilizing states that the LQR cannot).
+// It decides WHAT the rescue motors do: which arm to retract, to which angle, for how long, and how
+// fast the robot drives meanwhile. No physics: the winch (robot/winch.hpp) turns a target arm angle
+// into string length, the stabilizer keeps the attitude.
+//
+// Modes: off (never activates), reactive (the paper's: a strike is detected from wheel currents,
+// arm angles or the attitude), predictive (a clearance query reports an obstacle ahead of a wheel;
+// the arm is retracted before the strike; the reactive triggers stay on, because a prediction can
+// miss).
+//
+// States and transitions (one per step):
+//   idle    --(a reactive condition holds, or predictive: an obstacle of height >= min_height
+//              reported ahead of a wheel)------------------------------------------------> detect
+//   detect  --(reactive condition held detect_confirm_s / predicted obstacle within its trigger
+//              distance): ACTIVATION (counted, event logged) ------------------------> retract
+//   detect  --(no condition left)--------------------------------------------------------> idle
+//   retract --(every affected arm within retract_tolerance of its target)--------------> pass
+//   retract --(retract_timeout_s)------------------------------------------------> FAILURE(obstacle)
+//   pass    --(s >= s_pass_end and no affected wheel reports the obstacle under it)----> extend
+//   pass    --(speed below pass_stall_speed_fraction * pass speed for pass_stall_s)-> FAILURE(obstacle)
+//   retract/pass --(an affected arm retracted longer than its max_retracted_time_s)--> extend,
+//              then FAILURE(obstacle) when the extension ends
+//   extend  --(every affected arm back within extend_tolerance of its pre-activation angle, or
+//              extend_timeout_s: the arm is released either way)----------------------> recover
+//   recover --(|pitch|,|yaw| <= recover_angle and |rates| <= recover_rate, held recover_hold_s)-> idle
+//   recover --(recover_timeout_s)--------------------------------------------------> FAILURE(attitude)
+//   FAILURE: failed_attempts += 1; failed_attempts > max_retries -> stuck;
+//            else obstacle failures with backup_distance_m > 0 -> backup, otherwise -> retract
+//            (a retry: logged as an event with its attempt number, not counted as an activation)
+//   backup  --(s <= s at failure - backup_distance_m, or backup_timeout_s)------------> retract
+//   stuck: absorbing (outcome stuck; speed 0, arms released).
+// Active (the phase machine hands over) in retract, pass, extend, recover, backup and stuck.
+//
+// Outputs per state: arm commands (target beta, or none = string released) and speed override:
+//   retract: targets; speed 0 (reactive: the wheel is at the obstacle), or predictive:
+//            min(v_plan, sqrt(2 predict_brake (d - predict_standoff))) with d the nearest affected
+//            wheel's obstacle distance and v_plan = max(pass_speed, v_est at activation): the speed
+//            the trigger distance was computed for, braking to a stop short of the obstacle if the
+//            arm is late
+//   pass:    targets held, pass_speed;  extend: released, 0;  recover: released, 0;
+//   backup:  released, -backup_speed;   stuck: released, 0;  idle/detect: none, no override.
+// Tension limit: while an affected arm's string tension is >= its limit the command is relaxed to
+// (measured beta + tension_relax_rad), i.e. the winch pays out instead of pulling; it pulls again
+// once the tension falls below tension_release_fraction * limit (hysteresis).
+//
+// Which arm (geometry; mu_i = 0, 120, 240 deg about body x from body y, eq. (20)):
+//  - current: the wheel(s) whose current exceeds the threshold: the blocked wheel draws the current.
+//  - arm angle: the arm(s) folded beyond arm_push_limit below their running baseline.
+//  - predicted: the wheel(s) whose clearance query reports the obstacle.
+//  - deviation: the arm toward which the nose tilted. Reason: a wheel held back by an obstacle at
+//    direction u_i = (0, cos mu_i, sin mu_i) loses traction F while the other two keep pushing; the
+//    moment of that missing traction, -F x at r_c u_i, is F r_c (x cross u_i), which turns the nose
+//    x toward u_i. (An inward push on a contact behind the centre of mass turns it the same way.)
+//    For small pitch and yaw the pipe axis seen from the body is R_PB^T x = (1, -yaw, pitch) whatever
+//    the roll (Euler 1-2-3 takes pitch and yaw in the rolled frame), so the nose tilts toward
+//    n = (yaw, -pitch) in the body's (y, z), the plane the wheel directions u_i live in. The arm
+//    with the largest u_i . n is taken, except that the upper arm (arm 1) is taken only when n is
+//    within upper_arm_sector_rad of it: otherwise the nearer lower arm. That biases the choice to the
+//    lower arms, where a floor obstacle (sediment settles on the floor) meets the robot, and away from
+//    the upper arm, whose retraction tips a free robot (below).
+// Height to angle: wheel_reach_m(beta) = r_pivot + L_arm sin(beta) + r_wheel (radial reach of the
+// wheel's outer point from the robot's axis, trailing arm of spring.hpp, wall parallel to the axis).
+// The target solves r(beta) = r_wall - dh - margin, clamped to the joint stops [beta_min, beta_max]
+// (a clamp is reported as a shortfall). r_wall for arm i is its reach at its baseline angle (the
+// wheel is on the wall when idle), so the body's offset from the pipe axis needs no separate model.
+//
+// Measured constraints this logic has to live with (docs/physics-findings.md section 1):
+//  - Retracting the upper arm of a free robot lifts its wheel off the wall and leaves two wheels for
+//    three quantities: the body tips within 0.2 s. Hence max_retracted_time_s is per arm, with the
+//    upper arm's budget below that (0.15 s) and retractions ended as soon as the obstacle is passed
+//    (pass ends at s_pass_end, not on a timer). With the defaults an upper-arm retraction cannot
+//    last long enough to pass anything at pass speed: an obstacle on the crown ends in retries and
+//    `stuck` unless the budget is raised (e.g. once a test shows the stabilizer holds with a partly
+//    retracted upper arm that still touches the wall).
+//  - In the V stance the lower arms already rest on their fold stop (beta_min), so their retraction
+//    gains nothing: the target is clamped and the event records the shortfall. Clearing a floor
+//    obstacle under a lower wheel then needs the body to rise, i.e. the upper arm to yield, which
+//    this machine does not command (it would tip the robot, above).
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace inpipe::control {
+
+enum class RescueMode { off, reactive, predictive };
+enum class RescueStateKind { idle, detect, retract, pass, extend, recover, backup, stuck };
+enum class RescueTrigger { none, deviation, current, arm_angle, predicted };
+enum class RescueOutcome { none, recovered, stuck };
+
+const char* to_string(RescueStateKind s);
+const char* to_string(RescueTrigger t);
+
+// The arm's reach model. Defaults from robots/smartcrawler.yaml (14 in module).
+struct ArmReachModel {
+  double pivot_radius_m = 0.080;  // assumed there: 14 in arm module
+  double arm_length_m = 0.082;    // paper: a = OB, Sec. III-A
+  double wheel_radius_m = 0.052;  // inferred there from Fig. 6
+  // Paper: theta in [20, 66] deg (Sec. III-A) used as the joint stops; beta from theta by
+  // robot::beta_from_theta_rad with t = 13 mm, a = 82 mm: 66 deg -> 27.697 deg, 20 deg -> 78.567 deg.
+  double beta_min_rad = 27.697 * M_PI / 180.0;  // most folded
+  double beta_max_rad = 78.567 * M_PI / 180.0;  // most raised
+};
+
+double wheel_reach_m(const ArmReachModel& m, double beta_rad);
+
+struct ArmTarget {
+  double beta_rad = 0.0;
+  bool clamped = false;      // the wanted reach lies outside the stops
+  double shortfall_m = 0.0;  // reach(beta_min) - wanted reach when clamped at the fold stop, else 0
+};
+// The beta whose reach is reach_m, clamped to [beta_min, beta_max].
+ArmTarget arm_angle_for_reach(const ArmReachModel& m, double reach_m);
+// The beta that clears an obstacle of height_m on a wall at r_wall_m with margin_m: reach =
+// r_wall - height - margin.
+ArmTarget arm_angle_for_clearance(const ArmReachModel& m, double r_wall_m, double height_m, double margin_m);
+
+struct RescueParams {
+  RescueMode mode = RescueMode::reactive;  // the paper's
+  ArmReachModel arm;
+
+  // --- reactive detection ---
+  // Assumed: 5x the stabilizer's 2 deg tolerance (outside its noise band) and well inside the
+  // +-25 deg from which the group's LQR converged (NOTES, related papers). The paper gives none.
+  double deviation_threshold_rad = 10.0 * M_PI / 180.0;
+  // Inferred: the wheel motor's current at the gearhead's max continuous torque 0.6 N m with the
+  // robot file's assumed constants: 0.6 / (100 * 0.7 * 0.0136) + 0.05 = 0.680 A. Fig. 6's largest
+  // normal load, 0.4 N m, draws 0.47 A, so normal driving stays below.
+  double current_threshold_A = 0.680;
+  // Assumed: "while speed drops" = below half the reference; the stabilizer tracks within 2% on
+  // straights (docs/physics-findings.md section 3).
+  double current_speed_drop_fraction = 0.5;
+  // Assumed: below this reference the robot is holding station, where high currents are normal.
+  double current_min_speed_reference_mps = 0.02;
+  // Inferred: a 6 mm weld bead (the largest the common standards allow, NOTES) folds the upper arm at
+  // beta = 46.4 deg by 0.006 / (0.082 cos 46.4 deg) = 6.1 deg and is passed by the suspension; the
+  // trigger sits above that.
+  double arm_push_limit_rad = 8.0 * M_PI / 180.0;
+  // Assumed: the baseline arm angle follows slow changes (a reducer crossed at creep speed takes
+  // seconds) but not a strike (tens of milliseconds).
+  double arm_baseline_time_constant_s = 0.5;
+  // Assumed: three periods of a 100 Hz control loop; one noisy sample never activates.
+  double detect_confirm_s = 0.03;
+
+  // --- predictive detection ---
+  // Inferred: the tallest step a wheel of r_w = 52 mm climbs by friction alone is
+  // r_w (1 - cos(atan mu)) = 7.4 mm with the robot file's mu = 0.6; lower obstacles are left to it.
+  double min_obstacle_height_m = 0.007;
+  // Assumed: about six octree leaves of the clearance query's 5 mm default resolution, covering
+  // odometry and query error; added to the distance covered while the arm moves.
+  double predict_margin_m = 0.03;
+  // Assumed: in predictive retract the robot keeps the speed it had at activation (the trigger
+  // distance was computed for it), braking at predict_brake_mps2 so as to stand still
+  // predict_standoff_m before the obstacle if the arm is late.
+  double predict_standoff_m = 0.01;
+  // Inferred: the phase machine's and the testbed's acceleration, 0.2 m/s^2.
+  double predict_brake_mps2 = 0.2;
+  // Assumed: same as the octree resolution: the wheel clears the obstacle's top by 5 mm.
+  double clearance_margin_m = 0.005;
+  // Assumed: reactive retractions (height unknown) retract by 20 mm, about the stroke the upper arm
+  // has in the default stance (46.4 deg -> 27.7 deg is 21 mm); the clearance query's height is used
+  // instead when it reports one for that wheel.
+  double reactive_height_m = 0.02;
+
+  // --- retract ---
+  // Inferred: rescue motor no-load output 3.5 rad/s on a 5 mm spool winds 17.5 mm/s; the string's
+  // moment arm about the pivot is about 40 mm (anchor 40 mm along the arm), so the arm folds at
+  // about 0.44 rad/s; the spring's load (a few N on the string) barely slows it. Rounded down.
+  double arm_retract_rate_rad_s = 0.4;
+  double retract_tolerance_rad = 1.0 * M_PI / 180.0;  // assumed: the winch's dead-beat settling
+  // Assumed: 1.3x the full fold range (50.9 deg) at 0.4 rad/s (2.2 s).
+  double retract_timeout_s = 3.0;
+  double tension_relax_rad = 1.0 * M_PI / 180.0;  // assumed: pay out one degree's worth of string
+  double tension_release_fraction = 0.8;           // assumed: hysteresis on the tension limit
+  // Per arm (arm 1 = upper), from the start of the retraction to the start of the extension.
+  // Upper: inferred from the measured tip of a free robot 0.2 s after the upper arm is retracted, with
+  // 25% margin. Lower: assumed, a full-range retraction (2.2 s) plus a predictive approach and a pass
+  // at 0.05 m/s over a short obstacle; a long deposit (a sediment bed) exceeds it on purpose and ends
+  // in retries, since nobody has measured how the robot drives with a lower arm held in.
+  std::array<double, 3> max_retracted_time_s{0.15, 10.0, 10.0};
+
+  // --- pass ---
+  double pass_speed_mps = 0.05;  // assumed: the creep speed of the phase machine
+  // Assumed: after the wheel's contact reaches the obstacle's leading edge, about one wheel radius
+  // (52 mm) more before the tyre has rolled over its top; rounded up.
+  double pass_distance_m = 0.06;
+  double pass_stall_speed_fraction = 0.2;  // assumed
+  double pass_stall_s = 1.0;               // assumed
+
+  // --- extend / recover ---
+  double extend_tolerance_rad = 2.0 * M_PI / 180.0;  // assumed
+  // Assumed: paying the string back out over the full fold range (about 36 mm at 17.5 mm/s) takes 2 s.
+  double extend_timeout_s = 3.0;
+  double recover_angle_rad = 2.0 * M_PI / 180.0;  // the brief's +-2 deg (the group's settling band)
+  double recover_rate_rad_s = 5.0 * M_PI / 180.0;  // assumed: a quarter of the stabilizer's 20 deg/s
+  double recover_hold_s = 0.2;                     // assumed: as the phase machine's stopped hold
+  // Inferred: the stabilizer tests' recovery criterion (settled within 5 s).
+  double recover_timeout_s = 5.0;
+
+  // --- failures ---
+  int max_retries = 2;             // assumed: three attempts in all
+  double backup_distance_m = 0.1;  // assumed: one wheel diameter (104 mm), off the obstacle's face
+  double backup_speed_mps = 0.05;  // assumed: the creep speed
+  double backup_timeout_s = 4.0;   // assumed: twice the 2 s the backup needs at that speed
+
+  // Assumed: the upper arm is blamed for a deviation only when the tilt is within 30 deg of it.
+  double upper_arm_sector_rad = 30.0 * M_PI / 180.0;
+};
+
+// Throws std::logic_error (check) on non-positive rates/times/speeds, max_retries < 0, or stops out
+// of order.
+void validate(const RescueParams& p);
+
+struct WheelClearance {
+  bool obstacle_ahead = false;  // false: nothing reported (or no query)
+  double distance_m = std::numeric_limits<double>::infinity();  // wheel contact to the obstacle's
+                                                                // leading edge along the axis; <= 0
+                                                                // once the wheel is over it
+  double height_m = 0.0;  // radially inward from the wall, in this wheel's track
+};
+
+struct RescueInput {
+  double t_s = 0.0;
+  double s_est_m = 0.0;
+  double v_est_mps = 0.0;
+  double speed_reference_mps = 0.0;  // the phase machine's, for "speed drops"
+  double pitch_rad = 0.0, yaw_rad = 0.0;  // Euler 1-2-3 of R_PB (roll does not enter)
+  double pitch_rate_rad_s = 0.0, yaw_rate_rad_s = 0.0;
+  // Commanded attitude (e.g. during a tee rotation): deviations are pitch - pitch_ref, yaw - yaw_ref.
+  double pitch_ref_rad = 0.0, yaw_ref_rad = 0.0;
+  std::array<double, 3> wheel_current_A{};
+  std::array<double, 3> arm_angle_rad{};
+  std::array<double, 3> string_tension_N{};
+  std::array<double, 3> string_tension_limit_N{
+      std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+      std::numeric_limits<double>::infinity()};
+  std::array<WheelClearance, 3> clearance{};
+};
+
+struct RescueEvent {
+  double t_s = 0.0;
+  double s_m = 0.0;
+  std::array<bool, 3> arms{};
+  RescueTrigger trigger = RescueTrigger::none;
+  int attempt = 1;                     // 1 = the activation, 2.. = retries
+  std::array<double, 3> target_beta_rad{};  // for the affected arms
+  std::array<double, 3> shortfall_m{};      // clearance the stops could not give
+};
+
+struct RescueState {
+  RescueStateKind kind = RescueStateKind::idle;
+  bool initialized = false;
+  double t_prev_s = 0.0;
+  std::array<double, 3> beta_baseline_rad{};
+  double state_since_s = 0.0;
+  double detect_since_s = std::numeric_limits<double>::quiet_NaN();
+  RescueTrigger trigger = RescueTrigger::none;
+  std::array<bool, 3> arms{};
+  std::array<double, 3> beta_target_rad{};
+  std::array<double, 3> shortfall_m{};
+  std::array<double, 3> retract_started_s{};  // per affected arm
+  std::array<bool, 3> tension_relaxed{};
+  double s_pass_end_m = 0.0;
+  double s_failure_m = 0.0;
+  double v_plan_mps = 0.0;  // predictive: the speed at activation (at least pass_speed)
+  double slow_since_s = std::numeric_limits<double>::quiet_NaN();
+  double settled_since_s = std::numeric_limits<double>::quiet_NaN();
+  bool failure_pending = false;  // an aborted retraction: fail when the extension ends
+  int failed_attempts = 0;
+  int activations = 0;
+};
+
+struct RescueOutput {
+  bool active = false;
+  RescueStateKind state = RescueStateKind::idle;
+  std::array<std::optional<double>, 3> arm_target_rad{};  // none = string released
+  std::optional<double> speed_override_mps;
+  int activations = 0;
+  std::optional<RescueEvent> event;  // set on each activation and retry
+  RescueOutcome outcome = RescueOutcome::none;  // recovered on the step back to idle; stuck
+};
+
+struct RescueStep {
+  RescueState state;
+  RescueOutput output;
+};
+
+// One control step: (params, state, input) -> (state, output). Pure. Time must not go backwards.
+RescueStep rescue_step(const RescueParams& p, const RescueState& state, const RescueInput& in);
+
+// The arm blamed for an attitude deviation (0-based), see the header note. Returns -1 when there is
+// no tilt.
+int arm_for_deviation(const RescueParams& p, double pitch_rad, double yaw_rad);
+
+// Distance ahead of a wheel at which a predicted obstacle triggers: predict_margin + max(v, 0) *
+// (beta_now - beta_target) / arm_retract_rate, i.e. the arm finishes retracting a margin before the
+// strike at the current speed.
+double predictive_trigger_distance_m(const RescueParams& p, double v_mps, double beta_now_rad, double beta_target_rad);
+
+}  // namespace inpipe::control
