@@ -143,7 +143,7 @@ TorqueCase run_torque_case(const config::Scenario& base, double speed_mps, doubl
   const Eigen::Vector3d trim = control::trim_wheel_torques(assets.model, speed_mps);
   for (int i = 0; i < 3; ++i) c.model_torque_per_wheel_Nm[i] = trim[i];
   c.model_torque_Nm = trim.mean();
-  c.traction_needed_N = c.drag_N + assets.total_mass_kg * sim::kGravity_mps2 * std::sin(sc.pipe.inclination_rad);
+  c.traction_needed_N = c.drag_N + assets.model.mass_kg * sim::kGravity_mps2 * std::sin(sc.pipe.inclination_rad);
   c.friction_assumed = sc.robot.wheel_friction * sc.pipe.wall_friction;
   for (double n : assets.model.normal_force_N) c.model_normal_force_N += n;
   c.friction_needed_model = c.traction_needed_N / c.model_normal_force_N;

@@ -27,6 +27,8 @@
 #include "core/error.hpp"
 #include "report/run_files.hpp"
 #include "sim/assets.hpp"
+#include "obstacles/sediment.hpp"
+#include "obstacles/voxels.hpp"
 #include "sim/run.hpp"
 #include "view/view.hpp"
 
@@ -49,7 +51,10 @@ const char* kUsage =
     "usage: inpipe torques [--json] [--plot DIR] [--quick]\n"
     "  Simulates the paper's Fig. 6 (Sec. IV-C) in the default pipe against the fitted flow: wheel\n"
     "  torques stopped and driving on 0-90 deg slopes, next to the rigid-body model and the paper,\n"
-    "  and whether friction can carry the traction. --quick: a 2 x 2 grid instead of 4 x 4.\n";
+    "  and whether friction can carry the traction. --quick: a 2 x 2 grid instead of 4 x 4.\n"
+    "usage: inpipe sediment build RECIPE.yaml... | inpipe sediment check RECIPE.yaml...\n"
+    "  build: generates each sediment recipe's octree and writes it to the .bt file the recipe\n"
+    "  names (obstacles/*.yaml); check: loads each stored octree and checks it against its recipe.\n";
 
 std::uint64_t parse_seed(const std::string& text) {
   if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 20)
@@ -168,6 +173,34 @@ int cmd_run(const std::vector<std::string>& args) {
   return 0;
 }
 
+
+// inpipe sediment build|check RECIPE.yaml...
+int cmd_sediment(const std::vector<std::string>& args) {
+  if (args.empty() || (args[0] != "build" && args[0] != "check"))
+    throw inpipe::InputError("<command line>", args.empty() ? "sediment" : args[0],
+                             std::string("expected build or check\n") + kUsage);
+  if (args.size() < 2) throw inpipe::InputError("<command line>", args[0], std::string("needs at least one recipe file\n") + kUsage);
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    if (!args[i].empty() && args[i][0] == '-')
+      throw inpipe::InputError("<command line>", args[i], std::string("unknown option\n") + kUsage);
+    const inpipe::config::SedimentPlacement p = inpipe::config::load_sediment_recipe_file(args[i]);
+    inpipe::obstacles::validate(p.recipe, p.recipe_file, "sediment");
+    if (args[0] == "build") {
+      const auto tree = inpipe::obstacles::build_sediment_octree(p.recipe);
+      inpipe::obstacles::write_sediment_octree(*tree, p.octree_file);
+      // Read back through the loader's checks, so a written file is known to load.
+      inpipe::obstacles::load_sediment_octree(p.octree_file, p.recipe, p.recipe_file, "octree");
+      std::cout << "inpipe sediment: wrote " << p.octree_file << " (" << tree->getNumLeafNodes() << " leaves, "
+                << inpipe::obstacles::count_occupied_voxels(*tree) << " voxels at " << p.recipe.resolution_m * 1e3
+                << " mm)\n";
+    } else {
+      const auto tree = inpipe::obstacles::load_sediment_octree(p.octree_file, p.recipe, p.recipe_file, "octree");
+      std::cout << "inpipe sediment: " << p.octree_file << " matches its recipe (" << tree->getNumLeafNodes()
+                << " leaves)\n";
+    }
+  }
+  return 0;
+}
 
 [[noreturn]] void bad_argument(const std::string& a) {
   if (!a.empty() && a[0] == '-') throw inpipe::InputError("<command line>", a, std::string("unknown option\n") + kUsage);
@@ -308,6 +341,7 @@ int main(int argc, char** argv) {
     if (cmd == "statics") return cmd_statics(args);
     if (cmd == "torques") return cmd_torques(args);
     if (cmd == "view") return cmd_view(args);
+    if (cmd == "sediment") return cmd_sediment(args);
     throw inpipe::InputError("<command line>", cmd, std::string("unknown command\n") + kUsage);
   } catch (const inpipe::InputError& e) {
     std::cerr << "inpipe: error: " << e.what() << "\n";

@@ -21,10 +21,12 @@ add_library(inpipe_config STATIC
   load.cpp
   load_detail.cpp
   load_robot.cpp
+  load_network.cpp
   robot_schema.cpp
   units.cpp
   write.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_default.cpp)
 target_include_directories(inpipe_config PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # robot/params.hpp is header-only plain data: no link to inpipe_robot.
-target_link_libraries(inpipe_config PUBLIC inpipe_core PRIVATE yaml-cpp)
+# network_spec.hpp is plain data; obstacles gives the kinds' names.
+target_link_libraries(inpipe_config PUBLIC inpipe_core inpipe_obstacles Eigen3::Eigen PRIVATE yaml-cpp)

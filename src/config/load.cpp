@@ -33,67 +33,11 @@ std::string read_disk(const std::string& path, const std::string& context) {
   return text.str();
 }
 
-// A scenario quantity may be given under one of several keys: base + suffix, the suffix naming
-// the unit (inclination_deg | inclination_rad). It is stored in SI.
-struct UnitKey {
-  std::string suffix;
-  Unit unit;
-};
-using UnitKeys = std::vector<UnitKey>;
-const Unit kDeg{"deg", M_PI, 180, "rad"};
-const Unit kInch{"in", 254, 10000, "m"};
-const UnitKeys kMeters{{"_m", si_unit("m")}};
-const UnitKeys kDiameter{{"_m", si_unit("m")}, {"_in", kInch}};
-const UnitKeys kAngle{{"_deg", kDeg}, {"_rad", si_unit("rad")}};
-const UnitKeys kRate{{"_deg_s", {"deg/s", M_PI, 180, "rad/s"}}, {"_rad_s", si_unit("rad/s")}};
-const UnitKeys kSpeed{{"_mps", si_unit("m/s")}};
-const UnitKeys kSeconds{{"_s", si_unit("s")}};
-const UnitKeys kAcceleration{{"_mps2", si_unit("m/s^2")}};
-const UnitKeys kTorque{{"_Nm", si_unit("N m")}};
-const UnitKeys kPlain{{"", si_unit("")}};
-
-// Reads `base` from whichever of its unit keys is given into `si`, checking `range`. When none is
-// given, `si` keeps its default, unless the quantity is `required`.
-void quantity(const Map& m, const std::string& base, const UnitKeys& units, const Range& range, double& si,
-              bool required = false) {
-  std::vector<std::string> keys;
-  for (const UnitKey& u : units) keys.push_back(base + u.suffix);
-  const std::string given = m.one_of(keys);
-  if (given.empty()) {
-    if (required) m.where().fail("missing " + base + "; give one of " + join(keys));
-    return;
-  }
-  const Unit& unit = units[std::find(keys.begin(), keys.end(), given) - keys.begin()].unit;
-  const YAML::Node& n = *m.find(given);
-  const double v = unit.to_si(to_double(n, m.at(given)));
-  if (!range.contains(v))
-    m.at(given).fail("must be " + range.describe(unit) + ", got " + n.Scalar() +
-                     (unit.name.empty() ? "" : " " + unit.name));
-  si = v;
-}
-
-void integer(const Map& m, const std::string& key, int lo, int hi, int& value) {
-  if (const YAML::Node* n = m.find(key)) value = static_cast<int>(to_integer(*n, m.at(key), lo, hi));
-}
-
-std::string choice(const Map& m, const std::string& key, const std::vector<std::string>& allowed) {
-  const std::string s = to_text(m.need(key), m.at(key));
-  if (std::find(allowed.begin(), allowed.end(), s) == allowed.end())
-    m.at(key).fail("\"" + s + "\" is not allowed; allowed: " + join(allowed));
-  return s;
-}
-
 // An optional top-level section.
 std::optional<Map> section(const Map& root, const std::string& key, std::vector<std::string> allowed) {
   const YAML::Node* n = root.find(key);
   if (!n) return std::nullopt;
   return Map(*n, root.at(key), std::move(allowed));
-}
-
-std::string resolve(const std::string& base_dir, const std::string& path) {
-  std::filesystem::path p(path);
-  if (p.is_relative() && !base_dir.empty()) p = std::filesystem::path(base_dir) / p;
-  return p.lexically_normal().string();
 }
 
 void read_robot(const Map& root, const std::string& base_dir, const ReadFile& read, Scenario& s) {
@@ -118,14 +62,118 @@ void read_robot(const Map& root, const std::string& base_dir, const ReadFile& re
   }
 }
 
-void read_pipe(const Map& m, PipeConfig& p) {
-  quantity(m, "inner_diameter", kDiameter, closed(9, 22, kInch), p.inner_diameter_m, true);
-  quantity(m, "length", kMeters, open_closed(0, 1000, si_unit("m")), p.length_m);
-  quantity(m, "inclination", kAngle, closed(0, 90, kDeg), p.inclination_rad);
+void read_pipe(const Map& m, bool has_network, PipeConfig& p) {
+  if (has_network) {
+    // The network gives the geometry; the pipe section only says how to mesh the wall.
+    for (const char* key : {"inner_diameter_m", "inner_diameter_in", "length_m", "inclination_deg", "inclination_rad"})
+      if (m.find(key)) m.at(key).fail("is given by the network; with a network, pipe: only sets segments_around, "
+                                      "ring_spacing_m, bend_ring_spacing_m, chunk_length_m and wall_friction");
+  } else {
+    quantity(m, "inner_diameter", kDiameter, closed(9, 22, kInch), p.inner_diameter_m, true);
+    quantity(m, "length", kMeters, open_closed(0, 1000, si_unit("m")), p.length_m);
+    quantity(m, "inclination", kAngle, closed(0, 90, kDeg), p.inclination_rad);
+  }
   integer(m, "segments_around", 16, 1024, p.segments_around);
   quantity(m, "ring_spacing", kMeters, open_closed(0, 1.2, si_unit("m")), p.ring_spacing_m);
+  quantity(m, "bend_ring_spacing", kMeters, open_closed(0, 0.3, si_unit("m")), p.bend_ring_spacing_m);
   quantity(m, "chunk_length", kMeters, open_closed(0, 100, si_unit("m")), p.chunk_length_m);
   quantity(m, "wall_friction", kPlain, open_closed(0, 2, si_unit("")), p.wall_friction);
+}
+
+// network: {file: PATH} | {inline: <network document>}
+void read_network(const Map& root, const std::string& base_dir, const ReadFile& read, Scenario& s) {
+  const Map m(*root.find("network"), root.at("network"), {"file", "inline"});
+  const std::string source = m.one_of({"file", "inline"});
+  if (source.empty()) m.where().fail("give one of file (a pipes/*.yaml network, relative to this file) or inline (a network document)");
+  if (source == "inline") {
+    s.network = parse_network(*m.find("inline"), m.at("inline"));
+    s.network_file = "";
+  } else {
+    s.network_file = resolve(base_dir, to_text(*m.find("file"), m.at("file")));
+    const std::string text = read(s.network_file, " (network.file of " + s.source_file +
+                                                      "; a relative path is resolved against its directory)");
+    s.network = parse_network(parse_document(text, s.network_file), Where{s.network_file, ""});
+  }
+}
+
+// route: {TEE_ID: run|branch, ...}
+void read_route(const Map& root, Scenario& s) {
+  const YAML::Node& n = *root.find("route");
+  if (!n.IsMap()) root.at("route").fail("expected a map {TEE_ID: run|branch, ...}");
+  for (const auto& kv : n) {
+    const std::string id = kv.first.Scalar();
+    const Where w = root.at("route").key(id);
+    if (s.route.choices.count(id)) w.fail("given twice");
+    const std::string c = to_text(kv.second, w);
+    if (c != "run" && c != "branch") w.fail("\"" + c + "\" is not allowed; allowed: run, branch");
+    s.route.choices[id] = c == "run" ? network::TeeChoice::run : network::TeeChoice::branch;
+  }
+}
+
+// An obstacles/*.yaml sediment recipe: {sediment: RECIPE, octree: FILE.bt}.
+SedimentPlacement parse_sediment_file(const std::string& text, const std::string& path) {
+  SedimentPlacement p;
+  p.recipe_file = path;
+  const Map doc(parse_document(text, path), Where{path, ""}, {"sediment", "octree"});
+  p.recipe = parse_sediment_recipe(doc.need("sediment"), doc.at("sediment"));
+  const std::string octree = to_text(doc.need("octree", "required: the stored .bt file, next to this recipe"),
+                                     doc.at("octree"));
+  if (octree.empty()) doc.at("octree").fail("must name the stored .bt file");
+  p.octree_file = resolve(std::filesystem::path(path).parent_path().string(), octree);
+  return p;
+}
+
+// sediment: [{file: obstacles/X.yaml, at_s_m: S} | {inline: <recipe>, at_s_m: S}, ...]
+void read_sediment(const Map& root, const std::string& base_dir, const ReadFile& read, Scenario& s) {
+  const YAML::Node& list = *root.find("sediment");
+  if (!list.IsSequence()) root.at("sediment").fail("expected a list of {file: PATH | inline: RECIPE, at_s_m: S}");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Map m(list[i], root.at("sediment").index(i), {"file", "inline", "at_s_m"});
+    SedimentPlacement p;
+    quantity(m, "at_s", kMeters, non_negative(si_unit("m")), p.at_s_m, true);
+    const std::string source = m.one_of({"file", "inline"});
+    if (source.empty()) m.where().fail("give one of file (an obstacles/*.yaml sediment recipe) or inline (a recipe map)");
+    if (source == "inline") {
+      p.recipe = parse_sediment_recipe(*m.find("inline"), m.at("inline"));
+    } else {
+      const std::string file = resolve(base_dir, to_text(*m.find("file"), m.at("file")));
+      const SedimentPlacement from_file =
+          parse_sediment_file(read(file, " (" + m.at("file").path + " of " + s.source_file +
+                                             "; a relative path is resolved against its directory)"),
+                              file);
+      p.recipe_file = from_file.recipe_file;
+      p.octree_file = from_file.octree_file;
+      p.recipe = from_file.recipe;
+    }
+    s.sediment.push_back(p);
+  }
+}
+
+// obstacles: [{kind: ..., at_s_m: S, height_mm: H, ...} | {file: obstacles/X.yaml, at_s_m: S}, ...]
+void read_obstacles(const Map& root, const std::string& base_dir, const ReadFile& read, Scenario& s) {
+  const YAML::Node& list = *root.find("obstacles");
+  if (!list.IsSequence()) root.at("obstacles").fail("expected a list of {kind: step|weld_bead|debris_block|nodules, at_s_m: S, ...}");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    std::vector<std::string> keys = kObstacleKeys;
+    keys.push_back("at_s_m");
+    keys.push_back("file");
+    const Map m(list[i], root.at("obstacles").index(i), keys);
+    ObstaclePlacement p;
+    quantity(m, "at_s", kMeters, non_negative(si_unit("m")), p.at_s_m, true);
+    if (const YAML::Node* f = m.find("file")) {
+      for (const std::string& k : kObstacleKeys)
+        if (m.find(k)) m.at(k).fail("give either file or the obstacle's own keys, not both");
+      const std::string path = resolve(base_dir, to_text(*f, m.at("file")));
+      const std::string text = read(path, " (" + m.at("file").path + " of " + s.source_file + ")");
+      const Map doc(parse_document(text, path), Where{path, ""}, {"obstacle"});
+      p.spec = parse_obstacle(Map(doc.need("obstacle"), doc.at("obstacle"), kObstacleKeys));
+    } else {
+      std::vector<std::string> own = kObstacleKeys;
+      own.push_back("at_s_m");
+      p.spec = parse_obstacle(Map(list[i], root.at("obstacles").index(i), own));
+    }
+    s.obstacles.push_back(p);
+  }
 }
 
 void read_flow(const Map& m, FlowConfig& f) {
@@ -203,7 +251,8 @@ void read_rescue(const Map& m, RescueConfig& r) {
 Scenario parse_scenario(const std::string& text, const std::string& file, const std::string& base_dir,
                         const ReadFile& read) {
   const Map root(parse_document(text, file), Where{file, ""},
-                 {"name", "robot", "pipe", "flow", "goal", "start", "sim", "sensors", "controller", "monitor", "rescue"});
+                 {"name", "robot", "network", "route", "pipe", "sediment", "obstacles", "flow", "goal", "start", "sim",
+                  "sensors", "controller", "monitor", "rescue"});
   Scenario s;
   s.source_file = file;
   if (const YAML::Node* n = root.find("name")) {
@@ -211,10 +260,17 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
     if (s.name.empty()) root.at("name").fail("must be a non-empty name");
   }
   read_robot(root, base_dir, read, s);
+  if (root.find("network")) read_network(root, base_dir, read, s);
+  if (root.find("route")) {
+    if (!s.network) root.at("route").fail("a route chooses the way at a network's tees; this scenario has no network");
+    read_route(root, s);
+  }
   if (const auto m = section(root, "pipe", {"inner_diameter_m", "inner_diameter_in", "length_m", "inclination_deg",
                                             "inclination_rad", "segments_around", "ring_spacing_m",
-                                            "chunk_length_m", "wall_friction"}))
-    read_pipe(*m, s.pipe);
+                                            "bend_ring_spacing_m", "chunk_length_m", "wall_friction"}))
+    read_pipe(*m, s.network.has_value(), s.pipe);
+  if (root.find("sediment")) read_sediment(root, base_dir, read, s);
+  if (root.find("obstacles")) read_obstacles(root, base_dir, read, s);
   if (const auto m = section(root, "flow", {"speed_mps", "direction"})) read_flow(*m, s.flow);
   if (const auto m = section(root, "goal", {"distance_m", "speed_mps", "acceleration_mps2", "timeout_s"})) read_goal(*m, s.goal);
   if (const auto m = section(root, "start", {"axial_position_m", "settle_s", "roll_deg", "roll_rad", "pitch_deg",
@@ -236,8 +292,10 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
     read_monitor(*m, s.monitor);
   if (const auto m = section(root, "rescue", {"mode"})) read_rescue(*m, s.rescue);
 
+  // A straight pipe's length is known here; a network's route length only once it is compiled
+  // (sim::build_assets checks it there).
   const double end_m = s.start.axial_position_m + s.goal.distance_m;
-  if (!(end_m <= s.pipe.length_m - kRobotRoom_m))
+  if (!s.network && !(end_m <= s.pipe.length_m - kRobotRoom_m))
     root.at("goal.distance_m")
         .fail("start.axial_position_m + goal.distance_m (" + exact_number(end_m) +
               " m) must be <= pipe.length_m - 0.3 m (" + exact_number(s.pipe.length_m - kRobotRoom_m) +
@@ -263,6 +321,10 @@ Scenario default_scenario() {
     return std::string(kEmbeddedRobot);
   };
   return parse_scenario(kEmbeddedScenario, kEmbedded, kEmbedded + "/benches/scenarios", read);
+}
+
+SedimentPlacement load_sediment_recipe_file(const std::string& path) {
+  return parse_sediment_file(read_disk(path, ""), path);
 }
 
 robot::RobotParams load_robot_file(const std::string& path) {

@@ -21,4 +21,8 @@ Scenario default_scenario();
 
 robot::RobotParams load_robot_file(const std::string& path);
 
+// An obstacles/*.yaml sediment recipe file: {sediment: RECIPE, octree: FILE.bt}. The result's
+// recipe_file and octree_file are set (octree relative to the recipe's directory); at_s_m is 0.
+SedimentPlacement load_sediment_recipe_file(const std::string& path);
+
 }  // namespace inpipe::config

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <filesystem>
 #include <regex>
 
 #include "core/error.hpp"
@@ -125,6 +127,54 @@ std::uint64_t to_uint64(const YAML::Node& n, const Where& w) {
 std::string to_text(const YAML::Node& n, const Where& w) {
   if (!n.IsScalar()) w.fail("expected a string, got " + describe(n));
   return n.Scalar();
+}
+
+const Unit kDeg{"deg", M_PI, 180, "rad"};
+const Unit kInch{"in", 254, 10000, "m"};
+const UnitKeys kMeters{{"_m", si_unit("m")}};
+const UnitKeys kMillimeters{{"_m", si_unit("m")}, {"_mm", {"mm", 1, 1000, "m"}}};
+const UnitKeys kDiameter{{"_m", si_unit("m")}, {"_in", kInch}};
+const UnitKeys kAngle{{"_deg", kDeg}, {"_rad", si_unit("rad")}};
+const UnitKeys kRate{{"_deg_s", {"deg/s", M_PI, 180, "rad/s"}}, {"_rad_s", si_unit("rad/s")}};
+const UnitKeys kSpeed{{"_mps", si_unit("m/s")}};
+const UnitKeys kSeconds{{"_s", si_unit("s")}};
+const UnitKeys kAcceleration{{"_mps2", si_unit("m/s^2")}};
+const UnitKeys kTorque{{"_Nm", si_unit("N m")}};
+const UnitKeys kPlain{{"", si_unit("")}};
+
+void quantity(const Map& m, const std::string& base, const UnitKeys& units, const Range& range, double& si,
+              bool required) {
+  std::vector<std::string> keys;
+  for (const UnitKey& u : units) keys.push_back(base + u.suffix);
+  const std::string given = m.one_of(keys);
+  if (given.empty()) {
+    if (required) m.where().fail("missing " + base + "; give one of " + join(keys));
+    return;
+  }
+  const Unit& unit = units[std::find(keys.begin(), keys.end(), given) - keys.begin()].unit;
+  const YAML::Node& n = *m.find(given);
+  const double v = unit.to_si(to_double(n, m.at(given)));
+  if (!range.contains(v))
+    m.at(given).fail("must be " + range.describe(unit) + ", got " + n.Scalar() +
+                     (unit.name.empty() ? "" : " " + unit.name));
+  si = v;
+}
+
+void integer(const Map& m, const std::string& key, int lo, int hi, int& value) {
+  if (const YAML::Node* n = m.find(key)) value = static_cast<int>(to_integer(*n, m.at(key), lo, hi));
+}
+
+std::string choice(const Map& m, const std::string& key, const std::vector<std::string>& allowed) {
+  const std::string s = to_text(m.need(key), m.at(key));
+  if (std::find(allowed.begin(), allowed.end(), s) == allowed.end())
+    m.at(key).fail("\"" + s + "\" is not allowed; allowed: " + join(allowed));
+  return s;
+}
+
+std::string resolve(const std::string& base_dir, const std::string& path) {
+  std::filesystem::path p(path);
+  if (p.is_relative() && !base_dir.empty()) p = std::filesystem::path(base_dir) / p;
+  return p.lexically_normal().string();
 }
 
 }  // namespace inpipe::config::detail

@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "config/units.hpp"
+#include "network/network_spec.hpp"
+#include "obstacles/obstacle_spec.hpp"
 #include "robot/params.hpp"
 
 namespace inpipe::config::detail {
@@ -48,6 +51,37 @@ std::string to_text(const YAML::Node& n, const Where& w);  // any scalar, not nu
 
 bool is_number(const YAML::Node& n);  // a plain scalar that to_double accepts
 std::string join(const std::vector<std::string>& v);  // "a, b, c"
+
+// A quantity may be given under one of several keys: base + suffix, the suffix naming the unit
+// (inclination_deg | inclination_rad). It is stored in SI.
+struct UnitKey {
+  std::string suffix;
+  Unit unit;
+};
+using UnitKeys = std::vector<UnitKey>;
+extern const Unit kDeg;
+extern const Unit kInch;
+extern const UnitKeys kMeters, kMillimeters, kDiameter, kAngle, kRate, kSpeed, kSeconds, kAcceleration, kTorque,
+    kPlain;
+
+// Reads `base` from whichever of its unit keys is given into `si`, checking `range`. When none is
+// given, `si` keeps its default, unless the quantity is `required`.
+void quantity(const Map& m, const std::string& base, const UnitKeys& units, const Range& range, double& si,
+              bool required = false);
+void integer(const Map& m, const std::string& key, int lo, int hi, int& value);
+// The value of `key` (required), one of `allowed`.
+std::string choice(const Map& m, const std::string& key, const std::vector<std::string>& allowed);
+// A path relative to base_dir (unless absolute), normalised.
+std::string resolve(const std::string& base_dir, const std::string& path);
+
+// A pipe network document (pipes/*.yaml, or a scenario's network.inline); `where.path` prefixes its
+// key paths. Checks types, units and per-value ranges; network::validate checks the geometry.
+network::NetworkSpec parse_network(const YAML::Node& doc, const Where& where);
+// A sediment recipe map (the `sediment` map of an obstacles/*.yaml file, or an inline recipe).
+obstacles::SedimentRecipe parse_sediment_recipe(const YAML::Node& node, const Where& where);
+// One discrete obstacle map; `extra` names further keys the caller reads itself (e.g. at_s_m).
+obstacles::ObstacleSpec parse_obstacle(const Map& m);
+extern const std::vector<std::string> kObstacleKeys;
 
 // The robot document `doc` (load_robot.cpp); `where.path` prefixes its key paths ("robot.inline").
 robot::RobotParams parse_robot(const YAML::Node& doc, const Where& where);

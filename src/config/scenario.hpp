@@ -5,8 +5,12 @@
 // Units are in the names; angles are stored in radians even when the file says degrees.
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
+#include "network/network_spec.hpp"
+#include "obstacles/obstacle_spec.hpp"
 #include "robot/params.hpp"
 
 namespace inpipe::config {
@@ -14,6 +18,8 @@ namespace inpipe::config {
 enum class FlowDirection { against, with };  // relative to the robot's direction of travel
 enum class RescueMode { off };                // reactive / predictive arrive with the rescue issue
 
+// The `pipe` section: how the wall is meshed and its friction, for any network; and, when the
+// scenario names no network, the one straight pipe it runs in (the first three fields).
 struct PipeConfig {
   double inner_diameter_m = 0.3556;   // 14 in nominal (assumed default: the group's 14-inch PVC tests)
   double length_m = 4.0;
@@ -21,6 +27,8 @@ struct PipeConfig {
   int segments_around = 64;
   double ring_spacing_m = 0.25;       // a straight tube is exact along its axis; longer triangles
                                       // mean fewer collision tests per tick (docs/performance.md)
+  double bend_ring_spacing_m = 0.05;  // bends and reducers, along the centreline (assumed: a 1.5D bend
+                                      // of a 14 in pipe then has a 2.2 deg kink between rings)
   double chunk_length_m = 1.0;        // mesh chunking (cost per tick independent of length)
   double wall_friction = 1.0;         // Bullet coefficient; contact friction = wheel_friction * this
 };
@@ -80,6 +88,20 @@ struct MonitorConfig {
   double max_speed_mps = 5.0;            // beyond -> physics_fault (explosion)
 };
 
+// A sediment deposit placed along the route: its recipe (from an obstacles/*.yaml file with its
+// stored octree, or inline, generated in memory) and where its frame D starts.
+struct SedimentPlacement {
+  std::string recipe_file;            // "" when the recipe was given inline
+  std::string octree_file;            // the stored .bt next to the recipe ("" when inline)
+  obstacles::SedimentRecipe recipe;
+  double at_s_m = 0.0;                // route arc length of D's origin (deposits lie on the floor)
+};
+
+struct ObstaclePlacement {
+  obstacles::ObstacleSpec spec;
+  double at_s_m = 0.0;                // route arc length where the obstacle starts
+};
+
 struct RescueConfig {
   RescueMode mode = RescueMode::off;
 };
@@ -91,6 +113,12 @@ struct Scenario {
   robot::RobotParams robot;
   std::string arm_module = "auto";       // name of robot.arm_modules entry, or "auto"
   PipeConfig pipe;
+  // The pipe network (from pipes/*.yaml or inline). Absent: the straight pipe of `pipe`.
+  std::optional<network::NetworkSpec> network;
+  std::string network_file;              // where it came from (informational; "" when inline/none)
+  network::RouteSpec route;              // tee choices
+  std::vector<SedimentPlacement> sediment;
+  std::vector<ObstaclePlacement> obstacles;
   FlowConfig flow;
   GoalConfig goal;
   StartConfig start;

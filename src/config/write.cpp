@@ -83,6 +83,78 @@ class Section {
   std::ostream& o_;
 };
 
+// One network chain, as a YAML block list, at `indent`: each segment a flow map, except a tee with a
+// branch chain, which is a block map so the chain can nest below it.
+void write_chain(std::ostream& o, const std::vector<network::SegmentSpec>& chain, const std::string& indent) {
+  for (const network::SegmentSpec& g : chain) {
+    std::vector<std::pair<std::string, std::string>> kv;
+    switch (g.kind) {
+      case network::SegmentKind::straight:
+        kv = {{"kind", "straight"}, {"length_m", exact_number(g.length_m)}};
+        break;
+      case network::SegmentKind::bend:
+        kv = {{"kind", "bend"}, {"angle_rad", exact_number(g.bend_angle_rad)}, {"radius_m", exact_number(g.bend_radius_m)},
+              {"turn_toward_rad", exact_number(g.turn_toward_rad)}};
+        break;
+      case network::SegmentKind::reducer:
+        kv = {{"kind", "reducer"}, {"length_m", exact_number(g.length_m)},
+              {"to_inner_diameter_m", exact_number(g.to_inner_diameter_m)}};
+        break;
+      case network::SegmentKind::tee:
+        kv = {{"kind", "tee"}, {"run_length_m", exact_number(g.length_m)},
+              {"branch_length_m", exact_number(g.branch_length_m)}, {"branch_angle_rad", exact_number(g.branch_angle_rad)},
+              {"branch_toward_rad", exact_number(g.branch_toward_rad)},
+              {"branch_inner_diameter_m", exact_number(g.branch_inner_diameter_m)}};
+        break;
+    }
+    if (!g.id.empty()) kv.emplace_back("id", quoted(g.id));
+    if (g.expect_inner_diameter_m) kv.emplace_back("expect_inner_diameter_m", exact_number(*g.expect_inner_diameter_m));
+    if (g.expect_inclination_rad) kv.emplace_back("expect_inclination_rad", exact_number(*g.expect_inclination_rad));
+    if (g.kind == network::SegmentKind::tee && !g.branch.empty()) {
+      for (std::size_t k = 0; k < kv.size(); ++k)
+        o << indent << (k == 0 ? "- " : "  ") << kv[k].first << ": " << kv[k].second << "\n";
+      o << indent << "  branch_segments:\n";
+      write_chain(o, g.branch, indent + "    ");
+    } else {
+      o << indent << "- {";
+      for (std::size_t k = 0; k < kv.size(); ++k) o << (k ? ", " : "") << kv[k].first << ": " << kv[k].second;
+      o << "}\n";
+    }
+  }
+}
+
+void write_network(std::ostream& o, const network::NetworkSpec& n, const std::string& indent) {
+  o << indent << "name: " << quoted(n.name) << "\n";
+  o << indent << "inner_diameter_m: " << exact_number(n.inner_diameter_m) << "\n";
+  o << indent << "start: {origin_m: [" << exact_number(n.origin_W.x()) << ", " << exact_number(n.origin_W.y()) << ", "
+    << exact_number(n.origin_W.z()) << "], heading_rad: " << exact_number(n.heading_rad)
+    << ", inclination_rad: " << exact_number(n.inclination_rad) << "}\n";
+  o << indent << "segments:\n";
+  write_chain(o, n.segments, indent + "  ");
+}
+
+std::string recipe_map(const obstacles::SedimentRecipe& r) {
+  std::string m = "{kind: " + obstacles::to_string(r.kind) + ", pipe_inner_diameter_m: " +
+                  exact_number(r.pipe_inner_diameter_m) + ", resolution_m: " + exact_number(r.resolution_m) +
+                  ", length_m: " + exact_number(r.length_m) + ", height_m: " + exact_number(r.height_m);
+  if (r.kind == obstacles::SedimentKind::mound) m += ", width_m: " + exact_number(r.width_m);
+  if (r.kind != obstacles::SedimentKind::mound) m += ", ramp_m: " + exact_number(r.ramp_m);
+  if (r.kind == obstacles::SedimentKind::dunes)
+    m += ", base_m: " + exact_number(r.base_m) + ", count: " + std::to_string(r.count) + ", seed: " + std::to_string(r.seed);
+  return m + "}";
+}
+
+std::string obstacle_map(const obstacles::ObstacleSpec& b, double at_s_m) {
+  using K = obstacles::ObstacleKind;
+  std::string m = "{kind: " + obstacles::to_string(b.kind) + ", at_s_m: " + exact_number(at_s_m) +
+                  ", height_m: " + exact_number(b.height_m) + ", length_m: " + exact_number(b.length_m);
+  if (b.kind == K::debris_block) m += ", width_m: " + exact_number(b.width_m);
+  if (b.kind != K::weld_bead) m += ", angle_rad: " + exact_number(b.angle_rad);
+  if (b.kind == K::step || b.kind == K::nodules) m += ", span_rad: " + exact_number(b.span_rad);
+  if (b.kind == K::nodules) m += ", count: " + std::to_string(b.count) + ", seed: " + std::to_string(b.seed);
+  return m + "}";
+}
+
 }  // namespace
 
 std::string write_resolved_yaml(const Scenario& s) {
@@ -93,14 +165,44 @@ std::string write_resolved_yaml(const Scenario& s) {
   o << "robot:\n  arm_module: " << quoted(s.arm_module) << "\n  inline:\n";
   robot::RobotParams robot = s.robot;  // the field accessors take a mutable robot
   write_robot(o, robot, "", "    ");
-  Section(o, "pipe")
-      ("inner_diameter_m", s.pipe.inner_diameter_m)
-      ("length_m", s.pipe.length_m)
-      ("inclination_rad", s.pipe.inclination_rad)
-      ("segments_around", s.pipe.segments_around)
-      ("ring_spacing_m", s.pipe.ring_spacing_m)
-      ("chunk_length_m", s.pipe.chunk_length_m)
-      ("wall_friction", s.pipe.wall_friction);
+  if (s.network) {
+    if (!s.network_file.empty()) o << "# network from " << s.network_file << "\n";
+    o << "network:\n  inline:\n";
+    write_network(o, *s.network, "    ");
+    if (!s.route.choices.empty()) {
+      o << "route:\n";
+      for (const auto& [id, c] : s.route.choices) o << "  " << quoted(id) << ": " << (c == network::TeeChoice::run ? "run" : "branch") << "\n";
+    }
+    Section(o, "pipe")
+        ("segments_around", s.pipe.segments_around)
+        ("ring_spacing_m", s.pipe.ring_spacing_m)
+        ("bend_ring_spacing_m", s.pipe.bend_ring_spacing_m)
+        ("chunk_length_m", s.pipe.chunk_length_m)
+        ("wall_friction", s.pipe.wall_friction);
+  } else {
+    Section(o, "pipe")
+        ("inner_diameter_m", s.pipe.inner_diameter_m)
+        ("length_m", s.pipe.length_m)
+        ("inclination_rad", s.pipe.inclination_rad)
+        ("segments_around", s.pipe.segments_around)
+        ("ring_spacing_m", s.pipe.ring_spacing_m)
+        ("bend_ring_spacing_m", s.pipe.bend_ring_spacing_m)
+        ("chunk_length_m", s.pipe.chunk_length_m)
+        ("wall_friction", s.pipe.wall_friction);
+  }
+  if (!s.sediment.empty()) {
+    // Inline recipes: a stored octree was checked equal to its recipe's when it was loaded, so the
+    // recipe alone regenerates it.
+    o << "sediment:\n";
+    for (const SedimentPlacement& p : s.sediment) {
+      if (!p.recipe_file.empty()) o << "  # recipe from " << p.recipe_file << " (octree " << p.octree_file << ")\n";
+      o << "  - at_s_m: " << exact_number(p.at_s_m) << "\n    inline: " << recipe_map(p.recipe) << "\n";
+    }
+  }
+  if (!s.obstacles.empty()) {
+    o << "obstacles:\n";
+    for (const ObstaclePlacement& p : s.obstacles) o << "  - " << obstacle_map(p.spec, p.at_s_m) << "\n";
+  }
   Section(o, "flow")
       ("speed_mps", s.flow.speed_fitted ? std::string("fitted") : exact_number(s.flow.speed_mps))
       ("direction", to_string(s.flow.direction));

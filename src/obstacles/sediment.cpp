@@ -67,8 +67,10 @@ std::optional<Problem> first_problem(const SedimentRecipe& r) {
                                    " m (a thinner deposit may hold no voxel centre), got " + num(r.height_m) + " m"};
   }
   if (r.kind == SedimentKind::mound) {
-    if (!(r.width_m > 0.0 && r.width_m <= d)) {
-      return Problem{"width_m", "mound width must be in (0, D] = (0, " + num(d) + "] m, got " + num(r.width_m) + " m"};
+    // Wider than the bore is allowed: the wall clips the mound, which then rises across the whole
+    // floor (a hump). 4 D keeps it a mound rather than a bed (whose surface is flat).
+    if (!(r.width_m > 0.0 && r.width_m <= 4.0 * d)) {
+      return Problem{"width_m", "mound width must be in (0, 4 D] = (0, " + num(4.0 * d) + "] m, got " + num(r.width_m) + " m"};
     }
   } else {
     if (!(r.ramp_m >= 0.0 && 2.0 * r.ramp_m < r.length_m)) {

@@ -66,16 +66,18 @@ double sediment_top_from_octree(const octomap::OcTree& tree, double x_D, double 
 // The collision surface for the wheels, from the octree alone, frame D:
 //  - one vertex per octree column (x, z) at the leaf resolution, at the column centre, for every
 //    column with sediment and every column next to one (8-neighbourhood);
-//  - height: the top of the column's highest occupied voxel; for columns without sediment, the
+//  - height: the top of the column's highest occupied voxel, averaged over the sediment columns in
+//    a 5 x 5 window around it (so one-voxel terraces become ramps the wheels roll over instead of
+//    steps of one resolution); for columns without sediment, the
 //    wall's depth at that z plus kSurfaceBelowWall_m (just outside the pipe wall, never inside the
 //    bore), so the surface dives into the wall at the deposit's rim with no gap and no lip;
 //  - two triangles per grid cell that has a corner with sediment, (v1 - v0) x (v2 - v0) pointing
 //    up (+y_D); triangles with no corner on sediment are left out (they lie outside the bore).
-// Bound: at a column centre the surface is exactly the octree's top. Elsewhere over the deposit
-// (the 4 surrounding column centres all hold sediment) it is within one resolution of the octree's
-// top wherever neighbouring column tops differ by at most one voxel, i.e. where the deposit's
-// surface is less steep than 45 deg across the grid (true of every mound, bed ramp and dune that
-// is longer than it is tall). Within half a column of the rim, and at vertical faces (a bed with
+// Bound: where the deposit is flat over the window the surface is exactly the octree's top. Over
+// the deposit (the 4 surrounding column centres all hold sediment) it is within one resolution of
+// the octree's top wherever the deposit's surface is less steep than 45 deg across the grid (true
+// of every mound, bed ramp and dune that is longer than it is tall): the window's mean of a
+// surface rising at most one voxel per column differs from its centre by less than one voxel. Within half a column of the rim, and at vertical faces (a bed with
 // ramp 0), the surface ramps from the top down into the wall over one column spacing instead.
 // Cost: about 2 triangles per column (a 30 mm x 0.4 m x 0.2 m mound at 5 mm: see the tests).
 network::TriangleMesh sediment_surface_mesh(const octomap::OcTree& tree, double pipe_inner_radius_m);

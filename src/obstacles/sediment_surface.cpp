@@ -8,6 +8,11 @@
 #include "obstacles/sediment.hpp"
 
 namespace inpipe::obstacles {
+namespace {
+// Half-width of the averaging window, in columns (assumed: 2, a 5 x 5 window, spans a terrace of
+// the 20 deg bed ramps at 10 mm voxels; measured effect in docs/physics-findings.md).
+constexpr int kSmoothHalfWidth = 2;
+}  // namespace
 
 network::TriangleMesh sediment_surface_mesh(const octomap::OcTree& tree, double pipe_inner_radius_m) {
   check(pipe_inner_radius_m > 0.0, "sediment_surface_mesh: radius must be > 0");
@@ -43,7 +48,22 @@ network::TriangleMesh sediment_surface_mesh(const octomap::OcTree& tree, double 
     const auto top = top_row.find(col);
     double y;
     if (top != top_row.end()) {
-      y = static_cast<double>(top->second + 1) * res;  // upper face of the highest occupied voxel
+      // Upper faces of the highest occupied voxels, averaged over the sediment columns within
+      // kSmoothHalfWidth columns: the octree's one-voxel terraces would otherwise be steps of one
+      // resolution that a wheel must climb (a 10 mm step is taller than the 5 mm weld bead that
+      // the robot cannot negotiate). On slopes under 45 deg the average stays within one
+      // resolution of the column's own top.
+      double sum = 0.0;
+      int n = 0;
+      for (int di = -kSmoothHalfWidth; di <= kSmoothHalfWidth; ++di) {
+        for (int dk = -kSmoothHalfWidth; dk <= kSmoothHalfWidth; ++dk) {
+          const auto nb = top_row.find({col.first + di, col.second + dk});
+          if (nb == top_row.end()) continue;
+          sum += static_cast<double>(nb->second + 1) * res;
+          ++n;
+        }
+      }
+      y = sum / n;
     } else {
       // Just outside the wall at this z (for |z| >= R, just below the circle's widest point).
       y = -std::sqrt(std::max(0.0, R * R - z * z)) - kSurfaceBelowWall_m;

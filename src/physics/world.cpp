@@ -299,6 +299,14 @@ BodyContact PhysicsWorld::read_body_contact() const {
   return out;
 }
 
+std::optional<Eigen::Vector3d> PhysicsWorld::ray_cast(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const {
+  const btVector3 a(from_W.x(), from_W.y(), from_W.z()), b(to_W.x(), to_W.y(), to_W.z());
+  btCollisionWorld::ClosestRayResultCallback hit(a, b);
+  impl_->world->rayTest(a, b, hit);
+  if (!hit.hasHit()) return std::nullopt;
+  return Eigen::Vector3d(hit.m_hitPointWorld.x(), hit.m_hitPointWorld.y(), hit.m_hitPointWorld.z());
+}
+
 bool PhysicsWorld::state_is_finite() const {
   const btMultiBody* mb = impl_->body.get();
   bool ok = std::isfinite(mb->getBasePos().length2()) && std::isfinite(mb->getBaseVel().length2()) &&

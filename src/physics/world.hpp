@@ -13,6 +13,7 @@
 // Bullet clears applied forces and torques after every step; callers re-apply them every tick.
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -131,6 +132,10 @@ class PhysicsWorld {
   std::array<WheelContact, 3> read_wheel_contacts() const;
   BodyContact read_body_contact() const;
   bool state_is_finite() const;
+  // The first point where the segment from_W -> to_W meets any collision geometry in this world
+  // (the wall chunks, obstacle and sediment meshes, and the robot's colliders), or nothing.
+  // For checking the geometry Bullet actually collides with against its source (tests, tools).
+  std::optional<Eigen::Vector3d> ray_cast(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const;
   std::int64_t steps_taken() const { return steps_; }
   double dt_s() const { return step_.dt_s; }
 

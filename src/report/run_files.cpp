@@ -14,6 +14,12 @@
 namespace inpipe::report {
 
 namespace {
+double start_diameter_m(const sim::Assets& a) { return 2.0 * a.route.radius_at(a.scenario.start.axial_position_m); }
+double start_inclination_deg(const sim::Assets& a) {
+  const double up = a.route.frame_at(a.scenario.start.axial_position_m).linear()(1, 0);  // world y of the axis
+  return rad2deg(std::asin(std::max(-1.0, std::min(1.0, up))));
+}
+
 // Fixed, locale-free number formatting so files are byte-identical across runs and thread counts.
 std::string num(double v, int digits = 9) {
   char buf[64];
@@ -51,8 +57,12 @@ std::string summary_json(const sim::Assets& a, const sim::RunResult& r) {
   j["arm_module"] = r.arm_module;
   j["settled_arm_beta_deg"] = r.settled_beta_deg;
   j["settled_sag_mm"] = r.settled_sag_mm;
-  j["pipe_inner_diameter_m"] = a.scenario.pipe.inner_diameter_m;
-  j["pipe_inclination_deg"] = rad2deg(a.scenario.pipe.inclination_rad);
+  j["network"] = a.network->name();
+  j["route_length_m"] = a.route.length_m();
+  j["pipe_inner_diameter_m"] = start_diameter_m(a);   // at the start
+  j["pipe_inclination_deg"] = start_inclination_deg(a);
+  j["obstacles"] = a.obstacles.size();
+  j["sediment_deposits"] = a.sediment.size();
   j["flow_velocity_mps"] = a.flow_velocity_mps;
   j["tick_hz"] = a.scenario.sim.tick_hz;
   return j.dump(2) + "\n";
@@ -88,9 +98,11 @@ std::string human_summary(const sim::Assets& a, const sim::RunResult& r) {
   std::ostringstream o;
   char line[256];
   o << "inpipe run: " << a.scenario.name << "\n";
-  std::snprintf(line, sizeof line, "  pipe      %.1f in (%.4f m) inner diameter, %.0f deg incline, arm module %s\n",
-                a.scenario.pipe.inner_diameter_m / 0.0254, a.scenario.pipe.inner_diameter_m,
-                rad2deg(a.scenario.pipe.inclination_rad), r.arm_module.c_str());
+  std::snprintf(line, sizeof line, "  pipe      %.1f in (%.4f m) inner diameter, %.0f deg incline at the start, arm module %s\n",
+                start_diameter_m(a) / 0.0254, start_diameter_m(a), start_inclination_deg(a), r.arm_module.c_str());
+  o << line;
+  std::snprintf(line, sizeof line, "  route     %s, %.2f m; %zu obstacle(s), %zu sediment deposit(s)\n",
+                a.network->name().c_str(), a.route.length_m(), a.obstacles.size(), a.sediment.size());
   o << line;
   std::snprintf(line, sizeof line, "  outcome   %s%s%s\n", sim::to_string(r.outcome).c_str(),
                 r.outcome_detail.empty() ? "" : " - ", r.outcome_detail.c_str());

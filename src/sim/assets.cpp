@@ -1,5 +1,6 @@
 #include "sim/assets.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -11,7 +12,12 @@ namespace inpipe::sim {
 
 namespace {
 
-network::StraightPipeSpec pipe_spec(const config::Scenario& s) {
+constexpr double kRobotRoom_m = 0.3;  // route length kept free beyond the goal for the robot itself
+
+// The scenario's network: its own, or one straight pipe from the `pipe` section (checked with the
+// straight pipe's own rules, so that its messages name pipe.* keys).
+network::NetworkSpec network_spec(const config::Scenario& s) {
+  if (s.network) return *s.network;
   network::StraightPipeSpec p;
   p.inner_diameter_m = s.pipe.inner_diameter_m;
   p.length_m = s.pipe.length_m;
@@ -19,7 +25,45 @@ network::StraightPipeSpec pipe_spec(const config::Scenario& s) {
   p.segments_around = s.pipe.segments_around;
   p.ring_spacing_m = s.pipe.ring_spacing_m;
   network::validate(p, s.source_file, "pipe");
-  return p;
+  network::NetworkSpec n;
+  n.name = "straight";
+  n.inner_diameter_m = p.inner_diameter_m;
+  n.inclination_rad = p.inclination_rad;
+  network::SegmentSpec seg;
+  seg.kind = network::SegmentKind::straight;
+  seg.id = "pipe";
+  seg.length_m = p.length_m;
+  n.segments.push_back(seg);
+  return n;
+}
+
+// Where errors in the network are reported: its own file, or the scenario's network.inline.
+std::pair<std::string, std::string> network_where(const config::Scenario& s) {
+  if (!s.network) return {s.source_file, "pipe"};
+  if (s.network_file.empty()) return {s.source_file, "network.inline"};
+  return {s.network_file, ""};
+}
+
+// The straight route piece that holds [s0, s1] whole, or an InputError at `key`.
+void require_on_straight(const network::Route& route, double s0, double s1, const std::string& file,
+                         const std::string& key, const std::string& what) {
+  if (!(s0 >= 0.0 && s1 <= route.length_m()))
+    throw InputError(file, key, what + " spans s = [" + std::to_string(s0) + ", " + std::to_string(s1) +
+                                    "] m, outside the route [0, " + std::to_string(route.length_m()) + "] m");
+  const network::RoutePiece& a = route.segment_at(s0);
+  const network::RoutePiece& b = route.segment_at(s1);
+  if (&a != &b || a.kind != network::SegmentKind::straight)
+    throw InputError(file, key, what + " spans s = [" + std::to_string(s0) + ", " + std::to_string(s1) +
+                                    "] m, which is not inside one straight segment of the route (it is " +
+                                    "placed in the straight's frame); move it onto a straight");
+}
+
+network::TriangleMesh to_world(const network::TriangleMesh& m_D, const Eigen::Isometry3d& X_WD) {
+  network::TriangleMesh w;
+  w.triangles = m_D.triangles;
+  w.vertices_W.reserve(m_D.vertices_W.size());
+  for (const Eigen::Vector3d& v : m_D.vertices_W) w.vertices_W.push_back(X_WD * v);
+  return w;
 }
 
 StanceGeometry stance_geometry(const robot::RobotParams& r, const robot::ArmModule& m,
@@ -49,7 +93,7 @@ robot::ArmModule choose_module(const config::Scenario& s, double pipe_radius_m) 
       if (!st.feasible)
         throw InputError(s.source_file, key,
                          "arm module '" + m.name + "' cannot span this pipe (inner diameter " +
-                             std::to_string(s.pipe.inner_diameter_m) + " m): " + st.reason);
+                             std::to_string(2.0 * pipe_radius_m) + " m at the facets): " + st.reason);
       return m;
     }
     std::string names;
@@ -74,9 +118,10 @@ robot::ArmModule choose_module(const config::Scenario& s, double pipe_radius_m) 
     }
   }
   if (!best)
-    throw InputError(s.source_file, "pipe.inner_diameter_m",
+    throw InputError(s.source_file, s.network ? "network" : "pipe.inner_diameter_m",
                      "no arm module of robot '" + r.name + "' spans a pipe of inner diameter " +
-                         std::to_string(s.pipe.inner_diameter_m) + " m:" + reasons.str());
+                         std::to_string(2.0 * pipe_radius_m) + " m at the facets (the start of the route):" +
+                         reasons.str());
   return *best;
 }
 
@@ -84,17 +129,84 @@ robot::ArmModule choose_module(const config::Scenario& s, double pipe_radius_m) 
 
 Assets build_assets(const config::Scenario& s) {
   const robot::RobotParams& r = s.robot;
-  Assets a(s, network::CompiledStraightPipe(pipe_spec(s)));
+  // The network, compiled, and the route through it.
+  const network::NetworkSpec spec = network_spec(s);
+  const auto [net_file, net_key] = network_where(s);
+  network::validate(spec, net_file, net_key);
+  auto net = std::make_shared<const network::CompiledNetwork>(spec);
+  network::validate(*net, s.route, s.source_file, "route");
+  Assets a(s, net, net->route(s.route));
   a.dt_s = 1.0 / s.sim.tick_hz;
+  const network::Route& route = a.route;
+  // (config checks a straight pipe's length itself, naming pipe.length_m.)
+  const double end_m = s.start.axial_position_m + s.goal.distance_m;
+  if (s.network && !(end_m <= route.length_m() - kRobotRoom_m))
+    throw InputError(s.source_file, "goal.distance_m",
+                     "start.axial_position_m + goal.distance_m (" + std::to_string(end_m) +
+                         " m) must be <= the route's length - 0.3 m (" + std::to_string(route.length_m() - kRobotRoom_m) +
+                         " m), leaving room for the robot");
+  // The start pose is the straight-pipe V stance: the robot (0.3 m either side of its centre) must
+  // start on one straight.
+  require_on_straight(route, s.start.axial_position_m - kRobotRoom_m, s.start.axial_position_m + kRobotRoom_m,
+                      s.source_file, "start.axial_position_m", "the robot's start (its centre +- 0.3 m)");
+
   // The wheels meet the meshed wall, whose flat facets lie inside the true circle by up to the
   // chord sag; the stance and the initial pose use the facets' inscribed radius, so that no wheel
   // starts inside the wall (a start-up penetration makes a large first-tick impulse).
-  const double R = 0.5 * s.pipe.inner_diameter_m - network::chord_sag_m(0.5 * s.pipe.inner_diameter_m, s.pipe.segments_around);
+  const double R_start = route.radius_at(s.start.axial_position_m);
+  const double R = R_start - network::chord_sag_m(R_start, s.pipe.segments_around);
 
-  // Pipe wall mesh, chunked, compiled once into shared collision geometry.
+  // Wall mesh of the whole network, chunked; obstacle meshes and sediment surfaces join it as
+  // further chunks. Compiled once into shared collision geometry.
+  network::MeshOptions mesh;
+  mesh.segments_around = s.pipe.segments_around;
+  mesh.ring_spacing_m = s.pipe.ring_spacing_m;
+  mesh.bend_ring_spacing_m = s.pipe.bend_ring_spacing_m;
+  mesh.chunk_length_m = s.pipe.chunk_length_m;
+  network::validate(mesh, *net, s.source_file, "pipe");
   physics::WallSpec wall;
-  for (auto& chunk : network::mesh_straight_pipe(a.pipe, s.pipe.chunk_length_m))
+  for (auto& chunk : network::mesh_network(*net, mesh))
     wall.chunks.push_back(physics::Mesh{std::move(chunk.vertices_W), std::move(chunk.triangles)});
+
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const config::ObstaclePlacement& p = s.obstacles[i];
+    const std::string key = "obstacles[" + std::to_string(i) + "]";
+    require_on_straight(route, p.at_s_m, p.at_s_m + p.spec.length_m, s.source_file, key + ".at_s_m",
+                        "the " + obstacles::to_string(p.spec.kind));
+    const double Rp = route.radius_at(p.at_s_m);
+    obstacles::validate(p.spec, Rp, s.source_file, key);
+    PlacedObstacle o;
+    o.spec = p.spec;
+    o.X_WD = route.frame_at(p.at_s_m);
+    o.mesh_W = to_world(obstacles::obstacle_mesh(p.spec, Rp, s.pipe.segments_around), o.X_WD);
+    wall.chunks.push_back(physics::Mesh{o.mesh_W.vertices_W, o.mesh_W.triangles});
+    a.obstacles.push_back(std::move(o));
+  }
+  for (std::size_t i = 0; i < s.sediment.size(); ++i) {
+    const config::SedimentPlacement& p = s.sediment[i];
+    const std::string key = "sediment[" + std::to_string(i) + "]";
+    const std::string recipe_file = p.recipe_file.empty() ? s.source_file : p.recipe_file;
+    const std::string recipe_key = p.recipe_file.empty() ? key + ".inline" : "sediment";
+    obstacles::validate(p.recipe, recipe_file, recipe_key);
+    require_on_straight(route, p.at_s_m, p.at_s_m + p.recipe.length_m, s.source_file, key + ".at_s_m",
+                        "the sediment " + obstacles::to_string(p.recipe.kind));
+    const double Rp = route.radius_at(p.at_s_m);
+    if (std::abs(2.0 * Rp - p.recipe.pipe_inner_diameter_m) > 1e-9)
+      throw InputError(recipe_file, recipe_key + ".pipe_inner_diameter_m",
+                       "the deposit is made for a pipe of inner diameter " + std::to_string(p.recipe.pipe_inner_diameter_m) +
+                           " m, but " + key + " places it where the route's inner diameter is " +
+                           std::to_string(2.0 * Rp) + " m (" + s.source_file + ")");
+    PlacedSediment d;
+    d.recipe = p.recipe;
+    d.octree = p.octree_file.empty()
+                   ? std::shared_ptr<const octomap::OcTree>(obstacles::build_sediment_octree(p.recipe))
+                   : obstacles::load_sediment_octree(p.octree_file, p.recipe, recipe_file, "octree");
+    d.X_WD = route.frame_at(p.at_s_m);
+    const network::TriangleMesh surface = to_world(obstacles::sediment_surface_mesh(*d.octree, Rp), d.X_WD);
+    d.surface_triangles = surface.triangles.size();
+    wall.chunks.push_back(physics::Mesh{surface.vertices_W, surface.triangles});
+    a.sediment.push_back(std::move(d));
+  }
   wall.friction = s.pipe.wall_friction;
   a.wall = std::make_shared<const physics::Wall>(wall);
 
@@ -181,7 +293,10 @@ Assets build_assets(const config::Scenario& s) {
   const double flow_speed = s.flow.speed_fitted ? a.drag.flow_speed_mps : s.flow.speed_mps;
   a.flow_velocity_mps = s.flow.direction == config::FlowDirection::against ? -flow_speed : flow_speed;
   a.scenario.flow.speed_mps = flow_speed;
-  const double alpha = s.pipe.inclination_rad;
+  // The controller's model is the paper's for a straight pipe; it is built for the start, with the
+  // inclination of the route's axis there.
+  const Eigen::Vector3d axis0_W = route.frame_at(s.start.axial_position_m).linear().col(0);
+  const double alpha = std::asin(std::clamp(axis0_W.y(), -1.0, 1.0));
   a.gravity_W = Eigen::Vector3d(0.0, -kGravity_mps2, 0.0);
 
   // The paper's rigid-body model at the settled stance: whole-robot mass and inertia (eq. 14),
@@ -210,7 +325,6 @@ Assets build_assets(const config::Scenario& s) {
     contact_x_sum += wc.x();
   }
   const robot::MassProperties whole = robot::combine(parts);
-  a.total_mass_kg = whole.mass_kg;
   control::RigidBodyModelParams& m = a.model;
   m.mass_kg = whole.mass_kg;
   m.inertia_G_kgm2 = whole.inertia_about_com_kgm2;

@@ -2,6 +2,7 @@
 // Assets: everything derived from a scenario before tick 0, built once, immutable, and shared by
 // any number of runs (and threads). A run builds its own Bullet world from them.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,7 +10,10 @@
 #include "control/rigid_body_model.hpp"
 #include "control/stabilizer.hpp"
 #include "network/mesh.hpp"
-#include "network/straight_pipe.hpp"
+#include "network/network.hpp"
+#include "network/network_mesh.hpp"
+#include "obstacles/discrete.hpp"
+#include "obstacles/sediment.hpp"
 #include "physics/world.hpp"
 #include "robot/drag.hpp"
 #include "robot/gear_motor.hpp"
@@ -19,14 +23,34 @@
 
 namespace inpipe::sim {
 
+// A sediment deposit where the scenario put it: the octree (frame D) and D's pose in the world.
+struct PlacedSediment {
+  obstacles::SedimentRecipe recipe;
+  std::shared_ptr<const octomap::OcTree> octree;  // loaded from its .bt (checked) or generated
+  Eigen::Isometry3d X_WD = Eigen::Isometry3d::Identity();
+  std::size_t surface_triangles = 0;              // of its collision surface in the wall
+};
+
+// A discrete obstacle where the scenario put it; its mesh in world coordinates.
+struct PlacedObstacle {
+  obstacles::ObstacleSpec spec;
+  Eigen::Isometry3d X_WD = Eigen::Isometry3d::Identity();
+  network::TriangleMesh mesh_W;
+};
+
 struct Assets {
-  // The two members without a default; every other member starts from its initializer below.
+  // The members without a default; every other member starts from its initializer below.
   // (A constructor rather than aggregate initialization: a positional {} there once zeroed gravity.)
-  Assets(config::Scenario s, network::CompiledStraightPipe p) : scenario(std::move(s)), pipe(std::move(p)) {}
+  Assets(config::Scenario s, std::shared_ptr<const network::CompiledNetwork> n, network::Route r)
+      : scenario(std::move(s)), network(std::move(n)), route(std::move(r)) {}
 
   config::Scenario scenario;
-  network::CompiledStraightPipe pipe;
-  std::shared_ptr<const physics::Wall> wall;  // BVH + internal edges, built once, shared
+  std::shared_ptr<const network::CompiledNetwork> network;  // the whole network, every branch
+  network::Route route;                                     // the way the robot goes (arc length s)
+  std::vector<PlacedSediment> sediment;
+  std::vector<PlacedObstacle> obstacles;
+  std::shared_ptr<const physics::Wall> wall;  // wall + obstacles + sediment surfaces: BVH + internal
+                                              // edges, built once, shared
   robot::ArmModule arm_module;
   StanceGeometry stance_geometry;
   Stance stance;                        // the settled V stance (arm 1 up)
@@ -40,12 +64,13 @@ struct Assets {
   control::RigidBodyModelParams model;  // the paper's rigid-body model at the settled stance
   control::StabilizerTuning tuning;
   double torque_limit_Nm = 0.0;         // controller's hard limit (motor stall torque)
-  double total_mass_kg = 0.0;
   double dt_s = 0.0;
 };
 
 // Throws InputError (file = scenario source, key path named) when the scenario is physically
-// impossible for the robot, e.g. a pipe the chosen arm module cannot span.
+// impossible for the robot, e.g. a pipe the chosen arm module cannot span, or its pieces do not fit
+// (a network that does not join, an obstacle outside the bore, an octree file that is not its
+// recipe's).
 Assets build_assets(const config::Scenario& scenario);
 
 // Standard gravity [m/s^2].

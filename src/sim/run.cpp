@@ -64,7 +64,7 @@ physics::InitialState initial_state(const Assets& a) {
                            " mm inside the pipe wall; reduce start.pitch/yaw or use a larger pipe");
   }
   physics::InitialState init;
-  init.X_WB = a.pipe.frame_at(st.axial_position_m) * X_PB;
+  init.X_WB = a.route.frame_at(st.axial_position_m) * X_PB;
   for (int i = 0; i < 3; ++i) init.beta_rad[i] = arms[i].beta_rad;
   return init;
 }
@@ -84,19 +84,25 @@ struct Sensed {
   Euler123 euler;
   Eigen::Vector3d euler_rates;
   Eigen::Vector3d offset_P;
+  Eigen::Isometry3d X_WP;  // route frame at s_m
 };
 
-Sensed sense(const Assets& a, const physics::RobotState& x) {
+// Ground truth relative to the route, near the previous arc length (the body moves far less than
+// the search window in one tick; the window keeps the cost independent of the route's length).
+constexpr double kSearchWindow_m = 1.0;
+
+Sensed sense(const Assets& a, const physics::RobotState& x, double s_hint_m) {
   Sensed out;
   const Eigen::Vector3d p = x.X_WB.translation();
-  out.s_m = a.pipe.nearest_s(p);
-  const Eigen::Isometry3d X_WP = a.pipe.frame_at(out.s_m);
+  out.s_m = a.route.nearest_s(p, s_hint_m, kSearchWindow_m);
+  const Eigen::Isometry3d X_WP = a.route.frame_at(out.s_m);
+  out.X_WP = X_WP;
   out.offset_P = X_WP.inverse() * p;
   const Eigen::Matrix3d R_PB = X_WP.linear().transpose() * x.X_WB.linear();
   out.euler = euler123_from_rotation(R_PB);
   const Eigen::Vector3d w_B = x.X_WB.linear().transpose() * x.w_WB_W;
   out.euler_rates = euler123_rate_matrix(out.euler).inverse() * w_B;
-  out.speed_mps = x.v_WB_W.dot(a.pipe.axis_W());
+  out.speed_mps = x.v_WB_W.dot(X_WP.linear().col(0));
   return out;
 }
 
@@ -154,10 +160,12 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
   std::array<bool, 3> winch_engaged{};
   bool done = false;
   std::int64_t tick = 0;
+  double s_hint_m = sc.start.axial_position_m;
 
   for (; !done; ++tick) {
     const physics::RobotState x = world.read_state();
-    const Sensed sensed = sense(a, x);
+    const Sensed sensed = sense(a, x, s_hint_m);
+    s_hint_m = sensed.s_m;
 
     // Phase: settle at zero speed, then drive at the goal speed.
     if (!driving && tick >= settle_ticks) {
@@ -205,7 +213,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
     }
     const double v_rel = sensed.speed_mps - a.flow_velocity_mps;
     const double drag = robot::drag_force_N(a.drag.coeff_N_s2_per_m2, v_rel);
-    applied.base_force_W_N = drag * a.pipe.axis_W();
+    applied.base_force_W_N = drag * sensed.X_WP.linear().col(0);
     world.add_base_force_W(applied.base_force_W_N);
     if (hooks.after_actuation) hooks.after_actuation(tick, applied);
 
@@ -266,7 +274,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
         smp.wheel_current_A[i] = current[i];
         smp.normal_force_N[i] = contacts[i].normal_force_N;
         smp.friction_force_N[i] = contacts[i].friction_force_N;
-        smp.wheel_force_P_N += a.pipe.frame_at(sensed.s_m).linear().transpose() * contacts[i].force_W;
+        smp.wheel_force_P_N += sensed.X_WP.linear().transpose() * contacts[i].force_W;
         smp.string_tension_N[i] = tension[i];
         smp.contact[i] = contacts[i].in_contact() ? 1 : 0;
       }

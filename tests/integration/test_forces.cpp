@@ -34,7 +34,7 @@ void expect_wall_balances_weight_and_drag(double incline_deg) {
     }
   mean /= n;
   // Expected, in the pipe frame: the wall carries the weight's components and the drag at rest.
-  const double weight_N = a.total_mass_kg * sim::kGravity_mps2;
+  const double weight_N = a.model.mass_kg * sim::kGravity_mps2;
   const double alpha = sc.pipe.inclination_rad;
   const double drag_at_rest_N = a.drag.coeff_N_s2_per_m2 * a.flow_velocity_mps * a.flow_velocity_mps;
   const Eigen::Vector3d expected(drag_at_rest_N + weight_N * std::sin(alpha), weight_N * std::cos(alpha), 0.0);

@@ -76,7 +76,7 @@ TEST(Errors, MissingRobotFileIsResolvedAgainstTheScenarioDirectory) {
 TEST(Errors, UnknownScenarioKey) {
   expect_error([&] { load_scenario_file(kFixtures + "/unknown_key.yaml"); }, kFixtures + "/unknown_key.yaml",
                "pipe.lenght_m", "unknown key; allowed keys are: inner_diameter_m, inner_diameter_in, length_m");
-  expect_scenario_error("colour: red\n", "colour", "allowed keys are: name, robot, pipe");
+  expect_scenario_error("colour: red\n", "colour", "allowed keys are: name, robot, network, route, pipe");
 }
 
 TEST(Errors, RobotProblemsNameTheRobotFile) {

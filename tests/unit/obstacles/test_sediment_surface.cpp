@@ -55,7 +55,9 @@ void expect_surface_follows_octree(const SedimentRecipe& r, int samples) {
       EXPECT_LE(v.y() * v.y() + v.z() * v.z(), (R + 2e-3) * (R + 2e-3));
     } else {
       EXPECT_TRUE(inside_bore);
-      EXPECT_EQ(v.y(), sediment_top_from_octree(*tree, v.x(), v.z())) << "column centre off the octree top";
+      // The 5 x 5 smoothing moves a column-centre vertex by less than one resolution from its top.
+      EXPECT_LT(std::abs(v.y() - sediment_top_from_octree(*tree, v.x(), v.z())), res)
+          << "column centre more than one resolution off the octree top";
     }
   }
 

@@ -47,8 +47,8 @@ TEST(SedimentValidate, EveryRule) {
   expect_error(m, [](auto& r) { r.height_m = 0.1778; }, "sediment.height_m", {"no bore", "0.1778 m"});
   expect_error(m, [&](auto& r) { r.height_m = nan; }, "sediment.height_m", {"(0, 0.1778) m"});
   expect_error(m, [](auto& r) { r.height_m = 0.008; }, "sediment.height_m", {"2 x the resolution = 0.01 m", "0.008 m"});
-  expect_error(m, [](auto& r) { r.width_m = 0.0; }, "sediment.width_m", {"(0, 0.3556] m", "got 0 m"});
-  expect_error(m, [](auto& r) { r.width_m = 0.36; }, "sediment.width_m", {"0.36 m"});
+  expect_error(m, [](auto& r) { r.width_m = 0.0; }, "sediment.width_m", {"(0, 1.4224] m", "got 0 m"});
+  expect_error(m, [](auto& r) { r.width_m = 1.43; }, "sediment.width_m", {"1.43 m"});
   expect_error(b, [](auto& r) { r.ramp_m = -0.01; }, "sediment.ramp_m", {">= 0", "0.2 m", "-0.01 m"});
   expect_error(b, [](auto& r) { r.ramp_m = 0.2; }, "sediment.ramp_m", {"half", "got 0.2 m"});
   expect_error(d, [](auto& r) { r.base_m = -0.001; }, "sediment.base_m", {">= 0", "-0.001 m"});

@@ -504,7 +504,7 @@ PressResult press_upper_wheel(double tau) {
       out.normal_N += c[0].normal_force_N / averaged;
       out.friction_N += c[0].friction_force_N / averaged;
       out.force_W += c[0].force_W / averaged;
-      const Vector3d p = a.pipe.to_pipe_frame(y.wheel_centre_W[0]);
+      const Vector3d p = a.route.frame_at(a.route.nearest_s(y.wheel_centre_W[0])).inverse() * y.wheel_centre_W[0];
       out.centre_from_axis_m += std::hypot(p.y(), p.z()) / averaged;
       out.max_wheel_rate_rad_s = std::max(out.max_wheel_rate_rad_s, std::abs(y.wheel_rate_rad_s[0]));
     }
@@ -526,7 +526,7 @@ TEST(PhysicsPress, UpperWheelNormalForceMatchesTheArmsMomentBalance) {
   const sim::Assets& a = default_assets();
   // The settled stance of the default robot (worked by hand in tests/unit/sim): 46.408 deg.
   ASSERT_NEAR(a.stance.beta_rad[0], 0.809973247139277, 1e-9);
-  ASSERT_NEAR(a.pipe.axis_W().x(), 1.0, 1e-15);  // horizontal pipe: the arm plane is vertical
+  ASSERT_NEAR(a.route.frame_at(0.0).linear()(0, 0), 1.0, 1e-15);  // horizontal pipe: the arm plane is vertical
   const double r_w = a.multibody.wheel_radius_m;
   const double ridge_centre_m = 0.5 * a.scenario.pipe.inner_diameter_m - r_w / std::cos(kPi / 64);
   for (const double tau : {0.0, 0.03, -0.03}) {

@@ -1,0 +1,8 @@
+# A 90 deg bend of centreline radius 3D in a level 14 in main, turning left, with 2.5 m straights
+# either side. 3D is a standard radius (1.5D: long-radius elbow; 3D: pipe bend).
+name: bend_90_3D_14in
+inner_diameter_in: 14
+segments:
+  - {kind: straight, length_m: 2.5}
+  - {kind: bend, id: bend, angle_deg: 90, radius_D: 3, turn: left}
+  - {kind: straight, length_m: 2.5}

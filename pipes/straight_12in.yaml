@@ -1,0 +1,7 @@
+# A straight, level run of 12 in inner diameter, 6 m long (two 3 m sections of a lay length; NOTES:
+# lay lengths are 12-20 ft, so a 6 m run is one joint length). Nominal size used as the inner
+# diameter (assumed; ductile-iron class-52 bores are within 0.5 in of nominal).
+name: straight_12in
+inner_diameter_in: 12
+segments:
+  - {kind: straight, length_m: 6}
