@@ -29,4 +29,4 @@ segments:
   - {kind: bend, id: bend_c, angle_deg: 90, radius_D: 3, turn: left}
   - {kind: straight, length_m: 12}
   - {kind: reducer, id: to_12in, length_m: 0.4, to_inner_diameter_in: 12}
-  - {kind: straight, length_m: 6, expect_inner_diameter_in: 12}
+  - {kind: straight, length_m: 8, expect_inner_diameter_in: 12}

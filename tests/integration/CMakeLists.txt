@@ -1,5 +1,6 @@
 # Full-loop tests: the Bullet robot, the controller and the monitor together.
-add_executable(test_integration test_drive.cpp test_oracle.cpp test_recovery.cpp test_determinism.cpp test_rescue_actuator.cpp test_monitor.cpp test_forces.cpp)
+add_executable(test_integration test_drive.cpp test_oracle.cpp test_recovery.cpp test_determinism.cpp test_rescue_actuator.cpp test_monitor.cpp test_forces.cpp test_networks.cpp)
+target_compile_definitions(test_integration PRIVATE INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(test_integration PRIVATE inpipe_sim inpipe_config inpipe_report GTest::gtest_main)
 gtest_discover_tests(test_integration PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
 # The CLI as a user runs it: the real binary, exit codes, stderr and the files it writes.
@@ -21,3 +22,11 @@ if(PNG_FOUND)
 endif()
 add_dependencies(test_view inpipe)
 gtest_discover_tests(test_view PROPERTIES LABELS integration)
+# Pipe networks, routes, obstacles and sediment deposits as a user gives them to `inpipe run`: bad
+# input names its file and key path; a small network scenario runs.
+add_executable(test_network_cli test_network_cli.cpp)
+target_link_libraries(test_network_cli PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_network_cli PRIVATE INPIPE_CLI_BINARY="$<TARGET_FILE:inpipe>"
+  INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" INPIPE_CLI_FIXTURES="${PROJECT_SOURCE_DIR}/tests/data/cli")
+add_dependencies(test_network_cli inpipe)
+gtest_discover_tests(test_network_cli PROPERTIES LABELS integration)

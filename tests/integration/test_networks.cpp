@@ -1,0 +1,168 @@
+// Pipe networks, sediment and obstacles in the full loop and in Bullet:
+//  - every catalog scenario loads and its assets build (networks validate, routes resolve,
+//    octree files match their recipes);
+//  - the straight catalog scenarios with sediment under a wheel pass with every wheel in contact;
+//  - the surface Bullet collides with agrees with the octree to within the octree's resolution
+//    (rays cast in Bullet against sediment_top_from_octree, an independent read of the octree);
+//  - the utility route's length equals the sum of its segments, computed by hand.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "config/load.hpp"
+#include "core/rng.hpp"
+#include "obstacles/sediment.hpp"
+#include "physics/world.hpp"
+#include "sim/assets.hpp"
+#include "sim/run.hpp"
+
+namespace inpipe {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kRepo = INPIPE_SOURCE_DIR;
+
+std::vector<std::string> catalog_scenarios() {
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(kRepo + "/benches/scenarios"))
+    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST(Catalog, EveryScenarioLoadsAndItsAssetsBuild) {
+  const auto files = catalog_scenarios();
+  ASSERT_GE(files.size(), 10u);
+  int with_network = 0, with_sediment = 0, with_obstacles = 0;
+  for (const std::string& f : files) {
+    SCOPED_TRACE(f);
+    const config::Scenario sc = config::load_scenario_file(f);
+    const sim::Assets a = sim::build_assets(sc);
+    EXPECT_GT(a.wall->triangle_count(), 0u);
+    with_network += sc.network.has_value();
+    with_sediment += !a.sediment.empty();
+    with_obstacles += !a.obstacles.empty();
+  }
+  // The issue asks for at least five runnable catalog scenarios incl. sediment, bend, tee, reducer,
+  // riser: count what the catalog holds rather than trust the file names.
+  EXPECT_GE(with_network, 5);
+  EXPECT_GE(with_sediment, 3);
+  EXPECT_GE(with_obstacles, 2);
+}
+
+// The straight scenarios with sediment under a wheel: the foundation robot (stabilizer only) drives
+// them, never losing a wheel's contact.
+class SedimentDrive : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SedimentDrive, PassesWithEveryWheelInContact) {
+  const config::Scenario sc = config::load_scenario_file(kRepo + "/benches/scenarios/" + GetParam() + ".yaml");
+  const sim::Assets a = sim::build_assets(sc);
+  ASSERT_EQ(a.sediment.size(), 1u);
+  // The deposit really is under wheel 2's track: the robot starts rolled so wheel 2 is at the floor.
+  ASSERT_NEAR(sc.start.roll_rad, M_PI / 3.0, 1e-12);
+  const sim::RunResult r = sim::run(a);
+  EXPECT_EQ(r.outcome, sim::Outcome::passed) << r.outcome_detail;
+  // Every recorded sample after the first tick (when contacts are first made) has all three wheels
+  // on the wall or the sediment.
+  for (const sim::Sample& smp : r.trajectory) {
+    if (smp.tick == 0) continue;
+    for (int i = 0; i < 3; ++i) ASSERT_EQ(smp.contact[i], 1) << "wheel " << i + 1 << " off at t = " << smp.t_s;
+  }
+  EXPECT_LT(r.max_abs_pitch_deg, 2.0);
+  EXPECT_LT(r.max_abs_yaw_deg, 2.0);
+  // Wheel 2 rode on the deposit: the body rose off its Y-stance height while over it.
+  double min_y = 1e9, max_y = -1e9;
+  for (const sim::Sample& smp : r.trajectory) {
+    const double x_D = smp.s_m - sc.sediment[0].at_s_m;
+    if (x_D < 0.3 * sc.sediment[0].recipe.length_m || x_D > 0.7 * sc.sediment[0].recipe.length_m) continue;
+    min_y = std::min(min_y, smp.offset_y_m);
+    max_y = std::max(max_y, smp.offset_y_m);
+  }
+  double before = 0.0;
+  int n = 0;
+  for (const sim::Sample& smp : r.trajectory) {
+    if (smp.s_m > sc.sediment[0].at_s_m - 0.5 && smp.s_m < sc.sediment[0].at_s_m - 0.2) {
+      before += smp.offset_y_m;
+      ++n;
+    }
+  }
+  ASSERT_GT(n, 0);
+  before /= n;
+  // A rise of at least a third of the deposit's base thickness (the rise is smaller than the deposit:
+  // the floor wheel is on a trailing arm and the body tilts up the upper arms' springs).
+  EXPECT_GT(max_y - before, 0.0025) << "body did not rise over the deposit";
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalog, SedimentDrive,
+                         ::testing::Values("straight_sediment_bed", "straight_sediment_mound", "straight_sediment_dunes"));
+
+// Rays cast straight down (-y_D) in Bullet over the deposit meet the sediment surface within one
+// resolution of the top of the octree column below (outside the rim, where the surface dives
+// into the wall; the bound is documented in obstacles/sediment.hpp).
+TEST(SedimentInBullet, SurfaceAgreesWithTheOctreeToItsResolution) {
+  for (const char* name : {"straight_sediment_mound", "straight_sediment_dunes", "straight_sediment_bed"}) {
+    SCOPED_TRACE(name);
+    const config::Scenario sc = config::load_scenario_file(kRepo + "/benches/scenarios/" + name + ".yaml");
+    const sim::Assets a = sim::build_assets(sc);
+    ASSERT_EQ(a.sediment.size(), 1u);
+    const sim::PlacedSediment& d = a.sediment[0];
+    const double res = d.octree->getResolution();
+    const double R = 0.5 * d.recipe.pipe_inner_diameter_m;
+    const physics::PhysicsWorld world(a.multibody, a.wall, sim::step_spec(a), sim::initial_state(a));
+    Rng rng(42);
+    int tested = 0;
+    double worst = 0.0;
+    for (int n = 0; n < 20000 && tested < 400; ++n) {
+      const double x = d.recipe.length_m * rng.uniform01();
+      const double z = 0.1 * R * (2.0 * rng.uniform01() - 1.0);  // the floor's middle, away from the rim
+      // Require sediment in the 5 x 5 columns around (the smoothing window) so the bound applies.
+      bool all = true;
+      for (int di = -3; di <= 3 && all; ++di)
+        for (int dk = -3; dk <= 3 && all; ++dk)
+          all = std::isfinite(obstacles::sediment_top_from_octree(*d.octree, x + di * res, z + dk * res));
+      if (!all) continue;
+      const double top = obstacles::sediment_top_from_octree(*d.octree, x, z);
+      const Eigen::Vector3d from = d.X_WD * Eigen::Vector3d(x, -R + 0.08, z);
+      const Eigen::Vector3d to = d.X_WD * Eigen::Vector3d(x, -R - 0.01, z);
+      const auto hit = world.ray_cast(from, to);
+      ASSERT_TRUE(hit.has_value()) << "no surface under x = " << x << ", z = " << z;
+      const double y_hit = (d.X_WD.inverse() * *hit).y();
+      worst = std::max(worst, std::abs(y_hit - top));
+      EXPECT_LE(std::abs(y_hit - top), res) << "x = " << x << ", z = " << z;
+      ++tested;
+    }
+    EXPECT_GE(tested, 100);
+    std::cout << "[figures] " << name << ": " << tested << " rays, worst |Bullet - octree top| " << worst * 1e3
+              << " mm at " << res * 1e3 << " mm resolution\n";
+  }
+}
+
+// pipes/utility_route_14in.yaml taken straight through its tee: the route's length is the sum of
+// its straights, the tee's run and the reducer, and its bends' arcs (angle x centreline radius),
+// with radius_D multiples of the 14 in bore.
+TEST(UtilityRoute, LengthIsTheSumOfItsSegments) {
+  const std::string yaml = "name: u\nrobot: {file: " + kRepo + "/robots/smartcrawler.yaml}\nnetwork: {file: " + kRepo +
+                           "/pipes/utility_route_14in.yaml}\nroute: {tee_a: run}\n";
+  const config::Scenario sc = config::load_scenario_text(yaml, "u.yaml", kRepo);
+  const sim::Assets a = sim::build_assets(sc);
+  const double D = 14 * 0.0254;
+  const double straights = 24 + 12 + 12 + 12 + 3 + 12 + 12 + 8;
+  const double tee_run = 0.8, reducer = 0.4;
+  const double deg = M_PI / 180.0;
+  const double bends = 45 * deg * 3 * D + 45 * deg * 1.5 * D + 45 * deg * 3 * D + 45 * deg * 3 * D + 90 * deg * 3 * D;
+  EXPECT_NEAR(a.route.length_m(), straights + tee_run + reducer + bends, 1e-9);
+  EXPECT_GT(a.route.length_m(), 100.0);
+  // The route ends 12 in, after the reducer; it starts 14 in.
+  EXPECT_NEAR(a.route.radius_at(0.0), 0.5 * D, 1e-15);
+  EXPECT_NEAR(a.route.radius_at(a.route.length_m()), 0.5 * 12 * 0.0254, 1e-15);
+  // Level again at the end: the dip's down and up bends cancel, the others are horizontal.
+  EXPECT_NEAR(a.route.frame_at(a.route.length_m()).linear()(1, 0), 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace inpipe
