@@ -34,4 +34,4 @@ add_custom_command(
 
 add_library(inpipe_view STATIC view.cpp ${embedded})
 target_include_directories(inpipe_view PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(inpipe_view PUBLIC inpipe_sim inpipe_config PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(inpipe_view PUBLIC inpipe_sim inpipe_config inpipe_network inpipe_obstacles inpipe_core PRIVATE nlohmann_json::nlohmann_json)

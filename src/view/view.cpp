@@ -4,12 +4,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +26,9 @@
 
 #include "config/load.hpp"
 #include "core/error.hpp"
+#include "core/euler.hpp"
+#include "network/network_mesh.hpp"
+#include "obstacles/sediment.hpp"
 #include "sim/assets.hpp"
 
 namespace inpipe::view {
@@ -173,6 +178,177 @@ int run_chromium(std::vector<std::string> args, const std::string& out_file) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
 }
 
+
+// ---- Compact arrays for the page: little-endian Float32 / Uint16 / Uint32, base64.
+std::string base64(const std::vector<unsigned char>& b) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((b.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < b.size(); i += 3) {
+    const unsigned v = b[i] << 16 | (i + 1 < b.size() ? b[i + 1] << 8 : 0) | (i + 2 < b.size() ? b[i + 2] : 0);
+    out += k[v >> 18 & 63];
+    out += k[v >> 12 & 63];
+    out += i + 1 < b.size() ? k[v >> 6 & 63] : '=';
+    out += i + 2 < b.size() ? k[v & 63] : '=';
+  }
+  return out;
+}
+
+void put_u32(std::vector<unsigned char>& b, std::uint32_t u) {
+  for (int k = 0; k < 4; ++k) b.push_back(static_cast<unsigned char>(u >> (8 * k)));
+}
+
+std::string float32_b64(const std::vector<double>& v) {
+  std::vector<unsigned char> b;
+  b.reserve(4 * v.size());
+  for (double d : v) {
+    const float f = static_cast<float>(d);
+    std::uint32_t u;
+    std::memcpy(&u, &f, 4);
+    put_u32(b, u);
+  }
+  return base64(b);
+}
+
+// A triangle mesh as {"n": triangles, "v": Float32 xyz, "i": indices, "i16": Uint16 (else Uint32)}.
+nlohmann::ordered_json packed_mesh(const network::TriangleMesh& m) {
+  std::vector<double> v;
+  v.reserve(3 * m.vertices_W.size());
+  for (const Eigen::Vector3d& p : m.vertices_W) v.insert(v.end(), {p.x(), p.y(), p.z()});
+  const bool i16 = m.vertices_W.size() <= 65535;
+  std::vector<unsigned char> b;
+  b.reserve(m.triangles.size() * 3 * (i16 ? 2 : 4));
+  for (const auto& t : m.triangles)
+    for (int k : t) {
+      const auto u = static_cast<std::uint32_t>(k);
+      if (i16) {
+        b.push_back(static_cast<unsigned char>(u));
+        b.push_back(static_cast<unsigned char>(u >> 8));
+      } else {
+        put_u32(b, u);
+      }
+    }
+  nlohmann::ordered_json j;
+  j["n"] = m.triangles.size();
+  j["v"] = float32_b64(v);
+  j["i"] = base64(b);
+  j["i16"] = i16;
+  return j;
+}
+
+network::TriangleMesh to_world(const network::TriangleMesh& m_D, const Eigen::Isometry3d& X_WD) {
+  network::TriangleMesh w;
+  w.triangles = m_D.triangles;
+  w.vertices_W.reserve(m_D.vertices_W.size());
+  for (const Eigen::Vector3d& v : m_D.vertices_W) w.vertices_W.push_back(X_WD * v);
+  return w;
+}
+
+// Rows kept in the page: at most this many (every k-th row, and the last), so that a long run
+// (100 m at 0.1 m/s is 100 000 records at 100 Hz) still gives a page of a few MB. The plots draw
+// at most 1000 points a series anyway.
+constexpr std::size_t kMaxPageSamples = 6000;
+
+// Keeps every stride-th row of every column, and the last row.
+void decimate(nlohmann::json& cols, std::size_t stride) {
+  if (stride <= 1) return;
+  for (auto it = cols.begin(); it != cols.end(); ++it) {
+    nlohmann::json& c = it.value();
+    nlohmann::json kept = nlohmann::json::array();
+    const std::size_t n = c.size();
+    for (std::size_t i = 0; i < n; i += stride) kept.push_back(c[i]);
+    if ((n - 1) % stride != 0) kept.push_back(c[n - 1]);
+    c = std::move(kept);
+  }
+}
+
+// The scene in world coordinates (network.hpp: y up): the whole network's wall (every branch,
+// meshed coarser than the physics' wall), rings to show the motion, the obstacles and sediment
+// surfaces exactly where the simulation put them (sim::build_assets), and per sample the body's
+// world pose X_WB = X_WP(s) * [offset] * R_PB(Euler 1-2-3), plus where the camera looks from.
+nlohmann::ordered_json scene_data(const sim::Assets& a, const nlohmann::json& cols) {
+  const config::Scenario& sc = a.scenario;
+  const network::CompiledNetwork& net = *a.network;
+  const network::Route& route = a.route;
+  nlohmann::ordered_json j;
+  j["network"] = sc.network ? net.name() : std::string();
+  j["route_length_m"] = route.length_m();
+
+  // Wall: 32 around; straights are exact along their axis, so rings there only as the mesher
+  // allows at most (2 D); bends and tees as the simulation's (or coarser).
+  network::MeshOptions mo;
+  const double D = net.min_inner_diameter_m();
+  mo.segments_around = 32;
+  mo.ring_spacing_m = 1.9 * D;
+  mo.bend_ring_spacing_m = std::min(0.5 * D, std::max(sc.pipe.bend_ring_spacing_m, 0.05));
+  mo.chunk_length_m = 1000.0;
+  network::validate(mo, net, sc.source_file, "pipe");
+  nlohmann::ordered_json wall = nlohmann::ordered_json::array();
+  for (const network::TriangleMesh& m : network::mesh_network(net, mo)) wall.push_back(packed_mesh(m));
+  j["wall"] = std::move(wall);
+
+  // Rings every ~0.25 m along every leg but tee runs (their opening): origin, y_P, z_P, radius.
+  std::vector<double> rings;
+  auto add_rings = [&](const network::CentrelineLeg& leg) {
+    const int n = std::max(1, static_cast<int>(std::ceil(leg.length_m / 0.25 - 1e-9)));
+    for (int k = 0; k <= n; ++k) {
+      const double t = leg.length_m * k / n;
+      const Eigen::Isometry3d X = leg.frame_at(t);
+      const Eigen::Vector3d o = X.translation(), y = X.linear().col(1), z = X.linear().col(2);
+      rings.insert(rings.end(), {o.x(), o.y(), o.z(), y.x(), y.y(), y.z(), z.x(), z.y(), z.z(), leg.radius_at(t)});
+    }
+  };
+  for (const network::CompiledSegment& seg : net.segments()) {
+    if (seg.kind == network::SegmentKind::tee) add_rings(seg.branch_leg);
+    else add_rings(seg.leg);
+  }
+  j["rings"] = float32_b64(rings);
+
+  nlohmann::ordered_json obs = nlohmann::ordered_json::array();
+  for (const sim::PlacedObstacle& o : a.obstacles) {
+    nlohmann::ordered_json m = packed_mesh(o.mesh_W);
+    m["kind"] = obstacles::to_string(o.spec.kind);
+    obs.push_back(std::move(m));
+  }
+  j["obstacles"] = std::move(obs);
+  nlohmann::ordered_json sed = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < a.sediment.size(); ++i) {
+    const sim::PlacedSediment& d = a.sediment[i];
+    const double R = route.radius_at(sc.sediment.at(i).at_s_m);
+    nlohmann::ordered_json m = packed_mesh(to_world(obstacles::sediment_surface_mesh(*d.octree, R), d.X_WD));
+    m["kind"] = obstacles::to_string(d.recipe.kind);
+    sed.push_back(std::move(m));
+  }
+  j["sediment"] = std::move(sed);
+
+  // Per sample: body position (3), quaternion x y z w (4), the route's direction there (3, a chord
+  // over +-0.4 m, so the camera turns smoothly through bends and a tee's kink) and a sideways
+  // direction for the camera (3: horizontal, or z_P where the route is vertical).
+  const auto& S = cols.at("s_m");
+  const std::size_t n = S.size();
+  const double L = route.length_m();
+  std::vector<double> pose;
+  pose.reserve(13 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = std::clamp(S[i].get<double>(), 0.0, L);
+    const Eigen::Isometry3d X_WP = route.frame_at(s);
+    const Eigen::Vector3d off(0.0, cols.at("offset_y_mm")[i].get<double>() * 1e-3,
+                              cols.at("offset_z_mm")[i].get<double>() * 1e-3);
+    const Eigen::Matrix3d R_PB = rotation_from_euler123({deg2rad(cols.at("roll_deg")[i].get<double>()),
+                                                         deg2rad(cols.at("pitch_deg")[i].get<double>()),
+                                                         deg2rad(cols.at("yaw_deg")[i].get<double>())});
+    const Eigen::Vector3d p = X_WP * off;
+    const Eigen::Quaterniond q(X_WP.linear() * R_PB);
+    Eigen::Vector3d ax = route.frame_at(std::min(L, s + 0.4)).translation() - route.frame_at(std::max(0.0, s - 0.4)).translation();
+    ax = ax.norm() > 1e-9 ? ax.normalized() : Eigen::Vector3d(X_WP.linear().col(0));
+    Eigen::Vector3d side = ax.cross(Eigen::Vector3d::UnitY());
+    side = side.norm() > 0.2 ? side.normalized() : Eigen::Vector3d(X_WP.linear().col(2));
+    pose.insert(pose.end(), {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w(), ax.x(), ax.y(), ax.z(), side.x(), side.y(), side.z()});
+  }
+  j["pose"] = float32_b64(pose);
+  return j;
+}
+
 }  // namespace
 
 std::string build_html(const std::string& run_dir) {
@@ -210,7 +386,13 @@ std::string build_html(const std::string& run_dir) {
                               {"anchor_dorsal_offset_m", w.anchor_dorsal_offset_m},
                               {"spool_u_m", w.spool_u_m},
                               {"spool_w_m", w.spool_w_m}}}};
-  data["columns"] = read_trajectory(dir / "trajectory.csv");
+  nlohmann::json cols = read_trajectory(dir / "trajectory.csv");
+  const std::size_t rows = cols.at("t_s").size();
+  const std::size_t stride = (rows + kMaxPageSamples - 1) / kMaxPageSamples;
+  decimate(cols, stride);
+  data["samples"] = {{"recorded", rows}, {"stride", std::max<std::size_t>(1, stride)}};
+  data["scene"] = scene_data(a, cols);
+  data["columns"] = std::move(cols);
   std::string page = embedded::kPage;
   replace_once(page, "@RUN_DATA@", script_safe(data.dump()));
   replace_once(page, "/*@THREE_JS@*/", script_safe(embedded::kThreeJs));

@@ -12,7 +12,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <cstdio>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -68,6 +70,58 @@ bool have_chromium() {
   return false;
 }
 
+// The page's status line as key=value pairs (from `inpipe view ... --status` output).
+std::map<std::string, std::string> page_status(const std::string& out) {
+  std::map<std::string, std::string> kv;
+  const std::size_t b = out.find("status=");
+  if (b == std::string::npos) return kv;
+  std::istringstream in(out.substr(b, out.find('\n', b) - b));
+  std::string word;
+  while (in >> word) {
+    const std::size_t eq = word.find('=');
+    if (eq != std::string::npos) kv[word.substr(0, eq)] = word.substr(eq + 1);
+  }
+  return kv;
+}
+
+int count_of(const std::map<std::string, std::string>& kv, const std::string& key) {
+  const auto it = kv.find(key);
+  return it == kv.end() ? -1 : std::stoi(it->second);
+}
+
+// The screenshot is a 1280 x 800 PNG whose 3-D view (top-left 780 x 560) is not blank: many
+// colours and a spread of brightness.
+void expect_rendered_scene(const fs::path& shot) {
+  const std::string png = read_text(shot);
+  ASSERT_GT(png.size(), 24u) << "no screenshot";
+  ASSERT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+#ifdef INPIPE_TEST_HAVE_PNG
+  png_image img{};
+  img.version = PNG_IMAGE_VERSION;
+  ASSERT_TRUE(png_image_begin_read_from_memory(&img, png.data(), png.size())) << img.message;
+  img.format = PNG_FORMAT_RGB;
+  std::string px(PNG_IMAGE_SIZE(img), '\0');
+  ASSERT_TRUE(png_image_finish_read(&img, nullptr, px.data(), 0, nullptr)) << img.message;
+  EXPECT_EQ(img.width, 1280u);
+  EXPECT_EQ(img.height, 800u);
+  std::set<int> colours;
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  for (unsigned y = 0; y < std::min(560u, img.height); y += 2)
+    for (unsigned x = 0; x < std::min(780u, img.width); x += 2) {
+      const unsigned char* p = reinterpret_cast<const unsigned char*>(px.data()) + 3 * (y * img.width + x);
+      colours.insert((p[0] >> 3) << 10 | (p[1] >> 3) << 5 | (p[2] >> 3));
+      const double v = (p[0] + p[1] + p[2]) / 3.0;
+      sum += v, sum2 += v * v, ++n;
+    }
+  const double mean = sum / n, sd = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+  EXPECT_GT(colours.size(), 50u) << shot;
+  EXPECT_GT(sd, 10.0) << shot << ": mean brightness " << mean;
+#else
+  EXPECT_GT(png.size(), 30000u) << "the screenshot is suspiciously small for a rendered scene (built without libpng)";
+#endif
+}
+
 class ViewTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -85,8 +139,8 @@ class ViewTest : public ::testing::Test {
     if (!HasFailure()) fs::remove_all(dir_, ec);
   }
   // A run directory at dir_/run (with view.html).
-  void make_run() {
-    const Result r = run_cli(dir_, "run short.yaml --out run --quiet --view");
+  void make_run(const std::string& scenario = "short.yaml") {
+    const Result r = run_cli(dir_, "run " + scenario + " --out run --quiet --view");
     ASSERT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
   }
   fs::path dir_;
@@ -121,40 +175,76 @@ TEST_F(ViewTest, ScreenshotShowsTheSceneAndThePageReportsNoError) {
   EXPECT_EQ(std::stoi(m[3].str()), 0) << r.out;
   EXPECT_GT(std::stoi(m[4].str()), 10) << r.out;
   EXPECT_GT(std::stoi(m[5].str()), 20) << "the 3-D view is (nearly) blank: " << r.out;
+  const auto kv = page_status(r.out);
+  EXPECT_EQ(count_of(kv, "wall_meshes"), 1) << "one straight pipe, one chunk: " << r.out;
+  EXPECT_GT(count_of(kv, "wall_triangles"), 100) << r.out;
+  EXPECT_EQ(count_of(kv, "obstacle_meshes"), 0) << r.out;
+  EXPECT_EQ(count_of(kv, "sediment_meshes"), 0) << r.out;
 
   const fs::path shot = dir_ / "shot.png";
-  const std::string png = read_text(shot);
-  ASSERT_GT(png.size(), 24u) << "no screenshot";
-  ASSERT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
-#ifdef INPIPE_TEST_HAVE_PNG
-  png_image img{};
-  img.version = PNG_IMAGE_VERSION;
-  ASSERT_TRUE(png_image_begin_read_from_memory(&img, png.data(), png.size())) << img.message;
-  img.format = PNG_FORMAT_RGB;
-  std::string px(PNG_IMAGE_SIZE(img), '\0');
-  ASSERT_TRUE(png_image_finish_read(&img, nullptr, px.data(), 0, nullptr)) << img.message;
-  EXPECT_EQ(img.width, 1280u);
-  EXPECT_EQ(img.height, 800u);
-  // The 3-D view is the top-left 780 x 560: many colours and a spread of brightness.
-  std::set<int> colours;
-  double sum = 0, sum2 = 0;
-  int n = 0;
-  for (unsigned y = 0; y < std::min(560u, img.height); y += 2)
-    for (unsigned x = 0; x < std::min(780u, img.width); x += 2) {
-      const unsigned char* p = reinterpret_cast<const unsigned char*>(px.data()) + 3 * (y * img.width + x);
-      colours.insert((p[0] >> 3) << 10 | (p[1] >> 3) << 5 | (p[2] >> 3));
-      const double v = (p[0] + p[1] + p[2]) / 3.0;
-      sum += v, sum2 += v * v, ++n;
-    }
-  const double mean = sum / n, sd = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
-  EXPECT_GT(colours.size(), 50u);
-  EXPECT_GT(sd, 10.0) << "mean brightness " << mean;
-#else
-  EXPECT_GT(png.size(), 30000u) << "the screenshot is suspiciously small for a rendered scene (built without libpng)";
-#endif
+  expect_rendered_scene(shot);
   // Kept next to the test binary for a person to look at.
   std::error_code ec;
   fs::copy_file(shot, fs::current_path() / "test_view_shot.png", fs::copy_options::overwrite_existing, ec);
+}
+
+// A bent network: the wall is the network's (bend included) and the robot is placed by its world
+// pose along the route, here on the straight after a 90 deg left bend (1.5D, 14 in: centreline
+// radius 0.5334 m, arc 0.8378 m, after 2.5 m), started 1.012 m past the bend's end.
+TEST_F(ViewTest, BendNetworkDrawsTheWallAndPlacesTheRobotAlongTheRoute) {
+  if (!have_chromium()) GTEST_SKIP() << "Chromium is not installed (Debian package chromium; scripts/install-deps.sh installs it)";
+  std::ofstream(dir_ / "bend.yaml") << "name: view_bend\n"
+                                    << "robot: {file: " << kRepo << "/robots/smartcrawler.yaml}\n"
+                                    << "network: {file: " << kRepo << "/pipes/bend_90_1p5D_14in.yaml}\n"
+                                    << "goal: {distance_m: 0.2}\n"
+                                    << "start: {settle_s: 0.2, axial_position_m: 4.35}\n";
+  make_run("bend.yaml");
+  const Result r = run_cli(dir_, "view run --png shot.png --at 0.3 --status");
+  ASSERT_EQ(r.exit_code, 0) << r.command << "\nstdout: " << r.out << "\nstderr: " << r.err;
+  const auto kv = page_status(r.out);
+  EXPECT_EQ(kv.count("status") ? kv.at("status") : "", "ok") << r.out;
+  EXPECT_EQ(count_of(kv, "errors"), 0) << r.out;
+  EXPECT_GE(count_of(kv, "wall_meshes"), 1) << r.out;
+  EXPECT_GT(count_of(kv, "wall_triangles"), 1000) << "the bend needs many rings: " << r.out;
+  EXPECT_GT(count_of(kv, "colours"), 20) << "the 3-D view is (nearly) blank: " << r.out;
+  // World position of the body: x at the bend's centre (2.5 + 0.533 m), z past it to the left
+  // (-z: left of +x with y up), about 0.533 + 1.012 m; a page that laid s along x would put it at
+  // x = 4.35, z = 0.
+  ASSERT_TRUE(kv.count("robot")) << r.out;
+  double x = 0, y = 0, z = 0;
+  ASSERT_EQ(std::sscanf(kv.at("robot").c_str(), "%lf,%lf,%lf", &x, &y, &z), 3) << r.out;
+  EXPECT_NEAR(x, 2.5 + 0.5334, 0.03) << r.out;
+  EXPECT_NEAR(y, 0.0, 0.03) << r.out;
+  EXPECT_NEAR(z, -(0.5334 + 1.012), 0.05) << r.out;
+  expect_rendered_scene(dir_ / "shot.png");
+}
+
+// A weld bead and a sediment mound in front of the robot: both meshes are drawn.
+TEST_F(ViewTest, ObstacleAndSedimentAreDrawn) {
+  if (!have_chromium()) GTEST_SKIP() << "Chromium is not installed (Debian package chromium; scripts/install-deps.sh installs it)";
+  std::ofstream(dir_ / "obstacles.yaml") << "name: view_obstacles\n"
+                                         << "robot: {file: " << kRepo << "/robots/smartcrawler.yaml}\n"
+                                         << "network: {file: " << kRepo << "/pipes/straight_14in.yaml}\n"
+                                         << "obstacles:\n  - {file: " << kRepo << "/obstacles/weld_bead_5mm.yaml, at_s_m: 0.9}\n"
+                                         << "sediment:\n  - {file: " << kRepo << "/obstacles/mound_30mm_14in.yaml, at_s_m: 1.0}\n"
+                                         << "goal: {distance_m: 0.2}\n"
+                                         << "start: {settle_s: 0.2}\n";
+  make_run("obstacles.yaml");
+  const Result r = run_cli(dir_, "view run --png shot.png --at 0.5 --status");
+  ASSERT_EQ(r.exit_code, 0) << r.command << "\nstdout: " << r.out << "\nstderr: " << r.err;
+  const auto kv = page_status(r.out);
+  EXPECT_EQ(kv.count("status") ? kv.at("status") : "", "ok") << r.out;
+  EXPECT_EQ(count_of(kv, "errors"), 0) << r.out;
+  EXPECT_GE(count_of(kv, "wall_meshes"), 1) << r.out;
+  EXPECT_GT(count_of(kv, "wall_triangles"), 100) << r.out;
+  EXPECT_EQ(count_of(kv, "obstacle_meshes"), 1) << r.out;
+  EXPECT_GT(count_of(kv, "obstacle_triangles"), 100) << r.out;
+  EXPECT_EQ(count_of(kv, "sediment_meshes"), 1) << r.out;
+  EXPECT_GT(count_of(kv, "sediment_triangles"), 100) << r.out;
+  EXPECT_GT(count_of(kv, "colours"), 20) << r.out;
+  expect_rendered_scene(dir_ / "shot.png");
+  std::error_code ec;
+  fs::copy_file(dir_ / "shot.png", fs::current_path() / "test_view_obstacles_shot.png", fs::copy_options::overwrite_existing, ec);
 }
 
 TEST_F(ViewTest, BadInputExitsTwoNamingTheFile) {
