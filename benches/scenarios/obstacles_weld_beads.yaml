@@ -1,5 +1,5 @@
 # A 14 in straight main with three girth-weld beads (5 mm, obstacles/weld_bead_5mm.yaml) 1 m
-# apart, and a small floor mound under the hull (obstacles/mound_30mm_14in.yaml). An obstacle
+# apart. An obstacle
 # negotiation case, not a plain drive: with rescue off the robot meets the first bead with all three
 # wheels at once, its lower wheels (on their fold stops, already near their friction limit) slip,
 # and the attitude is lost (outcome unstable; docs/physics-findings.md).
@@ -20,8 +20,6 @@ obstacles:
   - {file: ../../obstacles/weld_bead_5mm.yaml, at_s_m: 1.5}
   - {file: ../../obstacles/weld_bead_5mm.yaml, at_s_m: 2.5}
   - {file: ../../obstacles/weld_bead_5mm.yaml, at_s_m: 3.5}
-sediment:
-  - {file: ../../obstacles/mound_30mm_14in.yaml, at_s_m: 2.8}
 
 # Flow speed from the drag fit (robot drag points), against the direction of travel.
 flow:
