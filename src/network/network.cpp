@@ -588,7 +588,8 @@ void validate(const CompiledNetwork& net, const RouteSpec& spec, const std::stri
   const std::vector<RouteWalkStep> steps = walk(net, spec, &missing);
   if (missing >= 0) {
     const CompiledSegment& tee = net.segments()[missing];
-    throw InputError(file, prefix + "choices",
+    // RouteSpec is written as a map {TEE_ID: run|branch}: the missing entry would be key_prefix.ID.
+    throw InputError(file, key_prefix,
                      "the route reaches tee \"" + tee.id + "\" (" + tee.spec_path +
                          ") and needs a choice for it: run or branch; none is given");
   }
@@ -606,7 +607,7 @@ void validate(const CompiledNetwork& net, const RouteSpec& spec, const std::stri
                                : net.segments()[seg].kind != SegmentKind::tee
                                    ? "names a segment that is not a tee"
                                    : "names a tee that this route does not reach";
-      throw InputError(file, prefix + "choices." + id,
+      throw InputError(file, prefix + id,
                        "a choice must name a tee on the route (" + (on_route.empty() ? "none" : on_route) + "); \"" +
                            id + "\" " + what);
     }

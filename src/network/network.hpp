@@ -129,8 +129,8 @@ class CompiledNetwork {
 };
 
 // Every tee the route meets needs a choice, and every choice must name a tee the route meets.
-// Key paths: key_prefix + ".choices" (a missing choice), key_prefix + ".choices.<id>" (a choice
-// that names no tee on the route).
+// Key paths, as a scenario's `route: {TEE_ID: run|branch}` map spells them: key_prefix (a missing
+// choice: the map needs an entry), key_prefix + ".<id>" (a choice that names no tee on the route).
 void validate(const CompiledNetwork& network, const RouteSpec& spec, const std::string& file,
               const std::string& key_prefix);
 

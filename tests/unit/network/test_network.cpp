@@ -473,23 +473,23 @@ TEST(RouteValidate, MissingAndUnknownChoices) {
   // 11 in branch of the 14 in run, 9 in sub-branch: 9 <= 0.9 x 11 holds.
   validate(spec, "t", "network");
   const CompiledNetwork net(spec);
-  expect_route_error(net, {}, "route.choices", {"\"t1\"", "run or branch"});
+  expect_route_error(net, {}, "route", {"\"t1\"", "run or branch"});
   RouteSpec rs;
   rs.choices["t1"] = TeeChoice::branch;
-  expect_route_error(net, rs, "route.choices", {"\"t2\"", "segments[1].branch[1]"});
+  expect_route_error(net, rs, "route", {"\"t2\"", "segments[1].branch[1]"});
   rs.choices["t2"] = TeeChoice::run;
   EXPECT_NO_THROW(validate(net, rs, "f", "route"));
   rs.choices["nope"] = TeeChoice::run;
-  expect_route_error(net, rs, "route.choices.nope", {"names no segment", "\"t1\", \"t2\""});
+  expect_route_error(net, rs, "route.nope", {"names no segment", "\"t1\", \"t2\""});
   // Taking the run at t1 never reaches t2.
   RouteSpec run;
   run.choices["t1"] = TeeChoice::run;
   run.choices["t2"] = TeeChoice::run;
-  expect_route_error(net, run, "route.choices.t2", {"does not reach"});
+  expect_route_error(net, run, "route.t2", {"does not reach"});
   RouteSpec not_tee;
   not_tee.choices["t1"] = TeeChoice::run;
   not_tee.choices["straight0"] = TeeChoice::run;
-  expect_route_error(net, not_tee, "route.choices.straight0", {"not a tee"});
+  expect_route_error(net, not_tee, "route.straight0", {"not a tee"});
 }
 
 }  // namespace
