@@ -66,4 +66,12 @@ Eigen::Vector3d triangle_normal(const TriangleMesh& mesh, int i) {
   return (mesh.vertices_W.at(t[1]) - v0).cross(mesh.vertices_W.at(t[2]) - v0).normalized();
 }
 
+TriangleMesh transformed(const TriangleMesh& mesh_D, const Eigen::Isometry3d& X_WD) {
+  TriangleMesh w;
+  w.triangles = mesh_D.triangles;
+  w.vertices_W.reserve(mesh_D.vertices_W.size());
+  for (const Eigen::Vector3d& v : mesh_D.vertices_W) w.vertices_W.push_back(X_WD * v);
+  return w;
+}
+
 }  // namespace inpipe::network

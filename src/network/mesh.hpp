@@ -7,6 +7,7 @@
 // 0.21 mm for R = 0.1778 m (14 in), N = 64. A wheel on the mesh therefore sits up to that much
 // closer to the axis than on the real wall.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <vector>
 
@@ -34,6 +35,10 @@ double chord_sag_m(double radius_m, int segments);
 //    bitwise identical vertices, so there are no cracks.
 //  - Triangles are wound so that (v1 - v0) x (v2 - v0) points into the pipe, toward the axis.
 std::vector<TriangleMesh> mesh_straight_pipe(const CompiledStraightPipe& pipe, double chunk_length_m);
+
+// The mesh with every vertex mapped by X_WD (e.g. an obstacle's local frame D into the world);
+// triangles, and so the winding, unchanged.
+TriangleMesh transformed(const TriangleMesh& mesh_D, const Eigen::Isometry3d& X_WD);
 
 // Unit geometric normal (v1 - v0) x (v2 - v0), normalised, of triangle i.
 Eigen::Vector3d triangle_normal(const TriangleMesh& mesh, int i);

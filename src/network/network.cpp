@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "network/straight_pipe.hpp"
 
 namespace inpipe::network {
@@ -38,12 +39,8 @@ constexpr double kMaxReducerHalfAngle_rad = M_PI / 4.0;
 constexpr double kJoinDiameterRelTol = 1e-9;
 constexpr double kJoinInclinationTol_rad = 1e-9;
 
-std::string num(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
-}
+// Numbers in messages.
+std::string num(double value) { return message_number(value); }
 std::string deg(double rad) { return num(rad * 180.0 / M_PI) + " deg"; }
 std::string metres_and_inches(double m) { return num(m) + " m = " + num(m / kInch_m) + " in"; }
 

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace inpipe::network {
 namespace {
@@ -17,12 +18,8 @@ namespace {
 // and the run's ends (network.cpp), so a quarter fits with a ring to spare.
 constexpr double kOpeningMargin_radii = 0.25;
 
-std::string num(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
-}
+// Numbers in messages.
+std::string num(double value) { return message_number(value); }
 
 // The first problem with options, as (field, message).
 std::optional<std::pair<std::string, std::string>> first_problem(const MeshOptions& o, double d_min) {

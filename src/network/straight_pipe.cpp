@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace inpipe::network {
 namespace {
@@ -15,12 +16,8 @@ struct Problem {
   std::string what_is_allowed;
 };
 
-std::string num(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
-}
+// Numbers in messages.
+std::string num(double value) { return message_number(value); }
 
 // The first bad field of spec, if any. Comparisons are written so that NaN fails them.
 std::optional<Problem> first_problem(const StraightPipeSpec& spec) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "core/rng.hpp"
 
 namespace inpipe::obstacles {
@@ -18,12 +19,8 @@ constexpr std::uint64_t kNoduleStream = 0x70DE;
 constexpr double kBoundarySlack = 1e-9;
 constexpr double kTwoPi = 2.0 * M_PI;
 
-std::string num(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
-}
+// Numbers in messages.
+std::string num(double value) { return message_number(value); }
 
 struct Problem {
   const char* field;

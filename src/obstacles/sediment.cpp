@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "core/rng.hpp"
 #include "network/straight_pipe.hpp"
 #include "obstacles/sediment_profile.hpp"
@@ -21,12 +22,8 @@ constexpr std::uint64_t kDuneStream = 0x5ED1;
 // Shortest dune spacing, in voxels: a ridge sampled by fewer columns is not a ridge any more.
 constexpr double kMinDuneVoxels = 4.0;
 
-std::string num(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
-}
+// Numbers in messages.
+std::string num(double value) { return message_number(value); }
 
 struct Problem {
   const char* field;

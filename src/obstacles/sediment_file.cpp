@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "obstacles/sediment.hpp"
 
 namespace inpipe::obstacles {
@@ -21,12 +22,8 @@ constexpr std::size_t kMaxHeaderBytes = 4096;
 constexpr double kResolutionRelTol = 1e-5;
 constexpr unsigned kTreeDepth = 16;
 
-std::string num(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
-}
+// Numbers in messages.
+std::string num(double value) { return message_number(value); }
 
 struct Header {
   std::string id;

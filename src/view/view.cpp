@@ -236,13 +236,6 @@ nlohmann::ordered_json packed_mesh(const network::TriangleMesh& m) {
   return j;
 }
 
-network::TriangleMesh to_world(const network::TriangleMesh& m_D, const Eigen::Isometry3d& X_WD) {
-  network::TriangleMesh w;
-  w.triangles = m_D.triangles;
-  w.vertices_W.reserve(m_D.vertices_W.size());
-  for (const Eigen::Vector3d& v : m_D.vertices_W) w.vertices_W.push_back(X_WD * v);
-  return w;
-}
 
 // Rows kept in the page: at most this many (every k-th row, and the last), so that a long run
 // (100 m at 0.1 m/s is 100 000 records at 100 Hz) still gives a page of a few MB. The plots draw
@@ -315,7 +308,7 @@ nlohmann::ordered_json scene_data(const sim::Assets& a, const nlohmann::json& co
   for (std::size_t i = 0; i < a.sediment.size(); ++i) {
     const sim::PlacedSediment& d = a.sediment[i];
     const double R = route.radius_at(sc.sediment.at(i).at_s_m);
-    nlohmann::ordered_json m = packed_mesh(to_world(obstacles::sediment_surface_mesh(*d.octree, R), d.X_WD));
+    nlohmann::ordered_json m = packed_mesh(network::transformed(obstacles::sediment_surface_mesh(*d.octree, R), d.X_WD));
     m["kind"] = obstacles::to_string(d.recipe.kind);
     sed.push_back(std::move(m));
   }

@@ -7,6 +7,8 @@
 // the binary runs with that directory as its working directory, so nothing lands in the build tree.
 #include <gtest/gtest.h>
 
+#include "cli_support.hpp"
+
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -33,36 +35,7 @@ const std::string kFixtures = INPIPE_CLI_FIXTURES;
 
 std::string fixture(const std::string& name) { return kFixtures + "/" + name; }
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  ASSERT_TRUE(out.good()) << path;
-}
-
-// Single-quotes an argument for /bin/sh.
-std::string sh_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-struct CliResult {
-  int exit_code = -1;  // -1: did not exit normally (signal)
-  std::string out, err;
-  std::string command;
-};
-
-std::ostream& operator<<(std::ostream& o, const CliResult& r) {
-  return o << "command: " << r.command << "\nexit code: " << r.exit_code << "\nstdout:\n"
-           << r.out << "\nstderr:\n" << r.err;
-}
+using namespace inpipe_test;
 
 // The value of `key` in the top-level `section` of a resolved YAML file, read as text (yaml-cpp is
 // the config module's private dependency). Empty if absent.

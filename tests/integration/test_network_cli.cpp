@@ -8,6 +8,8 @@
 // directory and runs the binary there. Nearly all cases fail while loading, before any simulation.
 #include <gtest/gtest.h>
 
+#include "cli_support.hpp"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -28,36 +30,7 @@ const std::string kBinary = INPIPE_CLI_BINARY;
 const std::string kRepo = INPIPE_SOURCE_DIR;
 const std::string kRobot = kRepo + "/robots/smartcrawler.yaml";
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  ASSERT_TRUE(out.good()) << path;
-}
-
-// Single-quotes an argument for /bin/sh.
-std::string sh_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-struct CliResult {
-  int exit_code = -1;  // -1: did not exit normally (signal)
-  std::string out, err;
-  std::string command;
-};
-
-std::ostream& operator<<(std::ostream& o, const CliResult& r) {
-  return o << "command: " << r.command << "\nexit code: " << r.exit_code << "\nstdout:\n"
-           << r.out << "\nstderr:\n" << r.err;
-}
+using namespace inpipe_test;
 
 // A tee network: a copy of pipes/tee_14x12in.yaml whose 12 in branch has a second, 12x10 in tee
 // (`side_tee`) on it. Route {tee: run} passes `tee` only; {tee: branch} reaches `side_tee` too.
