@@ -1,5 +1,5 @@
 // inpipe: the testbed's one executable.
-//   inpipe run [SCENARIO.yaml] [--seed N] [--out DIR] [--quiet] [--view]
+//   inpipe run [SCENARIO.yaml] [--seed N] [--rescue off|reactive|predictive] [--out DIR] [--quiet] [--view]
 //   inpipe view RUN_DIR [--out FILE.html] [--png FILE.png [--at SECONDS]] [--status]
 //   inpipe statics [--stiffness K_N_per_mm] [--json] [--plot DIR]
 //   inpipe torques [--json] [--plot DIR] [--quick]
@@ -35,10 +35,12 @@
 namespace {
 
 const char* kUsage =
-    "usage: inpipe run [SCENARIO.yaml] [--seed N] [--out DIR] [--quiet] [--view]\n"
+    "usage: inpipe run [SCENARIO.yaml] [--seed N] [--rescue off|reactive|predictive] [--out DIR] [--quiet] [--view]\n"
     "  Without SCENARIO, runs the embedded default (14 in straight horizontal pipe, 3 m at\n"
     "  0.2 m/s against the flow). Writes summary.json, trajectory.csv and resolved.yaml to DIR\n"
     "  (default: out/<scenario name>); --view also writes DIR/view.html (see inpipe view).\n"
+    "  --seed and --rescue override the scenario's sim.seed and rescue.mode (the resolved file\n"
+    "  records the values used).\n"
     "usage: inpipe view RUN_DIR [--out FILE.html] [--png FILE.png [--at SECONDS]] [--status]\n"
     "  Writes one self-contained HTML page replaying the run in RUN_DIR (3-D pipe and robot,\n"
     "  play/pause, speed, timeline, linked plots) to FILE.html (default RUN_DIR/view.html).\n"
@@ -133,15 +135,25 @@ const std::string& path_value(const std::vector<std::string>& args, std::size_t&
   return v;
 }
 
+inpipe::config::RescueMode parse_rescue_mode(const std::string& text) {
+  using inpipe::config::RescueMode;
+  for (const RescueMode m : {RescueMode::off, RescueMode::reactive, RescueMode::predictive})
+    if (text == inpipe::config::to_string(m)) return m;
+  throw inpipe::InputError("<command line>", "--rescue", "\"" + text + "\" is not allowed; allowed: off, reactive, predictive");
+}
+
 int cmd_run(const std::vector<std::string>& args) {
   std::string scenario_path, out_dir;
   bool have_seed = false, quiet = false, view = false;
   std::uint64_t seed = 0;
+  std::optional<inpipe::config::RescueMode> rescue;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--seed") {
       seed = parse_seed(option_value(args, i));
       have_seed = true;
+    } else if (a == "--rescue") {
+      rescue = parse_rescue_mode(option_value(args, i));
     } else if (a == "--out") {
       out_dir = path_value(args, i, "a directory");
     } else if (a == "--quiet") {
@@ -159,6 +171,7 @@ int cmd_run(const std::vector<std::string>& args) {
   inpipe::config::Scenario sc = scenario_path.empty() ? inpipe::config::default_scenario()
                                                       : inpipe::config::load_scenario_file(scenario_path);
   if (have_seed) sc.sim.seed = seed;
+  if (rescue) sc.rescue.mode = *rescue;
   if (out_dir.empty()) out_dir = "out/" + sc.name;
   OutputDir out(out_dir);
   const inpipe::sim::Assets assets = inpipe::sim::build_assets(sc);

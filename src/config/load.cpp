@@ -167,6 +167,7 @@ void read_obstacles(const Map& root, const std::string& base_dir, const ReadFile
       const std::string text = read(path, " (" + m.at("file").path + " of " + s.source_file + ")");
       const Map doc(parse_document(text, path), Where{path, ""}, {"obstacle"});
       p.spec = parse_obstacle(Map(doc.need("obstacle"), doc.at("obstacle"), kObstacleKeys));
+      p.file = path;
     } else {
       std::vector<std::string> own = kObstacleKeys;
       own.push_back("at_s_m");
@@ -240,12 +241,13 @@ void read_monitor(const Map& m, MonitorConfig& mo) {
 }
 
 void read_rescue(const Map& m, RescueConfig& r) {
-  if (!m.find("mode")) return;
-  const std::string mode = to_text(*m.find("mode"), m.at("mode"));
-  if (mode == "reactive" || mode == "predictive")
-    m.at("mode").fail("\"" + mode + "\" is not implemented yet; allowed: off");
-  if (mode != "off") m.at("mode").fail("\"" + mode + "\" is not allowed; allowed: off");
-  r.mode = RescueMode::off;
+  if (m.find("mode")) {
+    const std::string mode = choice(m, "mode", {"off", "reactive", "predictive"});
+    r.mode = mode == "off" ? RescueMode::off : mode == "reactive" ? RescueMode::reactive : RescueMode::predictive;
+  }
+  integer(m, "clearance_every_ticks", 1, 100000, r.clearance_every_ticks);
+  quantity(m, "horizon", kMeters, open_closed(0, 10, si_unit("m")), r.horizon_m);
+  quantity(m, "track_half_width", kMillimeters, open_closed(0, 0.2, si_unit("m")), r.track_half_width_m);
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& file, const std::string& base_dir,
@@ -290,7 +292,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
                                                "stuck_min_progress_m", "lost_contact_s", "transient_s",
                                                "max_speed_mps"}))
     read_monitor(*m, s.monitor);
-  if (const auto m = section(root, "rescue", {"mode"})) read_rescue(*m, s.rescue);
+  if (const auto m = section(root, "rescue", {"mode", "clearance_every_ticks", "horizon_m", "track_half_width_m",
+                                              "track_half_width_mm"})) read_rescue(*m, s.rescue);
 
   // A straight pipe's length is known here; a network's route length only once it is compiled
   // (sim::build_assets checks it there).

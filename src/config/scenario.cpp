@@ -7,6 +7,8 @@ std::string to_string(FlowDirection d) { return d == FlowDirection::against ? "a
 std::string to_string(RescueMode m) {
   switch (m) {
     case RescueMode::off: return "off";
+    case RescueMode::reactive: return "reactive";
+    case RescueMode::predictive: return "predictive";
   }
   return "?";
 }

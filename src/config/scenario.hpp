@@ -16,7 +16,7 @@
 namespace inpipe::config {
 
 enum class FlowDirection { against, with };  // relative to the robot's direction of travel
-enum class RescueMode { off };                // reactive / predictive arrive with the rescue issue
+enum class RescueMode { off, reactive, predictive };  // control/rescue_machine.hpp
 
 // The `pipe` section: how the wall is meshed and its friction, for any network; and, when the
 // scenario names no network, the one straight pipe it runs in (the first three fields).
@@ -98,12 +98,26 @@ struct SedimentPlacement {
 };
 
 struct ObstaclePlacement {
+  std::string file;                   // the obstacles/*.yaml it came from ("" when given inline)
   obstacles::ObstacleSpec spec;
   double at_s_m = 0.0;                // route arc length where the obstacle starts
 };
 
+// The self-rescue (control/rescue_machine.hpp). Only the mode and the clearance query's study
+// knobs are scenario keys; every other rescue parameter is the machine's documented default.
 struct RescueConfig {
   RescueMode mode = RescueMode::off;
+  // Predictive mode: a look-ahead per wheel every this many ticks. Assumed: 10 ticks (10 ms at
+  // 1 kHz) is 2 mm of travel at 0.2 m/s, under the query's 5 mm station; between queries the last
+  // answer's distance is dead-reckoned by the distance driven.
+  int clearance_every_ticks = 10;
+  // How far ahead of each wheel the query looks. Assumed: clearance::TrackProbe's default 0.5 m,
+  // several times the machine's predictive trigger distance (0.03 m + 0.2 m/s x 0.9 rad / 0.4 rad/s
+  // = 0.48 m at most for a full-range fold at 0.2 m/s).
+  double horizon_m = 0.5;
+  // Half the width of the column searched across each wheel's track. Assumed: TrackProbe's default
+  // 15 mm (half a narrow tyre); the wheel's sphere collider is wider (docs/physics-findings.md §8).
+  double track_half_width_m = 0.015;
 };
 
 struct Scenario {

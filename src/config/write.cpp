@@ -241,7 +241,11 @@ std::string write_resolved_yaml(const Scenario& s) {
       ("lost_contact_s", s.monitor.lost_contact_s)
       ("transient_s", s.monitor.transient_s)
       ("max_speed_mps", s.monitor.max_speed_mps);
-  Section(o, "rescue")("mode", to_string(s.rescue.mode));
+  Section(o, "rescue")
+      ("mode", to_string(s.rescue.mode))
+      ("clearance_every_ticks", s.rescue.clearance_every_ticks)
+      ("horizon_m", s.rescue.horizon_m)
+      ("track_half_width_m", s.rescue.track_half_width_m);
   return o.str();
 }
 

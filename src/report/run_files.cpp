@@ -20,6 +20,10 @@ double start_inclination_deg(const sim::Assets& a) {
   return rad2deg(std::asin(std::max(-1.0, std::min(1.0, up))));
 }
 
+// The trajectory's numeric codes for the rescue machine's enums (documented at trajectory_csv).
+static_assert(static_cast<int>(control::RescueStateKind::stuck) == 7, "rescue_state codes");
+static_assert(static_cast<int>(control::RescueTrigger::predicted) == 4, "rescue_trigger codes");
+
 // Fixed, locale-free number formatting so files are byte-identical across runs and thread counts.
 std::string num(double v, int digits = 9) {
   char buf[64];
@@ -54,6 +58,28 @@ std::string summary_json(const sim::Assets& a, const sim::RunResult& r) {
   j["max_friction_use"] = r.max_friction_use;
   j["rescue_mode"] = config::to_string(a.scenario.rescue.mode);
   j["rescue_activations"] = r.rescue_activations;
+  // Every activation and retry of the rescue machine, in order.
+  nlohmann::ordered_json events = nlohmann::ordered_json::array();
+  for (const control::RescueEvent& e : r.rescue_events) {
+    nlohmann::ordered_json ev;
+    ev["t_s"] = e.t_s;
+    ev["s_m"] = e.s_m;
+    ev["attempt"] = e.attempt;
+    ev["trigger"] = control::to_string(e.trigger);
+    nlohmann::ordered_json arms = nlohmann::ordered_json::array(), targets = nlohmann::ordered_json::array(),
+                           shortfalls = nlohmann::ordered_json::array();
+    for (int i = 0; i < 3; ++i) {
+      if (!e.arms[i]) continue;
+      arms.push_back(i + 1);
+      targets.push_back(rad2deg(e.target_beta_rad[i]));
+      shortfalls.push_back(e.shortfall_m[i] * 1e3);
+    }
+    ev["arms"] = arms;
+    ev["target_beta_deg"] = targets;
+    ev["shortfall_mm"] = shortfalls;
+    events.push_back(ev);
+  }
+  j["rescue_events"] = events;
   j["arm_module"] = r.arm_module;
   j["settled_arm_beta_deg"] = r.settled_beta_deg;
   j["settled_sag_mm"] = r.settled_sag_mm;
@@ -76,7 +102,18 @@ std::string trajectory_csv(const sim::RunResult& r) {
     o << ",beta" << i << "_deg,wheel" << i << "_rate_rad_s,wheel" << i << "_torque_Nm,wheel" << i
       << "_current_A,wheel" << i << "_normal_N,wheel" << i << "_friction_N,wheel" << i << "_contact,string" << i
       << "_tension_N";
-  o << ",wheel_force_x_N,wheel_force_y_N,wheel_force_z_N,drag_N,hull_contact\n";
+  o << ",wheel_force_x_N,wheel_force_y_N,wheel_force_z_N,drag_N,hull_contact";
+  // Self-rescue columns (appended; every field numeric, as the viewer reads them):
+  //   rescue_state: 0 idle, 1 detect, 2 retract, 3 pass, 4 extend, 5 recover, 6 backup, 7 stuck
+  //   rescue_activations: activations so far; rescue_trigger of the activation in force:
+  //   0 none, 1 deviation, 2 current, 3 arm_angle, 4 predicted
+  //   rescue_target<i>_deg: the winch's target arm angle, 0 = string released
+  //   clearance<i>_distance_m / _height_mm: predictive mode's answer in use for wheel i
+  //   (distance to the obstacle's leading edge, -1 = nothing reported; height from the wall)
+  o << ",rescue_state,rescue_activations,rescue_trigger";
+  for (int i = 1; i <= 3; ++i) o << ",rescue_target" << i << "_deg";
+  for (int i = 1; i <= 3; ++i) o << ",clearance" << i << "_distance_m,clearance" << i << "_height_mm";
+  o << "\n";
   for (const auto& s : r.trajectory) {
     o << s.tick << ',' << num(s.t_s) << ',' << s.phase << ',' << num(s.s_m) << ',' << num(s.speed_mps)
       << ',' << num(s.speed_ref_mps) << ',' << num(rad2deg(s.roll_rad)) << ','
@@ -89,7 +126,15 @@ std::string trajectory_csv(const sim::RunResult& r) {
         << num(s.normal_force_N[i]) << ',' << num(s.friction_force_N[i]) << ',' << s.contact[i] << ','
         << num(s.string_tension_N[i]);
     o << ',' << num(s.wheel_force_P_N.x()) << ',' << num(s.wheel_force_P_N.y()) << ',' << num(s.wheel_force_P_N.z())
-      << ',' << num(s.drag_N) << ',' << s.hull_contact << '\n';
+      << ',' << num(s.drag_N) << ',' << s.hull_contact;
+    o << ',' << static_cast<int>(s.rescue_state) << ',' << s.rescue_activations << ','
+      << static_cast<int>(s.rescue_trigger);
+    for (int i = 0; i < 3; ++i)
+      o << ',' << (std::isnan(s.rescue_target_beta_rad[i]) ? std::string("0") : num(rad2deg(s.rescue_target_beta_rad[i])));
+    for (int i = 0; i < 3; ++i)
+      o << ',' << (std::isnan(s.clearance_distance_m[i]) ? std::string("-1") : num(s.clearance_distance_m[i])) << ','
+        << num(s.clearance_height_m[i] * 1e3);
+    o << '\n';
   }
   return o.str();
 }

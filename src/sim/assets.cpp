@@ -174,7 +174,8 @@ Assets build_assets(const config::Scenario& s) {
     require_on_straight(route, p.at_s_m, p.at_s_m + p.spec.length_m, s.source_file, key + ".at_s_m",
                         "the " + obstacles::to_string(p.spec.kind));
     const double Rp = route.radius_at(p.at_s_m);
-    obstacles::validate(p.spec, Rp, s.source_file, key);
+    // Problems with the obstacle itself are in its own file when it came from one.
+    obstacles::validate(p.spec, Rp, p.file.empty() ? s.source_file : p.file, p.file.empty() ? key : "obstacle");
     PlacedObstacle o;
     o.spec = p.spec;
     o.X_WD = route.frame_at(p.at_s_m);
@@ -345,6 +346,26 @@ Assets build_assets(const config::Scenario& s) {
   a.tuning.max_speed_error_integral_m = s.controller.max_speed_error_integral_m;
   a.tuning.max_torque_Nm = s.controller.max_torque_Nm;
   a.torque_limit_Nm = r.wheel_motor.stall_torque_Nm;
+
+  // Self-rescue. Every parameter is the machine's default except the mode and the reach model,
+  // which is this robot's geometry (the defaults are the 14 in module's same numbers).
+  switch (s.rescue.mode) {
+    case config::RescueMode::off: a.rescue.mode = control::RescueMode::off; break;
+    case config::RescueMode::reactive: a.rescue.mode = control::RescueMode::reactive; break;
+    case config::RescueMode::predictive: a.rescue.mode = control::RescueMode::predictive; break;
+  }
+  a.rescue.arm.pivot_radius_m = a.arm_module.pivot_radius_m;
+  a.rescue.arm.arm_length_m = r.arm_length_m;
+  a.rescue.arm.wheel_radius_m = r.wheel_radius_m;
+  a.rescue.arm.beta_min_rad = a.stance_geometry.beta_min_rad;
+  a.rescue.arm.beta_max_rad = a.stance_geometry.beta_max_rad;
+  control::validate(a.rescue);
+  // The largest tension the winch holds: the rescue motor's output stall torque on the spool.
+  a.string_tension_limit_N = a.winch.motor.stall_torque_Nm / a.winch.geometry.spool_radius_m;
+  clearance::ClearanceSceneInputs scene;
+  for (const PlacedSediment& d : a.sediment) scene.deposits.push_back({d.octree, d.X_WD});
+  for (const PlacedObstacle& o : a.obstacles) scene.obstacle_meshes_W.push_back(o.mesh_W);
+  a.clearance = std::make_shared<const clearance::ClearanceScene>(scene);
   return a;
 }
 

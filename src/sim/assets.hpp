@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "clearance/clearance.hpp"
 #include "config/scenario.hpp"
+#include "control/rescue_machine.hpp"
 #include "control/rigid_body_model.hpp"
 #include "control/stabilizer.hpp"
 #include "network/mesh.hpp"
@@ -64,6 +66,13 @@ struct Assets {
   control::RigidBodyModelParams model;  // the paper's rigid-body model at the settled stance
   control::StabilizerTuning tuning;
   double torque_limit_Nm = 0.0;         // controller's hard limit (motor stall torque)
+  // Self-rescue: the machine's parameters (its documented defaults, with the mode of the scenario and
+  // the arm's reach model of this robot and arm module), the string tension the rescue winch can
+  // hold (stall torque / spool radius), and the clearance scene of the sediment deposits and
+  // obstacles in the world frame (built once, immutable, shared by runs and threads).
+  control::RescueParams rescue;
+  double string_tension_limit_N = 0.0;
+  std::shared_ptr<const clearance::ClearanceScene> clearance;
   double dt_s = 0.0;
 };
 

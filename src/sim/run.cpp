@@ -1,5 +1,6 @@
 #include "sim/run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -106,6 +107,26 @@ Sensed sense(const Assets& a, const physics::RobotState& x, double s_hint_m) {
   return out;
 }
 
+// The clearance query of wheel i: the track line from the wheel's wall point (radially outward
+// from the wheel centre in the route's cross-section through it) along the route's axis there.
+clearance::TrackProbe wheel_probe(const Assets& a, const physics::RobotState& x, int i, double s_hint_m) {
+  const Eigen::Vector3d c_W = x.wheel_centre_W[i];
+  const double s_w = a.route.nearest_s(c_W, s_hint_m, kSearchWindow_m);
+  const Eigen::Isometry3d X_WP = a.route.frame_at(s_w);
+  const Eigen::Vector3d c_P = X_WP.inverse() * c_W;
+  Eigen::Vector3d radial_P(0.0, c_P.y(), c_P.z());
+  radial_P.normalize();
+  const double R = a.route.radius_at(s_w);
+  clearance::TrackProbe p;
+  p.contact_W = X_WP * (R * radial_P);
+  p.ahead_W = X_WP.linear().col(0).normalized();
+  p.inward_W = -(X_WP.linear() * radial_P).normalized();
+  p.horizon_m = a.scenario.rescue.horizon_m;
+  p.track_half_width_m = a.scenario.rescue.track_half_width_m;
+  p.max_height_m = R;  // anything taller is outside the bore
+  return p;
+}
+
 }  // namespace
 
 RunResult run(const Assets& a, const RunHooks& hooks) {
@@ -162,6 +183,26 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
   std::int64_t tick = 0;
   double s_hint_m = sc.start.axial_position_m;
 
+  // Self-rescue: the machine runs every control step once the robot drives (the settle phase is the
+  // stabilizer's own start-up). Its inputs are the sensed state of the step: the previous tick's
+  // wheel currents and string tensions, the arm angles (encoders), the noisy attitude and speed.
+  // The arc length is the true one (odometry is the phase machine's issue).
+  const bool rescue_on = sc.rescue.mode != config::RescueMode::off;
+  const bool predictive = sc.rescue.mode == config::RescueMode::predictive;
+  control::RescueState rescue_state;
+  control::RescueOutput rescue_out;
+  std::array<double, 3> last_current{}, last_tension{};
+  // Predictive: the last clearance answer per wheel and the arc length it was taken at; between
+  // queries its distance is dead-reckoned by the distance driven since (clamped at 0: over it).
+  std::array<control::WheelClearance, 3> query{};
+  double query_s_m = 0.0;
+  std::int64_t next_query_tick = 0;
+  std::array<control::WheelClearance, 3> clearance_now{};
+  bool rescue_gave_up = false;
+  // The speed reference left the plan (a rescue override): it returns to the plan at the goal's
+  // acceleration, the same limit the start ramp uses, and follows an override at that rate too.
+  bool off_plan = false;
+
   for (; !done; ++tick) {
     const physics::RobotState x = world.read_state();
     const Sensed sensed = sense(a, x, s_hint_m);
@@ -172,10 +213,6 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
       driving = true;
       s_drive_start = sensed.s_m;
     }
-    if (driving && stabilizer.speed_reference_mps() < sc.goal.speed_mps && tick % control_every == 0)
-      stabilizer.track_speed_reference(std::min(
-          sc.goal.speed_mps, sc.goal.acceleration_mps2 * static_cast<double>(tick - settle_ticks + 1) * dt));
-
     // Control (every control_every ticks), on noisy measurements.
     if (tick % control_every == 0) {
       control::StabilizerObservation obs;
@@ -184,6 +221,68 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
       obs.pitch_rate_rad_s = sensed.euler_rates.y() + noise.normal(0.0, sc.sensors.imu_rate_noise_rad_s);
       obs.yaw_rate_rad_s = sensed.euler_rates.z() + noise.normal(0.0, sc.sensors.imu_rate_noise_rad_s);
       obs.forward_speed_mps = sensed.speed_mps + noise.normal(0.0, sc.sensors.speed_noise_mps);
+      const double planned_mps = std::min(
+          sc.goal.speed_mps, sc.goal.acceleration_mps2 * static_cast<double>(tick - settle_ticks + 1) * dt);
+
+      if (rescue_on && driving) {
+        if (predictive && tick >= next_query_tick) {
+          for (int i = 0; i < 3; ++i) {
+            const clearance::TrackClearance c = clearance::look_ahead(*a.clearance, wheel_probe(a, x, i, sensed.s_m));
+            query[i].obstacle_ahead = c.obstacle_ahead;
+            query[i].distance_m = c.obstacle_ahead ? c.distance_m : std::numeric_limits<double>::infinity();
+            query[i].height_m = c.obstacle_ahead ? c.height_m : 0.0;
+          }
+          query_s_m = sensed.s_m;
+          next_query_tick = tick + sc.rescue.clearance_every_ticks;
+        }
+        for (int i = 0; i < 3; ++i) {
+          clearance_now[i] = query[i];
+          if (query[i].obstacle_ahead)
+            clearance_now[i].distance_m = std::max(0.0, query[i].distance_m - (sensed.s_m - query_s_m));
+        }
+        control::RescueInput in;
+        in.t_s = static_cast<double>(tick) * dt;
+        in.s_est_m = sensed.s_m;
+        in.v_est_mps = obs.forward_speed_mps;
+        in.speed_reference_mps = planned_mps;
+        in.pitch_rad = obs.pitch_rad;
+        in.yaw_rad = obs.yaw_rad;
+        in.pitch_rate_rad_s = obs.pitch_rate_rad_s;
+        in.yaw_rate_rad_s = obs.yaw_rate_rad_s;
+        in.wheel_current_A = last_current;
+        in.arm_angle_rad = x.beta_rad;
+        in.string_tension_N = last_tension;
+        in.string_tension_limit_N.fill(a.string_tension_limit_N);
+        in.clearance = clearance_now;
+        const control::RescueStep step = control::rescue_step(a.rescue, rescue_state, in);
+        rescue_state = step.state;
+        rescue_out = step.output;
+        if (rescue_out.event) res.rescue_events.push_back(*rescue_out.event);
+        res.rescue_activations = rescue_out.activations;
+        if (rescue_out.outcome == control::RescueOutcome::stuck) rescue_gave_up = true;
+        for (int i = 0; i < 3; ++i)
+          controls.winch_target_beta_rad[i] = rescue_out.arm_target_rad[i] ? *rescue_out.arm_target_rad[i]
+                                                                            : std::numeric_limits<double>::quiet_NaN();
+      }
+
+      // Speed reference: the plan (the start ramp to the goal speed) or the rescue's override.
+      if (driving) {
+        const double step_mps = sc.goal.acceleration_mps2 * dt * control_every;
+        const auto toward = [&](double target) {
+          const double v = stabilizer.speed_reference_mps();
+          return v + std::clamp(target - v, -step_mps, step_mps);
+        };
+        if (rescue_out.speed_override_mps) {
+          stabilizer.track_speed_reference(toward(*rescue_out.speed_override_mps));
+          off_plan = true;
+        } else if (off_plan) {
+          const double v = toward(planned_mps);
+          stabilizer.track_speed_reference(v);
+          if (v == planned_mps) off_plan = false;
+        } else if (stabilizer.speed_reference_mps() < sc.goal.speed_mps) {
+          stabilizer.track_speed_reference(planned_mps);
+        }
+      }
       tau_cmd = stabilizer.torques(obs);
     }
     if (hooks.before_actuation) hooks.before_actuation(tick, controls);
@@ -216,6 +315,8 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
     applied.base_force_W_N = drag * sensed.X_WP.linear().col(0);
     world.add_base_force_W(applied.base_force_W_N);
     if (hooks.after_actuation) hooks.after_actuation(tick, applied);
+    last_current = current;
+    last_tension = tension;
 
     world.step();
 
@@ -281,6 +382,16 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
       smp.drag_N = drag;
       smp.hull_contact = world.read_body_contact().points > 0 ? 1 : 0;
       smp.phase = driving ? "drive" : "settle";
+      smp.rescue_state = rescue_out.state;
+      smp.rescue_activations = rescue_out.activations;
+      smp.rescue_trigger = rescue_out.active ? rescue_state.trigger : control::RescueTrigger::none;
+      for (int i = 0; i < 3; ++i) {
+        smp.rescue_target_beta_rad[i] = rescue_out.arm_target_rad[i] ? *rescue_out.arm_target_rad[i]
+                                                                     : std::numeric_limits<double>::quiet_NaN();
+        smp.clearance_distance_m[i] = clearance_now[i].obstacle_ahead ? clearance_now[i].distance_m
+                                                                      : std::numeric_limits<double>::quiet_NaN();
+        smp.clearance_height_m[i] = clearance_now[i].obstacle_ahead ? clearance_now[i].height_m : 0.0;
+      }
       res.trajectory.push_back(std::move(smp));
     }
 
@@ -290,6 +401,13 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
       res.outcome = Outcome::physics_fault;
       res.outcome_detail = world.state_is_finite() ? "body speed beyond monitor.max_speed_mps"
                                                    : "non-finite state";
+      done = true;
+    } else if (rescue_gave_up) {
+      res.outcome = Outcome::stuck;
+      const control::RescueEvent* last = res.rescue_events.empty() ? nullptr : &res.rescue_events.back();
+      res.outcome_detail = "the self-rescue gave up: " + std::to_string(rescue_state.failed_attempts) +
+                           " failed attempts (rescue machine max_retries " + std::to_string(a.rescue.max_retries) +
+                           ")" + (last ? " (the last attempt began at s = " + std::to_string(last->s_m) + " m)" : std::string());
       done = true;
     } else if (pitch_deg > rad2deg(sc.monitor.unstable_angle_rad) ||
                yaw_deg > rad2deg(sc.monitor.unstable_angle_rad)) {
@@ -311,6 +429,9 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
       res.outcome_detail = "goal.timeout_s reached";
       done = true;
     }
+    // While the rescue is in charge (retract .. backup) its own failure logic decides; the monitor's
+    // progress window restarts when it hands back.
+    if (rescue_out.active) progress.clear();
     if (!done && driving && (tick - settle_ticks) % 100 == 0) {
       progress.emplace_back(tick, sensed.s_m);
       while (progress.size() > 1 && progress[1].first <= tick - stuck_ticks) progress.pop_front();

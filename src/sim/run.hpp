@@ -32,6 +32,15 @@ struct Sample {
   double drag_N = 0.0;
   int hull_contact = 0;
   std::string phase;
+  // Self-rescue (control/rescue_machine.hpp) at this tick: the state in force, the activations so
+  // far, the trigger of the activation in force (none when idle), the winch targets (NaN = string
+  // released) and, in predictive mode, each wheel's clearance answer in use (distance to the
+  // obstacle's leading edge, NaN when nothing is reported; height from the wall).
+  control::RescueStateKind rescue_state = control::RescueStateKind::idle;
+  int rescue_activations = 0;
+  control::RescueTrigger rescue_trigger = control::RescueTrigger::none;
+  std::array<double, 3> rescue_target_beta_rad{};
+  std::array<double, 3> clearance_distance_m{}, clearance_height_m{};
 };
 
 struct RunResult {
@@ -57,6 +66,7 @@ struct RunResult {
   // of sliding. Mean and maximum over the steady ticks (after the transient, while driving).
   std::array<double, 3> mean_friction_use{}, max_friction_use{};
   int rescue_activations = 0;
+  std::vector<control::RescueEvent> rescue_events;  // every activation and retry, in order
   std::vector<Sample> trajectory;
   physics::RobotState final_state;  // the Bullet state after the last tick
   std::string arm_module;
@@ -65,8 +75,9 @@ struct RunResult {
   Eigen::Matrix<double, 3, control::Stabilizer::kStates> gains = Eigen::Matrix<double, 3, control::Stabilizer::kStates>::Zero();
 };
 
-// Hooks let a caller command actuators the controller does not yet command itself (for example
-// the rescue winches before the rescue controller exists). Called once per tick before actuation.
+// Hooks let a caller command actuators directly (for example the rescue winches on a test stand).
+// Called once per tick before actuation, after the rescue machine (when rescue.mode is not off) has
+// written its winch targets, so a hook overrides them.
 struct RunControls {
   std::array<double, 3> winch_target_beta_rad{};  // NaN = pay out (slack)
 };

@@ -1,6 +1,8 @@
 # Full-loop tests: the Bullet robot, the controller and the monitor together.
-add_executable(test_integration test_drive.cpp test_oracle.cpp test_recovery.cpp test_determinism.cpp test_rescue_actuator.cpp test_monitor.cpp test_forces.cpp test_networks.cpp)
-target_compile_definitions(test_integration PRIVATE INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(test_integration test_drive.cpp test_oracle.cpp test_recovery.cpp test_determinism.cpp test_rescue_actuator.cpp test_monitor.cpp test_forces.cpp test_networks.cpp test_rescue_loop.cpp)
+target_compile_definitions(test_integration PRIVATE INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  INPIPE_CLI_BINARY="$<TARGET_FILE:inpipe>")
+add_dependencies(test_integration inpipe)  # test_rescue_loop.cpp runs `inpipe run --rescue`
 target_link_libraries(test_integration PRIVATE inpipe_sim inpipe_config inpipe_report GTest::gtest_main)
 gtest_discover_tests(test_integration PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
 # The CLI as a user runs it: the real binary, exit codes, stderr and the files it writes.

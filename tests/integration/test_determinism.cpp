@@ -3,6 +3,7 @@
 // so the trajectory.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <thread>
 
 #include "config/load.hpp"
@@ -42,6 +43,35 @@ TEST(Determinism, SameSeedSameTrajectoryAcrossRunsThreadsAndReplay) {
   const config::Scenario again = config::load_scenario_text(resolved, "resolved.yaml", ".");
   EXPECT_EQ(resolved, config::write_resolved_yaml(again));
   EXPECT_EQ(first, report::trajectory_csv(sim::run(sim::build_assets(again))));
+}
+
+// Predictive rescue in the loop (clearance queries, winch commands, speed overrides): still bit for
+// bit, on two threads sharing the assets' clearance scene.
+TEST(Determinism, PredictiveRescueSameTrajectoryAcrossRunsAndThreads) {
+  config::Scenario sc = short_default();
+  sc.goal.distance_m = 0.9;
+  obstacles::ObstacleSpec step;
+  step.kind = obstacles::ObstacleKind::step;
+  step.height_m = 0.010;
+  step.length_m = 0.08;
+  step.angle_rad = M_PI;           // the crown, under wheel 1
+  step.span_rad = 75.0 * M_PI / 180.0;
+  config::ObstaclePlacement at;
+  at.spec = step;
+  at.at_s_m = 1.2;
+  sc.obstacles.push_back(at);
+  sc.rescue.mode = config::RescueMode::predictive;
+  const sim::Assets assets = sim::build_assets(sc);
+  const sim::RunResult r = sim::run(assets);
+  EXPECT_GE(r.rescue_activations, 1);
+  const std::string first = report::trajectory_csv(r);
+  std::string a, b;
+  std::thread ta([&] { a = report::trajectory_csv(sim::run(assets)); });
+  std::thread tb([&] { b = report::trajectory_csv(sim::run(assets)); });
+  ta.join();
+  tb.join();
+  EXPECT_EQ(first, a);
+  EXPECT_EQ(first, b);
 }
 
 TEST(Determinism, SeedChangesTheNoise) {

@@ -190,8 +190,22 @@ TEST(Errors, RobotSection) {
 }
 
 TEST(Errors, RescueModesOtherThanOff) {
-  expect_scenario_error("rescue: {mode: reactive}\n", "rescue.mode", "not implemented yet; allowed: off");
-  expect_scenario_error("rescue: {mode: on}\n", "rescue.mode", "allowed: off");
+  expect_scenario_error("rescue: {mode: on}\n", "rescue.mode", "\"on\" is not allowed; allowed: off, reactive, predictive");
+  expect_scenario_error("rescue: {mode: 1}\n", "rescue.mode", "allowed: off, reactive, predictive");
+  expect_scenario_error("rescue: {mode: reactive, clearance_every_ticks: 0}\n", "rescue.clearance_every_ticks", "");
+  expect_scenario_error("rescue: {mode: predictive, horizon_m: 0}\n", "rescue.horizon_m", "");
+  expect_scenario_error("rescue: {track_half_width_mm: -1}\n", "rescue.track_half_width_mm", "");
+  expect_scenario_error("rescue: {mode: off, speed_mps: 1}\n", "rescue.speed_mps", "");
+  // The implemented modes load, and so do the study keys.
+  const std::string robot = "robot: {file: smartcrawler.yaml}\n";
+  EXPECT_EQ(load_scenario_text(robot + "rescue: {mode: reactive}\n", "test.yaml", kRobots).rescue.mode, RescueMode::reactive);
+  const Scenario p = load_scenario_text(
+      robot + "rescue: {mode: predictive, clearance_every_ticks: 5, horizon_m: 0.3, track_half_width_mm: 20}\n",
+      "test.yaml", kRobots);
+  EXPECT_EQ(p.rescue.mode, RescueMode::predictive);
+  EXPECT_EQ(p.rescue.clearance_every_ticks, 5);
+  EXPECT_EQ(p.rescue.horizon_m, 0.3);
+  EXPECT_DOUBLE_EQ(p.rescue.track_half_width_m, 0.02);
 }
 
 TEST(Errors, MoreThanOneDocument) {

@@ -56,6 +56,10 @@ void expect_bit_identical(const Scenario& a, const Scenario& b) {
   same(a.monitor.max_speed_mps, b.monitor.max_speed_mps, "monitor.max_speed_mps");
   EXPECT_EQ(a.flow.speed_fitted, b.flow.speed_fitted);
   EXPECT_EQ(a.sim.seed, b.sim.seed);
+  EXPECT_EQ(a.rescue.mode, b.rescue.mode);
+  EXPECT_EQ(a.rescue.clearance_every_ticks, b.rescue.clearance_every_ticks);
+  same(a.rescue.horizon_m, b.rescue.horizon_m, "rescue.horizon_m");
+  same(a.rescue.track_half_width_m, b.rescue.track_half_width_m, "rescue.track_half_width_m");
 
   const robot::RobotParams &r = a.robot, &q = b.robot;
   same(r.body_mass_kg, q.body_mass_kg, "body.mass");
@@ -114,7 +118,8 @@ TEST(WriteResolved, AwkwardValuesRoundTripBitForBit) {
       "             max_speed_error_integral_m: 1e-5, max_torque_Nm: 0.29999999999999999}\n"
       "monitor: {unstable_angle_deg: 45.5, stuck_window_s: 4.4, stuck_min_progress_m: 0.015, lost_contact_s: 0.25,\n"
       "          transient_s: 1.25, max_speed_mps: 7}\n"
-      "rescue: {mode: off}\n",
+      "rescue: {mode: predictive, clearance_every_ticks: 7, horizon_m: 0.30000000000000004,\n"
+      "         track_half_width_mm: 12.345678901234567}\n",
       "awkward.yaml", kRobots);
   EXPECT_EQ(s.name, "awkward \"name\" \\ with: colon # and hash");
   expect_round_trip(s);
@@ -125,6 +130,8 @@ TEST(WriteResolved, AwkwardValuesRoundTripBitForBit) {
   EXPECT_EQ(again.pipe.segments_around, 17);
   EXPECT_FALSE(again.flow.speed_fitted);
   EXPECT_EQ(again.flow.direction, FlowDirection::with);
+  EXPECT_EQ(again.rescue.mode, RescueMode::predictive);
+  EXPECT_EQ(again.rescue.clearance_every_ticks, 7);
 }
 
 TEST(WriteResolved, SpellsEverythingOutInSiKeysWithAReplayHeader) {
