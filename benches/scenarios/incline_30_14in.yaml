@@ -64,6 +64,7 @@ monitor:
   transient_s: 2              # after drive start; max angles are measured after it
   max_speed_mps: 5            # beyond -> physics_fault
 
-# Self-rescue: off (reactive / predictive are not implemented yet).
+# Self-rescue: off, reactive (the paper's: strikes and deviations) or predictive (FCL look-ahead);
+# `inpipe run ... --rescue MODE` overrides it.
 rescue:
   mode: off

@@ -247,6 +247,33 @@ TEST_F(ViewTest, ObstacleAndSedimentAreDrawn) {
   fs::copy_file(dir_ / "shot.png", fs::current_path() / "test_view_obstacles_shot.png", fs::copy_options::overwrite_existing, ec);
 }
 
+// A predictive-rescue run at a crown step (the rescue loop test's case): the page marks each
+// activation on the timeline, as many as summary.json counts.
+TEST_F(ViewTest, RescueActivationsAreMarkedOnTheTimeline) {
+  if (!have_chromium()) GTEST_SKIP() << "Chromium is not installed (Debian package chromium; scripts/install-deps.sh installs it)";
+  std::ofstream(dir_ / "rescue.yaml") << "name: view_rescue\n"
+                                      << "robot: {file: " << kRepo << "/robots/smartcrawler.yaml}\n"
+                                      << "network: {file: " << kRepo << "/pipes/straight_14in.yaml}\n"
+                                      << "obstacles:\n  - {kind: step, at_s_m: 1.2, height_mm: 10, length_mm: 80, angle_deg: 180, span_deg: 75}\n"
+                                      << "goal: {distance_m: 1.5, timeout_s: 25}\n"
+                                      << "start: {settle_s: 0.2}\n"
+                                      << "rescue: {mode: predictive}\n";
+  make_run("rescue.yaml");
+  std::ifstream summary(dir_ / "run" / "summary.json");
+  std::stringstream text;
+  text << summary.rdbuf();
+  const std::string js = text.str();
+  const auto at = js.find("\"rescue_activations\": ");
+  ASSERT_NE(at, std::string::npos) << js;
+  const int activations = std::stoi(js.substr(at + 22));
+  ASSERT_GE(activations, 1) << "the crown step should trigger the predictive rescue";
+  const Result r = run_cli(dir_, "view run --status --at 5");
+  ASSERT_EQ(r.exit_code, 0) << r.command << "\nstdout: " << r.out << "\nstderr: " << r.err;
+  const auto kv = page_status(r.out);
+  EXPECT_EQ(kv.count("status") ? kv.at("status") : "", "ok") << r.out;
+  EXPECT_EQ(count_of(kv, "rescue_markers"), activations) << r.out;
+}
+
 TEST_F(ViewTest, BadInputExitsTwoNamingTheFile) {
   Result r = run_cli(dir_, "view no_such_dir");
   EXPECT_EQ(r.exit_code, 2) << r.err;
