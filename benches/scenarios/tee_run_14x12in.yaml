@@ -19,10 +19,10 @@ flow:
   speed_mps: fitted
   direction: against
 
-# Drive 4.5 m at 0.1 m/s; the timeout counts the settle phase too.
+# Drive 4.5 m at 0.2 m/s (the phase machine slows to 0.05 m/s through junctions); the timeout counts the settle phase too.
 goal:
   distance_m: 4.5
-  speed_mps: 0.1
+  speed_mps: 0.2
   acceleration_mps2: 0.2
   timeout_s: 80
 
@@ -48,13 +48,15 @@ sensors:
   imu_rate_noise_deg_s: 0.2
   speed_noise_mps: 0.002
 
-# Bryson's-rule tolerances for the LQR weights (assumed; the scenario.hpp defaults).
+# Bryson's-rule tolerances for the LQR weights (assumed; the scenario.hpp defaults), and the
+# multi-phase motion controller.
 controller:
   max_angle_deg: 2
   max_rate_deg_s: 20
   max_speed_error_mps: 0.01
   max_speed_error_integral_m: 0.01
   max_torque_Nm: 0.3
+  phase_machine: true         # stop before each junction, cross it at 0.05 m/s
 
 # Run outcome thresholds (the scenario.hpp defaults).
 monitor:

@@ -229,6 +229,7 @@ void read_controller(const Map& m, ControllerConfig& c) {
   quantity(m, "max_speed_error", kSpeed, positive(si_unit("m/s")), c.max_speed_error_mps);
   quantity(m, "max_speed_error_integral", kMeters, positive(si_unit("m")), c.max_speed_error_integral_m);
   quantity(m, "max_torque", kTorque, positive(si_unit("N m")), c.max_torque_Nm);
+  if (m.find("phase_machine")) c.phase_machine = choice(m, "phase_machine", {"true", "false"}) == "true";
 }
 
 void read_monitor(const Map& m, MonitorConfig& mo) {
@@ -286,7 +287,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
     read_sensors(*m, s.sensors);
   if (const auto m = section(root, "controller", {"max_angle_deg", "max_angle_rad", "max_rate_deg_s", "max_rate_rad_s",
                                                   "max_speed_error_mps", "max_speed_error_integral_m",
-                                                  "max_torque_Nm"}))
+                                                  "max_torque_Nm", "phase_machine"}))
     read_controller(*m, s.controller);
   if (const auto m = section(root, "monitor", {"unstable_angle_deg", "unstable_angle_rad", "stuck_window_s",
                                                "stuck_min_progress_m", "lost_contact_s", "transient_s",

@@ -77,6 +77,10 @@ struct ControllerConfig {
   double max_speed_error_mps = 0.01;
   double max_speed_error_integral_m = 0.01;
   double max_torque_Nm = 0.3;
+  // The multi-phase motion controller (control/phase_machine.hpp): stop stabilized before each bend,
+  // reducer and tee of the route, cross it at the turn speed, cruise again. Off: the plain ramp to
+  // goal.speed_mps (the foundation's drive, kept as the default so its results stay comparable).
+  bool phase_machine = false;
 };
 
 struct MonitorConfig {

@@ -233,7 +233,8 @@ std::string write_resolved_yaml(const Scenario& s) {
       ("max_rate_rad_s", s.controller.max_rate_rad_s)
       ("max_speed_error_mps", s.controller.max_speed_error_mps)
       ("max_speed_error_integral_m", s.controller.max_speed_error_integral_m)
-      ("max_torque_Nm", s.controller.max_torque_Nm);
+      ("max_torque_Nm", s.controller.max_torque_Nm)
+      ("phase_machine", std::string(s.controller.phase_machine ? "true" : "false"));
   Section(o, "monitor")
       ("unstable_angle_rad", s.monitor.unstable_angle_rad)
       ("stuck_window_s", s.monitor.stuck_window_s)

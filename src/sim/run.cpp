@@ -6,7 +6,9 @@
 #include <deque>
 #include <limits>
 #include <memory>
+#include <optional>
 
+#include "control/phase_machine.hpp"
 #include "core/error.hpp"
 #include "core/euler.hpp"
 #include "core/rng.hpp"
@@ -127,6 +129,35 @@ clearance::TrackProbe wheel_probe(const Assets& a, const physics::RobotState& x,
   return p;
 }
 
+// The route's next junction as the phase machine sees it (control/phase_machine.hpp). A tee taken
+// into its branch ends, for the machine, at the tee's centre (where the route leaves the run).
+control::JunctionAhead junction_ahead(const network::Route& route, double s_m) {
+  control::JunctionAhead j;
+  const std::optional<network::Junction> n = route.next_junction(s_m);
+  if (!n) return j;
+  j.s_begin_m = n->s_begin_m;
+  j.s_end_m = n->s_end_m;
+  j.angle_rad = n->angle_rad;
+  j.bend_radius_m = n->bend_radius_m;
+  const Eigen::Vector2d toward(n->turn_toward_P.y(), n->turn_toward_P.z());
+  if (toward.norm() > 0.5) j.turn_toward_yz = toward.normalized();
+  switch (n->kind) {
+    case network::SegmentKind::bend: j.kind = control::JunctionAhead::bend; break;
+    case network::SegmentKind::reducer: j.kind = control::JunctionAhead::reducer; break;
+    case network::SegmentKind::tee:
+      if (n->choice && *n->choice == network::TeeChoice::branch) {
+        j.kind = control::JunctionAhead::tee_branch;
+        for (const network::RoutePiece& p : route.pieces())
+          if (p.segment == n->segment && p.part == network::RoutePart::run_to_centre) j.s_end_m = p.s_end_m;
+      } else {
+        j.kind = control::JunctionAhead::tee_run;
+      }
+      break;
+    case network::SegmentKind::straight: break;
+  }
+  return j;
+}
+
 }  // namespace
 
 RunResult run(const Assets& a, const RunHooks& hooks) {
@@ -202,6 +233,15 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
   // The speed reference left the plan (a rescue override): it returns to the plan at the goal's
   // acceleration, the same limit the start ramp uses, and follows an override at that rate too.
   bool off_plan = false;
+  // Multi-phase motion control (controller.phase_machine): its speed plan replaces the ramp. The
+  // stabilizer measures its attitude against the route's frame at the robot's arc length, so in a
+  // bend "hold zero" already follows the centreline; the machine's rate feed-forward is not used.
+  const bool phases_on = sc.controller.phase_machine;
+  control::PhaseParams phase_params;
+  phase_params.cruise_speed_mps = sc.goal.speed_mps;
+  phase_params.acceleration_mps2 = sc.goal.acceleration_mps2;
+  control::PhaseState phase_state;
+  std::string phase_label = "drive";
 
   for (; !done; ++tick) {
     const physics::RobotState x = world.read_state();
@@ -221,8 +261,24 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
       obs.pitch_rate_rad_s = sensed.euler_rates.y() + noise.normal(0.0, sc.sensors.imu_rate_noise_rad_s);
       obs.yaw_rate_rad_s = sensed.euler_rates.z() + noise.normal(0.0, sc.sensors.imu_rate_noise_rad_s);
       obs.forward_speed_mps = sensed.speed_mps + noise.normal(0.0, sc.sensors.speed_noise_mps);
-      const double planned_mps = std::min(
+      double planned_mps = std::min(
           sc.goal.speed_mps, sc.goal.acceleration_mps2 * static_cast<double>(tick - settle_ticks + 1) * dt);
+      if (phases_on && driving) {
+        control::PhaseInput pin;
+        pin.t_s = static_cast<double>(tick) * dt;
+        pin.s_est_m = sensed.s_m;
+        pin.v_est_mps = obs.forward_speed_mps;
+        pin.junction = junction_ahead(a.route, sensed.s_m);
+        pin.rescue_active = rescue_out.active;  // the rescue machine's last step
+        pin.pitch_rad = obs.pitch_rad;
+        pin.yaw_rad = obs.yaw_rad;
+        pin.roll_rad = sensed.euler.roll_rad;
+        // No goal stop: the run ends when the monitor sees the goal distance driven.
+        const control::PhaseStep ps = control::phase_step(phase_params, phase_state, pin);
+        phase_state = ps.state;
+        planned_mps = ps.output.speed_reference_mps;
+        phase_label = control::to_string(ps.output.phase);
+      }
 
       if (rescue_on && driving) {
         if (predictive && tick >= next_query_tick) {
@@ -279,7 +335,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
           const double v = toward(planned_mps);
           stabilizer.track_speed_reference(v);
           if (v == planned_mps) off_plan = false;
-        } else if (stabilizer.speed_reference_mps() < sc.goal.speed_mps) {
+        } else if (phases_on || stabilizer.speed_reference_mps() < sc.goal.speed_mps) {
           stabilizer.track_speed_reference(planned_mps);
         }
       }
@@ -381,7 +437,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
       }
       smp.drag_N = drag;
       smp.hull_contact = world.read_body_contact().points > 0 ? 1 : 0;
-      smp.phase = driving ? "drive" : "settle";
+      smp.phase = driving ? phase_label : "settle";
       smp.rescue_state = rescue_out.state;
       smp.rescue_activations = rescue_out.activations;
       smp.rescue_trigger = rescue_out.active ? rescue_state.trigger : control::RescueTrigger::none;

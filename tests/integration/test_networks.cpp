@@ -166,3 +166,61 @@ TEST(UtilityRoute, LengthIsTheSumOfItsSegments) {
 
 }  // namespace
 }  // namespace inpipe
+
+namespace inpipe {
+namespace {
+
+// The catalog's bends with the multi-phase controller: it stops before the bend, crosses it at the
+// turn speed and cruises again; the stabilizing angles stay within +-2 deg throughout (after the
+// start-up transient) and the phases come in that order at the bend.
+class BendDrive : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BendDrive, PassesWithTheAnglesWithinTwoDegrees) {
+  const config::Scenario sc = config::load_scenario_file(kRepo + "/benches/scenarios/" + GetParam() + ".yaml");
+  ASSERT_TRUE(sc.controller.phase_machine);
+  const sim::Assets a = sim::build_assets(sc);
+  const auto bend = a.route.next_junction(0.0);
+  ASSERT_TRUE(bend.has_value());
+  ASSERT_EQ(bend->kind, network::SegmentKind::bend);
+  const sim::RunResult r = sim::run(a);
+  EXPECT_EQ(r.outcome, sim::Outcome::passed) << r.outcome_detail;
+  EXPECT_LT(r.max_abs_pitch_deg, 2.0);
+  EXPECT_LT(r.max_abs_yaw_deg, 2.0);
+  // Phases: approach before the bend's start, turn inside it, straight again after it.
+  bool approached = false, turned = false, straight_after = false;
+  for (const sim::Sample& smp : r.trajectory) {
+    if (smp.phase == "approach" && smp.s_m < bend->s_begin_m) approached = true;
+    if (smp.phase == "turn" && smp.s_m > bend->s_begin_m && smp.s_m < bend->s_end_m) turned = true;
+    if (smp.phase == "straight" && smp.s_m > bend->s_end_m) straight_after = true;
+    if (smp.phase == "turn") EXPECT_LE(smp.speed_ref_mps, 0.05 + 1e-9) << "crossing faster than the turn speed";
+  }
+  EXPECT_TRUE(approached);
+  EXPECT_TRUE(turned);
+  EXPECT_TRUE(straight_after);
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalog, BendDrive,
+                         ::testing::Values("bend_90_1p5D_14in", "bend_45_3D_14in", "bend_90_1p5D_18in"));
+
+// A finding pinned (docs/physics-findings.md section 8): straight through the 14 x 12 in tee, the
+// lower wheel on the branch's side runs into the opening and the attitude is lost, even at the
+// phase machine's 0.05 m/s. The opening spans +-59 deg of the run's wall about the branch axis; the
+// wheels are 120 deg apart, so one of them always crosses it. When a controller learns to pass,
+// this test must change with it.
+TEST(TeeDrive, StraightThroughTheReducingTeeIsLostAtTheOpening) {
+  const config::Scenario sc = config::load_scenario_file(kRepo + "/benches/scenarios/tee_run_14x12in.yaml");
+  const sim::Assets a = sim::build_assets(sc);
+  const auto tee = a.route.next_junction(0.0);
+  ASSERT_TRUE(tee.has_value());
+  ASSERT_EQ(tee->kind, network::SegmentKind::tee);
+  const double centre = 0.5 * (tee->s_begin_m + tee->s_end_m);
+  const double opening_half = tee->branch_radius_m;  // a 90 deg branch: the opening's half length
+  const sim::RunResult r = sim::run(a);
+  EXPECT_EQ(r.outcome, sim::Outcome::unstable);
+  const double s_end = sc.start.axial_position_m + r.distance_m;
+  EXPECT_GT(s_end, centre - opening_half - 0.05) << "lost before reaching the opening";
+  EXPECT_LT(s_end, centre + opening_half) << "lost after the opening";
+}
+
+}  // namespace
+}  // namespace inpipe
