@@ -221,6 +221,11 @@ void read_sensors(const Map& m, SensorConfig& se) {
   quantity(m, "imu_angle_noise", kAngle, non_negative(si_unit("rad")), se.imu_angle_noise_rad);
   quantity(m, "imu_rate_noise", kRate, non_negative(si_unit("rad/s")), se.imu_rate_noise_rad_s);
   quantity(m, "speed_noise", kSpeed, non_negative(si_unit("m/s")), se.speed_noise_mps);
+  if (m.find("localization"))
+    se.localization = choice(m, "localization", {"ground_truth", "odometry"}) == "odometry" ? Localization::odometry
+                                                                                         : Localization::ground_truth;
+  quantity(m, "encoder_noise", kAngle, non_negative(si_unit("rad")), se.encoder_noise_rad);
+  integer(m, "encoder_counts_per_rev", 0, 1000000, se.encoder_counts_per_rev);
 }
 
 void read_controller(const Map& m, ControllerConfig& c) {
@@ -283,7 +288,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
                                            "solver_iterations"}))
     read_sim(*m, s.sim);
   if (const auto m = section(root, "sensors", {"imu_angle_noise_deg", "imu_angle_noise_rad", "imu_rate_noise_deg_s",
-                                               "imu_rate_noise_rad_s", "speed_noise_mps"}))
+                                               "imu_rate_noise_rad_s", "speed_noise_mps", "localization",
+                                               "encoder_noise_deg", "encoder_noise_rad", "encoder_counts_per_rev"}))
     read_sensors(*m, s.sensors);
   if (const auto m = section(root, "controller", {"max_angle_deg", "max_angle_rad", "max_rate_deg_s", "max_rate_rad_s",
                                                   "max_speed_error_mps", "max_speed_error_integral_m",

@@ -13,4 +13,6 @@ std::string to_string(RescueMode m) {
   return "?";
 }
 
+std::string to_string(Localization l) { return l == Localization::odometry ? "odometry" : "ground_truth"; }
+
 }  // namespace inpipe::config

@@ -64,10 +64,19 @@ struct SimConfig {
   int solver_iterations = 30;
 };
 
+enum class Localization { ground_truth, odometry };
+
 struct SensorConfig {
   double imu_angle_noise_rad = 0.0;      // white noise std per control sample
   double imu_rate_noise_rad_s = 0.0;
   double speed_noise_mps = 0.0;
+  // Where the controllers think the robot is along the route: the true arc length, or wheel
+  // odometry (control/odometry.hpp) from the known start. With odometry, the route frame the
+  // attitude is measured against, the phase machine's junctions and the rescue's s all come from
+  // the estimate; the monitor always uses the truth. Wheel slip is Bullet's own.
+  Localization localization = Localization::odometry;
+  double encoder_noise_rad = 0.0;        // white noise std per encoder reading
+  int encoder_counts_per_rev = 0;        // quantization; 0 = none
 };
 
 struct ControllerConfig {
@@ -148,6 +157,7 @@ struct Scenario {
 };
 
 std::string to_string(FlowDirection d);
+std::string to_string(Localization l);
 std::string to_string(RescueMode m);
 
 }  // namespace inpipe::config

@@ -227,7 +227,10 @@ std::string write_resolved_yaml(const Scenario& s) {
   Section(o, "sensors")
       ("imu_angle_noise_rad", s.sensors.imu_angle_noise_rad)
       ("imu_rate_noise_rad_s", s.sensors.imu_rate_noise_rad_s)
-      ("speed_noise_mps", s.sensors.speed_noise_mps);
+      ("speed_noise_mps", s.sensors.speed_noise_mps)
+      ("localization", to_string(s.sensors.localization))
+      ("encoder_noise_rad", s.sensors.encoder_noise_rad)
+      ("encoder_counts_per_rev", s.sensors.encoder_counts_per_rev);
   Section(o, "controller")
       ("max_angle_rad", s.controller.max_angle_rad)
       ("max_rate_rad_s", s.controller.max_rate_rad_s)

@@ -113,6 +113,8 @@ std::string trajectory_csv(const sim::RunResult& r) {
   o << ",rescue_state,rescue_activations,rescue_trigger";
   for (int i = 1; i <= 3; ++i) o << ",rescue_target" << i << "_deg";
   for (int i = 1; i <= 3; ++i) o << ",clearance" << i << "_distance_m,clearance" << i << "_height_mm";
+  // s_est_m: where the controllers believe the body is (sensors.localization; = s_m with ground truth).
+  o << ",s_est_m";
   o << "\n";
   for (const auto& s : r.trajectory) {
     o << s.tick << ',' << num(s.t_s) << ',' << s.phase << ',' << num(s.s_m) << ',' << num(s.speed_mps)
@@ -134,6 +136,7 @@ std::string trajectory_csv(const sim::RunResult& r) {
     for (int i = 0; i < 3; ++i)
       o << ',' << (std::isnan(s.clearance_distance_m[i]) ? std::string("-1") : num(s.clearance_distance_m[i])) << ','
         << num(s.clearance_height_m[i] * 1e3);
+    o << ',' << num(s.s_est_m);
     o << '\n';
   }
   return o.str();

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 
+#include "control/odometry.hpp"
 #include "control/phase_machine.hpp"
 #include "core/error.hpp"
 #include "core/euler.hpp"
@@ -94,10 +95,11 @@ struct Sensed {
 // the search window in one tick; the window keeps the cost independent of the route's length).
 constexpr double kSearchWindow_m = 1.0;
 
-Sensed sense(const Assets& a, const physics::RobotState& x, double s_hint_m) {
+// The state relative to the route's frame at arc length s_m (the truth, or an estimate).
+Sensed sense_at(const Assets& a, const physics::RobotState& x, double s_m) {
   Sensed out;
   const Eigen::Vector3d p = x.X_WB.translation();
-  out.s_m = a.route.nearest_s(p, s_hint_m, kSearchWindow_m);
+  out.s_m = std::clamp(s_m, 0.0, a.route.length_m());
   const Eigen::Isometry3d X_WP = a.route.frame_at(out.s_m);
   out.X_WP = X_WP;
   out.offset_P = X_WP.inverse() * p;
@@ -107,6 +109,10 @@ Sensed sense(const Assets& a, const physics::RobotState& x, double s_hint_m) {
   out.euler_rates = euler123_rate_matrix(out.euler).inverse() * w_B;
   out.speed_mps = x.v_WB_W.dot(X_WP.linear().col(0));
   return out;
+}
+
+Sensed sense(const Assets& a, const physics::RobotState& x, double s_hint_m) {
+  return sense_at(a, x, a.route.nearest_s(x.X_WB.translation(), s_hint_m, kSearchWindow_m));
 }
 
 // The clearance query of wheel i: the track line from the wheel's wall point (radially outward
@@ -242,6 +248,20 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
   phase_params.acceleration_mps2 = sc.goal.acceleration_mps2;
   control::PhaseState phase_state;
   std::string phase_label = "drive";
+  // Localization (sensors.localization): odometry from the known start.
+  const bool odometry_on = sc.sensors.localization == config::Localization::odometry;
+  control::OdometryParams odometry_params;
+  odometry_params.wheel_radius_m = sc.robot.wheel_radius_m;
+  odometry_params.contact_radius_m = a.model.contact_radius_m;
+  control::OdometryState odometry_state;
+  odometry_state.s_m = sc.start.axial_position_m;
+  control::EncoderModelParams encoder_params;
+  encoder_params.wheel_radius_m = sc.robot.wheel_radius_m;
+  encoder_params.contact_radius_m = a.model.contact_radius_m;
+  encoder_params.noise_stddev_rad = sc.sensors.encoder_noise_rad;
+  encoder_params.counts_per_rev = sc.sensors.encoder_counts_per_rev;
+  Rng encoder_noise(derive_seed(sc.sim.seed, static_cast<std::uint64_t>(RngStream::encoder_noise)));
+  double s_estimate_m = sc.start.axial_position_m;
 
   for (; !done; ++tick) {
     const physics::RobotState x = world.read_state();
@@ -255,24 +275,40 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
     }
     // Control (every control_every ticks), on noisy measurements.
     if (tick % control_every == 0) {
+      // Where the controllers believe the robot is: the truth, or odometry from the encoders
+      // (readings with noise and quantization; slip is whatever Bullet's wheels do).
+      Sensed believed = sensed;
+      if (odometry_on) {
+        control::EncoderModelState truth;
+        truth.true_angle_rad = x.wheel_angle_rad;
+        control::OdometryInput oin;
+        oin.t_s = static_cast<double>(tick) * dt;
+        oin.encoder_angle_rad = control::encoder_readings(encoder_params, truth, encoder_noise);
+        oin.pitch_rate_rad_s = sensed.euler_rates.y();
+        oin.yaw_rate_rad_s = sensed.euler_rates.z();
+        const control::OdometryStep os = control::odometry_step(odometry_params, odometry_state, oin);
+        odometry_state = os.state;
+        believed = sense_at(a, x, os.output.s_est_m);
+        s_estimate_m = os.output.s_est_m;
+      }
       control::StabilizerObservation obs;
-      obs.pitch_rad = sensed.euler.pitch_rad + noise.normal(0.0, sc.sensors.imu_angle_noise_rad);
-      obs.yaw_rad = sensed.euler.yaw_rad + noise.normal(0.0, sc.sensors.imu_angle_noise_rad);
-      obs.pitch_rate_rad_s = sensed.euler_rates.y() + noise.normal(0.0, sc.sensors.imu_rate_noise_rad_s);
-      obs.yaw_rate_rad_s = sensed.euler_rates.z() + noise.normal(0.0, sc.sensors.imu_rate_noise_rad_s);
-      obs.forward_speed_mps = sensed.speed_mps + noise.normal(0.0, sc.sensors.speed_noise_mps);
+      obs.pitch_rad = believed.euler.pitch_rad + noise.normal(0.0, sc.sensors.imu_angle_noise_rad);
+      obs.yaw_rad = believed.euler.yaw_rad + noise.normal(0.0, sc.sensors.imu_angle_noise_rad);
+      obs.pitch_rate_rad_s = believed.euler_rates.y() + noise.normal(0.0, sc.sensors.imu_rate_noise_rad_s);
+      obs.yaw_rate_rad_s = believed.euler_rates.z() + noise.normal(0.0, sc.sensors.imu_rate_noise_rad_s);
+      obs.forward_speed_mps = believed.speed_mps + noise.normal(0.0, sc.sensors.speed_noise_mps);
       double planned_mps = std::min(
           sc.goal.speed_mps, sc.goal.acceleration_mps2 * static_cast<double>(tick - settle_ticks + 1) * dt);
       if (phases_on && driving) {
         control::PhaseInput pin;
         pin.t_s = static_cast<double>(tick) * dt;
-        pin.s_est_m = sensed.s_m;
+        pin.s_est_m = believed.s_m;
         pin.v_est_mps = obs.forward_speed_mps;
-        pin.junction = junction_ahead(a.route, sensed.s_m);
+        pin.junction = junction_ahead(a.route, believed.s_m);
         pin.rescue_active = rescue_out.active;  // the rescue machine's last step
         pin.pitch_rad = obs.pitch_rad;
         pin.yaw_rad = obs.yaw_rad;
-        pin.roll_rad = sensed.euler.roll_rad;
+        pin.roll_rad = believed.euler.roll_rad;
         // No goal stop: the run ends when the monitor sees the goal distance driven.
         const control::PhaseStep ps = control::phase_step(phase_params, phase_state, pin);
         phase_state = ps.state;
@@ -298,7 +334,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
         }
         control::RescueInput in;
         in.t_s = static_cast<double>(tick) * dt;
-        in.s_est_m = sensed.s_m;
+        in.s_est_m = believed.s_m;
         in.v_est_mps = obs.forward_speed_mps;
         in.speed_reference_mps = planned_mps;
         in.pitch_rad = obs.pitch_rad;
@@ -415,6 +451,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
       smp.tick = tick;
       smp.t_s = static_cast<double>(tick) * dt;
       smp.s_m = sensed.s_m;
+      smp.s_est_m = odometry_on ? s_estimate_m : sensed.s_m;
       smp.speed_mps = sensed.speed_mps;
       smp.speed_ref_mps = stabilizer.speed_reference_mps();
       smp.roll_rad = sensed.euler.roll_rad;

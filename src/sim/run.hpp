@@ -20,6 +20,7 @@ struct Sample {
   std::int64_t tick = 0;
   double t_s = 0.0;
   double s_m = 0.0;                 // body centre's arc length along the pipe
+  double s_est_m = 0.0;             // ... as the controllers believe it (sensors.localization)
   double speed_mps = 0.0;           // along the pipe axis
   double speed_ref_mps = 0.0;
   double roll_rad = 0.0, pitch_rad = 0.0, yaw_rad = 0.0;  // Euler 1-2-3 of R_PB, true values
