@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "robot/mass_properties.hpp"
 
 namespace inpipe::sim {
@@ -197,6 +198,14 @@ Assets build_assets(const config::Scenario& s) {
                        "the deposit is made for a pipe of inner diameter " + std::to_string(p.recipe.pipe_inner_diameter_m) +
                            " m, but " + key + " places it where the route's inner diameter is " +
                            std::to_string(2.0 * Rp) + " m (" + s.source_file + ")");
+    // Sediment settles on the floor under gravity: its frame's -y_D must be (near) down. Assumed
+    // limit 45 deg: steeper than the angle of repose of wet silt and sand (30-40 deg), a deposit
+    // would not stay; in a riser it would hang on a side wall.
+    const double incline_deg = std::abs(network::inclination_of(route.frame_at(p.at_s_m))) * 180.0 / M_PI;
+    if (incline_deg > 45.0)
+      throw InputError(s.source_file, key + ".at_s_m",
+                       "sediment settles only in near-level pipe (axis within 45 deg of horizontal); the route at s = " +
+                           message_number(p.at_s_m) + " m is inclined " + message_number(incline_deg) + " deg");
     PlacedSediment d;
     d.recipe = p.recipe;
     d.octree = p.octree_file.empty()

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "config/load.hpp"
+#include "core/error.hpp"
 #include "core/rng.hpp"
 #include "obstacles/sediment.hpp"
 #include "physics/world.hpp"
@@ -261,6 +262,28 @@ TEST(Localization, OdometryTracksTheTrueArcLengthAndGroundTruthIsExact) {
   EXPECT_LT(worst, 0.01 * sc.goal.distance_m);
   std::cout << "[figures] odometry on the default drive: max |s_est - s| " << worst * 1e3 << " mm over "
             << sc.goal.distance_m << " m\n";
+}
+
+}  // namespace
+}  // namespace inpipe
+
+namespace inpipe {
+namespace {
+
+// Sediment placed in a vertical riser would hang on a side wall: refused, naming the entry.
+TEST(SedimentPlacement, RefusedInARiser) {
+  const std::string yaml = "name: r\nrobot: {file: " + kRepo + "/robots/smartcrawler.yaml}\nnetwork: {file: " + kRepo +
+                           "/pipes/riser_14in.yaml}\nsediment:\n  - {file: " + kRepo +
+                           "/obstacles/mound_15mm_14in.yaml, at_s_m: 2}\n";
+  const config::Scenario sc = config::load_scenario_text(yaml, "r.yaml", kRepo);
+  try {
+    sim::build_assets(sc);
+    FAIL() << "a deposit in a vertical riser was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "r.yaml");
+    EXPECT_EQ(e.key_path(), "sediment[0].at_s_m");
+    EXPECT_NE(e.detail().find("inclined 90 deg"), std::string::npos) << e.detail();
+  }
 }
 
 }  // namespace
