@@ -59,13 +59,6 @@ void require_on_straight(const network::Route& route, double s0, double s1, cons
                                     "placed in the straight's frame); move it onto a straight");
 }
 
-network::TriangleMesh to_world(const network::TriangleMesh& m_D, const Eigen::Isometry3d& X_WD) {
-  network::TriangleMesh w;
-  w.triangles = m_D.triangles;
-  w.vertices_W.reserve(m_D.vertices_W.size());
-  for (const Eigen::Vector3d& v : m_D.vertices_W) w.vertices_W.push_back(X_WD * v);
-  return w;
-}
 
 StanceGeometry stance_geometry(const robot::RobotParams& r, const robot::ArmModule& m,
                                double pipe_radius_m) {
@@ -180,7 +173,7 @@ Assets build_assets(const config::Scenario& s) {
     PlacedObstacle o;
     o.spec = p.spec;
     o.X_WD = route.frame_at(p.at_s_m);
-    o.mesh_W = to_world(obstacles::obstacle_mesh(p.spec, Rp, s.pipe.segments_around), o.X_WD);
+    o.mesh_W = network::transformed(obstacles::obstacle_mesh(p.spec, Rp, s.pipe.segments_around), o.X_WD);
     wall.chunks.push_back(physics::Mesh{o.mesh_W.vertices_W, o.mesh_W.triangles});
     a.obstacles.push_back(std::move(o));
   }
@@ -212,7 +205,7 @@ Assets build_assets(const config::Scenario& s) {
                    ? std::shared_ptr<const octomap::OcTree>(obstacles::build_sediment_octree(p.recipe))
                    : obstacles::load_sediment_octree(p.octree_file, p.recipe, recipe_file, "octree");
     d.X_WD = route.frame_at(p.at_s_m);
-    const network::TriangleMesh surface = to_world(obstacles::sediment_surface_mesh(*d.octree, Rp), d.X_WD);
+    const network::TriangleMesh surface = network::transformed(obstacles::sediment_surface_mesh(*d.octree, Rp), d.X_WD);
     d.surface_triangles = surface.triangles.size();
     wall.chunks.push_back(physics::Mesh{surface.vertices_W, surface.triangles});
     a.sediment.push_back(std::move(d));
