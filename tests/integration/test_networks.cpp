@@ -11,6 +11,8 @@
 #include <cmath>
 #include <iostream>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -284,6 +286,40 @@ TEST(SedimentPlacement, RefusedInARiser) {
     EXPECT_EQ(e.key_path(), "sediment[0].at_s_m");
     EXPECT_NE(e.detail().find("inclined 90 deg"), std::string::npos) << e.detail();
   }
+}
+
+}  // namespace
+}  // namespace inpipe
+
+namespace inpipe {
+namespace {
+
+// Every file of the obstacles/ catalog is valid: each discrete obstacle places in a 14 in straight,
+// and each sediment recipe's stored octree loads and equals its recipe (the loader's own check).
+TEST(Catalog, EveryObstacleFileLoads) {
+  int obstacles = 0, deposits = 0;
+  for (const auto& e : fs::directory_iterator(kRepo + "/obstacles")) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().string());
+    std::ifstream in(e.path());
+    std::stringstream text;
+    text << in.rdbuf();
+    if (text.str().find("\nsediment:") != std::string::npos || text.str().rfind("sediment:", 0) == 0) {
+      const config::SedimentPlacement p = config::load_sediment_recipe_file(e.path().string());
+      obstacles::validate(p.recipe, p.recipe_file, "sediment");
+      EXPECT_TRUE(obstacles::load_sediment_octree(p.octree_file, p.recipe, p.recipe_file, "octree"));
+      ++deposits;
+    } else {
+      const std::string yaml = "name: o\nrobot: {file: " + kRepo + "/robots/smartcrawler.yaml}\nnetwork: {file: " + kRepo +
+                               "/pipes/straight_14in.yaml}\nobstacles:\n  - {file: " + e.path().string() + ", at_s_m: 2}\n";
+      const sim::Assets a = sim::build_assets(config::load_scenario_text(yaml, "o.yaml", kRepo));
+      ASSERT_EQ(a.obstacles.size(), 1u);
+      EXPECT_GT(a.obstacles[0].mesh_W.triangles.size(), 0u);
+      ++obstacles;
+    }
+  }
+  EXPECT_GE(obstacles, 4);  // step, weld bead, debris block, nodules
+  EXPECT_GE(deposits, 3);   // mound, bed, dunes
 }
 
 }  // namespace
