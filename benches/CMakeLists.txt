@@ -7,3 +7,7 @@ add_executable(bench_clearance bench_clearance.cpp)
 target_link_libraries(bench_clearance PRIVATE inpipe_clearance)
 add_executable(bench_network_tick bench_network_tick.cpp)
 target_link_libraries(bench_network_tick PRIVATE inpipe_sim inpipe_config)
+# Negotiation rate against obstacle height per obstacle kind and rescue mode (benches/studies/).
+find_package(Threads REQUIRED)
+add_executable(obstacle_sweep obstacle_sweep.cpp)
+target_link_libraries(obstacle_sweep PRIVATE inpipe_sim inpipe_config inpipe_report inpipe_analysis Threads::Threads)

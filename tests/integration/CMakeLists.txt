@@ -32,3 +32,10 @@ target_compile_definitions(test_network_cli PRIVATE INPIPE_CLI_BINARY="$<TARGET_
   INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" INPIPE_CLI_FIXTURES="${PROJECT_SOURCE_DIR}/tests/data/cli")
 add_dependencies(test_network_cli inpipe)
 gtest_discover_tests(test_network_cli PROPERTIES LABELS integration)
+# benches/obstacle_sweep as a user runs it: a tiny sweep on 1 and 2 threads (same bytes), a trial's
+# replay command, bad studies and command lines; the compiled-in default study.
+add_executable(test_obstacle_sweep test_obstacle_sweep.cpp)
+target_link_libraries(test_obstacle_sweep PRIVATE inpipe_config nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_obstacle_sweep PRIVATE INPIPE_SWEEP_BINARY="$<TARGET_FILE:obstacle_sweep>")
+add_dependencies(test_obstacle_sweep obstacle_sweep inpipe)
+gtest_discover_tests(test_obstacle_sweep PROPERTIES LABELS integration)

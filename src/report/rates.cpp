@@ -1,0 +1,55 @@
+#include "report/rates.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace inpipe::report {
+
+RateInterval wilson_interval(int successes, int trials, double z) {
+  if (trials < 0 || successes < 0 || successes > trials)
+    throw std::invalid_argument("wilson_interval: need 0 <= successes <= trials");
+  if (!(z > 0.0)) throw std::invalid_argument("wilson_interval: z must be > 0");
+  RateInterval r;
+  if (trials == 0) {
+    r.rate = std::numeric_limits<double>::quiet_NaN();
+    return r;
+  }
+  const double n = trials;
+  const double p = successes / n;
+  const double z2 = z * z;
+  const double denom = 1.0 + z2 / n;
+  const double centre = (p + z2 / (2.0 * n)) / denom;
+  const double half = z / denom * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
+  r.rate = p;
+  // At 0 and n successes the bound is exactly 0 (1): centre == half in exact arithmetic.
+  r.low = successes == 0 ? 0.0 : std::max(0.0, centre - half);
+  r.high = successes == trials ? 1.0 : std::min(1.0, centre + half);
+  return r;
+}
+
+CriticalHeight critical_height(const std::vector<double>& heights_m, const std::vector<double>& rates, double level) {
+  if (heights_m.size() != rates.size()) throw std::invalid_argument("critical_height: one rate per height");
+  for (std::size_t i = 1; i < heights_m.size(); ++i)
+    if (!(heights_m[i] > heights_m[i - 1])) throw std::invalid_argument("critical_height: heights must increase");
+  CriticalHeight c;
+  if (heights_m.empty()) return c;
+  for (std::size_t i = 0; i < rates.size(); ++i) {
+    if (rates[i] >= level) continue;
+    if (i == 0) {
+      c.kind = CriticalHeight::Kind::below_range;
+      c.height_m = heights_m.front();
+      return c;
+    }
+    const double h0 = heights_m[i - 1], h1 = heights_m[i], r0 = rates[i - 1], r1 = rates[i];
+    c.kind = CriticalHeight::Kind::within;
+    c.height_m = h0 + (r0 - level) / (r0 - r1) * (h1 - h0);  // r0 >= level > r1
+    return c;
+  }
+  c.kind = CriticalHeight::Kind::above_range;
+  c.height_m = heights_m.back();
+  return c;
+}
+
+}  // namespace inpipe::report

@@ -1,0 +1,40 @@
+#pragma once
+// Negotiation rates from repeated trials: the Wilson score interval of a binomial proportion and the
+// critical height at which a rate falls through a level (benches/obstacle_sweep).
+// /work/shared/NOTES.md ("Statistics for negotiation rates"): report rates with Wilson 95 % intervals.
+#include <vector>
+
+namespace inpipe::report {
+
+// z of a two-sided 95 % normal interval (the 0.975 quantile of the standard normal).
+constexpr double kZ95 = 1.959963984540054;
+
+struct RateInterval {
+  double rate = 0.0;  // successes / trials (NaN when trials == 0)
+  double low = 0.0;   // Wilson score interval, clamped to [0, 1]; exactly 0 at 0 successes
+  double high = 1.0;  // and exactly 1 at trials successes; [0, 1] when trials == 0
+};
+
+// Wilson score interval: centre (p + z^2/2n) / (1 + z^2/n), half-width
+// z / (1 + z^2/n) sqrt(p (1 - p) / n + z^2 / 4n^2), p = successes / trials.
+// std::invalid_argument when successes > trials or z <= 0.
+RateInterval wilson_interval(int successes, int trials, double z = kZ95);
+
+// Where a rate falls through `level` as the height grows, by linear interpolation between the
+// last height at or above the level and the first below it (the first such crossing, when the
+// rates are not monotone).
+struct CriticalHeight {
+  enum class Kind {
+    within,       // height_m interpolated inside the swept range
+    below_range,  // the rate is already below the level at the lowest height (height_m = lowest)
+    above_range,  // the rate never falls below the level (height_m = highest)
+    none,         // no heights
+  };
+  Kind kind = Kind::none;
+  double height_m = 0.0;
+};
+// heights strictly increasing, rates of the same size; std::invalid_argument otherwise.
+CriticalHeight critical_height(const std::vector<double>& heights_m, const std::vector<double>& rates,
+                               double level = 0.5);
+
+}  // namespace inpipe::report

@@ -1,0 +1,217 @@
+// benches/obstacle_sweep as a user runs it: a tiny sweep (one obstacle kind, two heights, one rescue
+// mode, one seed) on 1 and on 2 threads writes the same sweep.csv, trials.csv and trial scenarios
+// byte for byte; a trial's replay command reproduces its outcome; bad studies and command lines exit
+// 2 naming the file and the key. Also the compiled-in default study and the trial scenarios it makes.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+#include "config/load.hpp"
+#include "config/study.hpp"
+#include "config/write.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace inpipe_test;
+
+const std::string kSweep = INPIPE_SWEEP_BINARY;
+
+// One weld-bead kind, 1 mm (passed) and 6 mm, rescue off, one seed; short trials (0.5 m of drive).
+const char* const kTinyStudy = R"(name: tiny
+base_scenario: default
+seed: 7
+seeds: 1
+quick_seeds: 1
+rescue: [off]
+obstacle_at_s_m: 0.8
+goal_past_obstacle_m: 0.2
+timeout_margin_s: 3
+obstacles:
+  - name: weld_bead
+    obstacle: {kind: weld_bead, length_mm: 10}
+    heights_mm: [1, 6]
+    quick_heights_mm: [1, 6]
+)";
+
+class Sweep : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::path(::testing::TempDir()) / ("inpipe_sweep_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+  // Runs a shell command in dir_.
+  CliResult sh(const std::string& cmd) {
+    CliResult r;
+    r.command = cmd;
+    const std::string full = "cd " + sh_quote(dir_.string()) + " && " + cmd + " >out.txt 2>err.txt";
+    const int status = std::system(full.c_str());
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = read_text(dir_ / "out.txt");
+    r.err = read_text(dir_ / "err.txt");
+    return r;
+  }
+  CliResult sweep(const std::string& args) { return sh(sh_quote(kSweep) + " " + args); }
+  fs::path dir_;
+};
+
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> f;
+  std::string cur;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') cur += '"', ++i;
+      else if (c == '"') quoted = false;
+      else cur += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      f.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  f.push_back(cur);
+  return f;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> v;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) v.push_back(l);
+  return v;
+}
+
+TEST_F(Sweep, SameBytesOnOneAndTwoThreadsAndReplays) {
+  write_text(dir_ / "tiny.yaml", kTinyStudy);
+  const CliResult one = sweep("tiny.yaml --threads 1 --out sw");
+  ASSERT_EQ(one.exit_code, 0) << one;
+  const std::string sweep1 = read_text(dir_ / "sw/sweep.csv"), trials1 = read_text(dir_ / "sw/trials.csv");
+  const std::string yaml1 = read_text(dir_ / "sw/trials/0000.yaml") + read_text(dir_ / "sw/trials/0001.yaml");
+  EXPECT_TRUE(fs::exists(dir_ / "sw/report.md"));
+  fs::remove_all(dir_ / "sw");
+  const CliResult two = sweep("tiny.yaml --threads 2 --out sw");
+  ASSERT_EQ(two.exit_code, 0) << two;
+  EXPECT_EQ(read_text(dir_ / "sw/sweep.csv"), sweep1);
+  EXPECT_EQ(read_text(dir_ / "sw/trials.csv"), trials1);
+  EXPECT_EQ(read_text(dir_ / "sw/trials/0000.yaml") + read_text(dir_ / "sw/trials/0001.yaml"), yaml1);
+  // Not a terminal: no progress on stderr.
+  EXPECT_EQ(two.err, "");
+
+  // sweep.csv: the header and one row per height.
+  const std::vector<std::string> s = lines(sweep1);
+  ASSERT_EQ(s.size(), 3u) << sweep1;
+  EXPECT_EQ(s[0], "obstacle,height_mm,rescue,trials,negotiated,rate,ci_low,ci_high,stuck,unstable,lost_contact,timeout,"
+                  "physics_fault");
+  const std::vector<std::string> row1 = csv_fields(s[1]);
+  ASSERT_EQ(row1.size(), 13u);
+  EXPECT_EQ(row1[0], "weld_bead");
+  EXPECT_EQ(row1[1], "1");
+  EXPECT_EQ(row1[2], "off");
+  EXPECT_EQ(row1[3], "1");
+  // One trial: the interval is [0, 0.7935] or [0.2065, 1] (Wilson, n = 1).
+  EXPECT_TRUE((row1[4] == "1" && row1[6] == "0.2065" && row1[7] == "1.0000") ||
+              (row1[4] == "0" && row1[6] == "0.0000" && row1[7] == "0.7935")) << s[1];
+  int counted = std::stoi(row1[4]);
+  for (int k = 8; k < 13; ++k) counted += std::stoi(row1[k]);
+  EXPECT_EQ(counted, 1) << s[1];
+
+  // trials.csv: the seed is derive_seed(7, index), the command replays the trial.
+  const std::vector<std::string> t = lines(trials1);
+  ASSERT_EQ(t.size(), 3u) << trials1;
+  const std::vector<std::string> head = csv_fields(t[0]);
+  ASSERT_EQ(head.back(), "command");
+  const std::vector<std::string> first = csv_fields(t[1]);
+  ASSERT_EQ(first.size(), head.size());
+  EXPECT_EQ(first[0], "0");
+  EXPECT_EQ(first[5], std::to_string(inpipe::config::study_trials(inpipe::config::load_study_file((dir_ / "tiny.yaml").string()),
+                                                                  false)[0].seed));
+  const std::string outcome = first[6];
+  const CliResult replay = sh(first.back() + " --quiet");
+  ASSERT_EQ(replay.exit_code, 0) << replay;
+  const nlohmann::json summary = nlohmann::json::parse(read_text(dir_ / "sw/runs/0000/summary.json"));
+  EXPECT_EQ(summary.at("outcome").get<std::string>(), outcome);
+  EXPECT_EQ(summary.at("seed").get<std::uint64_t>(), std::stoull(first[5]));
+}
+
+TEST_F(Sweep, BadInputExitsTwoNamingFileAndKey) {
+  struct Case {
+    std::string name, text, needle;
+  };
+  const std::string base = std::string(kTinyStudy);
+  auto replace = [&](const std::string& from, const std::string& to) {
+    std::string s = base;
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  };
+  const std::vector<Case> cases{
+      {"unknown_key", base + "colour: red\n", "colour: unknown key"},
+      {"height_in_map", replace("length_mm: 10}", "length_mm: 10, height_mm: 3}"), "obstacles[0].obstacle.height_mm"},
+      {"not_increasing", replace("heights_mm: [1, 6]", "heights_mm: [6, 1]"), "obstacles[0].heights_mm[1]"},
+      {"taller_than_bore", replace("heights_mm: [1, 6]", "heights_mm: [1, 200]"), "obstacles[0].heights_mm[1]"},
+      {"bad_mode", replace("rescue: [off]", "rescue: [off, panic]"), "rescue[1]"},
+      {"goal_beyond_pipe", replace("goal_past_obstacle_m: 0.2", "goal_past_obstacle_m: 5"), "obstacles[0]"},
+      {"too_close", replace("obstacle_at_s_m: 0.8", "obstacle_at_s_m: 0.6"), "obstacle_at_s_m"},
+      {"sediment_diameter", replace("obstacle: {kind: weld_bead, length_mm: 10}",
+                                    "sediment: {kind: mound, resolution_mm: 5, length_m: 0.5, width_mm: 200, pipe_inner_diameter_in: 14}"),
+       "obstacles[0].sediment.pipe_inner_diameter_in"},
+      {"mound_too_thin", replace("obstacle: {kind: weld_bead, length_mm: 10}",
+                                 "sediment: {kind: mound, resolution_mm: 5, length_m: 0.5, width_mm: 200}"),
+       "obstacles[0].heights_mm[0]"},
+  };
+  for (const Case& c : cases) {
+    write_text(dir_ / (c.name + ".yaml"), c.text);
+    const CliResult r = sweep(c.name + ".yaml --out o");
+    EXPECT_EQ(r.exit_code, 2) << c.name << "\n" << r;
+    EXPECT_NE(r.err.find(c.name + ".yaml"), std::string::npos) << c.name << "\n" << r;
+    EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.name << "\n" << r;
+  }
+  for (const std::string& args : {std::string("--threads 0"), std::string("--threads x"), std::string("--bogus"),
+                                  std::string("--out"), std::string("missing.yaml")}) {
+    const CliResult r = sweep(args);
+    EXPECT_EQ(r.exit_code, 2) << r;
+    EXPECT_NE(r.err.find("obstacle_sweep: error:"), std::string::npos) << r;
+  }
+}
+
+// The compiled-in study: three kinds, three modes, quick = 3 heights x 2 seeds; every trial
+// scenario reads back from its resolved file (what trials/NNNN.yaml holds) unchanged.
+TEST(DefaultStudy, LoadsAndItsTrialsResolve) {
+  using namespace inpipe::config;
+  const Study st = default_study();
+  ASSERT_EQ(st.obstacles.size(), 3u);
+  EXPECT_EQ(st.modes.size(), 3u);
+  const std::vector<TrialPoint> quick = study_trials(st, true);
+  EXPECT_EQ(quick.size(), 3u * 3u * 3u * 2u);
+  for (const TrialPoint& t : quick) {
+    if (t.replicate != 0 || t.mode != RescueMode::predictive) continue;
+    const Scenario sc = trial_scenario(st, t);
+    const std::string yaml = write_resolved_yaml(sc);
+    const Scenario back = load_scenario_text(yaml, "<resolved>", ".");
+    EXPECT_EQ(write_resolved_yaml(back), yaml) << sc.name;
+    EXPECT_EQ(back.sim.seed, t.seed);
+    EXPECT_EQ(back.rescue.mode, RescueMode::predictive);
+    EXPECT_EQ(back.obstacles.size() + back.sediment.size(), 1u);
+  }
+}
+
+}  // namespace
