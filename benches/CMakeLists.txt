@@ -11,3 +11,6 @@ target_link_libraries(bench_network_tick PRIVATE inpipe_sim inpipe_config)
 find_package(Threads REQUIRED)
 add_executable(obstacle_sweep obstacle_sweep.cpp)
 target_link_libraries(obstacle_sweep PRIVATE inpipe_sim inpipe_config inpipe_report inpipe_analysis Threads::Threads)
+# Monte Carlo over uncertain parameters, sharded and resumable (benches/studies/monte_carlo*.yaml).
+add_executable(monte_carlo monte_carlo.cpp)
+target_link_libraries(monte_carlo PRIVATE inpipe_sim inpipe_config inpipe_report inpipe_analysis Threads::Threads)

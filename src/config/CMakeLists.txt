@@ -48,3 +48,5 @@ const char* const kEmbeddedStudy = R"inpipe_embed(@INPIPE_EMBED_STUDY@)inpipe_em
 }  // namespace inpipe::config::detail
 ]==])
 target_sources(inpipe_config PRIVATE load_study.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_study.cpp)
+# Monte Carlo studies (config/mc_study.hpp, benches/monte_carlo).
+target_sources(inpipe_config PRIVATE load_mc_study.cpp)

@@ -39,3 +39,11 @@ target_link_libraries(test_obstacle_sweep PRIVATE inpipe_config nlohmann_json::n
 target_compile_definitions(test_obstacle_sweep PRIVATE INPIPE_SWEEP_BINARY="$<TARGET_FILE:obstacle_sweep>")
 add_dependencies(test_obstacle_sweep obstacle_sweep inpipe)
 gtest_discover_tests(test_obstacle_sweep PROPERTIES LABELS integration)
+# benches/monte_carlo as a user runs it: 1 vs 2 threads and two shard processes + merge give the same
+# trials.csv, an interrupted run resumes, bad input exits 2.
+add_executable(test_monte_carlo test_monte_carlo.cpp)
+target_link_libraries(test_monte_carlo PRIVATE GTest::gtest_main)
+target_compile_definitions(test_monte_carlo PRIVATE INPIPE_MC_BINARY="$<TARGET_FILE:monte_carlo>"
+  INPIPE_CLI_BINARY="$<TARGET_FILE:inpipe>")
+add_dependencies(test_monte_carlo monte_carlo inpipe)
+gtest_discover_tests(test_monte_carlo PROPERTIES LABELS integration)

@@ -1,0 +1,320 @@
+// Strict loading of Monte Carlo studies (config/mc_study.hpp), the draws of each trial and the
+// scenario they make. A trial's scenario is checked by the scenario loader itself: written resolved
+// and loaded back, so that every rule of a scenario (an obstacle taller than the drawn bore, a
+// placement outside the pipe, ...) holds for the file `inpipe run` replays.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "config/load.hpp"
+#include "config/load_detail.hpp"
+#include "config/mc_study.hpp"
+#include "config/write.hpp"
+#include "core/error.hpp"
+#include "core/rng.hpp"
+
+namespace inpipe::config {
+namespace {
+
+using namespace detail;
+
+// First stream id of the parameter draws under a trial's seed. Assumed: far above the sim's own
+// streams (RngStream 1..3), so that a parameter never shares a stream with the sensor noise.
+constexpr std::uint64_t kParameterStreamBase = 1000;
+// Smallest probability a truncated normal may keep inside its range. Assumed: at 1 % the rejection
+// sampler's expected tries stay <= 100, and the cap below is never reached in practice.
+constexpr double kMinNormalMass = 0.01;
+constexpr int kMaxRejections = 1000000;
+
+std::string read_disk(const std::string& path) {
+  std::error_code ec;
+  std::ifstream in(path, std::ios::binary);
+  if (!in || std::filesystem::is_directory(path, ec)) throw InputError(path, "", "cannot open study file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+bool is_name(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+  });
+}
+
+std::string fnv1a_hex(const std::string& text) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+double normal_cdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+
+bool is_obstacle_field(McField f) {
+  return f == McField::obstacle_height || f == McField::obstacle_at_s || f == McField::obstacle_angle;
+}
+
+std::string support_text(const McFieldInfo& f) {
+  return std::string(f.lo_open ? "(" : "[") + exact_number(f.lo) + ", " + exact_number(f.hi) + "] " + f.unit;
+}
+
+void check_in_support(const McFieldInfo& f, double v, const Where& w) {
+  if (!std::isfinite(v) || v > f.hi || (f.lo_open ? !(v > f.lo) : !(v >= f.lo)))
+    w.fail(std::string(f.name) + " must lie in " + support_text(f) + ", got " + exact_number(v));
+}
+
+double read_number(const Map& m, const std::string& key, const std::string& what) {
+  return to_double(m.need(key, what), m.at(key));
+}
+
+McParameter read_parameter(const YAML::Node& node, const Where& where, const Scenario& base) {
+  const Map m(node, where, {"field", "distribution", "low", "high", "mean", "stddev", "values", "obstacle", "source", "note"});
+  McParameter p;
+  const std::string field = to_text(m.need("field", "required: one of " + mc_field_names()), m.at("field"));
+  const McFieldInfo* info = nullptr;
+  for (const McFieldInfo& f : mc_fields())
+    if (field == f.name) info = &f;
+  if (!info) m.at("field").fail("\"" + field + "\" is not a supported field; allowed: " + mc_field_names());
+  p.field = info->field;
+  p.name = info->name;
+  p.unit = info->unit;
+  if (const YAML::Node* n = m.find("obstacle")) {
+    if (!is_obstacle_field(p.field)) m.at("obstacle").fail("only obstacle.* fields take an obstacle index");
+    p.obstacle = static_cast<std::size_t>(to_integer(*n, m.at("obstacle"), 0, 1000));
+  }
+  if (is_obstacle_field(p.field)) {
+    if (p.obstacle >= base.obstacles.size())
+      m.at("field").fail("perturbs obstacle " + std::to_string(p.obstacle) + " of the base scenario, which has " +
+                         std::to_string(base.obstacles.size()) + " obstacle(s)");
+    if (p.obstacle > 0) p.name = "obstacles[" + std::to_string(p.obstacle) + "]." + std::string(info->name).substr(9);
+  }
+  if (p.field == McField::pipe_diameter && base.network)
+    m.at("field").fail("pipe.inner_diameter_in perturbs the straight pipe; the base scenario has a network");
+
+  const std::string dist = choice(m, "distribution", {"uniform", "normal", "choice"});
+  const std::vector<std::string> range_keys{"low", "high"}, normal_keys{"mean", "stddev"};
+  const auto refuse = [&](const std::vector<std::string>& keys) {
+    for (const std::string& k : keys)
+      if (m.find(k)) m.at(k).fail("is not a key of a " + dist + " distribution");
+  };
+  if (dist == "uniform" || dist == "normal") {
+    refuse({"values"});
+    p.low = read_number(m, "low", "required: the lower end of the range, in " + p.unit);
+    p.high = read_number(m, "high", "required: the upper end of the range, in " + p.unit);
+    check_in_support(*info, p.low, m.at("low"));
+    check_in_support(*info, p.high, m.at("high"));
+    if (!(p.high > p.low)) m.at("high").fail("must be > low (" + exact_number(p.low) + ")");
+  }
+  if (dist == "uniform") {
+    p.distribution = McDistribution::uniform;
+    refuse(normal_keys);
+  } else if (dist == "normal") {
+    p.distribution = McDistribution::normal;
+    p.mean = read_number(m, "mean", "required: the mean, in " + p.unit);
+    p.stddev = read_number(m, "stddev", "required: the standard deviation, in " + p.unit);
+    if (!std::isfinite(p.mean)) m.at("mean").fail("must be a finite number");
+    if (!(p.stddev > 0.0) || !std::isfinite(p.stddev)) m.at("stddev").fail("must be > 0");
+    const double mass = normal_cdf((p.high - p.mean) / p.stddev) - normal_cdf((p.low - p.mean) / p.stddev);
+    if (!(mass >= kMinNormalMass))
+      m.at("mean").fail("the normal keeps only " + exact_number(mass) + " of its probability in [low, high]; at least " +
+                        exact_number(kMinNormalMass) + " is required (move the mean into the range)");
+  } else {
+    p.distribution = McDistribution::choice;
+    refuse(range_keys);
+    refuse(normal_keys);
+    const YAML::Node& list = m.need("values", "required: a non-empty list of values in " + p.unit);
+    if (!list.IsSequence() || list.size() == 0) m.at("values").fail("expected a non-empty list of values in " + p.unit);
+    for (std::size_t j = 0; j < list.size(); ++j) {
+      const double v = to_double(list[j], m.at("values").index(j));
+      check_in_support(*info, v, m.at("values").index(j));
+      p.values.push_back(v);
+    }
+  }
+  p.source = choice(m, "source", {"paper", "inferred", "assumed"});
+  p.note = to_text(m.need("note", "required: where this distribution comes from"), m.at("note"));
+  if (p.note.empty()) m.at("note").fail("must say where this distribution comes from");
+  return p;
+}
+
+Scenario read_base(const Map& root, const std::string& file, const std::string& base_dir, McStudy& st) {
+  const YAML::Node& n = root.need("base_scenario", "required: \"default\" (the embedded default scenario), a scenario "
+                                                   "file relative to this file, or {inline: <scenario document>}");
+  const Where w = root.at("base_scenario");
+  if (n.IsMap()) {
+    const Map m(n, w, {"inline"});
+    const YAML::Node& doc = m.need("inline", "required: a scenario document");
+    if (!doc.IsMap()) m.at("inline").fail("expected a scenario map");
+    YAML::Node copy = YAML::Clone(doc);
+    if (!copy["robot"]) {
+      // The embedded robot, as its resolved (inline) robot section.
+      const YAML::Node def = YAML::Load(write_resolved_yaml(default_scenario()));
+      copy["robot"] = def["robot"];
+    }
+    YAML::Emitter e;
+    e << copy;
+    st.base_description = "inline";
+    return load_scenario_text(e.c_str(), file + " (base_scenario.inline)", base_dir);
+  }
+  const std::string b = to_text(n, w);
+  if (b.empty()) w.fail("give \"default\", a scenario file or {inline: ...}");
+  if (b == "default") {
+    st.base_description = "default";
+    return default_scenario();
+  }
+  st.base_scenario_file = resolve(base_dir, b);
+  st.base_description = st.base_scenario_file;
+  return load_scenario_file(st.base_scenario_file);
+}
+
+McStudy parse(const std::string& text, const std::string& file, const std::string& base_dir) {
+  const Map root(parse_document(text, file), Where{file, ""}, {"name", "base_scenario", "seed", "trials", "parameters"});
+  McStudy st;
+  st.source_file = file;
+  if (const YAML::Node* n = root.find("name")) {
+    st.name = to_text(*n, root.at("name"));
+    if (!is_name(st.name)) root.at("name").fail("\"" + st.name + "\": use lower-case letters, digits and _ only");
+  }
+  st.base = read_base(root, file, base_dir, st);
+  if (const YAML::Node* n = root.find("seed")) st.seed = to_uint64(*n, root.at("seed"));
+  integer(root, "trials", 1, 1000000, st.trials);
+  const YAML::Node& list = root.need("parameters", "required: a list of {field, distribution, ...}; fields: " + mc_field_names());
+  if (!list.IsSequence() || list.size() == 0) root.at("parameters").fail("expected a non-empty list of parameters");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    McParameter p = read_parameter(list[i], root.at("parameters").index(i), st.base);
+    for (const McParameter& q : st.parameters)
+      if (q.name == p.name) root.at("parameters").index(i).key("field").fail("\"" + p.name + "\" is perturbed twice");
+    st.parameters.push_back(std::move(p));
+  }
+  st.hash = fnv1a_hex("inpipe-monte-carlo-study-v1\n" + text + "\n--- base ---\n" + write_resolved_yaml(st.base));
+  return st;
+}
+
+}  // namespace
+
+const std::vector<McFieldInfo>& mc_fields() {
+  // Supports: the scenario loader's and robot schema's ranges where they have one (friction (0, 2],
+  // flow [0, 3] m/s, diameter [9, 22] in); elsewhere wide bounds (assumed) that only catch
+  // mistakes: each trial's scenario is checked by the scenario loader anyway.
+  static const std::vector<McFieldInfo> fields{
+      {McField::wheel_friction, "robot.wheel_friction", "1", 0.0, 2.0, true},
+      {McField::body_mass, "robot.body_mass_kg", "kg", 0.0, 100.0, true},
+      {McField::spring_stiffness_factor, "robot.spring_stiffness_factor", "1", 0.0, 10.0, true},
+      {McField::flow_speed, "flow.speed_mps", "m/s", 0.0, 3.0, false},
+      {McField::pipe_diameter, "pipe.inner_diameter_in", "in", 9.0, 22.0, false},
+      {McField::obstacle_height, "obstacle.height_mm", "mm", 0.0, 1000.0, true},
+      {McField::obstacle_at_s, "obstacle.at_s_m", "m", 0.0, 10000.0, true},
+      {McField::obstacle_angle, "obstacle.angle_deg", "deg", -360.0, 360.0, false},
+      {McField::start_roll, "start.roll_deg", "deg", -180.0, 180.0, false},
+      {McField::sensor_noise_factor, "sensors.noise_factor", "1", 0.0, 100.0, false},
+      {McField::imu_angle_noise, "sensors.imu_angle_noise_deg", "deg", 0.0, 90.0, false},
+      {McField::imu_rate_noise, "sensors.imu_rate_noise_deg_s", "deg/s", 0.0, 1000.0, false},
+      {McField::speed_noise, "sensors.speed_noise_mps", "m/s", 0.0, 10.0, false},
+      {McField::encoder_noise, "sensors.encoder_noise_deg", "deg", 0.0, 360.0, false},
+  };
+  return fields;
+}
+
+std::string mc_field_names() {
+  std::string s;
+  for (const McFieldInfo& f : mc_fields()) s += (s.empty() ? "" : ", ") + std::string(f.name);
+  return s;
+}
+
+std::string to_string(McDistribution d) {
+  switch (d) {
+    case McDistribution::uniform: return "uniform";
+    case McDistribution::normal: return "normal";
+    case McDistribution::choice: return "choice";
+  }
+  return "?";
+}
+
+McStudy load_mc_study_file(const std::string& path) {
+  return parse(read_disk(path), path, std::filesystem::path(path).parent_path().string());
+}
+
+McStudy load_mc_study_text(const std::string& yaml, const std::string& display_name, const std::string& base_dir) {
+  return parse(yaml, display_name, base_dir);
+}
+
+std::uint64_t mc_trial_seed(const McStudy& study, std::size_t index) { return derive_seed(study.seed, index); }
+
+std::vector<double> mc_draw(const McStudy& study, std::size_t index) {
+  const std::uint64_t seed = mc_trial_seed(study, index);
+  std::vector<double> v;
+  for (std::size_t k = 0; k < study.parameters.size(); ++k) {
+    const McParameter& p = study.parameters[k];
+    Rng rng(derive_seed(seed, kParameterStreamBase + k));
+    double x = 0.0;
+    switch (p.distribution) {
+      case McDistribution::uniform: x = p.low + (p.high - p.low) * rng.uniform01(); break;
+      case McDistribution::normal: {
+        int tries = 0;
+        do {
+          x = rng.normal(p.mean, p.stddev);
+          check(++tries < kMaxRejections, "mc_draw: truncated normal rejection cap");
+        } while (!(x >= p.low && x <= p.high));
+        break;
+      }
+      case McDistribution::choice: {
+        const std::size_t j = std::min(p.values.size() - 1, static_cast<std::size_t>(rng.uniform01() * p.values.size()));
+        x = p.values[j];
+        break;
+      }
+    }
+    v.push_back(x);
+  }
+  return v;
+}
+
+Scenario mc_trial_scenario(const McStudy& study, std::size_t index, const std::vector<double>& values) {
+  check(values.size() == study.parameters.size(), "mc_trial_scenario: one value per parameter");
+  Scenario s = study.base;
+  s.name = study.name + "_" + std::to_string(index);
+  s.sim.seed = mc_trial_seed(study, index);
+  const double deg = M_PI / 180.0;
+  double noise_factor = 1.0;
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    const McParameter& p = study.parameters[k];
+    const double v = values[k];
+    switch (p.field) {
+      case McField::wheel_friction: s.robot.wheel_friction = v; break;
+      case McField::body_mass: s.robot.body_mass_kg = v; break;
+      case McField::spring_stiffness_factor: s.robot.spring_stiffness_N_per_m = study.base.robot.spring_stiffness_N_per_m * v; break;
+      case McField::flow_speed:
+        s.flow.speed_fitted = false;
+        s.flow.speed_mps = v;
+        break;
+      case McField::pipe_diameter: s.pipe.inner_diameter_m = v * 0.0254; break;
+      case McField::obstacle_height: s.obstacles.at(p.obstacle).spec.height_m = v / 1000.0; break;
+      case McField::obstacle_at_s: s.obstacles.at(p.obstacle).at_s_m = v; break;
+      case McField::obstacle_angle: s.obstacles.at(p.obstacle).spec.angle_rad = v * deg; break;
+      case McField::start_roll: s.start.roll_rad = v * deg; break;
+      case McField::sensor_noise_factor: noise_factor = v; break;
+      case McField::imu_angle_noise: s.sensors.imu_angle_noise_rad = v * deg; break;
+      case McField::imu_rate_noise: s.sensors.imu_rate_noise_rad_s = v * deg; break;
+      case McField::speed_noise: s.sensors.speed_noise_mps = v; break;
+      case McField::encoder_noise: s.sensors.encoder_noise_rad = v * deg; break;
+    }
+  }
+  s.sensors.imu_angle_noise_rad *= noise_factor;
+  s.sensors.imu_rate_noise_rad_s *= noise_factor;
+  s.sensors.speed_noise_mps *= noise_factor;
+  s.sensors.encoder_noise_rad *= noise_factor;
+  // The scenario loader's own checks, on exactly the file a replay loads. The robot and any network
+  // are inline in the resolved text, so the base directory only matters for file-based sediment.
+  const std::string dir = std::filesystem::path(study.source_file).parent_path().string();
+  Scenario checked = load_scenario_text(write_resolved_yaml(s), "trial " + std::to_string(index) + " of " + study.source_file, dir);
+  checked.source_file = study.source_file;
+  return checked;
+}
+
+}  // namespace inpipe::config

@@ -1,0 +1,92 @@
+#pragma once
+// A Monte Carlo study (benches/studies/monte_carlo*.yaml, run by benches/monte_carlo): a base
+// scenario, a study seed, a number of trials and a list of uncertain parameters, each a scenario
+// field from a fixed set (mc_fields()) with a distribution: uniform, normal truncated to a range,
+// or a choice from a list. Loaded strictly (config/load_detail.hpp): unknown keys, wrong types,
+// out-of-range values and unknown fields are InputErrors naming the study file and the key path.
+//
+// Trial i runs with sim.seed = derive_seed(study seed, i) (core/rng.hpp; the sim's own streams 1..3
+// drive sensor noise); parameter p of trial i is drawn from Rng(derive_seed(that seed, 1000 + p)),
+// so a trial's values depend only on (study seed, i, p): the same on any thread and any shard, and
+// adding a parameter at the end of the list leaves the others' draws unchanged.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "config/scenario.hpp"
+
+namespace inpipe::config {
+
+// The scenario fields a study may perturb. Values are in the unit the field's name carries.
+enum class McField {
+  wheel_friction,            // robot.wheel_friction [1]: robot::RobotParams::wheel_friction
+  body_mass,                 // robot.body_mass_kg [kg]: RobotParams::body_mass_kg (central processor)
+  spring_stiffness_factor,   // robot.spring_stiffness_factor [1]: multiplies RobotParams::spring_stiffness_N_per_m (tolerance)
+  flow_speed,                // flow.speed_mps [m/s]: FlowConfig::speed_mps (no longer "fitted")
+  pipe_diameter,             // pipe.inner_diameter_in [in]: PipeConfig::inner_diameter_m (straight pipe only)
+  obstacle_height,           // obstacle.height_mm [mm]: base obstacle `obstacle` (index), spec.height_m
+  obstacle_at_s,             // obstacle.at_s_m [m]: its at_s_m
+  obstacle_angle,            // obstacle.angle_deg [deg]: its spec.angle_rad (around the wall, 0 = floor)
+  start_roll,                // start.roll_deg [deg]: StartConfig::roll_rad (which wheel meets a floor obstacle)
+  sensor_noise_factor,       // sensors.noise_factor [1]: multiplies the four noise stds below
+  imu_angle_noise,           // sensors.imu_angle_noise_deg [deg]
+  imu_rate_noise,            // sensors.imu_rate_noise_deg_s [deg/s]
+  speed_noise,               // sensors.speed_noise_mps [m/s]
+  encoder_noise,             // sensors.encoder_noise_deg [deg]
+};
+
+struct McFieldInfo {
+  McField field;
+  const char* name;          // as written in the study file, e.g. "robot.wheel_friction"
+  const char* unit;          // "1", "kg", "m/s", "in", "mm", "m", "deg", "deg/s"
+  double lo, hi;             // allowed support, in `unit`
+  bool lo_open;              // lo excluded
+};
+const std::vector<McFieldInfo>& mc_fields();
+std::string mc_field_names();  // "robot.wheel_friction, robot.body_mass_kg, ..."
+
+enum class McDistribution { uniform, normal, choice };
+std::string to_string(McDistribution d);
+
+struct McParameter {
+  McField field = McField::wheel_friction;
+  std::string name;          // the column of trials.csv: the field's name ("obstacles[K]." for K > 0)
+  std::string unit;
+  std::size_t obstacle = 0;  // obstacle fields: index into the base scenario's obstacles
+  McDistribution distribution = McDistribution::uniform;
+  double low = 0.0, high = 0.0;     // uniform: the range; normal: the truncation range
+  double mean = 0.0, stddev = 0.0;  // normal
+  std::vector<double> values;       // choice (equally likely)
+  std::string source;               // paper | inferred | assumed
+  std::string note;                 // where the distribution comes from
+};
+
+struct McStudy {
+  std::string name = "monte_carlo";
+  std::string source_file;
+  std::string base_scenario_file;   // "" for default / inline
+  std::string base_description;     // "default", "inline", or the file
+  Scenario base;
+  std::uint64_t seed = 1;
+  int trials = 20;
+  std::vector<McParameter> parameters;
+  // FNV-1a 64 (hex) of the study file's bytes and the base scenario's resolved YAML: shards of one
+  // study record it, and `monte_carlo merge` refuses shards whose hashes differ.
+  std::string hash;
+};
+
+// Relative base_scenario paths are resolved against the study file's directory. A base scenario
+// given inline (base_scenario: {inline: {...}}) without a robot key gets the embedded robot
+// (robots/smartcrawler.yaml).
+McStudy load_mc_study_file(const std::string& path);
+McStudy load_mc_study_text(const std::string& yaml, const std::string& display_name, const std::string& base_dir);
+
+std::uint64_t mc_trial_seed(const McStudy& study, std::size_t index);
+// The drawn value of each parameter of trial `index`, in the parameters' units.
+std::vector<double> mc_draw(const McStudy& study, std::size_t index);
+// The base scenario with the values applied, named "<study>_<index>", checked by writing it
+// resolved and loading it back strictly (the scenario that `inpipe run trials/NNNNNN.yaml` loads).
+// InputError (file "trial <index> of <study file>") when the values make an invalid scenario.
+Scenario mc_trial_scenario(const McStudy& study, std::size_t index, const std::vector<double>& values);
+
+}  // namespace inpipe::config
