@@ -44,6 +44,7 @@
 #include <vector>
 
 #include "analysis/plot.hpp"
+#include "bench_support.hpp"
 #include "config/mc_study.hpp"
 #include "config/scenario.hpp"
 #include "config/write.hpp"
@@ -53,6 +54,10 @@
 #include "sim/run.hpp"
 
 namespace {
+
+using inpipe::bench::csv;
+using inpipe::bench::csv_fields;
+using inpipe::bench::inpipe_binary;
 
 using namespace inpipe;
 namespace fs = std::filesystem;
@@ -135,35 +140,7 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
-std::string csv(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
 
-std::vector<std::string> csv_fields(const std::string& line) {
-  std::vector<std::string> f;
-  std::string cur;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') cur += '"', ++i;
-      else if (c == '"') quoted = false;
-      else cur += c;
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      f.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  f.push_back(cur);
-  return f;
-}
 
 std::string sh_word(const std::string& s) {
   const bool plain = !s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
@@ -194,15 +171,6 @@ void write_file(const fs::path& p, const std::string& text) {
   if (ec) throw InputError(p.string(), "--out", "cannot write this file: " + ec.message());
 }
 
-std::string inpipe_binary() {
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) return "inpipe";
-  const fs::path cand = exe.parent_path().parent_path() / "inpipe";
-  if (!fs::exists(cand, ec)) return "inpipe";
-  const fs::path rel = fs::relative(cand, fs::current_path(ec), ec);
-  return ec || rel.empty() ? cand.string() : rel.string();
-}
 
 // Six digits: a million trials at most (--trials' bound).
 std::string trial_name(std::size_t index) {

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "analysis/plot.hpp"
+#include "bench_support.hpp"
 #include "config/scenario.hpp"
 #include "config/study.hpp"
 #include "config/write.hpp"
@@ -41,6 +42,9 @@
 #include "sim/run.hpp"
 
 namespace {
+
+using inpipe::bench::csv;
+using inpipe::bench::inpipe_binary;
 
 using namespace inpipe;
 namespace fs = std::filesystem;
@@ -100,13 +104,6 @@ std::string fmt(const char* f, double v) {
 }
 std::string mm(double m) { return fmt("%.6g", m * 1000.0); }
 
-// A CSV field: quoted when it holds a comma, quote or line break.
-std::string csv(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
 
 // A word for /bin/sh: as is when it is plain, single-quoted otherwise.
 std::string sh_word(const std::string& s) {
@@ -124,17 +121,6 @@ void write_file(const fs::path& p, const std::string& text) {
   if (!out.good()) throw InputError(p.string(), "--out", "cannot write this file");
 }
 
-// The inpipe binary beside this build's benches/ directory, relative to the working directory
-// (build/inpipe for the usual build); "inpipe" when it is not there.
-std::string inpipe_binary() {
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) return "inpipe";
-  const fs::path cand = exe.parent_path().parent_path() / "inpipe";
-  if (!fs::exists(cand, ec)) return "inpipe";
-  const fs::path rel = fs::relative(cand, fs::current_path(ec), ec);
-  return ec || rel.empty() ? cand.string() : rel.string();
-}
 
 std::string trial_name(std::size_t index, std::size_t total) {
   const int width = std::max<int>(4, static_cast<int>(std::to_string(total ? total - 1 : 0).size()));

@@ -24,14 +24,7 @@ constexpr double kRobotRoom_m = 0.3;  // pipe length kept free beyond the goal f
 // Returns a file's text, or throws InputError(path, "", "cannot open file<context>").
 using ReadFile = std::function<std::string(const std::string& path, const std::string& context)>;
 
-std::string read_disk(const std::string& path, const std::string& context) {
-  std::error_code ec;
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path, ec)) throw InputError(path, "", "cannot open file" + context);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string read_disk(const std::string& path, const std::string& context) { return read_file(path, "file", context); }
 
 // An optional top-level section.
 std::optional<Map> section(const Map& root, const std::string& key, std::vector<std::string> allowed) {

@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <regex>
 
 #include "core/error.hpp"
@@ -169,6 +171,15 @@ std::string choice(const Map& m, const std::string& key, const std::vector<std::
   if (std::find(allowed.begin(), allowed.end(), s) == allowed.end())
     m.at(key).fail("\"" + s + "\" is not allowed; allowed: " + join(allowed));
   return s;
+}
+
+std::string read_file(const std::string& path, const std::string& what, const std::string& context) {
+  std::error_code ec;
+  std::ifstream in(path, std::ios::binary);
+  if (!in || std::filesystem::is_directory(path, ec)) throw InputError(path, "", "cannot open " + what + context);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 std::string resolve(const std::string& base_dir, const std::string& path) {

@@ -71,6 +71,8 @@ void quantity(const Map& m, const std::string& base, const UnitKeys& units, cons
 void integer(const Map& m, const std::string& key, int lo, int hi, int& value);
 // The value of `key` (required), one of `allowed`.
 std::string choice(const Map& m, const std::string& key, const std::vector<std::string>& allowed);
+// A file's text, or InputError(path, "", "cannot open " + what + context).
+std::string read_file(const std::string& path, const std::string& what, const std::string& context = "");
 // A path relative to base_dir (unless absolute), normalised.
 std::string resolve(const std::string& base_dir, const std::string& path);
 

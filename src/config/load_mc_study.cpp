@@ -30,14 +30,7 @@ constexpr std::uint64_t kParameterStreamBase = 1000;
 constexpr double kMinNormalMass = 0.01;
 constexpr int kMaxRejections = 1000000;
 
-std::string read_disk(const std::string& path) {
-  std::error_code ec;
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path, ec)) throw InputError(path, "", "cannot open study file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string read_disk(const std::string& path) { return read_file(path, "study file"); }
 
 bool is_name(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {

@@ -32,14 +32,7 @@ const std::string kEmbeddedStudyName = "<embedded default study>";
 // scenario loader's 0.3 m: the robot (body and trailing wheels) is within 0.3 m of its centre.
 constexpr double kRobotRoom_m = 0.3;
 
-std::string read_disk(const std::string& path) {
-  std::error_code ec;
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path, ec)) throw InputError(path, "", "cannot open study file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string read_disk(const std::string& path) { return read_file(path, "study file"); }
 
 bool is_name(const std::string& s) {
   if (s.empty()) return false;

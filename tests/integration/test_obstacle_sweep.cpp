@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../../benches/bench_support.hpp"
 #include "cli_support.hpp"
 #include "config/load.hpp"
 #include "config/study.hpp"
@@ -71,28 +72,7 @@ class Sweep : public ::testing::Test {
   fs::path dir_;
 };
 
-std::vector<std::string> csv_fields(const std::string& line) {
-  std::vector<std::string> f;
-  std::string cur;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') cur += '"', ++i;
-      else if (c == '"') quoted = false;
-      else cur += c;
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      f.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  f.push_back(cur);
-  return f;
-}
+using inpipe::bench::csv_fields;  // the parser of the files the sweep writes
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> v;
