@@ -14,3 +14,5 @@ target_link_libraries(obstacle_sweep PRIVATE inpipe_sim inpipe_config inpipe_rep
 # Monte Carlo over uncertain parameters, sharded and resumable (benches/studies/monte_carlo*.yaml).
 add_executable(monte_carlo monte_carlo.cpp)
 target_link_libraries(monte_carlo PRIVATE inpipe_sim inpipe_config inpipe_report inpipe_analysis Threads::Threads)
+add_executable(bench_trials bench_trials.cpp)
+target_link_libraries(bench_trials PRIVATE inpipe_sim inpipe_config Threads::Threads)
