@@ -54,12 +54,7 @@ std::string yaml_value(const std::string& yaml, const std::string& section, cons
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) /
-           ("inpipe_cli_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = fresh_test_dir("inpipe_cli");
   }
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(dir_);  // kept on failure, for a look at the files

@@ -71,12 +71,7 @@ std::string mound_recipe(double resolution_mm, double height_mm, const std::stri
 class NetworkCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) /
-           ("inpipe_netcli_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = fresh_test_dir("inpipe_netcli");
   }
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(dir_);  // kept on failure, for a look at the files

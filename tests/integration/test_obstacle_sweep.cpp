@@ -49,25 +49,13 @@ obstacles:
 class Sweep : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) / ("inpipe_sweep_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = fresh_test_dir("inpipe_sweep");
   }
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(dir_);
   }
   // Runs a shell command in dir_.
-  CliResult sh(const std::string& cmd) {
-    CliResult r;
-    r.command = cmd;
-    const std::string full = "cd " + sh_quote(dir_.string()) + " && " + cmd + " >out.txt 2>err.txt";
-    const int status = std::system(full.c_str());
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = read_text(dir_ / "out.txt");
-    r.err = read_text(dir_ / "err.txt");
-    return r;
-  }
+  CliResult sh(const std::string& cmd) { return run_shell_in(dir_, cmd); }
   CliResult sweep(const std::string& args) { return sh(sh_quote(kSweep) + " " + args); }
   fs::path dir_;
 };

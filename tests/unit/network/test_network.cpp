@@ -1,6 +1,8 @@
 // Network checks and route queries against hand-computed geometry.
 #include <gtest/gtest.h>
 
+#include "segments.hpp"
+
 #include <cmath>
 #include <functional>
 
@@ -10,6 +12,10 @@
 
 namespace inpipe::network {
 namespace {
+
+using testing::bend;
+using testing::reducer;
+using testing::straight;
 
 constexpr double kIn = 0.0254;
 constexpr double kD14 = 14 * kIn;  // 0.3556 m
@@ -23,27 +29,6 @@ void expect_vec(const Eigen::Vector3d& got, const Eigen::Vector3d& want, double 
   EXPECT_NEAR(got.z(), want.z(), tol) << got.transpose() << " vs " << want.transpose();
 }
 
-SegmentSpec straight(double length_m) {
-  SegmentSpec s;
-  s.kind = SegmentKind::straight;
-  s.length_m = length_m;
-  return s;
-}
-SegmentSpec bend(double angle_deg, double radius_m, double toward_rad) {
-  SegmentSpec s;
-  s.kind = SegmentKind::bend;
-  s.bend_angle_rad = angle_deg * kDeg;
-  s.bend_radius_m = radius_m;
-  s.turn_toward_rad = toward_rad;
-  return s;
-}
-SegmentSpec reducer(double length_m, double to_diameter_m) {
-  SegmentSpec s;
-  s.kind = SegmentKind::reducer;
-  s.length_m = length_m;
-  s.to_inner_diameter_m = to_diameter_m;
-  return s;
-}
 SegmentSpec tee(const std::string& id, double run_m, double branch_d_m, double angle_deg, double toward_rad,
                 double branch_m, std::vector<SegmentSpec> branch = {}) {
   SegmentSpec s;

@@ -2,6 +2,8 @@
 // degenerate triangles, no cracks, the tee's opening), never compared with the code's own output.
 #include <gtest/gtest.h>
 
+#include "segments.hpp"
+
 #include <array>
 #include <cmath>
 #include <map>
@@ -14,29 +16,13 @@
 namespace inpipe::network {
 namespace {
 
+using testing::bend;
+using testing::reducer;
+using testing::straight;
+
 constexpr double kIn = 0.0254;
 constexpr double kDeg = M_PI / 180.0;
 
-SegmentSpec straight(double length_m) {
-  SegmentSpec s;
-  s.length_m = length_m;
-  return s;
-}
-SegmentSpec bend(double angle_deg, double radius_m, double toward_rad) {
-  SegmentSpec s;
-  s.kind = SegmentKind::bend;
-  s.bend_angle_rad = angle_deg * kDeg;
-  s.bend_radius_m = radius_m;
-  s.turn_toward_rad = toward_rad;
-  return s;
-}
-SegmentSpec reducer(double length_m, double to_diameter_m) {
-  SegmentSpec s;
-  s.kind = SegmentKind::reducer;
-  s.length_m = length_m;
-  s.to_inner_diameter_m = to_diameter_m;
-  return s;
-}
 SegmentSpec tee(double run_m, double branch_d_m, double angle_deg, double toward_rad, double branch_m,
                 std::vector<SegmentSpec> branch = {}) {
   SegmentSpec s;
