@@ -33,6 +33,27 @@ std::optional<Map> section(const Map& root, const std::string& key, std::vector<
   return Map(*n, root.at(key), std::move(allowed));
 }
 
+// A robot file's document. A file may start from another robot file: `base: PATH` (relative to
+// the file) takes every parameter of that file and the keys given here replace or add to them.
+// The base must be a complete robot on its own (checked, with errors naming the base file); the
+// merged document's errors name this file. Bases may chain, at most kMaxRobotBases deep.
+constexpr int kMaxRobotBases = 4;
+YAML::Node robot_document(const std::string& path, const std::string& context, const ReadFile& read, int depth) {
+  YAML::Node doc = parse_document(read(path, context), path);
+  if (!doc.IsMap() || !doc["base"]) return doc;
+  const Where w{path, "base"};
+  if (depth >= kMaxRobotBases)
+    w.fail("robot files may start from a base at most " + std::to_string(kMaxRobotBases) +
+           " deep (is there a cycle of base files?)");
+  const std::string base_file =
+      resolve(std::filesystem::path(path).parent_path().string(), to_text(doc["base"], w));
+  const YAML::Node base = robot_document(base_file, " (base of " + path + ")", read, depth + 1);
+  parse_robot(base, Where{base_file, ""});  // the base is a whole robot by itself
+  YAML::Node rest = YAML::Clone(doc);
+  rest.remove("base");
+  return overlay(base, rest);
+}
+
 void read_robot(const Map& root, const std::string& base_dir, const ReadFile& read, Scenario& s) {
   const Map m(root.need("robot", "give robot: {file: PATH} or robot: {inline: <robot document>}"),
               root.at("robot"), {"file", "inline", "arm_module"});
@@ -44,9 +65,10 @@ void read_robot(const Map& root, const std::string& base_dir, const ReadFile& re
     s.robot_file = s.source_file;
   } else {
     s.robot_file = resolve(base_dir, to_text(*m.find("file"), m.at("file")));
-    const std::string text = read(s.robot_file, " (robot.file of " + s.source_file +
-                                                    "; a relative path is resolved against its directory)");
-    s.robot = parse_robot(parse_document(text, s.robot_file), Where{s.robot_file, ""});
+    const YAML::Node doc = robot_document(s.robot_file, " (robot.file of " + s.source_file +
+                                                          "; a relative path is resolved against its directory)",
+                                          read, 0);
+    s.robot = parse_robot(doc, Where{s.robot_file, ""});
   }
   if (m.find("arm_module")) {
     std::vector<std::string> names{"auto"};
@@ -331,7 +353,7 @@ SedimentPlacement load_sediment_recipe_file(const std::string& path) {
 }
 
 robot::RobotParams load_robot_file(const std::string& path) {
-  return parse_robot(parse_document(read_disk(path, ""), path), Where{path, ""});
+  return parse_robot(robot_document(path, "", read_disk, 0), Where{path, ""});
 }
 
 }  // namespace inpipe::config

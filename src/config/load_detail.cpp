@@ -188,4 +188,19 @@ std::string resolve(const std::string& base_dir, const std::string& path) {
   return p.lexically_normal().string();
 }
 
+// Overlays `over` on a copy of `base`: a section present in both is merged key by key; anything
+// else (a parameter {value, unit, source, note}, a list such as arm.modules, a name) replaces the
+// base's node whole, so every parameter keeps the provenance of the file that set it.
+YAML::Node overlay(const YAML::Node& base, const YAML::Node& over) {
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& kv : over) {
+    const std::string key = kv.first.as<std::string>();
+    const YAML::Node& o = kv.second;
+    const bool section = o.IsMap() && !o["value"] && out[key] && out[key].IsMap() && !out[key]["value"];
+    out[key] = section ? overlay(out[key], o) : YAML::Clone(o);
+  }
+  return out;
+}
+
+
 }  // namespace inpipe::config::detail

@@ -73,6 +73,9 @@ void integer(const Map& m, const std::string& key, int lo, int hi, int& value);
 std::string choice(const Map& m, const std::string& key, const std::vector<std::string>& allowed);
 // A file's text, or InputError(path, "", "cannot open " + what + context).
 std::string read_file(const std::string& path, const std::string& what, const std::string& context = "");
+// `over` laid on a copy of `base` (robot files' and studies' `base:`): a map in both that is not a
+// {value, unit, source, note} parameter is merged key by key; anything else replaces the base's node.
+YAML::Node overlay(const YAML::Node& base, const YAML::Node& over);
 // A path relative to base_dir (unless absolute), normalised.
 std::string resolve(const std::string& base_dir, const std::string& path);
 

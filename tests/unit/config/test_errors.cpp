@@ -212,5 +212,41 @@ TEST(Errors, MoreThanOneDocument) {
   expect_scenario_error("name: a\n---\nname: b\n", "", "expected one YAML document, found 2");
 }
 
+
+// Robot files that start from a base (robots/smartcrawler_9in.yaml is one): a temporary file with
+// `text`, base paths relative to the repository's robots/ directory.
+std::string variant_file(const std::string& tag, const std::string& text) {
+  const std::string path = testing::TempDir() + "robot_base_" + tag + "_" + std::to_string(::getpid()) + ".yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(Errors, RobotBaseThatDoesNotExist) {
+  const std::string path = variant_file("missing", "base: no_such_base.yaml\nname: x\n");
+  const std::string base = testing::TempDir() + "no_such_base.yaml";
+  expect_error([&] { load_robot_file(path); }, base, "", "cannot open file (base of " + path + ")");
+}
+
+TEST(Errors, RobotBaseCycleIsRefused) {
+  // A file that names itself as its base.
+  const std::string path = variant_file("cycle", "");
+  const std::string name = path.substr(path.rfind('/') + 1);
+  std::ofstream(path) << "base: " << name << "\nname: loop\n";
+  expect_error([&] { load_robot_file(path); }, path, "base", "at most 4 deep (is there a cycle of base files?)");
+}
+
+TEST(Errors, RobotBaseMustBeText) {
+  const std::string path = variant_file("list", "base: [a, b]\n");
+  expect_error([&] { load_robot_file(path); }, path, "base", "");
+}
+
+TEST(Errors, RobotVariantKeysAreCheckedAndNamedInTheVariant) {
+  const std::string base = kRobots + "/smartcrawler.yaml";
+  const std::string typo = variant_file("typo", "base: " + base + "\nbody:\n  colour: {value: 1, unit: kg, source: assumed, note: x}\n");
+  expect_error([&] { load_robot_file(typo); }, typo, "body.colour", "allowed keys are: mass, radius, length, friction");
+  const std::string bad = variant_file("bad", "base: " + base + "\nwheel:\n  radius: {value: 30, unit: mm, source: guessed, note: x}\n");
+  expect_error([&] { load_robot_file(bad); }, bad, "wheel.radius.source", "must be paper, inferred or assumed");
+}
+
 }  // namespace
 }  // namespace inpipe::config

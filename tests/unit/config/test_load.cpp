@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <algorithm>
 #include <cmath>
 
@@ -103,6 +105,35 @@ TEST(DefaultScenario, EmbeddedEqualsTheFilesOnDisk) {
   Scenario with_disk_robot = default_scenario();
   with_disk_robot.robot = robot;
   EXPECT_EQ(write_resolved_yaml(with_disk_robot), write_resolved_yaml(default_scenario()));
+}
+
+// robots/smartcrawler_9in.yaml starts from smartcrawler.yaml: the keys it gives replace the base's
+// (with their own provenance), every other parameter is the base's, value and provenance alike.
+TEST(LoadRobot, VariantTakesEveryParameterItDoesNotSetFromItsBase) {
+  const robot::RobotParams base = load_robot_file(kSource + "/robots/smartcrawler.yaml");
+  const robot::RobotParams nine = load_robot_file(kSource + "/robots/smartcrawler_9in.yaml");
+  EXPECT_EQ(nine.name, "smartcrawler_9in");
+  EXPECT_EQ(nine.body_radius_m, 0.030);
+  EXPECT_EQ(nine.wheel_radius_m, 0.030);
+  ASSERT_EQ(nine.arm_modules.size(), 1u);
+  EXPECT_EQ(nine.arm_modules[0].name, "9in");
+  EXPECT_EQ(nine.arm_modules[0].pivot_radius_m, 0.036);
+  EXPECT_EQ(provenance(nine, "wheel.radius").source, robot::Source::assumed);
+  EXPECT_NE(provenance(nine, "wheel.radius").note.find("9 in variant"), std::string::npos);
+  const std::set<std::string> replaced{"body.radius", "wheel.radius", "arm.modules[0].pivot_radius"};
+  int shared = 0;
+  for (const robot::Provenance& p : base.provenance) {
+    if (replaced.count(p.key) || p.key.rfind("arm.modules", 0) == 0) continue;
+    const robot::Provenance& q = provenance(nine, p.key);
+    EXPECT_EQ(q.value, p.value) << p.key;
+    EXPECT_EQ(q.unit, p.unit) << p.key;
+    EXPECT_EQ(q.note, p.note) << p.key;
+    ++shared;
+  }
+  EXPECT_GT(shared, 30);
+  EXPECT_EQ(nine.spring_stiffness_N_per_m, base.spring_stiffness_N_per_m);
+  EXPECT_EQ(nine.arm_length_m, base.arm_length_m);
+  EXPECT_EQ(nine.body_mass_kg, base.body_mass_kg);
 }
 
 TEST(LoadScenario, MissingKeysTakeTheHeaderDefaults) {
