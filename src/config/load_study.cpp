@@ -131,10 +131,10 @@ StudyObstacle read_obstacle(const YAML::Node& node, const Where& where, const Sc
   return o;
 }
 
-Study parse_study(const std::string& text, const std::string& file, const std::string& base_dir) {
-  const Map root(parse_document(text, file), Where{file, ""},
+Study parse_study(const YAML::Node& doc, const std::string& file, const std::string& base_dir) {
+  const Map root(doc, Where{file, ""},
                  {"name", "base_scenario", "seed", "seeds", "quick_seeds", "rescue", "obstacle_at_s_m",
-                  "goal_past_obstacle_m", "timeout_margin_s", "obstacles"});
+                  "goal_past_obstacle_m", "timeout_margin_s", "flow_speed_mps", "goal_speed_mps", "obstacles"});
   Study st;
   st.source_file = file;
   if (const YAML::Node* n = root.find("name")) {
@@ -153,6 +153,20 @@ Study parse_study(const std::string& text, const std::string& file, const std::s
       st.base = load_scenario_file(st.base_scenario_file);
     }
   }
+  // Overrides of the base scenario's flow speed and speed reference, so that one base serves studies
+  // in still water and against the fitted flow (the resolved trial files carry the values used).
+  if (const YAML::Node* n = root.find("flow_speed_mps")) {
+    const Range range = closed(0, 3, si_unit("m/s"));
+    if (n->IsScalar() && n->Scalar() == "fitted") {
+      st.base.flow.speed_fitted = true;
+      st.base.flow.speed_mps = 0.0;
+    } else {
+      if (!is_number(*n)) root.at("flow_speed_mps").fail("expected a number " + range.describe(si_unit("m/s")) + " or \"fitted\"");
+      quantity(root, "flow_speed", kSpeed, range, st.base.flow.speed_mps);
+      st.base.flow.speed_fitted = false;
+    }
+  }
+  quantity(root, "goal_speed", kSpeed, open_closed(0, 1.56, si_unit("m/s")), st.base.goal.speed_mps);
   if (!st.base.obstacles.empty() || !st.base.sediment.empty())
     root.at("base_scenario").fail("the base scenario must have no obstacles and no sediment: the study adds them");
   if (const YAML::Node* n = root.find("seed")) st.seed = to_uint64(*n, root.at("seed"));
@@ -207,15 +221,42 @@ std::string height_text(double h_m) {
 
 }  // namespace
 
+// A study file's document. A study may start from another: `base_study: PATH` (relative to the
+// file) takes every key of that study and the keys given here replace it (obstacles, a list, is
+// replaced whole). The base must be a valid study on its own (errors name it); a relative
+// base_scenario it gives is kept relative to the base's directory. At most kMaxStudyBases deep.
+constexpr int kMaxStudyBases = 4;
+YAML::Node study_document(const std::string& path, int depth) {
+  YAML::Node doc = parse_document(read_disk(path), path);
+  if (!doc.IsMap() || !doc["base_study"]) return doc;
+  const Where w{path, "base_study"};
+  if (depth >= kMaxStudyBases)
+    w.fail("studies may start from a base at most " + std::to_string(kMaxStudyBases) +
+           " deep (is there a cycle of base studies?)");
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  const std::string base_file = resolve(dir, to_text(doc["base_study"], w));
+  const std::string base_dir = std::filesystem::path(base_file).parent_path().string();
+  YAML::Node base = study_document(base_file, depth + 1);
+  parse_study(base, base_file, base_dir);  // the base is a whole study by itself
+  if (base["base_scenario"] && base["base_scenario"].IsScalar() && base["base_scenario"].Scalar() != "default")
+    base["base_scenario"] = resolve(base_dir, base["base_scenario"].Scalar());
+  YAML::Node rest = YAML::Clone(doc);
+  rest.remove("base_study");
+  return overlay(base, rest);
+}
+
 Study load_study_file(const std::string& path) {
-  return parse_study(read_disk(path), path, std::filesystem::path(path).parent_path().string());
+  return parse_study(study_document(path, 0), path, std::filesystem::path(path).parent_path().string());
 }
 
 Study load_study_text(const std::string& yaml, const std::string& display_name, const std::string& base_dir) {
-  return parse_study(yaml, display_name, base_dir);
+  return parse_study(parse_document(yaml, display_name), display_name, base_dir);
 }
 
-Study default_study() { return parse_study(kEmbeddedStudy, kEmbeddedStudyName, kEmbeddedStudyName + "/benches/studies"); }
+Study default_study() {
+  return parse_study(parse_document(kEmbeddedStudy, kEmbeddedStudyName), kEmbeddedStudyName,
+                     kEmbeddedStudyName + "/benches/studies");
+}
 
 std::vector<TrialPoint> study_trials(const Study& study, bool quick) {
   std::vector<TrialPoint> out;

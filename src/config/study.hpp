@@ -4,6 +4,9 @@
 // pipe of a base scenario. Loaded strictly (config/load_detail.hpp): unknown keys, wrong types and
 // out-of-range values are InputErrors naming the study file and the key path.
 //
+// Optional flow_speed_mps (a number or "fitted") and goal_speed_mps replace the base scenario's flow
+// speed and speed reference in every trial.
+//
 // A trial is the base scenario with one obstacle (or sediment deposit) of one height placed at
 // obstacle_at_s_m, the robot rolled by the kind's roll, the goal just past the obstacle, the rescue
 // mode set and the seed derive_seed(seed, trial index) (core/rng.hpp; the seed drives sensor noise).

@@ -36,7 +36,8 @@ gtest_discover_tests(test_network_cli PROPERTIES LABELS integration)
 # replay command, bad studies and command lines; the compiled-in default study.
 add_executable(test_obstacle_sweep test_obstacle_sweep.cpp)
 target_link_libraries(test_obstacle_sweep PRIVATE inpipe_config nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(test_obstacle_sweep PRIVATE INPIPE_SWEEP_BINARY="$<TARGET_FILE:obstacle_sweep>")
+target_compile_definitions(test_obstacle_sweep PRIVATE INPIPE_SWEEP_BINARY="$<TARGET_FILE:obstacle_sweep>"
+  INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_obstacle_sweep obstacle_sweep inpipe)
 gtest_discover_tests(test_obstacle_sweep PROPERTIES LABELS integration)
 # benches/monte_carlo as a user runs it: 1 vs 2 threads and two shard processes + merge give the same

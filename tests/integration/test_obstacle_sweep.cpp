@@ -182,4 +182,55 @@ TEST(DefaultStudy, LoadsAndItsTrialsResolve) {
   }
 }
 
+// The companion studies start from another study (base_study) and override the flow and the speed
+// reference. Checked against the files' stated contents, not against a run.
+TEST(CompanionStudies, StartFromTheirBaseAndOverrideFlowAndSpeed) {
+  using namespace inpipe::config;
+  const std::string studies = std::string(INPIPE_SOURCE_DIR) + "/benches/studies/";
+  const Study def = load_study_file(studies + "default.yaml");
+  const Study still = load_study_file(studies + "still_water.yaml");
+  EXPECT_EQ(still.name, "obstacle_sweep_14in_still_water");
+  EXPECT_FALSE(still.base.flow.speed_fitted);
+  EXPECT_EQ(still.base.flow.speed_mps, 0.0);
+  EXPECT_TRUE(def.base.flow.speed_fitted);
+  EXPECT_EQ(still.seeds, 4);
+  ASSERT_EQ(still.obstacles.size(), def.obstacles.size());
+  for (std::size_t i = 0; i < def.obstacles.size(); ++i) {
+    EXPECT_EQ(still.obstacles[i].name, def.obstacles[i].name);
+    EXPECT_EQ(still.obstacles[i].heights_m, def.obstacles[i].heights_m);
+  }
+  EXPECT_EQ(still.base.goal.speed_mps, def.base.goal.speed_mps);
+
+  const Study nine = load_study_file(studies + "nine_inch.yaml");
+  const Study nine_still = load_study_file(studies + "nine_inch_still_water.yaml");
+  EXPECT_DOUBLE_EQ(nine.base.pipe.inner_diameter_m, 9 * 0.0254);
+  EXPECT_EQ(nine.base.robot.name, "smartcrawler_9in");
+  EXPECT_EQ(nine.base.goal.speed_mps, 0.1);     // straight_9in.yaml
+  EXPECT_EQ(nine_still.base.goal.speed_mps, 0.2);  // overridden
+  EXPECT_FALSE(nine_still.base.flow.speed_fitted);
+  // The base's relative base_scenario is resolved against the base's directory.
+  EXPECT_EQ(nine_still.base_scenario_file, nine.base_scenario_file);
+  EXPECT_EQ(nine_still.obstacles.back().sediment.width_m, 0.130);
+  // A trial carries the overrides into its resolved scenario.
+  const auto trials = study_trials(nine_still, true);
+  const Scenario back = load_scenario_text(write_resolved_yaml(trial_scenario(nine_still, trials.front())), "<r>", ".");
+  EXPECT_EQ(back.flow.speed_mps, 0.0);
+  EXPECT_EQ(back.goal.speed_mps, 0.2);
+}
+
+TEST_F(Sweep, BadBaseStudyAndFlowOverrideExit2) {
+  write_text(dir_ / "loop.yaml", "base_study: loop.yaml\nname: loop\n");
+  CliResult r = sweep("loop.yaml --quick");
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("loop.yaml: base_study: studies may start from a base at most 4 deep"), std::string::npos) << r;
+  write_text(dir_ / "fast.yaml", std::string(kTinyStudy) + "flow_speed_mps: 9\n");
+  r = sweep("fast.yaml --quick");
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("fast.yaml: flow_speed_mps: must be"), std::string::npos) << r;
+  write_text(dir_ / "word.yaml", std::string(kTinyStudy) + "flow_speed_mps: fast\n");
+  r = sweep("word.yaml --quick");
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("word.yaml: flow_speed_mps: expected a number"), std::string::npos) << r;
+}
+
 }  // namespace
