@@ -9,6 +9,7 @@
 #include <string>
 
 #include "config/load.hpp"
+#include "core/error.hpp"
 #include "core/euler.hpp"
 #include "sim/assets.hpp"
 #include "sim/run.hpp"
@@ -118,6 +119,64 @@ INSTANTIATE_TEST_SUITE_P(ThirtyDegreesFast, TractionLimited,
                          testing::Values(DriveCase{14, 0.2, 30}, DriveCase{14, 0.3, 30}, DriveCase{22, 0.2, 30},
                                          DriveCase{22, 0.3, 30}),
                          name_of);
+
+// 9 in. The paper's robot (robots/smartcrawler.yaml) cannot span it: its smallest module (12 in,
+// pivot 55 mm) folded onto the stop still reaches 55 + 82 sin(27.7 deg) + 52 = 145.1 mm from the
+// axis (hand-computed from the file's values), beyond the 114.3 mm wall. The 9 in variant
+// (robots/smartcrawler_9in.yaml) drives the clean pipe at 0.1 m/s against the fitted flow and is
+// traction-limited at 0.2 m/s: a wheel slips before the attitude goes.
+TEST(NineInch, ThePapersRobotIsRefusedWithItsReach) {
+  config::Scenario sc = config::default_scenario();
+  sc.pipe.inner_diameter_m = 9 * 0.0254;
+  try {
+    sim::build_assets(sc);
+    ADD_FAILURE() << "a 9 in pipe was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.detail();
+    EXPECT_NE(m.find("no arm module of robot 'smartcrawler' spans"), std::string::npos) << m;
+    // The 12 in module's reach, to the 0.1 mm the message prints.
+    const double a = 0.082, t = 0.013, theta_max = deg2rad(66.0);
+    const double beta_min = std::acos(-(t / a) * std::cos(theta_max)) - theta_max;
+    char reach[32];
+    std::snprintf(reach, sizeof reach, "%.1f", (0.055 + a * std::sin(beta_min) + 0.052) * 1e3);
+    EXPECT_STREQ(reach, "145.1");
+    EXPECT_NE(m.find("module 12in: the pipe is too small: folded onto their stop, the arms still reach 145.1"),
+              std::string::npos) << m;
+  }
+}
+
+sim::RunResult nine_inch_run(double speed_mps) {
+  config::Scenario sc = config::load_scenario_file(std::string(INPIPE_SOURCE_DIR) + "/benches/scenarios/straight_9in.yaml");
+  sc.goal.speed_mps = speed_mps;
+  sc.goal.timeout_s = sc.start.settle_s + sc.goal.distance_m / speed_mps + 10.0;
+  const sim::RunResult r = sim::run(sim::build_assets(sc));
+  std::printf("[figures] 9 in variant at %.2f m/s: %s after %.2f m, max |pitch| %.3f deg, module %s\n", speed_mps,
+              sim::to_string(r.outcome).c_str(), r.distance_m, r.max_abs_pitch_deg, r.arm_module.c_str());
+  return r;
+}
+
+TEST(NineInch, TheVariantDrivesTheCleanPipeAtItsScenarioSpeed) {
+  const sim::RunResult r = nine_inch_run(0.1);
+  EXPECT_EQ(r.arm_module, "9in");
+  expect_passed_stabilized(r);
+}
+
+TEST(NineInch, TheVariantIsTractionLimitedAgainstTheFlowAt0p2) {
+  const sim::RunResult r = nine_inch_run(0.2);
+  EXPECT_NE(r.outcome, sim::Outcome::passed);
+  const double r_w = 0.030;  // robots/smartcrawler_9in.yaml
+  double slip_at_s = -1.0, tilt_at_s = -1.0;
+  for (const auto& s : r.trajectory) {
+    if (s.phase != "drive") continue;
+    for (int i = 0; i < 3; ++i)
+      if (slip_at_s < 0.0 && s.wheel_rate_rad_s[i] * r_w - s.speed_mps > 0.1) slip_at_s = s.t_s;
+    if (tilt_at_s < 0.0 && std::max(std::abs(s.pitch_rad), std::abs(s.yaw_rad)) > deg2rad(2.0)) tilt_at_s = s.t_s;
+  }
+  std::printf("[figures]   first wheel slip at %.2f s, attitude beyond 2 deg at %.2f s\n", slip_at_s, tilt_at_s);
+  EXPECT_GT(slip_at_s, 0.0);
+  EXPECT_GT(tilt_at_s, 0.0);
+  EXPECT_LE(slip_at_s, tilt_at_s);
+}
 
 }  // namespace
 }  // namespace inpipe
