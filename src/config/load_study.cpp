@@ -239,7 +239,9 @@ YAML::Node study_document(const std::string& path, int depth) {
   YAML::Node base = study_document(base_file, depth + 1);
   parse_study(base, base_file, base_dir);  // the base is a whole study by itself
   if (base["base_scenario"] && base["base_scenario"].IsScalar() && base["base_scenario"].Scalar() != "default")
-    base["base_scenario"] = resolve(base_dir, base["base_scenario"].Scalar());
+    base["base_scenario"] = std::filesystem::absolute(resolve(base_dir, base["base_scenario"].Scalar()))
+                                .lexically_normal()
+                                .string();
   YAML::Node rest = YAML::Clone(doc);
   rest.remove("base_study");
   return overlay(base, rest);

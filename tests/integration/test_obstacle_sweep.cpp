@@ -210,6 +210,13 @@ TEST(CompanionStudies, StartFromTheirBaseAndOverrideFlowAndSpeed) {
   EXPECT_FALSE(nine_still.base.flow.speed_fitted);
   // The base's relative base_scenario is resolved against the base's directory.
   EXPECT_EQ(nine_still.base_scenario_file, nine.base_scenario_file);
+  {  // also when the study is named relative to the working directory (as the README does)
+    const fs::path cwd = fs::current_path();
+    fs::current_path(INPIPE_SOURCE_DIR);
+    const Study relative = load_study_file("benches/studies/nine_inch_still_water.yaml");
+    fs::current_path(cwd);
+    EXPECT_EQ(fs::path(relative.base_scenario_file), fs::path(nine.base_scenario_file).lexically_normal());
+  }
   EXPECT_EQ(nine_still.obstacles.back().sediment.width_m, 0.130);
   // A trial carries the overrides into its resolved scenario.
   const auto trials = study_trials(nine_still, true);
