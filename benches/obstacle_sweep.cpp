@@ -25,6 +25,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -359,6 +360,27 @@ int main(int argc, char** argv) {
             rs.push_back(p.ci.rate);
           }
         md << " " << critical_text(report::critical_height(hs, rs)) << " |";
+      }
+      md << "\n";
+    }
+    md << "\n## Largest height negotiated in every trial (and at every lower height)\n\n| obstacle |";
+    for (config::RescueMode m : study.modes) md << " " << config::to_string(m) << " |";
+    md << "\n|---|";
+    for (std::size_t k = 0; k < study.modes.size(); ++k) md << "---|";
+    md << "\n";
+    for (std::size_t o = 0; o < study.obstacles.size(); ++o) {
+      md << "| " << study.obstacles[o].name << " |";
+      for (config::RescueMode m : study.modes) {
+        std::vector<double> hs;
+        std::vector<int> ns, ts;
+        for (const Point& p : points)
+          if (p.obstacle == o && p.mode == m) {
+            hs.push_back(p.height_m);
+            ns.push_back(p.negotiated);
+            ts.push_back(p.trials);
+          }
+        const std::optional<double> h = report::largest_height_always_negotiated(hs, ns, ts);
+        md << " " << (h ? mm(*h) + " mm" : "none (lost at " + mm(hs.front()) + " mm)") << " |";
       }
       md << "\n";
     }

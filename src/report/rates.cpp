@@ -52,4 +52,20 @@ CriticalHeight critical_height(const std::vector<double>& heights_m, const std::
   return c;
 }
 
+std::optional<double> largest_height_always_negotiated(const std::vector<double>& heights_m,
+                                                       const std::vector<int>& negotiated,
+                                                       const std::vector<int>& trials) {
+  if (negotiated.size() != heights_m.size() || trials.size() != heights_m.size())
+    throw std::invalid_argument("largest_height_always_negotiated: one count per height");
+  std::optional<double> best;
+  for (std::size_t i = 0; i < heights_m.size(); ++i) {
+    if (i > 0 && !(heights_m[i] > heights_m[i - 1]))
+      throw std::invalid_argument("largest_height_always_negotiated: heights must increase");
+    if (trials[i] <= 0 || negotiated[i] < 0 || negotiated[i] > trials[i])
+      throw std::invalid_argument("largest_height_always_negotiated: need 0 <= negotiated <= trials, trials > 0");
+  }
+  for (std::size_t i = 0; i < heights_m.size() && negotiated[i] == trials[i]; ++i) best = heights_m[i];
+  return best;
+}
+
 }  // namespace inpipe::report

@@ -2,6 +2,7 @@
 // Negotiation rates from repeated trials: the Wilson score interval of a binomial proportion and the
 // critical height at which a rate falls through a level (benches/obstacle_sweep).
 // /work/shared/NOTES.md ("Statistics for negotiation rates"): report rates with Wilson 95 % intervals.
+#include <optional>
 #include <vector>
 
 namespace inpipe::report {
@@ -36,5 +37,13 @@ struct CriticalHeight {
 // heights strictly increasing, rates of the same size; std::invalid_argument otherwise.
 CriticalHeight critical_height(const std::vector<double>& heights_m, const std::vector<double>& rates,
                                double level = 0.5);
+
+// The largest swept height negotiated in every trial, with every lower swept height negotiated in
+// every trial too (a clean run up from the lowest); nullopt when the lowest height already lost a
+// trial. heights strictly increasing; negotiated[i] <= trials[i], trials[i] > 0; std::invalid_argument
+// otherwise.
+std::optional<double> largest_height_always_negotiated(const std::vector<double>& heights_m,
+                                                       const std::vector<int>& negotiated,
+                                                       const std::vector<int>& trials);
 
 }  // namespace inpipe::report

@@ -75,7 +75,7 @@ TEST_F(Sweep, SameBytesOnOneAndTwoThreadsAndReplays) {
   ASSERT_EQ(one.exit_code, 0) << one;
   const std::string sweep1 = read_text(dir_ / "sw/sweep.csv"), trials1 = read_text(dir_ / "sw/trials.csv");
   const std::string yaml1 = read_text(dir_ / "sw/trials/0000.yaml") + read_text(dir_ / "sw/trials/0001.yaml");
-  EXPECT_TRUE(fs::exists(dir_ / "sw/report.md"));
+  const std::string report1 = read_text(dir_ / "sw/report.md");
   fs::remove_all(dir_ / "sw");
   const CliResult two = sweep("tiny.yaml --threads 2 --out sw");
   ASSERT_EQ(two.exit_code, 0) << two;
@@ -102,6 +102,14 @@ TEST_F(Sweep, SameBytesOnOneAndTwoThreadsAndReplays) {
   int counted = std::stoi(row1[4]);
   for (int k = 8; k < 13; ++k) counted += std::stoi(row1[k]);
   EXPECT_EQ(counted, 1) << s[1];
+  // report.md's largest height negotiated in every trial, from the two rows by hand: 6 mm if both
+  // heights passed, 1 mm if only the lower, none if the lower was lost.
+  const std::vector<std::string> row2 = csv_fields(s[2]);
+  const std::string largest = row1[4] != "1" ? "none (lost at 1 mm)" : row2[4] == "1" ? "6 mm" : "1 mm";
+  const std::string& report = report1;
+  const std::size_t table = report.find("## Largest height negotiated in every trial");
+  ASSERT_NE(table, std::string::npos) << report;
+  EXPECT_NE(report.find("| weld_bead | " + largest + " |", table), std::string::npos) << report.substr(table, 300);
 
   // trials.csv: the seed is derive_seed(7, index), the command replays the trial.
   const std::vector<std::string> t = lines(trials1);

@@ -108,4 +108,17 @@ TEST(CriticalHeight, OutsideTheRangeAndNotMonotone) {
 }
 
 }  // namespace
+// Hand-worked: 4/4, 4/4, 3/4, 4/4 -> 2 mm (the clean run stops at the first lost trial, even if a
+// higher height passes again); 3/4 first -> none; all pass -> the highest.
+TEST(LargestHeight, IsTheTopOfTheCleanRunFromTheLowest) {
+  EXPECT_EQ(largest_height_always_negotiated({0.001, 0.002, 0.003, 0.004}, {4, 4, 3, 4}, {4, 4, 4, 4}), 0.002);
+  EXPECT_FALSE(largest_height_always_negotiated({0.001, 0.002}, {3, 4}, {4, 4}).has_value());
+  EXPECT_EQ(largest_height_always_negotiated({0.01, 0.02, 0.03}, {8, 8, 8}, {8, 8, 8}), 0.03);
+  EXPECT_FALSE(largest_height_always_negotiated({}, {}, {}).has_value());
+  EXPECT_THROW(largest_height_always_negotiated({0.002, 0.001}, {1, 1}, {1, 1}), std::invalid_argument);
+  EXPECT_THROW(largest_height_always_negotiated({0.001}, {5}, {4}), std::invalid_argument);
+  EXPECT_THROW(largest_height_always_negotiated({0.001}, {0}, {0}), std::invalid_argument);
+  EXPECT_THROW(largest_height_always_negotiated({0.001}, {1}, {1, 1}), std::invalid_argument);
+}
+
 }  // namespace inpipe::report
