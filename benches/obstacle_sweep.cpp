@@ -24,6 +24,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <optional>
 #include <mutex>
@@ -345,46 +346,49 @@ int main(int argc, char** argv) {
       }
       md << "\n";
     }
-    md << "## Critical height (negotiation rate 50 %, linear between swept heights)\n\n| obstacle |";
-    for (config::RescueMode m : study.modes) md << " " << config::to_string(m) << " |";
-    md << "\n|---|";
-    for (std::size_t k = 0; k < study.modes.size(); ++k) md << "---|";
-    md << "\n";
-    for (std::size_t o = 0; o < study.obstacles.size(); ++o) {
-      md << "| " << study.obstacles[o].name << " |";
-      for (config::RescueMode m : study.modes) {
-        std::vector<double> hs, rs;
-        for (const Point& p : points)
-          if (p.obstacle == o && p.mode == m) {
-            hs.push_back(p.height_m);
-            rs.push_back(p.ci.rate);
-          }
-        md << " " << critical_text(report::critical_height(hs, rs)) << " |";
+    // One table per summary: a row per obstacle, a column per mode; `cell` reads that obstacle's
+    // points of one mode, in height order.
+    const auto summary_table = [&](const std::string& title,
+                                   const std::function<std::string(const std::vector<const Point*>&)>& cell) {
+      md << "## " << title << "\n\n| obstacle |";
+      for (config::RescueMode m : study.modes) md << " " << config::to_string(m) << " |";
+      md << "\n|---|";
+      for (std::size_t k = 0; k < study.modes.size(); ++k) md << "---|";
+      md << "\n";
+      for (std::size_t o = 0; o < study.obstacles.size(); ++o) {
+        md << "| " << study.obstacles[o].name << " |";
+        for (config::RescueMode m : study.modes) {
+          std::vector<const Point*> series;
+          for (const Point& p : points)
+            if (p.obstacle == o && p.mode == m) series.push_back(&p);
+          md << " " << cell(series) << " |";
+        }
+        md << "\n";
       }
       md << "\n";
-    }
-    md << "\n## Largest height negotiated in every trial (and at every lower height)\n\n| obstacle |";
-    for (config::RescueMode m : study.modes) md << " " << config::to_string(m) << " |";
-    md << "\n|---|";
-    for (std::size_t k = 0; k < study.modes.size(); ++k) md << "---|";
-    md << "\n";
-    for (std::size_t o = 0; o < study.obstacles.size(); ++o) {
-      md << "| " << study.obstacles[o].name << " |";
-      for (config::RescueMode m : study.modes) {
-        std::vector<double> hs;
-        std::vector<int> ns, ts;
-        for (const Point& p : points)
-          if (p.obstacle == o && p.mode == m) {
-            hs.push_back(p.height_m);
-            ns.push_back(p.negotiated);
-            ts.push_back(p.trials);
-          }
-        const std::optional<double> h = report::largest_height_always_negotiated(hs, ns, ts);
-        md << " " << (h ? mm(*h) + " mm" : "none (lost at " + mm(hs.front()) + " mm)") << " |";
-      }
-      md << "\n";
-    }
-    md << "\n## Outcomes\n\n| obstacle | height (mm) | rescue | trials | passed |";
+    };
+    summary_table("Critical height (negotiation rate 50 %, linear between swept heights)",
+                  [](const std::vector<const Point*>& series) {
+                    std::vector<double> hs, rs;
+                    for (const Point* p : series) {
+                      hs.push_back(p->height_m);
+                      rs.push_back(p->ci.rate);
+                    }
+                    return critical_text(report::critical_height(hs, rs));
+                  });
+    summary_table("Largest height negotiated in every trial (and at every lower height)",
+                  [](const std::vector<const Point*>& series) {
+                    std::vector<double> hs;
+                    std::vector<int> ns, ts;
+                    for (const Point* p : series) {
+                      hs.push_back(p->height_m);
+                      ns.push_back(p->negotiated);
+                      ts.push_back(p->trials);
+                    }
+                    const std::optional<double> h = report::largest_height_always_negotiated(hs, ns, ts);
+                    return h ? mm(*h) + " mm" : "none (lost at " + mm(hs.front()) + " mm)";
+                  });
+    md << "## Outcomes\n\n| obstacle | height (mm) | rescue | trials | passed |";
     for (sim::Outcome f : kFailures) md << " " << sim::to_string(f) << " |";
     md << "\n|---|---|---|---|---|";
     for (std::size_t k = 0; k < kFailures.size(); ++k) md << "---|";
