@@ -4,7 +4,7 @@ target_link_libraries(bench_tick PRIVATE inpipe_sim inpipe_config)
 add_executable(bench_mesh bench_mesh.cpp)
 target_link_libraries(bench_mesh PRIVATE inpipe_network)
 add_executable(bench_clearance bench_clearance.cpp)
-target_link_libraries(bench_clearance PRIVATE inpipe_clearance)
+target_link_libraries(bench_clearance PRIVATE inpipe_clearance inpipe_sim inpipe_config)
 add_executable(bench_network_tick bench_network_tick.cpp)
 target_link_libraries(bench_network_tick PRIVATE inpipe_sim inpipe_config)
 # Negotiation rate against obstacle height per obstacle kind and rescue mode (benches/studies/).

@@ -1,6 +1,9 @@
 // Cost of the clearance look-ahead (src/clearance): microseconds per look_ahead() call, median of
 // many, for the clear case and with a 30 mm sediment mound ahead (5 mm voxels) in a 14 in pipe,
-// the FCL calls each made, and the share of a physics tick the controller's query rate costs.
+// the FCL calls each made, and the share of a physics tick the controller's query rate costs: the
+// tick is timed here (the default scenario's run, per tick) and the rate is the scenario default's
+// rescue.clearance_every_ticks. Also a wheel approaching and crossing the mound with each query
+// hinted by the previous one, as the loop does (src/sim/run.cpp), against unhinted queries.
 // Prints figures only; no assertions on time.
 #include <octomap/OcTree.h>
 
@@ -11,8 +14,11 @@
 #include <vector>
 
 #include "clearance/clearance.hpp"
+#include "config/load.hpp"
 #include "network/mesh.hpp"
 #include "network/straight_pipe.hpp"
+#include "sim/assets.hpp"
+#include "sim/run.hpp"
 
 namespace {
 
@@ -23,10 +29,9 @@ using inpipe::clearance::TrackProbe;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kR_m = 0.5 * 0.3556;  // 14 in pipe, inner diameter 0.3556 m
-// NOTES: one physics tick costs about 38 us; the controller asks once per 20 ticks for 3 wheels.
-constexpr double kTick_us = 38.0;
-constexpr int kTicksPerQuery = 20;
-constexpr int kWheels = 3;
+// Filled in main(): the measured cost of one tick of the default run, and the default query rate.
+double g_tick_us = 0.0;
+int g_ticks_per_query = 0;
 
 // The mound of obstacle_spec.hpp in frame D: h = H cos^2(pi (x - L/2)/L) cos^2(pi z / W).
 std::shared_ptr<octomap::OcTree> mound(double res_m, double H_m, double L_m, double W_m) {
@@ -97,16 +102,63 @@ void report(const char* name, const ClearanceScene& scene, const std::vector<Tra
     }
     std::printf("\n");
   }
-  // Per tick on average: the 3 wheels' queries once every 20 ticks.
-  const double per_tick_us = sum_us / kTicksPerQuery;
+  // Per tick on average: the 3 wheels' queries once every g_ticks_per_query ticks.
+  const double per_tick_us = sum_us / g_ticks_per_query;
   std::printf("  3 wheels: %.2f us per query round -> %.3f us per tick on average = %.2f %% of a "
-              "%.0f us tick (budget 5 %%)\n",
-              sum_us, per_tick_us, 100.0 * per_tick_us / kTick_us, kTick_us);
+              "%.1f us tick (budget 5 %%)\n",
+              sum_us, per_tick_us, 100.0 * per_tick_us / g_tick_us, g_tick_us);
+}
+
+// A floor wheel from x = 0.5 to 1.4 (the mound spans 1.0-1.3), one query per step_m of travel,
+// each either unhinted or hinted by the one before; the whole sequence timed, 5 repeats, median.
+void approach(const ClearanceScene& scene, double step_m) {
+  const int n = static_cast<int>(std::floor(0.9 / step_m)) + 1;
+  for (bool hinted : {false, true}) {
+    std::vector<double> us;
+    long calls = 0;
+    int ahead = 0;
+    for (int rep = 0; rep < 5; ++rep) {
+      calls = 0;
+      ahead = 0;
+      TrackClearance prev{};
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int k = 0; k < n; ++k) {
+        const TrackProbe p = wheel(0.5 + k * step_m, 0.0);
+        prev = hinted ? inpipe::clearance::look_ahead(scene, p, prev, step_m) : inpipe::clearance::look_ahead(scene, p);
+        calls += prev.fcl_calls;
+        ahead += prev.obstacle_ahead;
+      }
+      const auto t1 = std::chrono::steady_clock::now();
+      us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count() / n);
+    }
+    std::nth_element(us.begin(), us.begin() + 2, us.end());
+    const double per_query = us[2];
+    std::printf("  %-8s %d queries (%d with the mound ahead): %7.2f us/query, %5.2f FCL calls/query -> one "
+                "wheel %.3f us per tick = %.2f %% of the tick\n",
+                hinted ? "hinted:" : "full:", n, ahead, per_query, static_cast<double>(calls) / n,
+                per_query / g_ticks_per_query, 100.0 * per_query / g_ticks_per_query / g_tick_us);
+  }
 }
 
 }  // namespace
 
 int main() {
+  {  // The tick: the default scenario's run (3 m at 0.2 m/s), timed whole, per tick; median of 3.
+    const inpipe::config::Scenario sc = inpipe::config::default_scenario();
+    g_ticks_per_query = sc.rescue.clearance_every_ticks;
+    const inpipe::sim::Assets assets = inpipe::sim::build_assets(sc);
+    std::vector<double> us;
+    for (int rep = 0; rep < 3; ++rep) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const inpipe::sim::RunResult r = inpipe::sim::run(assets);
+      const auto t1 = std::chrono::steady_clock::now();
+      us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count() / static_cast<double>(r.ticks));
+    }
+    std::sort(us.begin(), us.end());
+    g_tick_us = us[1];
+    std::printf("tick: %.1f us (default scenario, median of 3 runs); queries every %d ticks (rescue.clearance_every_ticks)\n",
+                g_tick_us, g_ticks_per_query);
+  }
   const auto b0 = std::chrono::steady_clock::now();
   const auto tree = mound(0.005, 0.030, 0.30, 0.20);
   const auto b1 = std::chrono::steady_clock::now();
@@ -133,6 +185,10 @@ int main() {
          scene, {wheel(0.8, a[0]), wheel(0.8, a[1]), wheel(0.8, a[2])});
   report("on the mound: wheel 0 at x = 1.1 (contact point on the wall line under the sediment)",
          scene, {wheel(1.1, a[0]), wheel(1.1, a[1]), wheel(1.1, a[2])});
+
+  const double step_m = 0.2 * g_ticks_per_query * 1e-3;  // travel between queries at 0.2 m/s, 1 kHz
+  std::printf("approach and cross: floor wheel x = 0.5 -> 1.4 m, a query every %.1f mm (0.2 m/s)\n", 1e3 * step_m);
+  approach(scene, step_m);
 
   // The optional wall: the same clear case with the 14 in wall mesh (64 around, 50 mm rings,
   // 1 m chunks) in the scene as well.

@@ -166,6 +166,42 @@ class Prober {
     return hi;
   }
 
+  // Same contract as tallest(), searched outward from a guess of the answer (a previous query's):
+  // the bracket (guess - step, guess] is tried first; the side that fails is widened by doubling
+  // steps, and the bracket found is bisected as in tallest(). Two calls when the guess holds.
+  double tallest_near(std::vector<int> live, Extent e, double n_lo, double n_max, double step, double guess) {
+    double lo = n_lo, hi = n_max;  // a box from lo hits; from hi it misses (or hi is n_max)
+    const auto above = [&](double n) {  // true: hit (lo = n, live narrowed); false: hi = n
+      e.n0 = n;
+      e.n1 = n_max;
+      std::vector<int> h = hitting(live, e);
+      if (h.empty()) {
+        hi = n;
+        return false;
+      }
+      lo = n;
+      live.swap(h);
+      return true;
+    };
+    const double g = std::clamp(guess, n_lo, n_max);
+    const double first = std::max(n_lo, g - step);
+    if (first > n_lo && !above(first)) {
+      for (double d = 2.0 * step;; d *= 2.0) {  // widen downward until a box hits
+        const double c = hi - d;
+        if (c <= n_lo) break;  // lo stays n_lo, which is known to hit
+        if (above(c)) break;
+      }
+    } else if (g < n_max && g > lo && above(g)) {
+      for (double d = 2.0 * step;; d *= 2.0) {  // widen upward until a box misses
+        const double c = lo + d;
+        if (c >= n_max) break;  // hi stays n_max
+        if (!above(c)) break;
+      }
+    }
+    while (hi - lo > step) above(0.5 * (lo + hi));
+    return hi;
+  }
+
   int calls() const { return calls_; }
 
  private:
@@ -249,7 +285,16 @@ ClearanceScene& ClearanceScene::operator=(ClearanceScene&&) noexcept = default;
 
 int ClearanceScene::object_count() const { return static_cast<int>(impl_->objects.size()); }
 
-TrackClearance look_ahead(const ClearanceScene& scene, const TrackProbe& p) {
+namespace {
+
+// What a hinted query starts from: the first cell and the two heights of the previous answer.
+struct Guess {
+  int first_cell = 0;
+  double height_at_first_m = 0.0;
+  double height_m = 0.0;
+};
+
+TrackClearance look_ahead_impl(const ClearanceScene& scene, const TrackProbe& p, const Guess* guess) {
   require(is_unit(p.ahead_W), "ahead_W must be a unit vector");
   require(is_unit(p.inward_W), "inward_W must be a unit vector");
   require(p.horizon_m > 0.0, "horizon_m must be > 0");
@@ -281,18 +326,29 @@ TrackClearance look_ahead(const ClearanceScene& scene, const TrackProbe& p) {
   int lo = -1;         // [0, t_{lo+1}] is clear (lo = -1: the empty prefix)
   int hi = cells - 1;  // [0, t_{hi+1}] holds something
   std::vector<int> live = in_column;  // objects that hit [0, t_{hi+1}]
-  while (hi - lo > 1) {
-    const int mid = lo + (hi - lo) / 2;
+  const auto prefix_hits = [&](int k) {  // true: hi = k (live narrowed); false: lo = k
     Extent e = column;
-    e.u1 = cell_end(mid);
+    e.u1 = cell_end(k);
     std::vector<int> h = prober.hitting(live, e);
     if (h.empty()) {
-      lo = mid;
-    } else {
-      hi = mid;
-      live.swap(h);
+      lo = k;
+      return false;
+    }
+    hi = k;
+    live.swap(h);
+    return true;
+  };
+  if (guess) {
+    // Start at the guessed cell and widen by doubling toward the side that failed; the answer is
+    // unique (the smallest k whose prefix hits), so the search order does not change it.
+    const int k = std::clamp(guess->first_cell, 0, cells - 1);
+    const bool down = k >= hi || prefix_hits(k);
+    for (int d = 1; hi - lo > 1; d *= 2) {
+      const int c = down ? std::max(lo + 1, hi - d) : std::min(hi - 1, lo + d);
+      if (prefix_hits(c) != down) break;
     }
   }
+  while (hi - lo > 1) prefix_hits(lo + (hi - lo) / 2);
   const int first = hi;
   out.obstacle_ahead = true;
   out.distance_m = first * p.station_m;
@@ -308,13 +364,36 @@ TrackClearance look_ahead(const ClearanceScene& scene, const TrackProbe& p) {
     cell_live = live;
   }
   out.height_at_first_m =
-      prober.tallest(cell_live, cell, p.height_tolerance_m, p.max_height_m, p.height_step_m);
+      guess ? prober.tallest_near(cell_live, cell, p.height_tolerance_m, p.max_height_m, p.height_step_m,
+                                  guess->height_at_first_m)
+            : prober.tallest(cell_live, cell, p.height_tolerance_m, p.max_height_m, p.height_step_m);
   // Tallest over the whole column: at least the first cell's lower bracket end.
   const double known_lo = std::max(p.height_tolerance_m, out.height_at_first_m - p.height_step_m);
-  out.height_m = prober.tallest(in_column, column, known_lo, p.max_height_m, p.height_step_m);
+  out.height_m = guess ? prober.tallest_near(in_column, column, known_lo, p.max_height_m, p.height_step_m,
+                                             std::max(guess->height_m, known_lo))
+                       : prober.tallest(in_column, column, known_lo, p.max_height_m, p.height_step_m);
   out.height_m = std::max(out.height_m, out.height_at_first_m);
   out.fcl_calls = prober.calls();
   return out;
+}
+
+}  // namespace
+
+TrackClearance look_ahead(const ClearanceScene& scene, const TrackProbe& probe) {
+  return look_ahead_impl(scene, probe, nullptr);
+}
+
+TrackClearance look_ahead(const ClearanceScene& scene, const TrackProbe& probe, const TrackClearance& previous,
+                          double travelled_m) {
+  if (!previous.obstacle_ahead) return look_ahead_impl(scene, probe, nullptr);
+  require(std::isfinite(travelled_m), "travelled_m must be finite");
+  require(probe.station_m > 0.0, "station_m must be > 0");
+  Guess g;
+  const double d = (previous.distance_m - travelled_m) / probe.station_m;
+  g.first_cell = d <= 0.0 ? 0 : d >= 1e9 ? 1000000000 : static_cast<int>(std::floor(d + 1e-9));
+  g.height_at_first_m = previous.height_at_first_m;
+  g.height_m = previous.height_m;
+  return look_ahead_impl(scene, probe, &g);
 }
 
 double height_above_wall_m(const ClearanceScene& scene, const Eigen::Vector3d& wall_point_W,

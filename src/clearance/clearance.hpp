@@ -129,6 +129,14 @@ struct TrackClearance {
 // Throws std::invalid_argument for a probe breaking the ranges above, non-unit directions
 // (|n| off 1 by more than 1e-6), or inward_W within 1e-6 of parallel to ahead_W.
 TrackClearance look_ahead(const ClearanceScene& scene, const TrackProbe& probe);
+// The same query for a wheel that made `previous` (with the same probe settings) and has rolled
+// travelled_m along the track since: each search starts at the previous answer moved by the
+// travel and widens from there, so following an obstacle costs a few FCL calls instead of a full
+// bisection. Same contract as above: obstacle_ahead and distance_m are the unhinted query's exactly
+// (the first cell is unique); the heights may be another bracket of the same width. A clear
+// `previous` gives the unhinted query.
+TrackClearance look_ahead(const ClearanceScene& scene, const TrackProbe& probe, const TrackClearance& previous,
+                          double travelled_m);
 
 // The height of obstacles over one wall spot: the tallest point, along inward_W, within the square
 // footprint of half-side footprint_half_m centred on wall_point_W, perpendicular to inward_W, with

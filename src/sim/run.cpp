@@ -233,6 +233,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
   // queries its distance is dead-reckoned by the distance driven since (clamped at 0: over it).
   std::array<control::WheelClearance, 3> query{};
   double query_s_m = 0.0;
+  std::array<clearance::TrackClearance, 3> last_look{};  // each wheel's last answer: the next query's hint
   std::int64_t next_query_tick = 0;
   std::array<control::WheelClearance, 3> clearance_now{};
   bool rescue_gave_up = false;
@@ -319,7 +320,9 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
       if (rescue_on && driving) {
         if (predictive && tick >= next_query_tick) {
           for (int i = 0; i < 3; ++i) {
-            const clearance::TrackClearance c = clearance::look_ahead(*a.clearance, wheel_probe(a, x, i, sensed.s_m));
+            const clearance::TrackClearance c = clearance::look_ahead(
+                *a.clearance, wheel_probe(a, x, i, sensed.s_m), last_look[i], sensed.s_m - query_s_m);
+            last_look[i] = c;
             query[i].obstacle_ahead = c.obstacle_ahead;
             query[i].distance_m = c.obstacle_ahead ? c.distance_m : std::numeric_limits<double>::infinity();
             query[i].height_m = c.obstacle_ahead ? c.height_m : 0.0;

@@ -3,7 +3,10 @@
 // sweep.csv must hold exactly the counts below.
 //
 // How the counts were measured: `build/benches/obstacle_sweep tests/negotiation/gate.yaml
-// --threads 2` on main on 2026-12-14 (36 trials, 21 s), after the 432-trial default study
+// --threads 2` on main on 2026-12-14 (36 trials, 21 s); re-measured on 2026-12-17 when the
+// predictive look-ahead began starting each query from the previous answer (heights are another
+// 1 mm bracket of the same truth): one predictive 6 mm bead trial then ended `timeout` instead of
+// `stuck`, nothing else changed. Before that, the 432-trial default study
 // (benches/studies/default.yaml, 8 seeds per point) had shown the same picture with more seeds:
 // mound 10 mm 8/8 in every mode, mound 25 mm off 0/8, reactive 0/8, predictive 8/8, weld bead 6 mm
 // 0/8 (stuck) in every mode. What they guard:
@@ -36,15 +39,19 @@ struct Expected {
   int height_mm;
   const char* rescue;
   int trials, negotiated;
-  const char* failure;  // the failure outcome that takes every failed trial ("" when none failed)
+  const char* failures;  // "kind:count ..." of every failed trial ("" when none failed)
 };
 
 const Expected kGate[] = {
-    {"sediment_mound", 10, "off", 4, 4, ""},          {"sediment_mound", 10, "reactive", 4, 4, ""},
-    {"sediment_mound", 10, "predictive", 4, 4, ""},   {"sediment_mound", 25, "off", 4, 0, "unstable"},
-    {"sediment_mound", 25, "reactive", 4, 0, "unstable"}, {"sediment_mound", 25, "predictive", 4, 4, ""},
-    {"weld_bead", 6, "off", 4, 0, "stuck"},           {"weld_bead", 6, "reactive", 4, 0, "stuck"},
-    {"weld_bead", 6, "predictive", 4, 0, "stuck"},
+    {"sediment_mound", 10, "off", 4, 4, ""},
+    {"sediment_mound", 10, "reactive", 4, 4, ""},
+    {"sediment_mound", 10, "predictive", 4, 4, ""},
+    {"sediment_mound", 25, "off", 4, 0, "unstable:4"},
+    {"sediment_mound", 25, "reactive", 4, 0, "unstable:4"},
+    {"sediment_mound", 25, "predictive", 4, 4, ""},
+    {"weld_bead", 6, "off", 4, 0, "stuck:4"},
+    {"weld_bead", 6, "reactive", 4, 0, "stuck:4"},
+    {"weld_bead", 6, "predictive", 4, 0, "stuck:3 timeout:1"},
 };
 
 std::vector<std::string> split(const std::string& line) {
@@ -86,7 +93,17 @@ TEST(Negotiation, GateCountsAreExactlyAsMeasured) {
     const auto& f = it->second;
     EXPECT_EQ(std::stoi(f[col["trials"]]), e.trials);
     EXPECT_EQ(std::stoi(f[col["negotiated"]]), e.negotiated);
-    if (*e.failure) EXPECT_EQ(std::stoi(f[col[e.failure]]), e.trials - e.negotiated);
+    std::istringstream failures(e.failures);
+    int failed = 0;
+    for (std::string kv; failures >> kv;) {
+      const std::size_t colon = kv.find(':');
+      ASSERT_NE(colon, std::string::npos) << kv;
+      const std::string kind = kv.substr(0, colon);
+      ASSERT_TRUE(col.count(kind)) << kind;
+      EXPECT_EQ(std::stoi(f[col[kind]]), std::stoi(kv.substr(colon + 1))) << kind;
+      failed += std::stoi(kv.substr(colon + 1));
+    }
+    EXPECT_EQ(failed, e.trials - e.negotiated) << "the listed failures must account for every failed trial";
   }
   if (!HasFailure()) fs::remove_all(dir);
 }

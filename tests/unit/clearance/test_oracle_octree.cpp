@@ -114,6 +114,58 @@ void check_deposit(const std::shared_ptr<octomap::OcTree>& tree, double deposit_
               tally.clear);
 }
 
+// A wheel rolling toward, over and past a deposit with every query hinted by the one before (as the
+// loop queries: src/sim/run.cpp), each checked against the oracle under the same agreement as the
+// unhinted queries. Steps of 2.02 mm (an even count of 10 um, so every x stays odd: off the voxel
+// and cell grids, as above), forward and, for the last third, backing up. Also: the hinted queries
+// answer with at least a third fewer FCL calls once the obstacle is in view (measured: 3.0x fewer
+// on the mound, 2.0x on the blobs).
+void check_hinted_sequence(const std::shared_ptr<octomap::OcTree>& tree, double deposit_length_m, const std::string& name) {
+  const Eigen::Isometry3d X_WD = pose_WD();
+  ClearanceSceneInputs in;
+  in.deposits.push_back({tree, X_WD});
+  const ClearanceScene scene(in);
+  oracle::OracleScene orc;
+  orc.add_octree(*tree, X_WD);
+  const double R = kR14_m, step = 0.00202;
+  Tally tally;
+  long hinted_calls = 0, full_calls = 0;
+  for (double a : {0.0, -0.118, 0.42}) {
+    for (double st : {0.005, 0.0073}) {
+      TrackClearance prev{};
+      double x = -0.21131, prev_x = x;
+      const int forward = static_cast<int>((deposit_length_m + 0.35) / step);
+      for (int k = 0; k < forward + forward / 3; ++k) {
+        x = k < forward ? -0.21131 + k * step : -0.21131 + (2 * forward - k) * step;
+        const TrackProbe p = probe_D(X_WD, R, x, a, +1, 0.5, st);
+        const TrackClearance got = look_ahead(scene, p, prev, x - prev_x);
+        const std::string what = name + " hinted x=" + std::to_string(x) + " a=" + std::to_string(a) +
+                                 " station=" + std::to_string(st);
+        expect_matches(got, oracle::track(orc, p), p, what, tally);
+        if (got.obstacle_ahead) {
+          hinted_calls += got.fcl_calls;
+          full_calls += look_ahead(scene, p).fcl_calls;
+        }
+        prev = got;
+        prev_x = x;
+      }
+    }
+  }
+  EXPECT_GE(tally.ahead, 200) << name;
+  EXPECT_GE(tally.clear, 50) << name;
+  EXPECT_LT(3 * hinted_calls, 2 * full_calls) << name;  // at least a third fewer
+  std::printf("%s hinted: %d probes with an obstacle ahead, %d clear; FCL calls with one ahead: %ld hinted, %ld full\n",
+              name.c_str(), tally.ahead, tally.clear, hinted_calls, full_calls);
+}
+
+TEST(ClearanceVsVoxelOracle, HintedQueriesAlongAMound) {
+  check_hinted_sequence(testing::mound(0.005, kR14_m, 0.030, 0.30, 0.20), 0.30, "mound");
+}
+
+TEST(ClearanceVsVoxelOracle, HintedQueriesAlongRandomBlobs) {
+  check_hinted_sequence(testing::blobs(0.004, kR14_m, 0.35, 14, 7), 0.35, "blobs");
+}
+
 TEST(ClearanceVsVoxelOracle, Mound30mmAt5mm) {
   // The bench's mound: 30 mm tall, 0.3 m long, 0.2 m wide, 5 mm voxels, 14 in pipe.
   check_deposit(testing::mound(0.005, kR14_m, 0.030, 0.30, 0.20), 0.30, "mound", 40, 40);
