@@ -2,8 +2,9 @@
 // many, for the clear case and with a 30 mm sediment mound ahead (5 mm voxels) in a 14 in pipe,
 // the FCL calls each made, and the share of a physics tick the controller's query rate costs: the
 // tick is timed here (the default scenario's run, per tick) and the rate is the scenario default's
-// rescue.clearance_every_ticks. Also a wheel approaching and crossing the mound with each query
-// hinted by the previous one, as the loop does (src/sim/run.cpp), against unhinted queries.
+// rescue.clearance_every_ticks. Also a wheel approaching and crossing the mound: unhinted queries
+// ("full"), each hinted by the previous one ("hinted"), and hinted without the first-cell height
+// ("loop": what src/sim/run.cpp asks).
 // Prints figures only; no assertions on time.
 #include <octomap/OcTree.h>
 
@@ -113,7 +114,8 @@ void report(const char* name, const ClearanceScene& scene, const std::vector<Tra
 // each either unhinted or hinted by the one before; the whole sequence timed, 5 repeats, median.
 void approach(const ClearanceScene& scene, double step_m) {
   const int n = static_cast<int>(std::floor(0.9 / step_m)) + 1;
-  for (bool hinted : {false, true}) {
+  for (int variant = 0; variant < 3; ++variant) {
+    const bool hinted = variant > 0, lean = variant == 2;  // lean: no first-cell height, as the loop asks
     std::vector<double> us;
     long calls = 0;
     int ahead = 0;
@@ -123,7 +125,8 @@ void approach(const ClearanceScene& scene, double step_m) {
       TrackClearance prev{};
       const auto t0 = std::chrono::steady_clock::now();
       for (int k = 0; k < n; ++k) {
-        const TrackProbe p = wheel(0.5 + k * step_m, 0.0);
+        TrackProbe p = wheel(0.5 + k * step_m, 0.0);
+        p.want_height_at_first = !lean;
         prev = hinted ? inpipe::clearance::look_ahead(scene, p, prev, step_m) : inpipe::clearance::look_ahead(scene, p);
         calls += prev.fcl_calls;
         ahead += prev.obstacle_ahead;
@@ -135,7 +138,7 @@ void approach(const ClearanceScene& scene, double step_m) {
     const double per_query = us[2];
     std::printf("  %-8s %d queries (%d with the mound ahead): %7.2f us/query, %5.2f FCL calls/query -> one "
                 "wheel %.3f us per tick = %.2f %% of the tick\n",
-                hinted ? "hinted:" : "full:", n, ahead, per_query, static_cast<double>(calls) / n,
+                lean ? "loop:" : hinted ? "hinted:" : "full:", n, ahead, per_query, static_cast<double>(calls) / n,
                 per_query / g_ticks_per_query, 100.0 * per_query / g_ticks_per_query / g_tick_us);
   }
 }

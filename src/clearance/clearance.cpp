@@ -353,6 +353,13 @@ TrackClearance look_ahead_impl(const ClearanceScene& scene, const TrackProbe& p,
   out.obstacle_ahead = true;
   out.distance_m = first * p.station_m;
 
+  if (!p.want_height_at_first) {
+    out.height_m = guess ? prober.tallest_near(in_column, column, p.height_tolerance_m, p.max_height_m,
+                                               p.height_step_m, guess->height_m)
+                         : prober.tallest(in_column, column, p.height_tolerance_m, p.max_height_m, p.height_step_m);
+    out.fcl_calls = prober.calls();
+    return out;
+  }
   // Height over the first cell. If the hit found for [0, t_{first+1}] only touches t_first
   // (a face exactly on the cell boundary), the cell box may miss: fall back to the prefix.
   Extent cell = column;

@@ -110,6 +110,8 @@ struct TrackProbe {
   double max_height_m = 0.1778;      // ignore anything taller (the pipe radius), > tolerance
   double height_tolerance_m = 0.002;  // lower is not an obstacle, >= 0
   double height_step_m = 0.001;      // resolution of the reported heights, > 0
+  // Whether to find height_at_first_m (two to eight FCL calls more); false leaves it 0.
+  bool want_height_at_first = true;
 };
 
 struct TrackClearance {
@@ -121,7 +123,7 @@ struct TrackClearance {
   // An upper bound: true height in [height_m - height_step_m, height_m]; capped at max_height_m.
   // 0 when clear.
   double height_m = 0.0;
-  double height_at_first_m = 0.0;  // same, over the first cell only; 0 when clear
+  double height_at_first_m = 0.0;  // same, over the first cell only; 0 when clear or not asked for
   int objects_tested = 0;  // objects whose bounding box meets the column's (the rest are culled)
   int fcl_calls = 0;       // fcl::collide() calls this query made
 };

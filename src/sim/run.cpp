@@ -132,6 +132,7 @@ clearance::TrackProbe wheel_probe(const Assets& a, const physics::RobotState& x,
   p.horizon_m = a.scenario.rescue.horizon_m;
   p.track_half_width_m = a.scenario.rescue.track_half_width_m;
   p.max_height_m = R;  // anything taller is outside the bore
+  p.want_height_at_first = false;  // the rescue machine reads the distance and the tallest height only
   return p;
 }
 

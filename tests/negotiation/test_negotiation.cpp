@@ -3,10 +3,11 @@
 // sweep.csv must hold exactly the counts below.
 //
 // How the counts were measured: `build/benches/obstacle_sweep tests/negotiation/gate.yaml
-// --threads 2` on main on 2026-12-14 (36 trials, 21 s); re-measured on 2026-12-17 when the
-// predictive look-ahead began starting each query from the previous answer (heights are another
-// 1 mm bracket of the same truth): one predictive 6 mm bead trial then ended `timeout` instead of
-// `stuck`, nothing else changed. Before that, the 432-trial default study
+// --threads 2` on main on 2026-12-14 (36 trials, 21 s); re-measured on 2026-12-17 after the
+// predictive look-ahead began starting each query from the previous answer and skipping the
+// first-cell height (heights are then another 1 mm bracket of the same truth): the counts are
+// unchanged (with the hint alone one predictive 6 mm bead trial ended `timeout`, not `stuck`: the
+// bead's bracket straddles the 7 mm prediction threshold). Before that, the 432-trial default study
 // (benches/studies/default.yaml, 8 seeds per point) had shown the same picture with more seeds:
 // mound 10 mm 8/8 in every mode, mound 25 mm off 0/8, reactive 0/8, predictive 8/8, weld bead 6 mm
 // 0/8 (stuck) in every mode. What they guard:
@@ -51,7 +52,7 @@ const Expected kGate[] = {
     {"sediment_mound", 25, "predictive", 4, 4, ""},
     {"weld_bead", 6, "off", 4, 0, "stuck:4"},
     {"weld_bead", 6, "reactive", 4, 0, "stuck:4"},
-    {"weld_bead", 6, "predictive", 4, 0, "stuck:3 timeout:1"},
+    {"weld_bead", 6, "predictive", 4, 0, "stuck:4"},
 };
 
 std::vector<std::string> split(const std::string& line) {

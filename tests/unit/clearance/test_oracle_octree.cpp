@@ -142,6 +142,15 @@ void check_hinted_sequence(const std::shared_ptr<octomap::OcTree>& tree, double 
         const std::string what = name + " hinted x=" + std::to_string(x) + " a=" + std::to_string(a) +
                                  " station=" + std::to_string(st);
         expect_matches(got, oracle::track(orc, p), p, what, tally);
+        // As the loop asks (no height over the first cell): the same distance, a height within the
+        // same agreement; checked on the side, not chained.
+        TrackProbe lean = p;
+        lean.want_height_at_first = false;
+        const TrackClearance got_lean = look_ahead(scene, lean, prev, x - prev_x);
+        oracle::TrackAnswer want_lean = oracle::track(orc, p);
+        want_lean.height_at_first_m = 0.0;
+        Tally ignored;
+        expect_matches(got_lean, want_lean, lean, what + " lean", ignored);
         if (got.obstacle_ahead) {
           hinted_calls += got.fcl_calls;
           full_calls += look_ahead(scene, p).fcl_calls;
