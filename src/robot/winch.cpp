@@ -62,6 +62,14 @@ void RescueWinch::command_free_length_m(double target) {
   if (!(std::isfinite(target) && target >= 0.0))
     throw std::invalid_argument("RescueWinch::command_free_length_m: target must be finite and >= 0");
   state_.target_free_length_m = target;
+  tension_mode_ = false;
+}
+
+void RescueWinch::command_tension_N(double tension_N) {
+  if (!(std::isfinite(tension_N) && tension_N >= 0.0))
+    throw std::invalid_argument("RescueWinch::command_tension_N: tension must be finite and >= 0");
+  tension_mode_ = true;
+  tension_target_N_ = tension_N;
 }
 
 void RescueWinch::command_arm_angle_rad(double beta_target_rad) {
@@ -95,8 +103,19 @@ double RescueWinch::step(double dt_s, double beta_rad, double beta_rate_rad_s) {
   // Largest tension the motor can hold at spool speed w (winding sense).
   auto limit_at = [&](double w) { return available_torque_Nm(m, w, +1.0) / r; };
 
-  // Dead-beat command, limited to the no-load speed.
-  const double w_cmd = std::clamp((L_free0 - state_.target_free_length_m) / (r * dt_s), -w0, w0);
+  // Dead-beat command, limited to the no-load speed. Position mode: the free length at the end of
+  // the step is the target. Tension mode: the taut tension law A0 + B w equals the target; when that
+  // speed would leave the string slack (a zero target, or the damping term alone exceeding it), the
+  // spool goes to the length where the string is just taut.
+  double w_cmd;
+  if (tension_mode_) {
+    double w_t = (tension_target_N_ - A0) / B;
+    if (!taut_at(w_t)) w_t = (L_free0 - L_geo) / (r * dt_s);
+    w_cmd = std::clamp(w_t, -w0, w0);
+    state_.target_free_length_m = std::max(0.0, L_free0 - w_cmd * r * dt_s);
+  } else {
+    w_cmd = std::clamp((L_free0 - state_.target_free_length_m) / (r * dt_s), -w0, w0);
+  }
 
   double w = w_cmd;
   double T = tension_at(w_cmd);

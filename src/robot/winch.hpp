@@ -80,6 +80,14 @@ class RescueWinch {
   // Convenience: target free length = geometric length at beta_target_rad. With a taut string the
   // arm then settles slightly above beta_target (the string stretches by spring load / k_s).
   void command_arm_angle_rad(double beta_target_rad);
+  // Tension mode (a torque-controlled motor, torque = T r_s): each step the spool runs at the speed
+  // that makes the step's tension equal tension_N (>= 0): it winds in as the arm folds (an obstacle
+  // pushing the wheel in) and pays out as the spring raises the arm, at most at the no-load speed and
+  // within the same speed-torque line as the position mode, so the tension falls short of the
+  // command when the spool cannot keep up. A later command_free_length_m / command_arm_angle_rad
+  // returns to the position mode.
+  void command_tension_N(double tension_N);
+  bool tension_mode() const { return tension_mode_; }
 
   // Advance by dt_s with the arm at beta_rad moving at beta_rate_rad_s; returns the tension [N].
   // The string is a tension-only spring-damper on its free segment:
@@ -100,6 +108,8 @@ class RescueWinch {
  private:
   RescueWinchParams params_;
   RescueWinchState state_;
+  bool tension_mode_ = false;
+  double tension_target_N_ = 0.0;
 };
 
 }  // namespace inpipe::robot

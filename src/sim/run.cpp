@@ -215,6 +215,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
   const double mu_contact = sc.robot.wheel_friction * sc.pipe.wall_friction;
   RunControls controls;
   controls.winch_target_beta_rad.fill(std::numeric_limits<double>::quiet_NaN());
+  controls.winch_tension_N.fill(std::numeric_limits<double>::quiet_NaN());
   std::array<bool, 3> winch_engaged{};
   bool done = false;
   std::int64_t tick = 0;
@@ -385,7 +386,10 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
     for (int i = 0; i < 3; ++i) {
       const double beta = x.beta_rad[i], beta_rate = x.beta_rate_rad_s[i];
       const double target = controls.winch_target_beta_rad[i];
-      if (std::isnan(target)) {
+      if (!std::isnan(controls.winch_tension_N[i])) {
+        winches[i].command_tension_N(controls.winch_tension_N[i]);
+        winch_engaged[i] = true;
+      } else if (std::isnan(target)) {
         if (winch_engaged[i]) winches[i].command_free_length_m(payout_length_m);
         winch_engaged[i] = false;
       } else {

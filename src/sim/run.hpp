@@ -81,6 +81,9 @@ struct RunResult {
 // written its winch targets, so a hook overrides them.
 struct RunControls {
   std::array<double, 3> winch_target_beta_rad{};  // NaN = pay out (slack)
+  // Tension mode (robot::RescueWinch::command_tension_N); NaN = none. Takes precedence over the
+  // angle target.
+  std::array<double, 3> winch_tension_N{};
 };
 // Everything applied to the Bullet world in one tick (for replaying a run in a bare world).
 struct Actuation {

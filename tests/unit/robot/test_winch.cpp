@@ -222,11 +222,100 @@ TEST(RescueWinch, FoldsAndReleasesASprungArm) {
   EXPECT_GE(w.state().tension_N, 0.0);
 }
 
+// Tension mode: a taut string at rest is let out to the commanded tension at no more than the
+// no-load speed, then holds it exactly.
+TEST(RescueWinch, TensionModeHoldsTheCommandOnAStillArm) {
+  const RescueWinchParams p = params();
+  const double b = deg(50.0), r = p.geometry.spool_radius_m, dt = 1e-3;
+  const double Lg = string_length_m(p.geometry, b);
+  RescueWinch w(p, Lg - 0.001);  // taut: 2e4 x 1 mm = 20 N before the command
+  w.command_tension_N(5.0);
+  EXPECT_TRUE(w.tension_mode());
+  // Paying out 0.75 mm at 17.5 mm/s takes 43 steps; the tension falls monotonically meanwhile.
+  double T_prev = 20.0 + 1e-9;
+  int steps = 0;
+  for (; steps < 100; ++steps) {
+    const double T = w.step(dt, b, 0.0);
+    ASSERT_LE(T, T_prev + 1e-9);
+    ASSERT_GE(w.state().spool_speed_rad_s, -p.motor.no_load_speed_rad_s - 1e-12);
+    T_prev = T;
+    if (std::abs(T - 5.0) < 1e-9) break;
+  }
+  EXPECT_NEAR(steps, 0.00075 / (p.motor.no_load_speed_rad_s * r * dt), 2.0);
+  for (int i = 0; i < 10; ++i) EXPECT_NEAR(w.step(dt, b, 0.0), 5.0, 1e-9);
+  EXPECT_FALSE(w.state().torque_limited);
+  EXPECT_NEAR(w.state().motor_torque_Nm, 5.0 * r, 1e-12);
+  // Static: 2e4 (Lg - L_free) = 5 N -> L_free = Lg - 0.25 mm; the damping term shares the tension
+  // while the spool still moves, so the length converges (by c / (k dt + c) = 1/2 a step), not dead-beat.
+  for (int i = 0; i < 40; ++i) w.step(dt, b, 0.0);
+  EXPECT_NEAR(w.state().free_length_m, Lg - 5.0 / 2e4, 1e-12);
+  // A position command leaves the tension mode (2.25 mm to pay out: 129 steps).
+  w.command_free_length_m(Lg + 0.002);
+  EXPECT_FALSE(w.tension_mode());
+  for (int i = 0; i < 200; ++i) w.step(dt, b, 0.0);
+  EXPECT_EQ(w.state().tension_N, 0.0);
+  EXPECT_NEAR(w.state().free_length_m, Lg + 0.002, 1e-12);
+}
+
+// Slack at the command: the spool winds in at no more than the no-load speed until the string is
+// taut, then holds the tension; the tension never exceeds the command by more than the damping term
+// of the step in which the string goes taut, nor the motor limit.
+TEST(RescueWinch, TensionModeTakesUpSlackAtTheSpeedLimit) {
+  const RescueWinchParams p = params();
+  const double b = deg(50.0), r = p.geometry.spool_radius_m, dt = 1e-3;
+  const double Lg = string_length_m(p.geometry, b);
+  RescueWinch w(p, Lg + 0.003);  // 3 mm slack: at 17.5 mm/s at least 0.17 s
+  w.command_tension_N(10.0);
+  int slack_steps = 0;
+  double T = 0.0;
+  for (int i = 0; i < 400; ++i) {
+    T = w.step(dt, b, 0.0);
+    ASSERT_LE(w.state().spool_speed_rad_s, p.motor.no_load_speed_rad_s + 1e-12);
+    ASSERT_LE(T, available_torque_Nm(p.motor, w.state().spool_speed_rad_s, 1.0) / r + 1e-9);
+    if (T == 0.0) ++slack_steps;
+  }
+  EXPECT_GE(slack_steps, static_cast<int>(0.003 / (p.motor.no_load_speed_rad_s * r) / dt) - 1);
+  EXPECT_NEAR(T, 10.0, 1e-9);
+}
+
+// Compliance: an arm folded by an outside push (an obstacle) keeps about the commanded tension while
+// the spool winds in the string it frees; an arm raised by its spring is let out the same way.
+TEST(RescueWinch, TensionModeFollowsAMovingArm) {
+  const RescueWinchParams p = params();
+  const double dt = 1e-3;
+  double beta = deg(50.0);
+  RescueWinch w(p, string_length_m(p.geometry, beta) - 3.0 / 2e4);
+  w.command_tension_N(3.0);
+  // 0.2 rad/s folding: the string frees moment_arm x 0.2 = about 8 mm/s, under 17.5 mm/s.
+  for (int i = 0; i < 500; ++i) {
+    const double rate = -0.2;
+    beta += rate * dt;
+    const double T = w.step(dt, beta, rate);
+    ASSERT_NEAR(T, 3.0, 1e-9) << "step " << i;
+  }
+  for (int i = 0; i < 500; ++i) {
+    const double rate = +0.2;
+    beta += rate * dt;
+    const double T = w.step(dt, beta, rate);
+    ASSERT_NEAR(T, 3.0, 1e-9) << "step " << i;
+  }
+  // Folding faster than the spool can wind (1 rad/s frees about 40 mm/s): the string goes slack.
+  double T = 3.0;
+  for (int i = 0; i < 50; ++i) {
+    beta -= 1.0 * dt;
+    T = w.step(dt, beta, -1.0);
+  }
+  EXPECT_EQ(T, 0.0);
+  EXPECT_NEAR(w.state().spool_speed_rad_s, p.motor.no_load_speed_rad_s, 1e-12);
+}
+
 TEST(RescueWinch, RejectsBadInput) {
   RescueWinchParams p = params();
   EXPECT_THROW(RescueWinch(p, -1.0), std::invalid_argument);
   RescueWinch w(p, 0.05);
   EXPECT_THROW(w.command_free_length_m(-0.01), std::invalid_argument);
+  EXPECT_THROW(w.command_tension_N(-1.0), std::invalid_argument);
+  EXPECT_THROW(w.command_tension_N(std::nan("")), std::invalid_argument);
   EXPECT_THROW(w.step(0.0, 1.0, 0.0), std::invalid_argument);
   p.string_stiffness_N_per_m = 0.0;
   EXPECT_THROW(RescueWinch(p, 0.05), std::invalid_argument);
