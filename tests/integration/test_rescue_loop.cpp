@@ -15,12 +15,15 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "config/load.hpp"
 #include "report/run_files.hpp"
+#include "robot/drag.hpp"
+#include "robot/winch.hpp"
 #include "sim/assets.hpp"
 #include "sim/run.hpp"
 
@@ -156,6 +159,154 @@ TEST(RescueLoop, PredictiveRetractsBeforeTheWheelReachesTheObstacleWithinTheTens
   EXPECT_NE(r.result.outcome_detail.find("self-rescue gave up"), std::string::npos) << r.result.outcome_detail;
   EXPECT_EQ(r.result.rescue_events.size(), static_cast<std::size_t>(r.assets.rescue.max_retries + 1));
   EXPECT_EQ(r.result.rescue_events.back().attempt, r.assets.rescue.max_retries + 1);
+}
+
+// ---- Why no rescue demo exists for this robot (docs/physics-findings.md section 9) ----
+// The rescue string can only pull an arm in, i.e. take wall press away from a wheel. These runs put
+// a constant string tension on arm 1 (the upper arm of the upright robot) through the run hook (the
+// winch in tension mode, robot::RescueWinch::command_tension_N) from t = kTensionOn_s on, while the
+// stabilizer drives at 0.05 m/s (the rescue's pass speed) in the default 14 in pipe.
+
+constexpr double kTensionOn_s = 5.0;  // 4 s after the drive starts: at s = 0.69 m, speed settled
+
+struct Drive {
+  double speed_mps = 0.05;
+  bool still_water = false;      // flow speed 0 instead of the drag fit's
+  std::string obstacle;          // an inline obstacles entry, or none
+  double distance_m = 1.0;
+};
+
+config::Scenario drive_scenario(const Drive& d) {
+  std::ostringstream y;
+  y << "name: rescue_compliance\n"
+       "robot: {file: ../../robots/smartcrawler.yaml, arm_module: auto}\n"
+       "network: {file: ../../pipes/straight_14in.yaml}\n";
+  if (!d.obstacle.empty()) y << "obstacles:\n  - " << d.obstacle << "\n";
+  if (d.still_water) y << "flow: {speed_mps: 0}\n";
+  y << "goal: {distance_m: " << d.distance_m << ", speed_mps: " << d.speed_mps
+    << ", acceleration_mps2: 0.2, timeout_s: 40}\n"
+       "start: {axial_position_m: 0.5, settle_s: 1}\n"
+       "sensors: {imu_angle_noise_deg: 0.05, imu_rate_noise_deg_s: 0.2, speed_noise_mps: 0.002}\n";
+  config::Scenario sc = config::load_scenario_text(y.str(), "rescue_compliance.yaml",
+                                                   std::string(INPIPE_SOURCE_DIR) + "/benches/scenarios");
+  sc.rescue.mode = config::RescueMode::off;
+  return sc;
+}
+
+LoopRun run_with_tension(const Drive& d, double tension_N) {
+  LoopRun r{sim::build_assets(drive_scenario(d)), {}, {}};
+  const double dt = r.assets.dt_s;
+  sim::RunHooks hooks;
+  hooks.before_actuation = [&](std::int64_t tick, sim::RunControls& c) {
+    if (tension_N > 0.0 && static_cast<double>(tick) * dt >= kTensionOn_s) c.winch_tension_N[0] = tension_N;
+  };
+  r.result = sim::run(r.assets, hooks);
+  r.csv = report::trajectory_csv(r.result);
+  return r;
+}
+
+double mean_between(const std::vector<double>& t, const std::vector<double>& v, double t0, double t1) {
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= t0 && t[i] < t1) sum += v[i], ++n;
+  return n > 0 ? sum / n : std::nan("");
+}
+
+// Three contacts kept: 3 N on the string takes wall press off wheel 1 in the ratio of the string's
+// moment arm about the pivot to the normal force's (a cos beta); the robot drives on. Measured
+// (seeds 1-4): 7.4 N -> 5.5 N, 0.64 N per N of tension.
+TEST(RescueCompliance, AStringTensionUnloadsTheUpperWheelByTheLeverRatio) {
+  const LoopRun r = run_with_tension(Drive{}, 3.0);
+  EXPECT_EQ(r.result.outcome, sim::Outcome::passed) << r.result.outcome_detail;
+  const auto t = column(r.csv, "t_s");
+  const auto n1 = column(r.csv, "wheel1_normal_N");
+  const auto tension = column(r.csv, "string1_tension_N");
+  const double before = mean_between(t, n1, kTensionOn_s - 2.0, kTensionOn_s);
+  const double after = mean_between(t, n1, kTensionOn_s + 1.0, 1e9);
+  const double beta1 = r.assets.stance.beta_rad[0];
+  const double lever_ratio = robot::string_moment_arm_m(r.assets.winch.geometry, beta1) /
+                             (r.assets.multibody.arm_length_m * std::cos(beta1));
+  std::printf("[figures] 0.05 m/s against the flow, 3 N on string 1: wheel 1 press %.2f -> %.2f N (%.2f N/N; "
+              "lever ratio %.2f)\n", before, after, (before - after) / 3.0, lever_ratio);
+  EXPECT_NEAR((before - after) / 3.0, lever_ratio, 0.15);
+  EXPECT_GT(after, 3.0);  // still in contact with margin
+  double max_tension = 0.0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] >= kTensionOn_s + 0.3) {  // after taking up the string's 2 mm of slack (0.11 s)
+      EXPECT_NEAR(tension[i], 3.0, 0.05) << "t " << t[i];
+    }
+    max_tension = std::max(max_tension, tension[i]);
+  }
+  EXPECT_LE(max_tension, r.assets.string_tension_limit_N);
+}
+
+// Lifting the upper wheel against the flow: the two lower wheels' contacts lie on one transverse line
+// 75 mm below the centre of mass; the drag's moment about it (D h) exceeds the most the weight can
+// hold by leaning (m g l, l the height of the centre of mass above the wheel axles), so no attitude
+// is held, whatever the controller. Measured (seeds 1-4): wheel 1 leaves the wall 0.22 s after the
+// pull begins (0.11 s of it winding in the string's 2 mm of slack) and the attitude passes 30 deg
+// 0.12 s later, the robot pushed back by the flow.
+TEST(RescueCompliance, TheUpperWheelLiftedAgainstTheFlowTipsTheRobotBackward) {
+  const LoopRun r = run_with_tension(Drive{}, 8.0);
+  EXPECT_EQ(r.result.outcome, sim::Outcome::unstable) << r.result.outcome_detail;
+  EXPECT_LT(r.result.sim_time_s, kTensionOn_s + 0.4);
+  const auto t = column(r.csv, "t_s");
+  const auto contact1 = column(r.csv, "wheel1_contact");
+  const auto speed = column(r.csv, "speed_mps");
+  double t_off = std::nan("");
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (std::isnan(t_off) && t[i] > kTensionOn_s && contact1[i] == 0.0) t_off = t[i];
+  EXPECT_FALSE(std::isnan(t_off)) << "wheel 1 never left the wall";
+  EXPECT_LT(speed.back(), 0.0) << "the flow pushes the robot back";
+  // The statics behind it, from the scenario's own numbers (centre of mass taken at the body centre).
+  const sim::Assets& a = r.assets;
+  const double R = a.stance_geometry.pipe_radius_m, rw = a.stance_geometry.wheel_radius_m;
+  const double sag = a.stance.sag_m, c60 = 0.5;
+  const double h = R * c60 - sag;           // centre of mass above the lower contacts' line
+  const double l = (R - rw) * c60 - sag;    // ... above the lower wheels' axle line
+  const double D = robot::drag_force_N(a.drag.coeff_N_s2_per_m2, 0.05 - a.flow_velocity_mps);
+  const double mg = a.model.mass_kg * 9.81;
+  std::printf("[figures] wheel 1 off the wall %.2f s after the pull, unstable at %.2f s; drag %.2f N x h %.1f mm "
+              "= %.3f N m > m g l = %.2f N x %.1f mm = %.3f N m\n",
+              t_off - kTensionOn_s, r.result.sim_time_s - kTensionOn_s, std::abs(D), h * 1e3, std::abs(D) * h, mg,
+              l * 1e3, mg * l);
+  EXPECT_GT(std::abs(D) * h, mg * l);
+}
+
+// In still water there is no drag to carry, yet the robot on two wheels still tips (an inverted
+// pendulum about the lower wheels' axles, which the three-wheel stabilizer does not hold), more
+// slowly: a two-wheel stabilizing mode would be needed, and it could only work at low flow.
+TEST(RescueCompliance, InStillWaterTheRobotOnTwoWheelsStillTips) {
+  Drive d;
+  d.still_water = true;
+  const LoopRun r = run_with_tension(d, 6.0);
+  EXPECT_EQ(r.result.outcome, sim::Outcome::unstable) << r.result.outcome_detail;
+  EXPECT_LT(r.result.sim_time_s, kTensionOn_s + 1.0);
+  std::printf("[figures] still water, 6 N on string 1: unstable %.2f s after the pull\n",
+              r.result.sim_time_s - kTensionOn_s);
+}
+
+// A 6 mm step on the crown under wheel 1 at the pass speed: the stabilizer alone stalls with wheel 1
+// spinning against the step face (its torque presses the trailing arm out, about 38 N per N m, so
+// the arm does not fold), and unloading wheel 1 by 3 N of string (three contacts kept) stalls the
+// same way: the string cannot add the traction the crossing lacks.
+TEST(RescueCompliance, AnUnloadedUpperWheelStillStallsAtACrownStep) {
+  Drive d;
+  d.obstacle = "{kind: step, at_s_m: 1.2, height_mm: 6, length_mm: 80, angle_deg: 180, span_deg: 75}";
+  d.distance_m = 1.4;
+  for (const double tension : {0.0, 3.0}) {
+    const LoopRun r = run_with_tension(d, tension);
+    EXPECT_EQ(r.result.outcome, sim::Outcome::stuck) << "tension " << tension << ": " << r.result.outcome_detail;
+    const auto s = column(r.csv, "s_m");
+    const auto w1 = column(r.csv, "wheel1_rate_rad_s");
+    double max_spin = 0.0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (s[i] > 1.15) max_spin = std::max(max_spin, std::abs(w1[i]));
+    // Rolling at 0.05 m/s is about 1 rad/s.
+    EXPECT_GT(max_spin, 15.0) << "tension " << tension;
+    EXPECT_LT(r.result.distance_m, 0.72) << "stopped at the step (s = 1.2 m)";
+  }
 }
 
 std::string slurp(const std::filesystem::path& p) {
