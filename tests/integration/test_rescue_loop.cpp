@@ -9,6 +9,8 @@
 // predictive retracts the upper arm before the wheel reaches the step and gives up after its
 // retries, because the upper arm's 0.15 s retraction budget ends every attempt (a retracted upper
 // arm tips the free robot). No rescue_demo exists for this robot with the machine's defaults.
+// The RescueCompliance tests below pin why a partial (compliant) retraction does not help either:
+// the string can only take wall press away, and every loss is a shortage of it.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -238,6 +240,8 @@ TEST(RescueCompliance, AStringTensionUnloadsTheUpperWheelByTheLeverRatio) {
     }
     max_tension = std::max(max_tension, tension[i]);
   }
+  std::printf("[figures] string 1 tension peak %.2f N, limit %.1f N (stall torque / spool radius)\n", max_tension,
+              r.assets.string_tension_limit_N);
   EXPECT_LE(max_tension, r.assets.string_tension_limit_N);
 }
 
