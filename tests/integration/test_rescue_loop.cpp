@@ -221,6 +221,7 @@ double mean_between(const std::vector<double>& t, const std::vector<double>& v, 
 TEST(RescueCompliance, AStringTensionUnloadsTheUpperWheelByTheLeverRatio) {
   const LoopRun r = run_with_tension(Drive{}, 3.0);
   EXPECT_EQ(r.result.outcome, sim::Outcome::passed) << r.result.outcome_detail;
+  EXPECT_EQ(run_with_tension(Drive{}, 3.0).csv, r.csv) << "same inputs and seed, same bytes (tension mode too)";
   const auto t = column(r.csv, "t_s");
   const auto n1 = column(r.csv, "wheel1_normal_N");
   const auto tension = column(r.csv, "string1_tension_N");
