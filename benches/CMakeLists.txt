@@ -16,3 +16,6 @@ add_executable(monte_carlo monte_carlo.cpp)
 target_link_libraries(monte_carlo PRIVATE inpipe_sim inpipe_config inpipe_report inpipe_analysis Threads::Threads)
 add_executable(bench_trials bench_trials.cpp)
 target_link_libraries(bench_trials PRIVATE inpipe_sim inpipe_config Threads::Threads)
+# Per-tick contact points, triangles and joint-limit impulses over a stretch of a run (diagnostics).
+add_executable(contact_probe contact_probe.cpp)
+target_link_libraries(contact_probe PRIVATE inpipe_sim inpipe_config)

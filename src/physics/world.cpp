@@ -299,6 +299,59 @@ BodyContact PhysicsWorld::read_body_contact() const {
   return out;
 }
 
+std::vector<ContactPoint> PhysicsWorld::read_contact_points() const {
+  std::vector<ContactPoint> out;
+  const Impl& m = *impl_;
+  const auto robot_collider = [&](const btCollisionObject* o) {
+    if (o == m.base_collider.get()) return -1;
+    for (int i = 0; i < 3; ++i)
+      if (o == m.wheel_colliders[i].get()) return i;
+    return -2;
+  };
+  const auto chunk_of = [&](const btCollisionObject* o) {
+    for (std::size_t c = 0; c < m.wall_objects.size(); ++c)
+      if (o == m.wall_objects[c].get()) return static_cast<int>(c);
+    return -1;
+  };
+  const int n = m.dispatcher.getNumManifolds();
+  for (int k = 0; k < n; ++k) {
+    const btPersistentManifold* pm = m.dispatcher.getManifoldByIndexInternal(k);
+    int collider = robot_collider(pm->getBody0());
+    bool robot_is_a = true;
+    if (collider == -2) {
+      collider = robot_collider(pm->getBody1());
+      robot_is_a = false;
+    }
+    if (collider == -2) continue;
+    const int chunk = chunk_of(robot_is_a ? pm->getBody1() : pm->getBody0());
+    for (int p = 0; p < pm->getNumContacts(); ++p) {
+      const btManifoldPoint& cp = pm->getContactPoint(p);
+      ContactPoint c;
+      c.collider = collider;
+      c.chunk = chunk;
+      // Bullet's normal points from B toward A.
+      c.normal_W = (robot_is_a ? 1.0 : -1.0) * eig(cp.m_normalWorldOnB);
+      c.point_on_wall_W = eig(robot_is_a ? cp.getPositionWorldOnB() : cp.getPositionWorldOnA());
+      c.triangle = robot_is_a ? cp.m_index1 : cp.m_index0;
+      c.distance_m = cp.getDistance();
+      c.normal_impulse_Ns = cp.getAppliedImpulse();
+      c.lateral_impulse_Ns = std::hypot(cp.m_appliedImpulseLateral1, cp.m_appliedImpulseLateral2);
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+std::array<double, 3> PhysicsWorld::read_arm_limit_impulses() const {
+  std::array<double, 3> out{};
+  for (int i = 0; i < 3; ++i) {
+    // Bullet declares the getter non-const; it only reads.
+    auto* l = const_cast<btMultiBodyJointLimitConstraint*>(impl_->limits[i].get());
+    for (int row = 0; row < l->getNumRows(); ++row) out[i] += l->getAppliedImpulse(row);
+  }
+  return out;
+}
+
 std::optional<Eigen::Vector3d> PhysicsWorld::ray_cast(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const {
   const btVector3 a(from_W.x(), from_W.y(), from_W.z()), b(to_W.x(), to_W.y(), to_W.z());
   btCollisionWorld::ClosestRayResultCallback hit(a, b);

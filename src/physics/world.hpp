@@ -111,6 +111,19 @@ struct BodyContact {
   double normal_force_N = 0.0;
 };
 
+// One manifold point between a robot collider and a wall chunk, for diagnostics (which triangle a
+// wheel touches, with what normal and impulse). Points the solver did not push on are included.
+struct ContactPoint {
+  int collider = 0;                  // 0..2: wheel i+1; -1: the hull
+  int chunk = -1;                    // index into WallSpec::chunks
+  int triangle = -1;                 // triangle index within the chunk
+  Eigen::Vector3d point_on_wall_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal_W = Eigen::Vector3d::Zero();  // unit, from the wall toward the robot
+  double distance_m = 0.0;           // signed; negative = penetration
+  double normal_impulse_Ns = 0.0;
+  double lateral_impulse_Ns = 0.0;   // magnitude of the two friction impulses
+};
+
 class PhysicsWorld {
  public:
   PhysicsWorld(const MultibodySpec& robot, std::shared_ptr<const Wall> wall, const StepSpec& step,
@@ -131,6 +144,11 @@ class PhysicsWorld {
   RobotState read_state() const;
   std::array<WheelContact, 3> read_wheel_contacts() const;
   BodyContact read_body_contact() const;
+  // Every manifold point between the robot and the wall, in manifold order (diagnostics).
+  std::vector<ContactPoint> read_contact_points() const;
+  // The impulse the joint-limit constraint of each arm applied in the last step (N m s, 0 when the
+  // arm is inside its range; diagnostics).
+  std::array<double, 3> read_arm_limit_impulses() const;
   bool state_is_finite() const;
   // The first point where the segment from_W -> to_W meets any collision geometry in this world
   // (the wall chunks, obstacle and sediment meshes, and the robot's colliders), or nothing.

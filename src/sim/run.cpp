@@ -411,6 +411,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
     last_tension = tension;
 
     world.step();
+    if (hooks.after_step) hooks.after_step(tick, world);
 
     // Observe after the step: contacts and health.
     const auto contacts = world.read_wheel_contacts();

@@ -90,6 +90,8 @@ struct Actuation {
 struct RunHooks {
   std::function<void(std::int64_t tick, RunControls&)> before_actuation;
   std::function<void(std::int64_t tick, const Actuation&)> after_actuation;
+  // After the tick's physics step (read-only access to the world, for diagnostics).
+  std::function<void(std::int64_t tick, const physics::PhysicsWorld&)> after_step;
 };
 
 // The pose the run starts from (the settled stance plus the scenario's initial deviation).
