@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 #include <sstream>
+#include <tuple>
 #include <utility>
 
 #include "core/error.hpp"
@@ -17,12 +18,23 @@ namespace {
 // rectangle's sides, in branch radii. Validation keeps half a branch radius between the opening
 // and the run's ends (network.cpp), so a quarter fits with a ring to spare.
 constexpr double kOpeningMargin_radii = 0.25;
+// The tee's curve and the run's column lines (see NetworkMesher::tee): a line whose two crossings
+// with the opening are closer than kGraze_m counts as not crossed; a generator sample closer than
+// kSampleOffCrossing_columns column widths to a crossing, and a row vertex closer than
+// kRowOffCrossing_rows rows to a crossing on its line, are left out, so that no triangle is a sliver.
+constexpr double kGraze_m = 1e-3;
+constexpr double kSampleOffCrossing_columns = 0.15;
+constexpr double kRowOffCrossing_rows = 0.2;
+// ... and a generator sample where the curve bulges out of the opening by less than this many chord
+// sags of the run's ring.
+constexpr double kMinBulge_sags = 5.0;
 
 // Numbers in messages.
 std::string num(double value) { return message_number(value); }
 
 // The first problem with options, as (field, message).
-std::optional<std::pair<std::string, std::string>> first_problem(const MeshOptions& o, double d_min) {
+std::optional<std::pair<std::string, std::string>> first_problem(const MeshOptions& o, const CompiledNetwork& net) {
+  const double d_min = net.min_inner_diameter_m();
   if (!(o.segments_around >= 16 && o.segments_around <= 1024)) {
     return std::make_pair("segments_around",
                           "segments around must be in [16, 1024], got " + std::to_string(o.segments_around));
@@ -188,6 +200,15 @@ class NetworkMesher {
 
   // The tee: appends the run's plain start to the tube, flushes it, emits the opening's chunk,
   // restarts the tube with the run's plain end, and returns the branch chain's start ring.
+  //
+  // The run wall in the window keeps the ring/column grid: columns the opening does not reach are
+  // plain quads; a column the opening cuts is meshed as the polygon(s) of the column strip outside
+  // the opening, so no triangle spans more than one column and every run triangle lies within the
+  // grid's own chord sag of the cylinder. (An earlier rectangle-plus-annulus triangulation had facets
+  // spanning up to 36 deg of the wall, 8.6 mm inside the bore of a 14 x 12 in tee: a ridge taller
+  // than the weld beads that defeat the robot, met by the wheels where the window chunk begins.)
+  // The intersection curve carries the branch's generator points and the points where it crosses
+  // the run's column lines; the branch stub starts on it.
   Ring tee(const CompiledSegment& seg, std::vector<TubeRing>& tube, double s_begin) {
     const int N = trig_.N;
     const CentrelineLeg& run = seg.leg;
@@ -195,23 +216,44 @@ class NetworkMesher {
     const double R = run.radius_begin_m, r = br.radius_begin_m, L = run.length_m, Lb = br.length_m;
     const Eigen::Vector3d o = run.X_W_begin.translation();
     const Eigen::Vector3d x = run.X_W_begin.linear().col(0);
+    const Eigen::Vector3d y = run.X_W_begin.linear().col(1), z = run.X_W_begin.linear().col(2);
     const Eigen::Vector3d centre = br.X_W_begin.translation();
     const Eigen::Vector3d x_b = br.X_W_begin.linear().col(0), y_b = br.X_W_begin.linear().col(1),
                           z_b = br.X_W_begin.linear().col(2);
     const double toward = seg.branch_toward_rad;
-    const Eigen::Vector3d d_b = run.X_W_begin.linear() * Eigen::Vector3d(0.0, std::cos(toward), std::sin(toward));
-    const Eigen::Vector3d e_b = x.cross(d_b);  // the run's angle increases from d_b toward e_b
+    const double dphi = 2.0 * M_PI / N;
 
-    // The intersection curve: generator j of the branch, centre + t x_b + r e_j, meets the run
-    // cylinder |perp(.)| = R where |t a + b|^2 = R^2, a = perp(x_b), b = r perp(e_j): the positive
-    // root (the other is on the far wall), in the form that avoids cancellation.
     auto perp = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d { return v - v.dot(x) * x; };
-    Ring curve(N);
+    auto perp_b = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d { return v - v.dot(x_b) * x_b; };
+    // A curve point as a vertex: its place, its (u along the run, v = R x angle from the branch
+    // direction) in the unrolled run wall, and its angle psi around the branch and t along it.
+    struct CurvePoint {
+      Eigen::Vector3d p;
+      Eigen::Vector2d uv;
+      double psi = 0.0, t = 0.0;
+      int line = INT_MIN;  // the column line it lies on (a crossing), or INT_MIN (a generator sample)
+    };
+    auto unrolled = [&](const Eigen::Vector3d& p) {
+      const Eigen::Vector3d w = p - o;
+      const double angle = std::atan2(w.dot(z), w.dot(y));  // absolute, from y_P toward z_P
+      double rel = angle - toward;
+      rel = std::remainder(rel, 2.0 * M_PI);                  // in [-pi, pi]: the opening is near 0
+      return Eigen::Vector2d(x.dot(w), R * rel);
+    };
+    auto on_branch = [&](const Eigen::Vector3d& p) {
+      const Eigen::Vector3d w = perp_b(p - centre);
+      double psi = std::atan2(w.dot(z_b), w.dot(y_b));
+      if (psi < 0.0) psi += 2.0 * M_PI;
+      return std::make_pair(psi, x_b.dot(p - centre));
+    };
+
+    // The branch's generator j, centre + t x_b + r e_j, meets the run cylinder |perp(.)| = R where
+    // |t a + b|^2 = R^2, a = perp(x_b), b = r perp(e_j): the positive root (the other is on the far
+    // wall), in the form that avoids cancellation.
     std::vector<double> t_gen(N);
-    std::vector<Eigen::Vector2d> curve_uv(N);  // unrolled: (t along the run, R * angle from d_b)
+    std::vector<CurvePoint> samples(N);
     const Eigen::Vector3d a = perp(x_b);
     const double A = a.squaredNorm();
-    double u_min = INFINITY, u_max = -INFINITY, al_min = INFINITY, al_max = -INFINITY;
     for (int j = 0; j < N; ++j) {
       const Eigen::Vector3d e = trig_.c[j] * y_b + trig_.s[j] * z_b;
       const Eigen::Vector3d b = r * perp(e);
@@ -219,30 +261,72 @@ class NetworkMesher {
       const double sq = std::sqrt(B * B - A * C);
       const double t = B >= 0.0 ? -C / (B + sq) : (sq - B) / A;
       t_gen[j] = t;
-      curve[j] = centre + t * x_b + r * e;
-      const Eigen::Vector3d w = curve[j] - centre;
-      const double alpha = std::atan2(w.dot(e_b), w.dot(d_b));
-      curve_uv[j] = Eigen::Vector2d(x.dot(curve[j] - o), R * alpha);
-      u_min = std::min(u_min, curve_uv[j].x());
-      u_max = std::max(u_max, curve_uv[j].x());
-      al_min = std::min(al_min, alpha);
-      al_max = std::max(al_max, alpha);
+      samples[j].p = centre + t * x_b + r * e;
+      samples[j].uv = unrolled(samples[j].p);
+      samples[j].psi = dphi * j;
+      samples[j].t = t;
     }
 
-    // The window along the run and the rectangle of columns around the opening.
+    // Column line jj (angle dphi jj, unwrapped about the branch direction) meets the opening where
+    // the run wall's generator o + u x + R e(phi) lies on the branch cylinder: a quadratic in u,
+    // convex, so a line crosses the opening's boundary twice or not at all.
+    auto line_v = [&](int jj) { return R * (dphi * jj - toward); };
+    struct Crossing {
+      bool crossed = false;
+      double u_low = 0.0, u_high = 0.0;
+    };
+    auto crossing = [&](int jj) {
+      Crossing c;
+      const double phi = dphi * jj;
+      const Eigen::Vector3d e = std::cos(phi) * y + std::sin(phi) * z;
+      // Only the wall on the branch's side: the infinite branch cylinder also cuts the far wall.
+      if (std::abs(std::remainder(phi - toward, 2.0 * M_PI)) >= 0.5 * M_PI) return c;
+      const Eigen::Vector3d w0 = perp_b(o + R * e - centre), d = perp_b(x);
+      const double qa = d.squaredNorm(), qb = w0.dot(d), qc = w0.squaredNorm() - r * r;
+      const double disc = qb * qb - qa * qc;
+      if (!(disc > 0.0)) return c;
+      const double sq = std::sqrt(disc);
+      const double u1 = (-qb - sq) / qa, u2 = (-qb + sq) / qa;
+      // Lines that only graze the opening (roots closer than kGraze_m) count as not crossed; the
+      // polyline then cuts that tip by less than the graze.
+      if (u2 - u1 < kGraze_m) return c;
+      c.crossed = true;
+      c.u_low = u1;
+      c.u_high = u2;
+      return c;
+    };
+    // The crossed lines: a contiguous range [ja, jb] around the branch direction.
+    const int j_mid = static_cast<int>(std::lround(toward / dphi));
+    int ja = j_mid;  // j_mid itself may fall just outside a narrow opening
+    if (!crossing(ja).crossed) ja = crossing(j_mid + 1).crossed ? j_mid + 1 : j_mid - 1;
+    // The opening spans 2 asin(r / R) of the run's wall; with diameters in [9, 22] in that is at
+    // least 48 deg, more than two of the coarsest ring's 16 columns.
+    check(crossing(ja).crossed, "mesh_network: tee opening crosses no column line");
+    int jb = ja;
+    while (crossing(ja - 1).crossed) --ja;
+    while (crossing(jb + 1).crossed) ++jb;
+    check(jb - ja + 3 <= N, "mesh_network: tee opening too wide for the ring");
+    std::vector<Crossing> lines(jb - ja + 1);
+    for (int jj = ja; jj <= jb; ++jj) lines[jj - ja] = crossing(jj);
+
+    // The window along the run: the opening's extent plus the margin each side.
+    double u_min = INFINITY, u_max = -INFINITY;
+    for (const CurvePoint& c : samples) {
+      u_min = std::min(u_min, c.uv.x());
+      u_max = std::max(u_max, c.uv.x());
+    }
+    for (const Crossing& c : lines) {
+      u_min = std::min(u_min, c.u_low);
+      u_max = std::max(u_max, c.u_high);
+    }
     const double margin = kOpeningMargin_radii * r;
     const double t_a = u_min - margin, t_b = u_max + margin;
     check(t_a > 0.0 && t_b < L, "mesh_network: tee opening does not fit in its run");
-    const double dphi = 2.0 * M_PI / N;
-    const int j_lo = static_cast<int>(std::floor((toward + al_min - margin / R) / dphi));
-    const int j_hi = static_cast<int>(std::ceil((toward + al_max + margin / R) / dphi));
-    check(j_hi - j_lo >= 2 && j_hi - j_lo <= N - 2, "mesh_network: tee opening too wide for the ring");
 
     // Plain run up to the window, then the tube so far becomes chunks.
     append_leg(tube, run, 0.0, t_a, opt_.ring_spacing_m, s_begin);
     // Window rows: bend_ring_spacing_m, or closer, down to about the columns' arc spacing (square
-    // cells) but not below half the margin: the rectangle's edges along s then stay short next to
-    // the annulus's thinnest part, so its triangles face the axis closely.
+    // cells) but not below half the margin.
     const double row_spacing = std::min(opt_.bend_ring_spacing_m, std::max(R * dphi, 0.5 * margin));
     const int n2 = intervals(t_b - t_a, row_spacing);
     std::vector<Ring> rows{tube.back().v};
@@ -254,17 +338,79 @@ class NetworkMesher {
     }
     flush(tube);
 
-    // Vertices: window rows (row-major), then the stub's rings (ring 0 = the curve).
+    // The curve's vertices: the crossings, and the generator samples not too close to a crossing
+    // (they would make slivers).
+    std::vector<CurvePoint> curve;
+    for (int jj = ja; jj <= jb; ++jj) {
+      const Crossing& c = lines[jj - ja];
+      const double phi = dphi * jj;
+      const Eigen::Vector3d e = std::cos(phi) * y + std::sin(phi) * z;
+      for (const double u : {c.u_low, c.u_high}) {
+        CurvePoint cp;
+        cp.p = o + u * x + R * e;
+        cp.uv = Eigen::Vector2d(u, line_v(jj));
+        std::tie(cp.psi, cp.t) = on_branch(cp.p);
+        cp.line = jj;
+        curve.push_back(cp);
+      }
+    }
+    const double keep_off_crossing_m = kSampleOffCrossing_columns * R * dphi;
+    const size_t n_crossings = curve.size();
+    for (const CurvePoint& c : samples) {
+      const double k = (c.uv.y() / R + toward) / dphi;  // fractional column
+      // Samples beyond the crossed range exist only where a line grazes the opening: dropped.
+      bool keep = k > ja - 1 && k < jb + 1;
+      for (size_t i = 0; i < n_crossings && keep; ++i) keep = (curve[i].uv - c.uv).norm() >= keep_off_crossing_m;
+      if (keep) curve.push_back(c);
+    }
+    std::sort(curve.begin(), curve.end(), [](const CurvePoint& p, const CurvePoint& q) { return p.psi < q.psi; });
+    // A sample that bulges out of the opening (a locally concave stretch of the curve, which 45 deg
+    // branches have) by less than a few chord sags would be the tip of a sliver whose normal points
+    // far off the axis: left out, the polyline there is that much straighter.
+    {
+      double loop2 = 0.0;
+      for (size_t i = 0; i < curve.size(); ++i) loop2 += cross2(curve[i].uv, curve[(i + 1) % curve.size()].uv);
+      const double hole_sign = loop2 > 0.0 ? 1.0 : -1.0;  // the loop's turning sense in (u, v)
+      const double min_bulge = kMinBulge_sags * chord_sag_m(R, N);
+      bool dropped = true;
+      while (dropped) {
+        dropped = false;
+        const int n = static_cast<int>(curve.size());
+        for (int i = 0; i < n; ++i) {
+          if (curve[i].line != INT_MIN) continue;
+          const Eigen::Vector2d &p = curve[wrap(i - 1, n)].uv, &q = curve[i].uv, &w = curve[wrap(i + 1, n)].uv;
+          const double turn = hole_sign * cross2(q - p, w - q);  // < 0: q bulges out of the opening
+          const double height = std::abs(cross2(w - p, q - p)) / (w - p).norm();
+          if (turn < 0.0 && height < min_bulge) {
+            curve.erase(curve.begin() + i);
+            dropped = true;
+            break;
+          }
+        }
+      }
+    }
+    const int M = static_cast<int>(curve.size());
+    // Which strip (between lines jj and jj + 1) a sample lies in.
+    auto strip_of = [&](const CurvePoint& c) { return static_cast<int>(std::floor((c.uv.y() / R + toward) / dphi)); };
+
+    // Vertices: window rows (row-major), the curve, then the stub's rings 1..K. Ring 1 has a
+    // vertex on the generator of each curve vertex (so the first row of the stub is quads along the
+    // generators); rings 2..K are the branch's N generators; both run from the curve to the end ring.
     TriangleMesh mesh;
     for (const Ring& row : rows) mesh.vertices_W.insert(mesh.vertices_W.end(), row.begin(), row.end());
-    const int stub0 = static_cast<int>(mesh.vertices_W.size());
+    const int curve0 = static_cast<int>(mesh.vertices_W.size());
+    for (const CurvePoint& c : curve) mesh.vertices_W.push_back(c.p);
     const double t_min = *std::min_element(t_gen.begin(), t_gen.end());
-    const int K = intervals(Lb - t_min, opt_.bend_ring_spacing_m);
+    const int K = std::max(2, intervals(Lb - t_min, opt_.bend_ring_spacing_m));
+    const int ring1 = static_cast<int>(mesh.vertices_W.size());
+    for (const CurvePoint& c : curve) {
+      const Eigen::Vector3d e = std::cos(c.psi) * y_b + std::sin(c.psi) * z_b;
+      mesh.vertices_W.push_back(centre + ring_t(c.t, Lb, 1, K) * x_b + r * e);
+    }
+    const int stub2 = static_cast<int>(mesh.vertices_W.size());
     const Ring branch_end = ring_vertices(br.X_W_end, r, trig_);
-    for (int k = 0; k <= K; ++k) {
-      if (k == 0) {
-        mesh.vertices_W.insert(mesh.vertices_W.end(), curve.begin(), curve.end());
-      } else if (k == K) {
+    for (int k = 2; k <= K; ++k) {
+      if (k == K) {
         mesh.vertices_W.insert(mesh.vertices_W.end(), branch_end.begin(), branch_end.end());
       } else {
         for (int j = 0; j < N; ++j) {
@@ -274,39 +420,164 @@ class NetworkMesher {
       }
     }
 
-    // Run wall in the window, outside the rectangle's columns [j_lo, j_hi].
-    for (int k = 0; k < n2; ++k) add_grid_row(mesh, k * N, (k + 1) * N, j_hi, j_lo + N);
-    // The stub.
-    for (int k = 0; k < K; ++k) add_grid_row(mesh, stub0 + k * N, stub0 + (k + 1) * N, 0, N);
-
-    // The annulus. Outer loop: the rectangle's boundary, counter-clockwise in (u, v) (which is
-    // inward-facing on the wall, like the grid's quads): along column j_lo, up ring n2, back along
-    // column j_hi, down ring 0.
-    std::vector<int> outer;
-    std::vector<Eigen::Vector2d> outer_uv;
-    auto add_outer = [&](int k, int jj) {
-      outer.push_back(k * N + wrap(jj, N));
-      outer_uv.emplace_back(row_t[k], R * (dphi * jj - toward));
+    // Run wall in the window: plain quads outside the cut strips [ja - 1, jb].
+    for (int k = 0; k < n2; ++k) add_grid_row(mesh, k * N, (k + 1) * N, jb + 1, ja - 1 + N);
+    // The cut strips, as polygons counter-clockwise in (u, v) (inward-facing, like the grid's quads).
+    const double keep_off_crossing = kRowOffCrossing_rows * row_spacing;
+    struct Node {
+      int vertex;
+      Eigen::Vector2d uv;
     };
-    for (int k = 0; k < n2; ++k) add_outer(k, j_lo);
-    for (int jj = j_lo; jj < j_hi; ++jj) add_outer(n2, jj);
-    for (int k = n2; k > 0; --k) add_outer(k, j_hi);
-    for (int jj = j_hi; jj > j_lo; --jj) add_outer(0, jj);
-    // Inner loop: the curve, turned counter-clockwise in (u, v) too.
-    std::vector<int> inner(N);
-    for (int j = 0; j < N; ++j) inner[j] = stub0 + j;
-    std::vector<Eigen::Vector2d> inner_uv = curve_uv;
-    double area2 = 0.0;
-    for (int j = 0; j < N; ++j) area2 += cross2(inner_uv[j], inner_uv[(j + 1) % N]);
-    if (area2 < 0.0) {
-      std::reverse(inner.begin(), inner.end());
-      std::reverse(inner_uv.begin(), inner_uv.end());
+    auto row_node = [&](int k, int jj) { return Node{k * N + wrap(jj, N), Eigen::Vector2d(row_t[k], line_v(jj))}; };
+    // Row vertices of line jj with u in (lo, hi), in increasing u; rows 0 and n2 always (the
+    // opening is a margin away from them), the others unless within keep_off_crossing of a crossing.
+    auto line_rows = [&](int jj, double lo, double hi) {
+      std::vector<Node> out;
+      const bool cut = jj >= ja && jj <= jb;
+      for (int k = 0; k <= n2; ++k) {
+        const double u = row_t[k];
+        if (!(u > lo && u < hi)) continue;
+        if (cut && k > 0 && k < n2) {
+          const Crossing& c = lines[jj - ja];
+          if (std::abs(u - c.u_low) < keep_off_crossing || std::abs(u - c.u_high) < keep_off_crossing) continue;
+        }
+        out.push_back(row_node(k, jj));
+      }
+      return out;
+    };
+    auto curve_node = [&](int i) { return Node{curve0 + i, curve[i].uv}; };
+    auto find_crossing = [&](int jj, bool low) {
+      for (int i = 0; i < M; ++i)
+        if (curve[i].line == jj && (curve[i].uv.x() == (low ? lines[jj - ja].u_low : lines[jj - ja].u_high))) return i;
+      check(false, "mesh_network: tee crossing vertex missing");
+      return -1;
+    };
+    // The curve's vertices strictly between crossings a and b along the loop (either way round),
+    // taking the way whose vertices are all samples inside strip jj.
+    auto arc = [&](int from, int to, int jj) {
+      for (const int dir : {1, -1}) {
+        std::vector<Node> out;
+        bool ok = true;
+        for (int i = wrap(from + dir, M); i != to; i = wrap(i + dir, M)) {
+          if (curve[i].line != INT_MIN || strip_of(curve[i]) != jj) {
+            ok = false;
+            break;
+          }
+          out.push_back(curve_node(i));
+        }
+        if (ok) return out;
+      }
+      check(false, "mesh_network: tee curve leaves its column strip");
+      return std::vector<Node>{};
+    };
+    auto append = [](std::vector<Node>& poly, const std::vector<Node>& part) {
+      poly.insert(poly.end(), part.begin(), part.end());
+    };
+    auto reversed = [](std::vector<Node> v) {
+      std::reverse(v.begin(), v.end());
+      return v;
+    };
+    const double inf = INFINITY;
+    for (int jj = ja - 1; jj <= jb; ++jj) {
+      const bool left = jj >= ja, right = jj + 1 <= jb;  // line jj / line jj + 1 crossed
+      std::vector<std::vector<Node>> polys;
+      if (left && right) {
+        const Crossing &cl = lines[jj - ja], &cr = lines[jj + 1 - ja];
+        const int l_lo = find_crossing(jj, true), l_hi = find_crossing(jj, false);
+        const int r_lo = find_crossing(jj + 1, true), r_hi = find_crossing(jj + 1, false);
+        std::vector<Node> lower = line_rows(jj, -inf, cl.u_low);
+        lower.push_back(curve_node(l_lo));
+        append(lower, arc(l_lo, r_lo, jj));
+        lower.push_back(curve_node(r_lo));
+        append(lower, reversed(line_rows(jj + 1, -inf, cr.u_low)));
+        std::vector<Node> upper{curve_node(l_hi)};
+        append(upper, line_rows(jj, cl.u_high, inf));
+        append(upper, reversed(line_rows(jj + 1, cr.u_high, inf)));
+        upper.push_back(curve_node(r_hi));
+        append(upper, arc(r_hi, l_hi, jj));
+        polys = {lower, upper};
+      } else if (left) {
+        const Crossing& cl = lines[jj - ja];
+        const int l_lo = find_crossing(jj, true), l_hi = find_crossing(jj, false);
+        std::vector<Node> p = line_rows(jj, -inf, cl.u_low);
+        p.push_back(curve_node(l_lo));
+        append(p, arc(l_lo, l_hi, jj));
+        p.push_back(curve_node(l_hi));
+        append(p, line_rows(jj, cl.u_high, inf));
+        append(p, reversed(line_rows(jj + 1, -inf, inf)));
+        polys = {p};
+      } else {
+        check(right, "mesh_network: tee strip without a crossed line");
+        const Crossing& cr = lines[jj + 1 - ja];
+        const int r_lo = find_crossing(jj + 1, true), r_hi = find_crossing(jj + 1, false);
+        std::vector<Node> p = line_rows(jj, -inf, inf);
+        append(p, reversed(line_rows(jj + 1, cr.u_high, inf)));
+        p.push_back(curve_node(r_hi));
+        append(p, arc(r_hi, r_lo, jj));
+        p.push_back(curve_node(r_lo));
+        append(p, reversed(line_rows(jj + 1, -inf, cr.u_low)));
+        polys = {p};
+      }
+      for (const auto& poly : polys) {
+        std::vector<int> idx;
+        std::vector<Eigen::Vector2d> uv;
+        for (const Node& n : poly) {
+          idx.push_back(n.vertex);
+          uv.push_back(n.uv);
+        }
+        triangulate_polygon(mesh, idx, uv, o, x);
+      }
     }
-    // Both loops are star-shaped about where the branch axis pierces the run wall.
-    const Eigen::Vector2d pierce(L / 2.0 + R * std::cos(seg.branch_angle_rad) / std::sin(seg.branch_angle_rad), 0.0);
-    zip(mesh, outer, outer_uv, inner, inner_uv, pierce);
 
-    // Drop the window's vertices inside the rectangle, which no triangle uses.
+    // The stub: curve to ring 1 along the generators, ring 1 zipped to ring 2 by angle, then
+    // plain rings.
+    for (int i = 0; i < M; ++i) {
+      const int a0 = curve0 + i, b0 = curve0 + (i + 1) % M, c0 = ring1 + i, d0 = ring1 + (i + 1) % M;
+      mesh.triangles.push_back({a0, c0, b0});
+      mesh.triangles.push_back({b0, c0, d0});
+    }
+    {
+      // Each step takes the next vertex of one ring; of the two triangles that keep the band's
+      // order in (t, r psi) the one whose normal faces the branch's axis better (ring 1 follows the
+      // curve's t, which on a 45 deg branch changes fast with psi: by angle alone it made needles).
+      int i = 0, k = 0;
+      auto psi1 = [&](int ii) { return ii < M ? curve[ii].psi : curve[0].psi + 2.0 * M_PI; };
+      auto psi2 = [&](int kk) { return dphi * kk; };
+      auto tp = [&](int vertex, double psi) {
+        return Eigen::Vector2d(x_b.dot(mesh.vertices_W[vertex] - centre), r * psi);
+      };
+      auto facing = [&](int p, int q, int w) {
+        const Eigen::Vector3d &P = mesh.vertices_W[p], &Q = mesh.vertices_W[q], &W = mesh.vertices_W[w];
+        const Eigen::Vector3d c = (P + Q + W) / 3.0;
+        const Eigen::Vector3d off = perp_b(c - centre);
+        return -(Q - P).cross(W - P).normalized().dot(off.normalized());
+      };
+      while (i < M || k < N) {
+        const int c_i = ring1 + i % M, c_n = ring1 + (i + 1) % M;
+        const int r_k = stub2 + k % N, r_n = stub2 + (k + 1) % N;
+        bool advance_1 = k == N;
+        if (i < M && k < N) {
+          const Eigen::Vector2d a = tp(c_i, psi1(i)), b = tp(r_k, psi2(k)), c1 = tp(c_n, psi1(i + 1)),
+                                c2 = tp(r_n, psi2(k + 1));
+          const bool ok1 = cross2(b - a, c1 - a) > 0.0, ok2 = cross2(b - a, c2 - a) > 0.0;
+          if (ok1 && ok2) {
+            advance_1 = facing(c_i, r_k, c_n) >= facing(c_i, r_k, r_n);
+          } else {
+            advance_1 = ok1 || (!ok2 && psi1(i + 1) <= psi2(k + 1));
+          }
+        }
+        if (advance_1) {
+          mesh.triangles.push_back({c_i, r_k, c_n});
+          ++i;
+        } else {
+          mesh.triangles.push_back({c_i, r_k, r_n});
+          ++k;
+        }
+      }
+    }
+    for (int k = 0; k + 2 < K; ++k) add_grid_row(mesh, stub2 + k * N, stub2 + (k + 1) * N, 0, N);
+
+    // Drop the window's vertices inside the opening, which no triangle uses.
     compact(mesh);
     out_.push_back(std::move(mesh));
 
@@ -316,67 +587,108 @@ class NetworkMesher {
     return branch_end;
   }
 
-  // Triangulates the annulus between two counter-clockwise loops, both star-shaped about O, by
-  // merging them in order of polar angle about O.
-  static void zip(TriangleMesh& mesh, const std::vector<int>& outer, const std::vector<Eigen::Vector2d>& outer_uv,
-                  const std::vector<int>& inner, const std::vector<Eigen::Vector2d>& inner_uv,
-                  const Eigen::Vector2d& O) {
-    // Polar angles from the loop's smallest one, unwrapped (strictly increasing, checked), with the
-    // first repeated at the end plus 2 pi.
-    auto angles = [&](const std::vector<Eigen::Vector2d>& uv, int& first) {
-      const int n = static_cast<int>(uv.size());
-      std::vector<double> raw(n);
-      for (int i = 0; i < n; ++i) raw[i] = std::atan2(uv[i].y() - O.y(), uv[i].x() - O.x());
-      first = static_cast<int>(std::min_element(raw.begin(), raw.end()) - raw.begin());
-      std::vector<double> th(n + 1);
-      for (int i = 0; i <= n; ++i) {
-        double v = raw[(first + i) % n];
-        if (i > 0) {
-          while (v <= th[i - 1]) v += 2.0 * M_PI;
-        }
-        th[i] = v;
-      }
-      check(th[n] - th[0] < 2.0 * M_PI + 1e-9 && th[n] - th[0] > 2.0 * M_PI - 1e-9,
-            "mesh_network: tee loop is not star-shaped about the branch axis");
-      return th;
-    };
-    int fo = 0, fi = 0;
-    const std::vector<double> tho = angles(outer_uv, fo), thi = angles(inner_uv, fi);
-    const int no = static_cast<int>(outer.size()), ni = static_cast<int>(inner.size());
-    auto O_at = [&](int i) { return (fo + i) % no; };
-    auto I_at = [&](int j) { return (fi + j) % ni; };
-    // Each step takes the next vertex of one loop: the one next in polar angle, unless that
-    // triangle would be inverted (a long outer edge close to a curving inner loop) and the other
-    // is not. The triangles' areas must add up to the annulus's: no inversions, no overlaps.
-    double area_sum = 0.0;
+  // Triangulates a simple polygon of run-wall vertices, counter-clockwise in the unrolled
+  // coordinates uv: of all triangulations by internal diagonals (dynamic programming over the
+  // polygon's vertex ranges), the one whose worst triangle is best, judged first by how well its 3-D
+  // normal faces the run's axis (a sliver in uv is a steep facet on the wall; facing within 1e-3
+  // counts as equal), then by its smallest angle. The triangles' areas must add up to the
+  // polygon's (checked).
+  static void triangulate_polygon(TriangleMesh& mesh, const std::vector<int>& idx, const std::vector<Eigen::Vector2d>& uv,
+                                  const Eigen::Vector3d& axis_point, const Eigen::Vector3d& axis) {
+    const int n = static_cast<int>(uv.size());
     auto area2 = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& w) {
       return cross2(q - p, w - p);
     };
-    int i = 0, j = 0;
-    while (i < no || j < ni) {
-      const double a_outer = i < no ? area2(outer_uv[O_at(i)], outer_uv[O_at(i + 1)], inner_uv[I_at(j)]) : -1.0;
-      const double a_inner = j < ni ? area2(inner_uv[I_at(j + 1)], inner_uv[I_at(j)], outer_uv[O_at(i)]) : -1.0;
-      bool advance_outer = j == ni || (i < no && tho[i + 1] <= thi[j + 1]);
-      if (advance_outer && a_outer <= 0.0 && a_inner > 0.0) advance_outer = false;
-      if (!advance_outer && a_inner <= 0.0 && a_outer > 0.0) advance_outer = true;
-      const double a = advance_outer ? a_outer : a_inner;
-      check(a > 0.0, "mesh_network: tee annulus triangle is inverted or degenerate");
-      area_sum += a;
-      if (advance_outer) {
-        mesh.triangles.push_back({outer[O_at(i)], outer[O_at(i + 1)], inner[I_at(j)]});
-        ++i;
-      } else {
-        mesh.triangles.push_back({inner[I_at(j + 1)], inner[I_at(j)], outer[O_at(i)]});
-        ++j;
+    double polygon2 = 0.0;
+    for (int k = 0; k < n; ++k) polygon2 += cross2(uv[k], uv[(k + 1) % n]);
+    check(n >= 3 && polygon2 > 0.0, "mesh_network: tee strip polygon is not counter-clockwise");
+    double scale2 = 0.0;
+    for (int k = 0; k < n; ++k) scale2 = std::max(scale2, (uv[(k + 1) % n] - uv[k]).squaredNorm());
+    const double eps = 1e-12 * scale2;
+    // Does segment pq cross or touch segment ab anywhere but at a shared endpoint?
+    auto touches = [&](int p, int q, int a, int b) {
+      if (a == p || a == q || b == p || b == q) return false;
+      const double d1 = area2(uv[p], uv[q], uv[a]), d2 = area2(uv[p], uv[q], uv[b]);
+      const double d3 = area2(uv[a], uv[b], uv[p]), d4 = area2(uv[a], uv[b], uv[q]);
+      if (((d1 > eps && d2 < -eps) || (d1 < -eps && d2 > eps)) && ((d3 > eps && d4 < -eps) || (d3 < -eps && d4 > eps)))
+        return true;
+      auto on = [&](int s, int e, int v, double d) {
+        if (std::abs(d) > eps) return false;
+        const Eigen::Vector2d se = uv[e] - uv[s], sv = uv[v] - uv[s];
+        const double t = sv.dot(se) / se.squaredNorm();
+        return t >= 0.0 && t <= 1.0;
+      };
+      return on(p, q, a, d1) || on(p, q, b, d2) || on(a, b, p, d3) || on(a, b, q, d4);
+    };
+    // An internal diagonal: inside the polygon's interior angle at p, crossing no edge.
+    auto in_cone = [&](int p, int q) {
+      const Eigen::Vector2d &prev = uv[(p + n - 1) % n], &at = uv[p], &next = uv[(p + 1) % n], &to = uv[q];
+      if (area2(prev, at, next) > 0.0)  // convex vertex
+        return area2(at, next, to) > eps && area2(at, to, prev) > eps;
+      return !(area2(at, to, next) >= -eps && area2(at, prev, to) >= -eps);
+    };
+    std::vector<char> diagonal(size_t(n) * n, 0);
+    for (int p = 0; p < n; ++p) {
+      for (int q = p + 1; q < n; ++q) {
+        bool ok;
+        if (q == p + 1 || (p == 0 && q == n - 1)) {
+          ok = true;  // an edge
+        } else {
+          ok = in_cone(p, q) && in_cone(q, p);
+          for (int e = 0; e < n && ok; ++e) ok = !touches(p, q, e, (e + 1) % n);
+        }
+        diagonal[size_t(p) * n + q] = diagonal[size_t(q) * n + p] = ok;
       }
     }
-    auto loop_area2 = [](const std::vector<Eigen::Vector2d>& uv) {
-      double sum = 0.0;
-      for (size_t k = 0; k < uv.size(); ++k) sum += cross2(uv[k], uv[(k + 1) % uv.size()]);
-      return sum;
+    auto score = [&](int p, int q, int w) -> double {
+      const double a2 = area2(uv[p], uv[q], uv[w]);
+      if (!(a2 > eps)) return -static_cast<double>(INFINITY);
+      const Eigen::Vector3d &P = mesh.vertices_W[idx[p]], &Q = mesh.vertices_W[idx[q]], &W = mesh.vertices_W[idx[w]];
+      const Eigen::Vector3d centroid = (P + Q + W) / 3.0;
+      const Eigen::Vector3d off = centroid - axis_point - (centroid - axis_point).dot(axis) * axis;
+      const double facing = -(Q - P).cross(W - P).normalized().dot(off.normalized());
+      double angle = INFINITY;
+      const int v[3] = {p, q, w};
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector2d e1 = (uv[v[(k + 1) % 3]] - uv[v[k]]).normalized(),
+                              e2 = (uv[v[(k + 2) % 3]] - uv[v[k]]).normalized();
+        angle = std::min(angle, std::acos(std::clamp(e1.dot(e2), -1.0, 1.0)));
+      }
+      return std::floor(facing * 1e3) + 0.5 * angle;  // angle / 2 < 1: facing decides first (double)
     };
-    const double annulus2 = loop_area2(outer_uv) - loop_area2(inner_uv);
-    check(std::abs(area_sum - annulus2) <= 1e-9 * annulus2, "mesh_network: tee annulus triangles overlap");
+    // best[p][q] (q > p): the best worst-triangle score of triangulating vertices p..q (with the
+    // chord pq), and the apex chosen.
+    std::vector<double> best(size_t(n) * n, -INFINITY);
+    std::vector<int> apex(size_t(n) * n, -1);
+    for (int p = 0; p + 1 < n; ++p) best[size_t(p) * n + p + 1] = INFINITY;
+    for (int len = 2; len < n; ++len) {
+      for (int p = 0; p + len < n; ++p) {
+        const int q = p + len;
+        if (!diagonal[size_t(p) * n + q]) continue;
+        for (int k = p + 1; k < q; ++k) {
+          if (!diagonal[size_t(p) * n + k] || !diagonal[size_t(k) * n + q]) continue;
+          const double v = std::min({best[size_t(p) * n + k], best[size_t(k) * n + q], score(p, k, q)});
+          if (v > best[size_t(p) * n + q]) {
+            best[size_t(p) * n + q] = v;
+            apex[size_t(p) * n + q] = k;
+          }
+        }
+      }
+    }
+    check(std::isfinite(best[size_t(0) * n + n - 1]), "mesh_network: tee strip polygon has no triangulation");
+    double sum2 = 0.0;
+    std::vector<std::pair<int, int>> todo{{0, n - 1}};
+    while (!todo.empty()) {
+      const auto [p, q] = todo.back();
+      todo.pop_back();
+      if (q - p < 2) continue;
+      const int k = apex[size_t(p) * n + q];
+      mesh.triangles.push_back({idx[p], idx[k], idx[q]});
+      sum2 += area2(uv[p], uv[k], uv[q]);
+      todo.push_back({p, k});
+      todo.push_back({k, q});
+    }
+    check(std::abs(sum2 - polygon2) <= 1e-9 * polygon2, "mesh_network: tee strip triangles overlap");
   }
 
   static void compact(TriangleMesh& mesh) {
@@ -407,13 +719,13 @@ class NetworkMesher {
 
 void validate(const MeshOptions& options, const CompiledNetwork& network, const std::string& file,
               const std::string& key_prefix) {
-  if (const auto problem = first_problem(options, network.min_inner_diameter_m())) {
+  if (const auto problem = first_problem(options, network)) {
     throw InputError(file, key_prefix.empty() ? problem->first : key_prefix + "." + problem->first, problem->second);
   }
 }
 
 std::vector<TriangleMesh> mesh_network(const CompiledNetwork& network, const MeshOptions& options) {
-  check(!first_problem(options, network.min_inner_diameter_m()).has_value(),
+  check(!first_problem(options, network).has_value(),
         "mesh_network: mesh options were not validated");
   return NetworkMesher(network, options).run();
 }

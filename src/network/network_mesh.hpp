@@ -15,15 +15,22 @@
 //  - Tees: the run is a straight tube except over a window [s_a, s_b] around the opening (the
 //    opening's extent along the run plus a quarter branch radius each side), whose rings are
 //    bend_ring_spacing_m apart or closer (down to about the columns' arc spacing, for square
-//    cells, but not below an eighth of the branch radius). In that window a rectangle of the run's ring/column grid
-//    that contains the opening (plus a quarter branch radius around) is left out; the annulus between the rectangle's
-//    boundary vertices and the intersection curve is triangulated by zipping the two loops by polar angle about the
-//    point where the branch axis pierces the run wall, in the unrolled (s, R angle) plane (taking the other loop's
-//    next vertex where the polar order would invert a triangle; every triangle's area is checked positive and
-//    their sum equal to the annulus's, so a failure is a std::logic_error, never a folded mesh). The branch stub starts ON
-//    the intersection curve: vertex j of the curve is where the branch's generator line at angle 2 pi j / N (from the
-//    branch frame's y_P toward z_P) meets the run cylinder (the positive root of a quadratic), and runs to the branch's
-//    end ring, the branch chain's start.
+//    cells, but not below an eighth of the branch radius). In the window the ring/column grid is
+//    kept: the columns the opening does not reach are plain quads; each column strip the opening
+//    cuts is meshed as its polygon(s) outside the opening (below it, above it, or one polygon around
+//    a tip of the opening), triangulated over internal diagonals for the best worst triangle (its
+//    normal facing the run's axis first, its smallest angle second; areas checked, so a failure is a
+//    std::logic_error, never a folded mesh). No run triangle spans more than one column, so the whole
+//    run wall lies within the grid's chord sag R (1 - cos(pi / N)) of its cylinder (an earlier
+//    rectangle-plus-annulus triangulation had facets 8.6 mm inside a 14 x 12 in tee's bore, a ridge
+//    the wheels struck; docs/physics-findings.md section 8). The intersection curve's vertices are
+//    the points where the branch's generators at angles 2 pi j / N (from the branch frame's y_P
+//    toward z_P) meet the run cylinder (the positive root of a quadratic) and the points where the
+//    run's column lines cross the opening's boundary (a quadratic along each line), less generator
+//    points within 0.15 columns of a crossing or on a barely concave stretch of the curve (slivers).
+//    The branch stub starts ON that curve: one row of quads along the branch's generators through
+//    the curve's vertices, then a band zipped to the branch's N generators, then plain rings to the
+//    branch's end ring, the branch chain's start.
 //  - Chunks: each chain's wall is split along its centreline into pieces of about chunk_length_m
 //    at ring boundaries; a tee's window (run rectangle + annulus + branch stub) is one chunk of its
 //    own. Neighbouring chunks both hold their common ring, bitwise identical.

@@ -276,8 +276,9 @@ TEST_P(NetworkMeshProperties, EveryNormalPointsTowardTheLocalCentreline) {
     }
   }
   // Grid quads face the axis to within half a segment plus the reducer's cone angle; the tee's
-  // annulus triangles span more of the wall but still face inward.
+  // cut strips and stub are triangulated for facing (network_mesh.cpp).
   EXPECT_GT(worst, 0.75) << "worst cosine " << worst;
+  std::cout << "[figures] " << GetParam().name << ": worst facing cosine " << worst << "\n";
 }
 
 TEST_P(NetworkMeshProperties, NoDegenerateTriangles) {
@@ -399,18 +400,93 @@ TEST_P(NetworkMeshProperties, TeeOpeningIsOpenAndItsCurveIsOnBothCylinders) {
   }
   EXPECT_GE(n_rays, 12);
 
-  // The intersection curve: exactly N vertices on both cylinders, to 1e-12 relative.
-  int on_both = 0;
+  // The intersection curve: its vertices lie on both cylinders to 1e-12 relative, and it has a
+  // vertex on every run column line that crosses the opening (by hand: the column line at angle
+  // phi, o + u x + R e(phi), is in the branch cylinder where |perp_b(w0 + u x)| <= r, a quadratic in
+  // u; lines that only graze it by less than 1 mm may be left out).
+  std::vector<Eigen::Vector3d> curve;
   for (const auto& p : merge(meshes_).pos) {
     const auto run = to_line(p, centre, x);
     const auto br = to_line(p, centre, x_b);
     if (std::abs(run.first - R) < 1e-9 * R && std::abs(br.first - r) < 1e-9 * r && br.second > 0 && br.second < Lb) {
-      ++on_both;
+      curve.push_back(p);
       EXPECT_NEAR(run.first, R, 1e-12 * R);
       EXPECT_NEAR(br.first, r, 1e-12 * r);
     }
   }
-  EXPECT_EQ(on_both, N_);
+  EXPECT_GE(int(curve.size()), N_ / 2);
+  const Eigen::Vector3d o = tee.leg.X_W_begin.translation();
+  auto perp_b = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d { return v - v.dot(x_b) * x_b; };
+  int crossed = 0;
+  for (int j = 0; j < N_; ++j) {
+    const double phi = 2 * M_PI * j / N_;
+    if (std::cos(phi - toward) <= 0) continue;  // the far wall
+    const Eigen::Vector3d e = std::cos(phi) * y + std::sin(phi) * z;
+    const Eigen::Vector3d w0 = perp_b(o + R * e - centre), d = perp_b(x);
+    const double qa = d.squaredNorm(), qb = w0.dot(d), qc = w0.squaredNorm() - r * r;
+    if (qb * qb - qa * qc <= 0) continue;
+    const double half = std::sqrt(qb * qb - qa * qc) / qa;
+    if (2 * half < 1e-3) continue;
+    ++crossed;
+    for (const double u : {(-qb - qa * half) / qa, (-qb + qa * half) / qa}) {
+      const Eigen::Vector3d want = o + u * x + R * e;
+      double nearest = INFINITY;
+      for (const auto& p : curve) nearest = std::min(nearest, (p - want).norm());
+      EXPECT_LT(nearest, 1e-12) << "column " << j << " crossing at u " << u;
+    }
+  }
+  EXPECT_GE(crossed, 1);
+}
+
+// The regression test of the tee artifact: a rectangle-plus-annulus triangulation had facets over
+// up to 36 deg of the run wall, 8.6 mm inside the bore of a 14 x 12 in tee, which the wheels met as
+// a ridge. Every triangle with its vertices on the run's cylinder must lie within the grid's own
+// chord sag of it, R (1 - cos(pi / N)), sampled over the triangle; every stub triangle on the
+// branch's cylinder within the sag of two of the branch's columns (the curve's vertices are the
+// generators' and the column crossings' points, so near a crossing two of them can be up to about
+// two columns apart).
+TEST_P(NetworkMeshProperties, TeeWallFollowsBothCylinders) {
+  const int t = net_->find("t");
+  ASSERT_GE(t, 0);
+  const CompiledSegment& tee = net_->segments()[t];
+  const double R = tee.leg.radius_begin_m, r = tee.branch_leg.radius_begin_m;
+  const Eigen::Vector3d o = tee.leg.X_W_begin.translation(), x = tee.leg.X_W_begin.linear().col(0);
+  const Eigen::Vector3d ob = tee.branch_leg.X_W_begin.translation(), xb = tee.branch_leg.X_W_begin.linear().col(0);
+  double worst_run = 0.0, worst_branch = 0.0;
+  int n_run = 0, n_branch = 0;
+  for (const auto& m : meshes_) {
+    for (const auto& tri : m.triangles) {
+      std::array<Eigen::Vector3d, 3> p{m.vertices_W[tri[0]], m.vertices_W[tri[1]], m.vertices_W[tri[2]]};
+      bool on_run = true, on_branch = true;
+      for (const auto& v : p) {
+        const auto a = to_line(v, o, x), b = to_line(v, ob, xb);
+        on_run = on_run && std::abs(a.first - R) < 1e-9 * R && a.second > -1e-9 && a.second < tee.leg.length_m + 1e-9;
+        on_branch = on_branch && std::abs(b.first - r) < 1e-9 * r && b.second > 0;
+      }
+      if (!on_run && !on_branch) continue;
+      double dev_run = 0.0, dev_branch = 0.0;
+      for (int i = 0; i <= 10; ++i) {
+        for (int j = 0; i + j <= 10; ++j) {
+          const Eigen::Vector3d q = p[0] + 0.1 * i * (p[1] - p[0]) + 0.1 * j * (p[2] - p[0]);
+          dev_run = std::max(dev_run, R - to_line(q, o, x).first);
+          dev_branch = std::max(dev_branch, r - to_line(q, ob, xb).first);
+        }
+      }
+      if (on_run) {
+        worst_run = std::max(worst_run, dev_run);
+        ++n_run;
+      } else {
+        worst_branch = std::max(worst_branch, dev_branch);
+        ++n_branch;
+      }
+    }
+  }
+  EXPECT_GT(n_run, 0);
+  EXPECT_GT(n_branch, 0);
+  EXPECT_LE(worst_run, R * (1 - std::cos(M_PI / N_)) + 1e-12) << "run facet " << worst_run * 1e3 << " mm inside";
+  EXPECT_LE(worst_branch, r * (1 - std::cos(2 * M_PI / N_)) + 1e-12) << "stub facet " << worst_branch * 1e3 << " mm inside";
+  std::cout << "[figures] " << GetParam().name << ": run facets within " << worst_run * 1e3 << " mm (sag "
+            << R * (1 - std::cos(M_PI / N_)) * 1e3 << "), stub within " << worst_branch * 1e3 << " mm\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Networks, NetworkMeshProperties, ::testing::ValuesIn(cases()),
