@@ -75,6 +75,7 @@ const char* to_string(Phase p) {
     case Phase::approach: return "approach";
     case Phase::turn: return "turn";
     case Phase::rescue: return "rescue";
+    case Phase::blocked: return "blocked";
     case Phase::done: return "done";
   }
   return "?";
@@ -103,6 +104,7 @@ void validate(const PhaseParams& p) {
         "phase machine: need 0 < stopped_speed <= stopped_release_speed");
   check(p.stable_angle_rad > 0.0 && p.max_turn_rate_rad_s > 0.0 && p.branch_rotation_rate_rad_s > 0.0,
         "phase machine: angle tolerance and rates must be > 0");
+  check(p.min_bore_radius_m >= 0.0, "phase machine: min_bore_radius_m must be >= 0");
   const double braking_m =
       p.cruise_speed_mps * p.cruise_speed_mps / (2.0 * p.acceleration_mps2) + p.creep_distance_m;
   check(p.approach_distance_m >= braking_m - 1e-12,
@@ -129,7 +131,12 @@ double approach_speed_mps(const PhaseParams& p, double d) {
   return std::min(p.cruise_speed_mps, std::max(final_brake, to_creep));
 }
 
+bool junction_blocked(const PhaseParams& p, const JunctionAhead& j) {
+  return j.kind != JunctionAhead::none && j.bore_after_m < p.min_bore_radius_m;
+}
+
 double junction_stop_point_m(const PhaseParams& p, const JunctionAhead& j) {
+  if (junction_blocked(p, j)) return j.s_begin_m - p.stop_before_junction_m;
   switch (j.kind) {
     case JunctionAhead::none: return kInf;
     case JunctionAhead::tee_branch: return j.s_end_m;
@@ -153,7 +160,7 @@ PhaseStep phase_step(const PhaseParams& p, const PhaseState& state, const PhaseI
   if (s.phase == Phase::turn && s.turn_step == TurnStep::rotate) s.rotate_elapsed_s += dt_s;
 
   // ---- transition (at most one) ----
-  if (s.phase == Phase::done) {
+  if (s.phase == Phase::done || s.phase == Phase::blocked) {
     // absorbing
   } else if (s.phase == Phase::rescue) {
     if (!in.rescue_active) {
@@ -192,6 +199,8 @@ PhaseStep phase_step(const PhaseParams& p, const PhaseState& state, const PhaseI
           s.hold_since_s = kNaN;
           if (c.target == StopTarget::goal) {
             s.phase = Phase::done;
+          } else if (junction_blocked(p, s.junction)) {
+            s.phase = Phase::blocked;
           } else {
             s.phase = Phase::turn;
             s.turn_step = s.junction.kind == JunctionAhead::tee_branch ? TurnStep::rotate : TurnStep::drive_through;
@@ -276,6 +285,7 @@ PhaseStep phase_step(const PhaseParams& p, const PhaseState& state, const PhaseI
       break;
     }
     case Phase::rescue:
+    case Phase::blocked:
     case Phase::done:
       break;
   }

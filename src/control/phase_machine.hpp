@@ -31,20 +31,24 @@
 //   turn/rotate        --(time spent rotating >= angle / branch_rotation_rate)-----> turn/settle
 //   turn/settle        --(stopped, as above, held stopped_hold_s)---------------------> turn/exit
 //   turn/exit          --(s_est >= s_end + branch_exit_distance_m)-------------------> straight
-//   any but done       --(rescue_active)-------------> rescue (the phase it left is remembered)
+//   approach --(stopped as above, target = a junction whose bore_after_m < min_bore_radius_m)-->
+//                  blocked (absorbing: the robot stays stopped before a junction it cannot enter;
+//                  the caller ends the run)
+//   any but done/blocked --(rescue_active)-------------> rescue (the phase it left is remembered)
 //   rescue             --(!rescue_active)------------> the remembered phase (hold timers restart,
 //                                                        the speed ramp restarts from 0)
 //   done: absorbing.
 // A junction whose s_end is at or before the last completed junction's s_end is ignored (the map may
 // keep reporting the junction just passed). The junction is latched when a turn starts.
 //
-// Stop points: bend, reducer, tee_run: s_begin - stop_before_junction_m. tee_branch: the tee centre,
+// Stop points: bend, reducer, tee_run and any junction too narrow to enter (blocked):
+// s_begin - stop_before_junction_m. tee_branch: the tee centre,
 // which the map reports as s_end (contract: for tee_branch, s_begin = the tee's start, s_end = where
 // the branch axis meets the run axis, i.e. where the route's arc length leaves the run). Goal: goal_s_m.
 //
 // Speed reference: straight: cruise. approach: the braking curve of approach_speed_mps() toward the
 // stop point. turn/drive_through and turn/exit: turn_speed (bends: no faster than
-// max_turn_rate * R_b). rotate/settle/rescue/done: 0 (in rescue the rescue machine's override
+// max_turn_rate * R_b). rotate/settle/rescue/blocked/done: 0 (in rescue the rescue machine's override
 // applies). Increases are limited to acceleration_mps2 in time; decreases are immediate (the braking
 // curve is itself a constant-deceleration profile).
 //
@@ -56,6 +60,12 @@
 // attitude (the run frame rotated by turn_angle_done_rad about x cross d), both for the stabilizer
 // and for this machine's settle check; output.turn_angle_done_rad says how far that is.
 //
+// Measured since (docs/physics-findings.md section 8): no reducing tee's branch of the catalog can
+// be entered by this robot at all (each arm module spans about 1.2 in of bore, a tee's branch is at
+// most 0.9 of the run's), so the machine stops blocked before such a junction (min_bore_radius_m)
+// and the rotation below is never reached in a catalog run; it is kept, untested in physics, for a
+// robot that fits its branch. Crossing a tee's run works only with the opening between two wheels
+// (a roll window), which the machine cannot command: roll is unactuated.
 // Doubts, not resolved here (the logic does what the brief specifies):
 //  - Rotating in place at a tee tilts the wheels' contact ring: a wheel at angle 90 deg from the
 //    rotation axis sits at r_c cos(alpha) from the pipe axis after a rotation alpha, so it needs a
@@ -80,9 +90,12 @@ struct JunctionAhead {
   double angle_rad = 0.0;  // bend angle or tee branch angle
   Eigen::Vector2d turn_toward_yz = Eigen::Vector2d(1.0, 0.0);  // unit, in the pipe frame's y-z plane
   double bend_radius_m = 0.0;
+  // The bore the route continues in after the junction (a reducer's end, a tee branch's bore);
+  // +inf when not known. See PhaseParams::min_bore_radius_m.
+  double bore_after_m = std::numeric_limits<double>::infinity();
 };
 
-enum class Phase { straight, approach, turn, rescue, done };
+enum class Phase { straight, approach, turn, rescue, blocked, done };
 enum class TurnStep { none, drive_through, rotate, settle, exit };
 enum class StopTarget { none, junction, goal };
 
@@ -130,6 +143,11 @@ struct PhaseParams {
   double branch_rotation_rate_rad_s = 10.0 * M_PI / 180.0;
   // Assumed: one body length (240 mm) into the branch before cruising again.
   double branch_exit_distance_m = 0.24;
+  // The smallest bore radius the robot's wheels fit in (every arm on its fold stop, body centred):
+  // a junction whose bore_after_m is smaller cannot be entered. 0 = no limit. The caller sets it
+  // from the arm module (sim: pivot radius + arm length x sin(fold stop) + wheel radius, e.g.
+  // 170.1 mm for the 14 in module; a 12 in bore has 152.4 mm).
+  double min_bore_radius_m = 0.0;
 };
 
 // Throws std::logic_error (check) on non-positive speeds/rates/times, on a stopped_release below
@@ -192,5 +210,9 @@ double approach_speed_mps(const PhaseParams& p, double distance_to_stop_m);
 
 // Where the machine means to stop for a junction (see the header note); +inf for none.
 double junction_stop_point_m(const PhaseParams& p, const JunctionAhead& j);
+
+// Whether the junction leads into a bore narrower than the robot fits in (bore_after_m <
+// min_bore_radius_m).
+bool junction_blocked(const PhaseParams& p, const JunctionAhead& j);
 
 }  // namespace inpipe::control

@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/euler.hpp"
 #include "core/rng.hpp"
+#include "core/text.hpp"
 
 namespace inpipe::sim {
 
@@ -145,6 +146,7 @@ control::JunctionAhead junction_ahead(const network::Route& route, double s_m) {
   j.s_end_m = n->s_end_m;
   j.angle_rad = n->angle_rad;
   j.bend_radius_m = n->bend_radius_m;
+  j.bore_after_m = n->radius_end_m;
   const Eigen::Vector2d toward(n->turn_toward_P.y(), n->turn_toward_P.z());
   if (toward.norm() > 0.5) j.turn_toward_yz = toward.normalized();
   switch (n->kind) {
@@ -246,8 +248,15 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
   control::PhaseParams phase_params;
   phase_params.cruise_speed_mps = sc.goal.speed_mps;
   phase_params.acceleration_mps2 = sc.goal.acceleration_mps2;
+  // The smallest bore the wheels fit in: every arm on its fold stop, the body centred (the phase
+  // machine stops before a junction into a narrower bore, e.g. a 12 in tee branch for the 14 in
+  // module: 170.1 mm of folded reach against 152.4 mm).
+  phase_params.min_bore_radius_m = a.arm_module.pivot_radius_m +
+                                   a.multibody.arm_length_m * std::sin(a.multibody.beta_min_rad) +
+                                   a.multibody.wheel_radius_m;
   control::PhaseState phase_state;
   std::string phase_label = "drive";
+  bool phase_blocked = false;
   // Localization (sensors.localization): odometry from the known start.
   const bool odometry_on = sc.sensors.localization == config::Localization::odometry;
   control::OdometryParams odometry_params;
@@ -314,6 +323,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
         phase_state = ps.state;
         planned_mps = ps.output.speed_reference_mps;
         phase_label = control::to_string(ps.output.phase);
+        phase_blocked = ps.output.phase == control::Phase::blocked;
       }
 
       if (rescue_on && driving) {
@@ -502,6 +512,15 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
       res.outcome_detail = "the self-rescue gave up: " + std::to_string(rescue_state.failed_attempts) +
                            " failed attempts (rescue machine max_retries " + std::to_string(a.rescue.max_retries) +
                            ")" + (last ? " (the last attempt began at s = " + std::to_string(last->s_m) + " m)" : std::string());
+      done = true;
+    } else if (phase_blocked) {
+      const control::JunctionAhead& j = phase_state.junction;
+      res.outcome = Outcome::stuck;
+      res.outcome_detail = "stopped before the junction at s = " + message_number(j.s_begin_m) +
+                           " m: the bore it leads into (radius " + message_number(std::round(j.bore_after_m * 1e4) / 10.0) +
+                           " mm) is narrower than the wheels fit in with every arm folded (" +
+                           message_number(std::round(phase_params.min_bore_radius_m * 1e4) / 10.0) + " mm, arm module " +
+                           a.arm_module.name + ")";
       done = true;
     } else if (pitch_deg > rad2deg(sc.monitor.unstable_angle_rad) ||
                yaw_deg > rad2deg(sc.monitor.unstable_angle_rad)) {

@@ -451,6 +451,69 @@ TEST(PhaseMachine, ValidateRejectsAnApproachShorterThanTheBrakingCurve) {
   EXPECT_NO_THROW(validate(p));
 }
 
+// A junction into a bore narrower than the wheels fit in (a 12 in tee branch, 152.4 mm, for the
+// 14 in module's 170.1 mm of folded reach): the machine stops 0.12 m before the junction's start,
+// not at the tee centre past the opening, and stays blocked (stopped) whatever comes after.
+TEST(PhaseMachine, StopsBlockedBeforeAJunctionTooNarrowToEnter) {
+  PhaseParams p;
+  p.min_bore_radius_m = 0.1701;
+  Route route;
+  JunctionAhead tee = straight_kind(JunctionAhead::tee_branch, 2.5, 2.9);
+  tee.angle_rad = M_PI / 2.0;
+  tee.turn_toward_yz = {0, -1};
+  tee.bore_after_m = 0.1524;
+  route.junctions = {tee};
+  route.goal_s_m = 6.0;
+  const std::vector<LogEntry> log = drive(p, route, 20.0);
+  ASSERT_EQ(log.back().out.phase, Phase::blocked);
+  size_t first = 0;
+  while (log[first].out.phase != Phase::blocked) ++first;
+  EXPECT_EQ(log[first - 1].out.phase, Phase::approach);
+  EXPECT_NEAR(log[first].s, 2.5 - 0.12, 0.01);
+  for (size_t k = first; k < log.size(); ++k) {
+    EXPECT_EQ(log[k].out.phase, Phase::blocked);
+    EXPECT_EQ(log[k].out.speed_reference_mps, 0.0);
+    EXPECT_LT(log[k].s, 2.5 - 0.12 + 0.011);
+  }
+  for (const LogEntry& e : log) EXPECT_NE(e.out.phase, Phase::turn);
+  // Absorbing even against a rescue request.
+  PhaseState st;
+  st.phase = Phase::blocked;
+  PhaseInput in = at(0.0, 2.38, 0.0, tee);
+  in.rescue_active = true;
+  EXPECT_EQ(phase_step(p, st, in).output.phase, Phase::blocked);
+}
+
+// The limit is strict: a bore exactly as wide as the folded reach is entered; no limit (0, the
+// default) or an unknown bore (+inf) blocks nothing; a reducer into a narrow bore is blocked too.
+TEST(PhaseMachine, BlockingFollowsTheBoreLimit) {
+  PhaseParams p;
+  p.min_bore_radius_m = 0.17;
+  JunctionAhead j = straight_kind(JunctionAhead::reducer, 2.0, 2.4);
+  j.bore_after_m = 0.17;
+  EXPECT_FALSE(junction_blocked(p, j));
+  EXPECT_NEAR(junction_stop_point_m(p, j), 2.0 - 0.12, 1e-15);
+  j.bore_after_m = 0.1699;
+  EXPECT_TRUE(junction_blocked(p, j));
+  j.bore_after_m = INFINITY;
+  EXPECT_FALSE(junction_blocked(p, j));
+  JunctionAhead tee = straight_kind(JunctionAhead::tee_branch, 2.5, 2.9);
+  tee.angle_rad = M_PI / 2.0;
+  tee.turn_toward_yz = {0, -1};
+  tee.bore_after_m = 0.1524;
+  EXPECT_NEAR(junction_stop_point_m(p, tee), 2.5 - 0.12, 1e-15);
+  p.min_bore_radius_m = 0.0;
+  EXPECT_FALSE(junction_blocked(p, tee));
+  EXPECT_NEAR(junction_stop_point_m(p, tee), 2.9, 1e-15);  // the tee centre, as before
+  Route route;
+  j.bore_after_m = 0.15;
+  route.junctions = {j};
+  p.min_bore_radius_m = 0.17;
+  EXPECT_EQ(drive(p, route, 20.0).back().out.phase, Phase::blocked);
+  p.min_bore_radius_m = -0.1;
+  EXPECT_THROW(validate(p), std::logic_error);
+}
+
 TEST(PhaseMachine, TimeMustNotGoBackwards) {
   const PhaseParams p;
   PhaseState st = phase_step(p, PhaseState{}, at(1.0, 0.0, 0.0, {})).state;
