@@ -1,5 +1,10 @@
 # Into the 12 in branch of a reducing tee off a 14 in main (pipes/tee_14x12in.yaml): 2.5 m of
 # main, the tee's centre at 2.9 m, then 0.5 m of branch stub and 2.5 m of branch.
+# This robot cannot enter that branch: with every arm on its fold stop the 14 in module's wheels
+# reach 170.1 mm from the body's axis, the branch's bore has a radius of 152.4 mm (each module spans
+# about 1.2 in of bore: 13.40-14.61 in for this one, and no module spans both 12 and 14 in). The
+# phase machine stops before the tee (phase blocked) and the run ends stuck: the expected outcome,
+# kept so that the catalog shows it (docs/physics-findings.md section 8).
 name: tee_branch_14x12in
 
 robot: {file: ../../robots/smartcrawler.yaml, arm_module: auto}

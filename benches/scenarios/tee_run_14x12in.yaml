@@ -1,5 +1,8 @@
 # Straight through the run of a reducing tee in a 14 in main (pipes/tee_14x12in.yaml), past the
-# 12 in branch's opening.
+# 12 in branch's opening. The opening spans 2 asin(6/7) = 118 deg of the run's wall, the wheels are
+# 120 deg apart: the robot passes only with the opening between two wheels (1, the upper, and 3,
+# the lower on the branch's side), i.e. rolled toward the branch. Roll is unactuated: it is set
+# here, at the start, and holds within about 1 deg on the way (measured).
 name: tee_run_14x12in
 
 robot: {file: ../../robots/smartcrawler.yaml, arm_module: auto}
@@ -27,10 +30,17 @@ goal:
   timeout_s: 80
 
 # Body centre 0.5 m into the pipe, aligned; settle 1 s at zero speed before driving.
+# Roll -25 deg: measured window (seed 1, this file otherwise unchanged) in which the run passes with
+# |pitch|, |yaw| under 2 deg: -34 to -15 deg (wheel 3 below the opening's lower tip, wheel 1 above its
+# upper one, or a few degrees inside, where the gap is short). Lost (unstable) at -35 and beyond and
+# at -14 and above, roll 0 included: a lower wheel or the upper wheel crosses the opening, the body
+# loses that wheel's support, sinks toward the opening, the upper wheel unloads and spins up, and
+# the flow pushes the robot back while it yaws (docs/physics-findings.md section 8). Near the edges
+# the outcome depends on the seed (-37: lost at seed 3, passed at seed 2 with a 4 deg yaw excursion).
 start:
   axial_position_m: 0.5
   settle_s: 1
-  roll_deg: 0
+  roll_deg: -25
   pitch_deg: 0
   yaw_deg: 0
 

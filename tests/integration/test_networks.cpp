@@ -216,25 +216,116 @@ TEST_P(BendDrive, PassesWithTheAnglesWithinTwoDegrees) {
 INSTANTIATE_TEST_SUITE_P(Catalog, BendDrive,
                          ::testing::Values("bend_90_1p5D_14in", "bend_45_3D_14in", "bend_90_1p5D_18in"));
 
-// A finding pinned (docs/physics-findings.md section 8): straight through the 14 x 12 in tee, the
-// lower wheel on the branch's side runs into the opening and the attitude is lost, even at the
-// phase machine's 0.05 m/s. The opening spans +-59 deg of the run's wall about the branch axis; the
-// wheels are 120 deg apart, so one of them always crosses it. When a controller learns to pass,
-// this test must change with it.
-TEST(TeeDrive, StraightThroughTheReducingTeeIsLostAtTheOpening) {
-  const config::Scenario sc = config::load_scenario_file(kRepo + "/benches/scenarios/tee_run_14x12in.yaml");
+// Straight through the catalog's reducing tees (14 x 12 in with the 14 in module, 18 x 12 in with
+// the 18 in module) with the multi-phase controller and odometry, rolled so that the branch's
+// opening lies between wheels 1 and 3 (the scenarios state the measured roll windows): passed, the
+// stabilizing angles back within +-2 deg from 0.3 m past the tee's end on, the phases in order.
+struct TeeAngles {
+  double during = 0.0, after = 0.0;
+};
+TeeAngles tee_angles(const sim::RunResult& r, const network::Junction& tee) {
+  TeeAngles out;
+  for (const sim::Sample& smp : r.trajectory) {
+    const double m = std::max(std::abs(smp.pitch_rad), std::abs(smp.yaw_rad)) * 180.0 / M_PI;
+    if (smp.s_m > tee.s_end_m + 0.3) out.after = std::max(out.after, m);
+    if (smp.s_m > tee.s_begin_m - 0.3 && smp.s_m < tee.s_end_m + 0.3) out.during = std::max(out.during, m);
+  }
+  return out;
+}
+
+class TeeRunDrive : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(TeeRunDrive, PassesWithTheOpeningBetweenTwoWheels) {
+  const config::Scenario sc = config::load_scenario_file(kRepo + "/benches/scenarios/" + GetParam() + ".yaml");
+  ASSERT_TRUE(sc.controller.phase_machine);
+  EXPECT_EQ(sc.sensors.localization, config::Localization::odometry);
   const sim::Assets a = sim::build_assets(sc);
   const auto tee = a.route.next_junction(0.0);
   ASSERT_TRUE(tee.has_value());
   ASSERT_EQ(tee->kind, network::SegmentKind::tee);
-  const double centre = 0.5 * (tee->s_begin_m + tee->s_end_m);
-  const double opening_half = tee->branch_radius_m;  // a 90 deg branch: the opening's half length
+  ASSERT_EQ(tee->choice, network::TeeChoice::run);
   const sim::RunResult r = sim::run(a);
-  EXPECT_EQ(r.outcome, sim::Outcome::unstable);
-  const double s_end = sc.start.axial_position_m + r.distance_m;
-  EXPECT_GT(s_end, centre - opening_half - 0.05) << "lost before reaching the opening";
-  EXPECT_LT(s_end, centre + opening_half) << "lost after the opening";
+  EXPECT_EQ(r.outcome, sim::Outcome::passed) << r.outcome_detail;
+  const TeeAngles ang = tee_angles(r, *tee);
+  EXPECT_LT(ang.after, 2.0) << "angles not back within 2 deg after the tee";
+  double roll_min = INFINITY, roll_max = -INFINITY;
+  bool approached = false, crossed = false, straight_after = false;
+  for (const sim::Sample& smp : r.trajectory) {
+    if (smp.phase == "settle") continue;
+    roll_min = std::min(roll_min, smp.roll_rad * 180.0 / M_PI);
+    roll_max = std::max(roll_max, smp.roll_rad * 180.0 / M_PI);
+    if (smp.phase == "approach" && smp.s_m < tee->s_begin_m) approached = true;
+    if (smp.phase == "turn" && smp.s_m > tee->s_begin_m && smp.s_m < tee->s_end_m) crossed = true;
+    if (smp.phase == "straight" && smp.s_m > tee->s_end_m) straight_after = true;
+    if (smp.phase == "turn") EXPECT_LE(smp.speed_ref_mps, 0.05 + 1e-9);
+  }
+  EXPECT_TRUE(approached);
+  EXPECT_TRUE(crossed);
+  EXPECT_TRUE(straight_after);
+  std::cout << "[figures] " << GetParam() << ": max |angle| " << ang.during << " deg around the tee, " << ang.after
+            << " deg after it; roll " << roll_min << ".." << roll_max << " deg\n";
 }
+
+INSTANTIATE_TEST_SUITE_P(Catalog, TeeRunDrive, ::testing::Values("tee_run_14x12in", "tee_run_18x12in"));
+
+// The 14 x 12 in tee's roll window (benches/scenarios/tee_run_14x12in.yaml: -34 to -15 deg at seed 1):
+// near both ends inside it passes; outside it, roll 0 (the upright V stance: wheel 3, the lower wheel
+// on the branch's side, crosses the opening) and -40 deg (wheel 1 crosses it) are lost at the
+// opening: unstable, between where the opening begins and the tee's end.
+TEST(TeeRunDrive, RollWindowOfTheFourteenInchTee) {
+  config::Scenario sc = config::load_scenario_file(kRepo + "/benches/scenarios/tee_run_14x12in.yaml");
+  const double opening_half = 6 * 0.0254;  // a 90 deg 12 in branch
+  for (const double roll_deg : {-32.0, -17.0, 0.0, -40.0}) {
+    SCOPED_TRACE(roll_deg);
+    sc.start.roll_rad = roll_deg * M_PI / 180.0;
+    const sim::Assets a = sim::build_assets(sc);
+    const auto tee = a.route.next_junction(0.0);
+    ASSERT_TRUE(tee.has_value());
+    const double centre = 0.5 * (tee->s_begin_m + tee->s_end_m);
+    const sim::RunResult r = sim::run(a);
+    const bool inside = roll_deg < -10.0 && roll_deg > -35.0;
+    if (inside) {
+      EXPECT_EQ(r.outcome, sim::Outcome::passed) << r.outcome_detail;
+      EXPECT_LT(tee_angles(r, *tee).after, 2.0);
+    } else {
+      EXPECT_EQ(r.outcome, sim::Outcome::unstable) << r.outcome_detail;
+      const double s_end = sc.start.axial_position_m + r.distance_m;
+      EXPECT_GT(s_end, centre - opening_half - 0.12) << "lost before reaching the opening";
+      EXPECT_LT(s_end, tee->s_end_m) << "lost after the tee";
+    }
+  }
+}
+
+// Into the catalog tees' 12 in branches: no arm module fits. With every arm on its fold stop the
+// wheels reach pivot radius + a sin(fold stop) + r_w from the body's axis (14 in module: 170.1 mm,
+// 18 in: 220.1 mm), more than the branch's 152.4 mm: the phase machine stops before the tee and the
+// run ends stuck, the attitude held, the opening never reached.
+class TeeBranchDrive : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(TeeBranchDrive, StopsBeforeABranchTheWheelsCannotFit) {
+  const config::Scenario sc = config::load_scenario_file(kRepo + "/benches/scenarios/" + GetParam() + ".yaml");
+  const sim::Assets a = sim::build_assets(sc);
+  const auto tee = a.route.next_junction(0.0);
+  ASSERT_TRUE(tee.has_value());
+  ASSERT_EQ(tee->choice, network::TeeChoice::branch);
+  const double folded_reach = a.arm_module.pivot_radius_m +
+                              sc.robot.arm_length_m * std::sin(a.multibody.beta_min_rad) + sc.robot.wheel_radius_m;
+  EXPECT_GT(folded_reach, tee->branch_radius_m + 0.015);
+  const sim::RunResult r = sim::run(a);
+  EXPECT_EQ(r.outcome, sim::Outcome::stuck) << r.outcome_detail;
+  EXPECT_NE(r.outcome_detail.find("narrower than the wheels fit in"), std::string::npos) << r.outcome_detail;
+  const double s_end = sc.start.axial_position_m + r.distance_m;
+  // Stopped 0.12 m (the phase machine's stop_before_junction_m) before the tee, give or take the
+  // odometry's drift and the stop tolerance.
+  EXPECT_LT(s_end, tee->s_begin_m - 0.09);
+  EXPECT_GT(s_end, tee->s_begin_m - 0.16);
+  for (const sim::Sample& smp : r.trajectory) EXPECT_NE(smp.phase, "turn");
+  EXPECT_LT(std::max(r.max_abs_pitch_deg_all, r.max_abs_yaw_deg_all), 2.0);
+  std::cout << "[figures] " << GetParam() << ": folded reach " << folded_reach * 1e3 << " mm, branch radius "
+            << tee->branch_radius_m * 1e3 << " mm; stopped at s = " << s_end << " m\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalog, TeeBranchDrive, ::testing::Values("tee_branch_14x12in", "tee_branch_18x12in"));
 
 }  // namespace
 }  // namespace inpipe
