@@ -556,3 +556,68 @@ TEST(PhysicsPress, UpperWheelNormalForceMatchesTheArmsMomentBalance) {
 
 }  // namespace
 }  // namespace inpipe
+
+namespace inpipe {
+namespace {
+
+// The diagnostic contact list (contact_probe) against the summary the run uses: with the base
+// clamped in the default pipe, the loaded points of each wheel sum to read_wheel_contacts' normal
+// force, lie on the wall (within the facets' chord sag of the circle, and 0.1 mm outside it for
+// Bullet's contact point on the mesh), face the axis (within two facets' tilt), and name a wall
+// chunk and one of its triangles. The joint-limit impulses: none while every arm presses on the
+// wall (the clamp carries the weight), a positive one on the arm folded onto its stop by a motor.
+TEST(PhysicsContacts, ContactPointsAddUpToTheWheelContacts) {
+  const sim::Assets& a = default_assets();
+  physics::MultibodySpec spec = a.multibody;
+  spec.fixed_base = true;
+  physics::PhysicsWorld world(spec, a.wall, sim::step_spec(a), sim::initial_state(a));
+  const double damping = a.scenario.robot.arm_damping_Nm_s_per_rad;
+  for (int k = 0; k < 300; ++k) {
+    const physics::RobotState x = world.read_state();
+    for (int i = 0; i < 3; ++i)
+      world.add_arm_torque(i, robot::spring_moment_Nm(a.spring, x.beta_rad[i]) - damping * x.beta_rate_rad_s[i]);
+    world.step();
+  }
+  const auto summary = world.read_wheel_contacts();
+  const auto points = world.read_contact_points();
+  const double R = 0.5 * a.scenario.pipe.inner_diameter_m;
+  const double sag = R * (1 - std::cos(kPi / a.scenario.pipe.segments_around));
+  std::array<double, 3> sum{};
+  for (const physics::ContactPoint& c : points) {
+    ASSERT_GE(c.collider, -1);
+    ASSERT_LE(c.collider, 2);
+    EXPECT_GE(c.chunk, 0);
+    EXPECT_GE(c.triangle, 0);
+    const Eigen::Isometry3d X = a.route.frame_at(a.route.nearest_s(c.point_on_wall_W));
+    const Vector3d p = X.inverse() * c.point_on_wall_W;
+    const double r = std::hypot(p.y(), p.z());
+    EXPECT_LE(r, R + 1e-4);
+    EXPECT_GE(r, R - sag - 1e-9);
+    const Vector3d inward = -(X.linear() * Vector3d(0.0, p.y(), p.z())).normalized();
+    EXPECT_GT(c.normal_W.dot(inward), std::cos(2 * kPi / a.scenario.pipe.segments_around));
+    if (c.collider >= 0 && c.normal_impulse_Ns > 0.0) sum[c.collider] += c.normal_impulse_Ns / world.dt_s();
+  }
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_GT(summary[i].normal_force_N, 1.0) << i;
+    EXPECT_NEAR(sum[i], summary[i].normal_force_N, 1e-9 * summary[i].normal_force_N) << i;
+  }
+  for (const double l : world.read_arm_limit_impulses()) EXPECT_EQ(l, 0.0);
+  // Fold arm 1 onto its stop with 1 N m (beyond the spring's 0.27 N m at most).
+  for (int k = 0; k < 300; ++k) {
+    const physics::RobotState x = world.read_state();
+    for (int i = 0; i < 3; ++i)
+      world.add_arm_torque(i, robot::spring_moment_Nm(a.spring, x.beta_rad[i]) - damping * x.beta_rate_rad_s[i] -
+                                  (i == 0 ? 1.0 : 0.0));
+    world.step();
+  }
+  EXPECT_NEAR(world.read_state().beta_rad[0], a.multibody.beta_min_rad, 1e-3);
+  const auto limits = world.read_arm_limit_impulses();
+  // The stop holds the net folding moment: 1 N m less the spring's moment at the stop, per step.
+  const double net_Nm = 1.0 - robot::spring_moment_Nm(a.spring, a.multibody.beta_min_rad);
+  EXPECT_NEAR(std::abs(limits[0]) / world.dt_s(), net_Nm, 0.1 * net_Nm) << limits[0];
+  EXPECT_EQ(limits[1], 0.0);
+  EXPECT_EQ(limits[2], 0.0);
+}
+
+}  // namespace
+}  // namespace inpipe
