@@ -4,7 +4,10 @@
 //  - the straight catalog scenarios with sediment under a wheel pass with every wheel in contact;
 //  - the surface Bullet collides with agrees with the octree to within the octree's resolution
 //    (rays cast in Bullet against sediment_top_from_octree, an independent read of the octree);
-//  - the utility route's length equals the sum of its segments, computed by hand.
+//  - the utility route's length equals the sum of its segments, computed by hand;
+//  - the catalog's bends pass with the phase machine, its tee runs pass rolled so that the opening
+//    lies between two wheels (and the 14 in one is lost outside its roll window), its tee branches
+//    end stuck before the tee (no arm module fits their bore).
 #include <gtest/gtest.h>
 
 #include <algorithm>
