@@ -274,17 +274,22 @@ INSTANTIATE_TEST_SUITE_P(Catalog, TeeRunDrive, ::testing::Values("tee_run_14x12i
 // The 14 x 12 in tee's roll window (benches/scenarios/tee_run_14x12in.yaml: -34 to -15 deg at seed 1):
 // near both ends inside it passes; outside it, roll 0 (the upright V stance: wheel 3, the lower wheel
 // on the branch's side, crosses the opening) and -40 deg (wheel 1 crosses it) are lost at the
-// opening: unstable, between where the opening begins and the tee's end.
+// opening: unstable, between where the opening begins and the tee's end. To keep the suite short
+// the drives start 1.5 m into the pipe and end 0.4 m past the tee (the scenario's 0.5 m and 1.2 m).
 TEST(TeeRunDrive, RollWindowOfTheFourteenInchTee) {
-  config::Scenario sc = config::load_scenario_file(kRepo + "/benches/scenarios/tee_run_14x12in.yaml");
+  const config::Scenario file = config::load_scenario_file(kRepo + "/benches/scenarios/tee_run_14x12in.yaml");
+  const sim::Assets base = sim::build_assets(file);
+  const auto tee = base.route.next_junction(0.0);
+  ASSERT_TRUE(tee.has_value());
+  const double centre = 0.5 * (tee->s_begin_m + tee->s_end_m);
   const double opening_half = 6 * 0.0254;  // a 90 deg 12 in branch
   for (const double roll_deg : {-32.0, -17.0, 0.0, -40.0}) {
     SCOPED_TRACE(roll_deg);
+    sim::Assets a = base;  // the start pose is not part of the shared geometry
+    config::Scenario& sc = a.scenario;
     sc.start.roll_rad = roll_deg * M_PI / 180.0;
-    const sim::Assets a = sim::build_assets(sc);
-    const auto tee = a.route.next_junction(0.0);
-    ASSERT_TRUE(tee.has_value());
-    const double centre = 0.5 * (tee->s_begin_m + tee->s_end_m);
+    sc.start.axial_position_m = 1.5;
+    sc.goal.distance_m = tee->s_end_m + 0.4 - sc.start.axial_position_m;
     const sim::RunResult r = sim::run(a);
     const bool inside = roll_deg < -10.0 && roll_deg > -35.0;
     if (inside) {
