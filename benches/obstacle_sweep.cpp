@@ -1,8 +1,9 @@
 // obstacle_sweep: negotiation rate against obstacle height, per obstacle kind and rescue mode.
 //
 // Runs the trials of a study (config/study.hpp; the compiled-in benches/studies/default.yaml, or
-// STUDY.yaml): for each obstacle kind, each height, each rescue mode, `seeds` trials with seeds
-// derive_seed(study seed, trial index). Each trial builds its own assets (they depend on the
+// STUDY.yaml): for each obstacle kind, each height, each rescue mode, `seeds` trials; replicate k
+// of the p-th (obstacle, height) point has seed derive_seed(study seed, p * seeds + k) in every mode
+// (paired draws). Each trial builds its own assets (they depend on the
 // obstacle) and runs the full loop; results are stored by trial index, so every file below is the
 // same byte for byte on any number of threads. Writes into DIR:
 //   sweep.csv     one row per (obstacle, height, rescue mode): trials, negotiated, rate, Wilson 95 %
@@ -312,7 +313,9 @@ int main(int argc, char** argv) {
        << "Study `" << study.source_file << "`, base scenario `"
        << (study.base_scenario_file.empty() ? std::string("<embedded default>") : study.base_scenario_file) << "` ("
        << study.base.name << "). " << total << " trials (" << (opt.quick ? study.quick_seeds : study.seeds)
-       << " seeds per point, seed i = derive_seed(" << study.seed << ", i)) on " << nthreads << " thread"
+       << " seeds per point; replicate k of the p-th (obstacle, height) point has seed derive_seed(" << study.seed
+       << ", p * " << (opt.quick ? study.quick_seeds : study.seeds) << " + k) in every rescue mode) on " << nthreads
+       << " thread"
        << (nthreads == 1 ? "" : "s") << ": " << fmt("%.1f", wall_s) << " s wall, " << fmt("%.2f", total / wall_s)
        << " trials/s.\n\n"
        << "Each trial: the obstacle starts at s = " << fmt("%g", study.obstacle_at_s_m) << " m; the goal is the body centre "

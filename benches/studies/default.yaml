@@ -8,8 +8,9 @@ name: obstacle_sweep_14in
 # against the fitted flow, MEMS-class sensor noise), or a scenario file relative to this file.
 base_scenario: default
 
-# Study seed: trial i (in the order obstacle, height, rescue mode, replicate) runs with
-# derive_seed(seed, i) (src/core/rng.hpp). The seed drives the sensor noise.
+# Study seed: replicate k of the p-th (obstacle, height) point runs with derive_seed(seed, p * seeds + k)
+# (src/core/rng.hpp) in every rescue mode, so the modes see the same sensor noise. The seed drives
+# the sensor noise.
 seed: 1
 
 # Trials per (obstacle, height, rescue mode). Assumed: 8 is the smallest n at which all-pass

@@ -263,9 +263,10 @@ Study default_study() {
 std::vector<TrialPoint> study_trials(const Study& study, bool quick) {
   std::vector<TrialPoint> out;
   const int n = quick ? study.quick_seeds : study.seeds;
+  std::uint64_t point = 0;  // (obstacle, height) points so far
   for (std::size_t o = 0; o < study.obstacles.size(); ++o) {
     const StudyObstacle& ob = study.obstacles[o];
-    for (double h : quick ? ob.quick_heights_m : ob.heights_m)
+    for (double h : quick ? ob.quick_heights_m : ob.heights_m) {
       for (RescueMode mode : study.modes)
         for (int k = 0; k < n; ++k) {
           TrialPoint t;
@@ -274,9 +275,13 @@ std::vector<TrialPoint> study_trials(const Study& study, bool quick) {
           t.mode = mode;
           t.replicate = k;
           t.index = out.size();
-          t.seed = derive_seed(study.seed, t.index);
+          // Paired across modes: replicate k of a point has the same seed (the same sensor noise)
+          // in every rescue mode, so the modes are compared on the same draws.
+          t.seed = derive_seed(study.seed, point * static_cast<std::uint64_t>(n) + static_cast<std::uint64_t>(k));
           out.push_back(t);
         }
+      ++point;
+    }
   }
   return out;
 }

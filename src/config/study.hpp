@@ -9,7 +9,9 @@
 //
 // A trial is the base scenario with one obstacle (or sediment deposit) of one height placed at
 // obstacle_at_s_m, the robot rolled by the kind's roll, the goal just past the obstacle, the rescue
-// mode set and the seed derive_seed(seed, trial index) (core/rng.hpp; the seed drives sensor noise).
+// mode set and the seed derive_seed(seed, p * seeds + k) for replicate k of the p-th (obstacle,
+// height) point (core/rng.hpp; the seed drives sensor noise): the same in every rescue mode, so the
+// modes are compared on paired draws.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -35,7 +37,7 @@ struct Study {
   std::string source_file;               // "<embedded default study>" for the compiled-in one
   std::string base_scenario_file;        // "" when the base is the embedded default scenario
   Scenario base;
-  std::uint64_t seed = 1;                // trial i runs with derive_seed(seed, i)
+  std::uint64_t seed = 1;                // replicate k of point p runs with derive_seed(seed, p * seeds + k)
   int seeds = 4;                         // trials per (obstacle, height, rescue mode)
   int quick_seeds = 2;
   std::vector<RescueMode> modes{RescueMode::off, RescueMode::reactive, RescueMode::predictive};
@@ -52,7 +54,7 @@ Study load_study_text(const std::string& yaml, const std::string& display_name, 
 Study default_study();
 
 // One trial of a study. `index` is the trial's position in the sweep's order
-// (obstacle, height, mode, replicate), which gives its seed.
+// (obstacle, height, mode, replicate); the seed depends on the point and the replicate, not the mode.
 struct TrialPoint {
   std::size_t obstacle = 0;  // into Study::obstacles
   double height_m = 0.0;

@@ -11,6 +11,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <map>
+#include <set>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -21,6 +24,7 @@
 #include "config/load.hpp"
 #include "config/study.hpp"
 #include "config/write.hpp"
+#include "core/rng.hpp"
 
 namespace {
 
@@ -111,7 +115,7 @@ TEST_F(Sweep, SameBytesOnOneAndTwoThreadsAndReplays) {
   ASSERT_NE(table, std::string::npos) << report;
   EXPECT_NE(report.find("| weld_bead | " + largest + " |", table), std::string::npos) << report.substr(table, 300);
 
-  // trials.csv: the seed is derive_seed(7, index), the command replays the trial.
+  // trials.csv: the seed is the study's (derive_seed(7, 0) for the first trial), the command replays it.
   const std::vector<std::string> t = lines(trials1);
   ASSERT_EQ(t.size(), 3u) << trials1;
   const std::vector<std::string> head = csv_fields(t[0]);
@@ -171,6 +175,31 @@ TEST_F(Sweep, BadInputExitsTwoNamingFileAndKey) {
 
 // The compiled-in study: three kinds, three modes, quick = 3 heights x 2 seeds; every trial
 // scenario reads back from its resolved file (what trials/NNNN.yaml holds) unchanged.
+// Seeds are paired across rescue modes: replicate k of the p-th (obstacle, height) point gets
+// derive_seed(study seed, p * seeds + k) in every mode, and no two (point, replicate) pairs share one.
+TEST(DefaultStudy, SeedsArePairedAcrossRescueModes) {
+  using namespace inpipe::config;
+  const Study st = default_study();
+  const std::vector<TrialPoint> all = study_trials(st, false);
+  std::map<std::tuple<std::size_t, double, int>, std::uint64_t> by_pair;
+  std::set<std::uint64_t> distinct;
+  std::size_t point = 0;
+  double last_h = -1.0;
+  std::size_t last_o = 0;
+  for (const TrialPoint& t : all) {
+    if (t.index > 0 && (t.obstacle != last_o || t.height_m != last_h)) ++point;
+    last_o = t.obstacle;
+    last_h = t.height_m;
+    EXPECT_EQ(t.seed, inpipe::derive_seed(st.seed, point * st.seeds + t.replicate)) << t.index;
+    const auto key = std::make_tuple(t.obstacle, t.height_m, t.replicate);
+    const auto [it, fresh] = by_pair.emplace(key, t.seed);
+    if (!fresh) EXPECT_EQ(it->second, t.seed) << "modes of one point and replicate differ at trial " << t.index;
+    distinct.insert(t.seed);
+  }
+  EXPECT_EQ(distinct.size(), by_pair.size());
+  EXPECT_EQ(all.size(), by_pair.size() * st.modes.size());
+}
+
 TEST(DefaultStudy, LoadsAndItsTrialsResolve) {
   using namespace inpipe::config;
   const Study st = default_study();

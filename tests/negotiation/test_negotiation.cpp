@@ -7,7 +7,8 @@
 // predictive look-ahead began starting each query from the previous answer and skipping the
 // first-cell height (heights are then another 1 mm bracket of the same truth): the counts are
 // unchanged (with the hint alone one predictive 6 mm bead trial ended `timeout`, not `stuck`: the
-// bead's bracket straddles the 7 mm prediction threshold). Before that, the 432-trial default study
+// bead's bracket straddles the 7 mm prediction threshold), and again with seeds paired across the
+// rescue modes (the same noise draws in every mode): unchanged. Before that, the 432-trial default study
 // (benches/studies/default.yaml, 8 seeds per point) had shown the same picture with more seeds:
 // mound 10 mm 8/8 in every mode, mound 25 mm off 0/8, reactive 0/8, predictive 8/8, weld bead 6 mm
 // 0/8 (stuck) in every mode. What they guard:
