@@ -74,14 +74,27 @@ void expect_matches(const TrackClearance& got, const oracle::TrackAnswer& want, 
   EXPECT_GE(h1, got.height_at_first_m - step - eps) << what;
 }
 
-void check_deposit(const std::shared_ptr<octomap::OcTree>& tree, double deposit_length_m,
-                   const std::string& name, int min_ahead, int min_clear) {
+// One deposit at pose_WD(), as the module sees it and as the oracle does.
+struct DepositScenes {
+  Eigen::Isometry3d X_WD;
+  ClearanceScene scene;
+  oracle::OracleScene orc;
+};
+DepositScenes deposit_scenes(const std::shared_ptr<octomap::OcTree>& tree) {
   const Eigen::Isometry3d X_WD = pose_WD();
   ClearanceSceneInputs in;
   in.deposits.push_back({tree, X_WD});
-  const ClearanceScene scene(in);
-  oracle::OracleScene orc;
-  orc.add_octree(*tree, X_WD);
+  DepositScenes d{X_WD, ClearanceScene(in), {}};
+  d.orc.add_octree(*tree, X_WD);
+  return d;
+}
+
+void check_deposit(const std::shared_ptr<octomap::OcTree>& tree, double deposit_length_m,
+                   const std::string& name, int min_ahead, int min_clear) {
+  const DepositScenes d = deposit_scenes(tree);
+  const Eigen::Isometry3d& X_WD = d.X_WD;
+  const ClearanceScene& scene = d.scene;
+  const oracle::OracleScene& orc = d.orc;
 
   const double R = kR14_m;
   // Before, at the start of, inside, near the end of, and past the deposit. Off every voxel grid
@@ -121,12 +134,10 @@ void check_deposit(const std::shared_ptr<octomap::OcTree>& tree, double deposit_
 // answer with at least a third fewer FCL calls once the obstacle is in view (measured: 3.0x fewer
 // on the mound, 2.0x on the blobs).
 void check_hinted_sequence(const std::shared_ptr<octomap::OcTree>& tree, double deposit_length_m, const std::string& name) {
-  const Eigen::Isometry3d X_WD = pose_WD();
-  ClearanceSceneInputs in;
-  in.deposits.push_back({tree, X_WD});
-  const ClearanceScene scene(in);
-  oracle::OracleScene orc;
-  orc.add_octree(*tree, X_WD);
+  const DepositScenes d = deposit_scenes(tree);
+  const Eigen::Isometry3d& X_WD = d.X_WD;
+  const ClearanceScene& scene = d.scene;
+  const oracle::OracleScene& orc = d.orc;
   const double R = kR14_m, step = 0.00202;
   Tally tally;
   long hinted_calls = 0, full_calls = 0;
