@@ -11,6 +11,8 @@
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include "physics/wheel_creep_solver.hpp"
+
 static_assert(sizeof(btScalar) == sizeof(double),
               "inpipe needs double-precision Bullet (pkg-config bullet-float64)");
 
@@ -89,7 +91,7 @@ struct PhysicsWorld::Impl {
   btDefaultCollisionConfiguration collision_config;
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
+  std::unique_ptr<btMultiBodyConstraintSolver> solver;  // Bullet's, or WheelCreepSolver (step.wheel_lateral)
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
 
   std::shared_ptr<const Wall> wall;
@@ -116,7 +118,11 @@ PhysicsWorld::PhysicsWorld(const MultibodySpec& r, std::shared_ptr<const Wall> w
                            const InitialState& init)
     : impl_(std::make_unique<Impl>()), step_(step) {
   Impl& m = *impl_;
-  m.world = std::make_unique<btMultiBodyDynamicsWorld>(&m.dispatcher, &m.broadphase, &m.solver,
+  if (step.wheel_lateral.kind == WheelLateral::creep)
+    m.solver = std::make_unique<WheelCreepSolver>(step.wheel_lateral);
+  else
+    m.solver = std::make_unique<btMultiBodyConstraintSolver>();
+  m.world = std::make_unique<btMultiBodyDynamicsWorld>(&m.dispatcher, &m.broadphase, m.solver.get(),
                                                        &m.collision_config);
   m.world->setGravity(bt(step.gravity_W));
   m.world->getSolverInfo().m_numIterations = step.solver_iterations;
@@ -207,6 +213,7 @@ PhysicsWorld::PhysicsWorld(const MultibodySpec& r, std::shared_ptr<const Wall> w
     mb->getLink(3 + i).m_collider = col.get();
   }
   m.world->addMultiBody(mb);
+  if (auto* creep = dynamic_cast<WheelCreepSolver*>(m.solver.get())) creep->attach(mb, {3, 4, 5});
   for (int i = 0; i < 3; ++i) {
     m.limits[i] = std::make_unique<btMultiBodyJointLimitConstraint>(mb, i, r.beta_min_rad,
                                                                    r.beta_max_rad);

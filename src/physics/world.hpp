@@ -19,6 +19,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "physics/wheel_lateral.hpp"
+
 namespace inpipe::physics {
 
 struct Mesh {
@@ -80,6 +82,7 @@ struct StepSpec {
   double dt_s = 0.001;
   int solver_iterations = 30;
   Eigen::Vector3d gravity_W = Eigen::Vector3d(0.0, -9.81, 0.0);
+  WheelLateralModel wheel_lateral;   // coulomb (Bullet's rigid friction cone) unless creep is chosen
 };
 
 struct InitialState {

@@ -1,0 +1,53 @@
+#pragma once
+// Internal to the physics module (includes Bullet): Bullet's multibody solver with the lateral
+// creep law of physics/wheel_lateral.hpp on the wheel contacts.
+//
+// How it works. Bullet 3.24's btMultiBodyConstraintSolver builds, for every contact point, one
+// normal row and two friction rows along arbitrary orthonormal tangents t1, t2 (btPlaneSpace1 of the
+// normal; it overwrites any directions set in a contact callback), and solves the two friction rows
+// together against the cone |lambda| <= mu lambda_N (resolveConeFrictionConstraintRows). After the
+// base class has set the rows up, and before any iteration, this solver takes every pair of friction
+// rows of a wheel link against a static object and
+//   1. rotates the pair in the tangent plane to (rolling direction, lateral direction): the rolling
+//      direction is axle x normal (the axle is the wheel link's local z, its joint axis, which its
+//      spin leaves unchanged). Jacobians, unit-impulse velocity changes, directions and lever arms
+//      are linear in the direction, so the rotated rows are exact rows for the new directions; their
+//      diagonal and rhs are recomputed from them;
+//   2. leaves the rolling row as Bullet's rigid Coulomb row (same formula Bullet uses);
+//   3. turns the lateral row into the implicit damper of physics::damper_row with
+//      c = C_alpha / max(|v_x|, v_min), split evenly over the wheel's contact points this step.
+// The cone still bounds both rows together. The manifold point's lateral directions are set to the
+// rotated ones, so the reported friction impulses (m_appliedImpulseLateral1/2) pair with the right
+// vectors. Contacts whose normal is within ~11 deg of the axle (a wheel's side against an
+// obstacle face) keep Coulomb rows: there is no rolling direction to speak of.
+#include <array>
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+
+#include "physics/wheel_lateral.hpp"
+
+namespace inpipe::physics {
+
+class WheelCreepSolver : public btMultiBodyConstraintSolver {
+ public:
+  explicit WheelCreepSolver(const WheelLateralModel& model) : model_(model) {}
+  // The multibody and the link indices of its wheels (whose local z is the axle).
+  void attach(btMultiBody* body, const std::array<int, 3>& wheel_links) {
+    body_ = body;
+    wheel_links_ = wheel_links;
+  }
+
+ protected:
+  btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int numBodies, btPersistentManifold** manifoldPtr,
+                                        int numManifolds, btTypedConstraint** constraints, int numConstraints,
+                                        const btContactSolverInfo& infoGlobal, btIDebugDraw* debugDrawer) override;
+
+ private:
+  void apply_creep(const btContactSolverInfo& info);
+  WheelLateralModel model_;
+  btMultiBody* body_ = nullptr;
+  std::array<int, 3> wheel_links_{};
+};
+
+}  // namespace inpipe::physics
