@@ -82,7 +82,8 @@ void read_pipe(const Map& m, bool has_network, PipeConfig& p) {
     // The network gives the geometry; the pipe section only says how to mesh the wall.
     for (const char* key : {"inner_diameter_m", "inner_diameter_in", "length_m", "inclination_deg", "inclination_rad"})
       if (m.find(key)) m.at(key).fail("is given by the network; with a network, pipe: only sets segments_around, "
-                                      "ring_spacing_m, bend_ring_spacing_m, chunk_length_m and wall_friction");
+                                      "ring_spacing_m, bend_ring_spacing_m, chunk_length_m, wall_friction and the "
+                                      "wheel_lateral keys");
   } else {
     quantity(m, "inner_diameter", kDiameter, closed(9, 22, kInch), p.inner_diameter_m, true);
     quantity(m, "length", kMeters, open_closed(0, 1000, si_unit("m")), p.length_m);
@@ -93,6 +94,16 @@ void read_pipe(const Map& m, bool has_network, PipeConfig& p) {
   quantity(m, "bend_ring_spacing", kMeters, open_closed(0, 0.3, si_unit("m")), p.bend_ring_spacing_m);
   quantity(m, "chunk_length", kMeters, open_closed(0, 100, si_unit("m")), p.chunk_length_m);
   quantity(m, "wall_friction", kPlain, open_closed(0, 2, si_unit("")), p.wall_friction);
+  if (m.find("wheel_lateral"))
+    p.wheel_lateral.kind = choice(m, "wheel_lateral", {"coulomb", "creep"}) == "creep" ? physics::WheelLateral::creep
+                                                                                     : physics::WheelLateral::coulomb;
+  for (const char* key : {"wheel_cornering_stiffness_N_per_rad", "wheel_creep_min_speed_mps"})
+    if (m.find(key) && p.wheel_lateral.kind != physics::WheelLateral::creep)
+      m.at(key).fail("is a parameter of the creep wheel contact; it is only allowed with wheel_lateral: creep");
+  static const UnitKeys kNPerRad{{"_N_per_rad", si_unit("N/rad")}};
+  quantity(m, "wheel_cornering_stiffness", kNPerRad, positive(si_unit("N/rad")),
+           p.wheel_lateral.cornering_stiffness_N_per_rad);
+  quantity(m, "wheel_creep_min_speed", kSpeed, positive(si_unit("m/s")), p.wheel_lateral.min_speed_mps);
 }
 
 // network: {file: PATH} | {inline: <network document>}
@@ -290,7 +301,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   }
   if (const auto m = section(root, "pipe", {"inner_diameter_m", "inner_diameter_in", "length_m", "inclination_deg",
                                             "inclination_rad", "segments_around", "ring_spacing_m",
-                                            "bend_ring_spacing_m", "chunk_length_m", "wall_friction"}))
+                                            "bend_ring_spacing_m", "chunk_length_m", "wall_friction",
+                                            "wheel_lateral", "wheel_cornering_stiffness_N_per_rad",
+                                            "wheel_creep_min_speed_mps"}))
     read_pipe(*m, s.network.has_value(), s.pipe);
   if (root.find("sediment")) read_sediment(root, base_dir, read, s);
   if (root.find("obstacles")) read_obstacles(root, base_dir, read, s);

@@ -11,6 +11,7 @@
 
 #include "network/network_spec.hpp"
 #include "obstacles/obstacle_spec.hpp"
+#include "physics/wheel_lateral.hpp"
 #include "robot/params.hpp"
 
 namespace inpipe::config {
@@ -31,6 +32,11 @@ struct PipeConfig {
                                       // of a 14 in pipe then has a 2.2 deg kink between rings)
   double chunk_length_m = 1.0;        // mesh chunking (cost per tick independent of length)
   double wall_friction = 1.0;         // Bullet coefficient; contact friction = wheel_friction * this
+  // The wheel-wall contact's sideways (axle-direction) law, physics/wheel_lateral.hpp: coulomb
+  // (Bullet's rigid friction cone, the default) or creep (rigid Coulomb along the rolling direction,
+  // a slip-angle creep force F_lat = -C_alpha v_lat / max(|v_x|, v_min) sideways). The two creep
+  // parameters are only read, and only written, with creep; their defaults are assumed (see there).
+  physics::WheelLateralModel wheel_lateral;
 };
 
 struct FlowConfig {

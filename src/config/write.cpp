@@ -83,6 +83,15 @@ class Section {
   std::ostream& o_;
 };
 
+// The pipe section's wheel_lateral keys, only when creep is chosen (a coulomb scenario's resolved
+// file stays as it was before the key existed).
+void write_wheel_lateral(std::ostream& o, const PipeConfig& p) {
+  if (p.wheel_lateral.kind != physics::WheelLateral::creep) return;
+  o << "  wheel_lateral: creep\n"
+    << "  wheel_cornering_stiffness_N_per_rad: " << exact_number(p.wheel_lateral.cornering_stiffness_N_per_rad) << "\n"
+    << "  wheel_creep_min_speed_mps: " << exact_number(p.wheel_lateral.min_speed_mps) << "\n";
+}
+
 // One network chain, as a YAML block list, at `indent`: each segment a flow map, except a tee with a
 // branch chain, which is a block map so the chain can nest below it.
 void write_chain(std::ostream& o, const std::vector<network::SegmentSpec>& chain, const std::string& indent) {
@@ -179,6 +188,7 @@ std::string write_resolved_yaml(const Scenario& s) {
         ("bend_ring_spacing_m", s.pipe.bend_ring_spacing_m)
         ("chunk_length_m", s.pipe.chunk_length_m)
         ("wall_friction", s.pipe.wall_friction);
+    write_wheel_lateral(o, s.pipe);
   } else {
     Section(o, "pipe")
         ("inner_diameter_m", s.pipe.inner_diameter_m)
@@ -189,6 +199,7 @@ std::string write_resolved_yaml(const Scenario& s) {
         ("bend_ring_spacing_m", s.pipe.bend_ring_spacing_m)
         ("chunk_length_m", s.pipe.chunk_length_m)
         ("wall_friction", s.pipe.wall_friction);
+    write_wheel_lateral(o, s.pipe);
   }
   if (!s.sediment.empty()) {
     // Inline recipes: a stored octree was checked equal to its recipe's when it was loaded, so the

@@ -78,6 +78,7 @@ physics::StepSpec step_spec(const Assets& a) {
   step.dt_s = a.dt_s;
   step.solver_iterations = a.scenario.sim.solver_iterations;
   step.gravity_W = a.gravity_W;
+  step.wheel_lateral = a.scenario.pipe.wheel_lateral;
   return step;
 }
 

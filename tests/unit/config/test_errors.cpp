@@ -160,6 +160,20 @@ TEST(Errors, ValueOutOfRangeNamesTheRange) {
   expect_scenario_error("flow: {speed_mps: 3.5}\n", "flow.speed_mps", "must be in [0, 3] m/s");
 }
 
+TEST(Errors, WheelLateralKeys) {
+  expect_scenario_error("pipe: {inner_diameter_in: 14, wheel_lateral: brush}\n", "pipe.wheel_lateral", "coulomb, creep");
+  expect_scenario_error("pipe: {inner_diameter_in: 14, wheel_cornering_stiffness_N_per_rad: 100}\n",
+                        "pipe.wheel_cornering_stiffness_N_per_rad", "only allowed with wheel_lateral: creep");
+  expect_scenario_error("pipe: {inner_diameter_in: 14, wheel_lateral: coulomb, wheel_creep_min_speed_mps: 0.1}\n",
+                        "pipe.wheel_creep_min_speed_mps", "only allowed with wheel_lateral: creep");
+  expect_scenario_error("pipe: {inner_diameter_in: 14, wheel_lateral: creep, wheel_cornering_stiffness_N_per_rad: 0}\n",
+                        "pipe.wheel_cornering_stiffness_N_per_rad", "must be > 0 N/rad");
+  expect_scenario_error("pipe: {inner_diameter_in: 14, wheel_lateral: creep, wheel_creep_min_speed_mps: -1}\n",
+                        "pipe.wheel_creep_min_speed_mps", "must be > 0 m/s");
+  expect_scenario_error("pipe: {inner_diameter_in: 14, wheel_lateral: creep, wheel_cornering_stiffness: 100}\n",
+                        "pipe.wheel_cornering_stiffness", "unknown key");
+}
+
 TEST(Errors, BothDegreesAndRadians) {
   expect_scenario_error("pipe: {inner_diameter_in: 14, inclination_deg: 10, inclination_rad: 0.1}\n",
                         "pipe.inclination_rad", "both inclination_deg and inclination_rad are given; give only one of inclination_deg, inclination_rad");

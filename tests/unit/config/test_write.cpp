@@ -29,6 +29,10 @@ void expect_bit_identical(const Scenario& a, const Scenario& b) {
   same(a.pipe.ring_spacing_m, b.pipe.ring_spacing_m, "pipe.ring_spacing_m");
   same(a.pipe.chunk_length_m, b.pipe.chunk_length_m, "pipe.chunk_length_m");
   same(a.pipe.wall_friction, b.pipe.wall_friction, "pipe.wall_friction");
+  EXPECT_EQ(a.pipe.wheel_lateral.kind, b.pipe.wheel_lateral.kind);
+  same(a.pipe.wheel_lateral.cornering_stiffness_N_per_rad, b.pipe.wheel_lateral.cornering_stiffness_N_per_rad,
+       "pipe.wheel_cornering_stiffness_N_per_rad");
+  same(a.pipe.wheel_lateral.min_speed_mps, b.pipe.wheel_lateral.min_speed_mps, "pipe.wheel_creep_min_speed_mps");
   same(a.flow.speed_mps, b.flow.speed_mps, "flow.speed_mps");
   same(a.goal.distance_m, b.goal.distance_m, "goal.distance_m");
   same(a.goal.speed_mps, b.goal.speed_mps, "goal.speed_mps");
@@ -132,6 +136,36 @@ TEST(WriteResolved, AwkwardValuesRoundTripBitForBit) {
   EXPECT_EQ(again.flow.direction, FlowDirection::with);
   EXPECT_EQ(again.rescue.mode, RescueMode::predictive);
   EXPECT_EQ(again.rescue.clearance_every_ticks, 7);
+}
+
+// The creep wheel contact and its parameters are written with creep only, and read back bit for
+// bit; a coulomb scenario's resolved file has no wheel_lateral key (it reads as before the key).
+TEST(WriteResolved, WheelLateralCreepRoundTripsAndCoulombIsNotWritten) {
+  const Scenario s = load_scenario_text(
+      "robot: {file: smartcrawler.yaml}\n"
+      "pipe: {inner_diameter_in: 14, wheel_lateral: creep, wheel_cornering_stiffness_N_per_rad: 123.45678901234567,\n"
+      "       wheel_creep_min_speed_mps: 0.030000000000000002}\n",
+      "creep.yaml", kRobots);
+  EXPECT_EQ(s.pipe.wheel_lateral.kind, physics::WheelLateral::creep);
+  EXPECT_EQ(s.pipe.wheel_lateral.cornering_stiffness_N_per_rad, 123.45678901234567);
+  EXPECT_EQ(s.pipe.wheel_lateral.min_speed_mps, 0.030000000000000002);
+  expect_round_trip(s);
+  const std::string text = write_resolved_yaml(s);
+  EXPECT_NE(text.find("  wheel_lateral: creep\n  wheel_cornering_stiffness_N_per_rad: 123.45678901234567\n"
+                      "  wheel_creep_min_speed_mps: 0.030000000000000002\n"),
+            std::string::npos) << text;
+  // Creep with the parameters' defaults.
+  const Scenario d = load_scenario_text("robot: {file: smartcrawler.yaml}\npipe: {inner_diameter_in: 14, wheel_lateral: creep}\n",
+                                        "creep_defaults.yaml", kRobots);
+  EXPECT_EQ(d.pipe.wheel_lateral.cornering_stiffness_N_per_rad, 140.0);
+  EXPECT_EQ(d.pipe.wheel_lateral.min_speed_mps, 0.05);
+  expect_round_trip(d);
+  // coulomb, said or not: nothing written.
+  const Scenario c = load_scenario_text("robot: {file: smartcrawler.yaml}\npipe: {inner_diameter_in: 14, wheel_lateral: coulomb}\n",
+                                        "coulomb.yaml", kRobots);
+  EXPECT_EQ(c.pipe.wheel_lateral.kind, physics::WheelLateral::coulomb);
+  EXPECT_EQ(write_resolved_yaml(c).find("wheel_"), std::string::npos);
+  EXPECT_EQ(write_resolved_yaml(default_scenario()).find("wheel_lateral"), std::string::npos);
 }
 
 TEST(WriteResolved, SpellsEverythingOutInSiKeysWithAReplayHeader) {
