@@ -143,6 +143,30 @@ TEST(WheelCreep, AtRestRigidCoulombCarriesWeightInLateralFriction) {
   }
 }
 
+// tests/integration/test_drive.cpp's TractionLimited cases (14 in, 30 deg, 0.2 and 0.3 m/s against
+// the fitted flow, the robot file's friction 0.6): lost with rigid Coulomb (a lower wheel slips at
+// about 0.14 m/s of the ramp), passed with creep -- the lower wheels' friction budget is no longer
+// spent on the V stance's wedge. Pins the finding of docs/physics-findings.md s.3.1.
+TEST(WheelCreep, ThirtyDegreeClimbsLostWithCoulombPassWithCreep) {
+  for (const double v : {0.2, 0.3}) {
+    config::Scenario sc = config::default_scenario();
+    sc.pipe.inclination_rad = 30.0 * M_PI / 180.0;
+    sc.pipe.wheel_lateral.kind = physics::WheelLateral::creep;
+    sc.sim.solver_iterations = 300;
+    sc.goal.speed_mps = v;
+    sc.goal.timeout_s = sc.start.settle_s + sc.goal.distance_m / v + 10.0;
+    const sim::RunResult r = sim::run(sim::build_assets(sc));
+    std::printf("[figures] 14 in, 30 deg, %.1f m/s, creep: %s after %.2f m, max |pitch| %.3f deg, max |yaw| %.3f deg, "
+                "friction use %.2f / %.2f / %.2f\n",
+                v, sim::to_string(r.outcome).c_str(), r.distance_m, r.max_abs_pitch_deg, r.max_abs_yaw_deg,
+                r.mean_friction_use[0], r.mean_friction_use[1], r.mean_friction_use[2]);
+    EXPECT_EQ(r.outcome, sim::Outcome::passed) << v << " m/s: " << r.outcome_detail;
+    EXPECT_LE(r.max_abs_pitch_deg, 2.0);
+    EXPECT_LE(r.max_abs_yaw_deg, 2.0);
+    for (int i = 0; i < 3; ++i) EXPECT_LT(r.mean_friction_use[i], 0.9) << "wheel " << i + 1;
+  }
+}
+
 TEST(WheelCreep, SameSeedSameTrajectoryAndTheResolvedFileReplaysIt) {
   config::Scenario sc = config::default_scenario();
   sc.pipe.wheel_lateral.kind = physics::WheelLateral::creep;
