@@ -58,15 +58,28 @@ void WheelCreepSolver::apply_creep(const btContactSolverInfo& info) {
     return id >= 0 && id < m_tmpSolverBodyPool.size() && m_tmpSolverBodyPool[id].m_originalBody == nullptr;
   };
 
-  // Contact points per wheel this step (the damping is the wheel's, shared by its points).
+  // The rolling direction of a wheel contact (axle x normal), or nothing when the normal is too
+  // close to the axle.
+  const auto rolling_direction = [&](const btMultiBodySolverConstraint& c, int w, btVector3& roll) {
+    const btManifoldPoint& cp = *static_cast<const btManifoldPoint*>(c.m_originalContactPoint);
+    const btVector3 axle = body_->getLink(wheel_links_[w]).m_cachedWorldTransform.getBasis().getColumn(2);
+    roll = axle.cross(cp.m_normalWorldOnB);
+    if (roll.length() < kMinSinAxleNormal) return false;
+    roll.normalize();
+    return true;
+  };
+
+  // Contact points per wheel that get the creep row this step (the damping is the wheel's, shared
+  // by its points).
   std::array<int, 3> points{};
   for (int j = 0; j + 1 < rows.size(); j += 2) {
     if (rows[j].m_frictionIndex != rows[j + 1].m_frictionIndex ||
         rows[j].m_originalContactPoint != rows[j + 1].m_originalContactPoint)
       throw std::logic_error("WheelCreepSolver: friction rows of one contact are not adjacent");
     bool on_a = true;
+    btVector3 roll;
     const int w = wheel_of(rows[j], on_a);
-    if (w >= 0 && other_is_static(rows[j], on_a)) ++points[w];
+    if (w >= 0 && other_is_static(rows[j], on_a) && rolling_direction(rows[j], w, roll)) ++points[w];
   }
   if (points[0] + points[1] + points[2] == 0) return;
 
@@ -88,13 +101,10 @@ void WheelCreepSolver::apply_creep(const btContactSolverInfo& info) {
     bool on_a = true;
     const int w = wheel_of(ra, on_a);
     if (w < 0 || !other_is_static(ra, on_a)) continue;
+    btVector3 roll;
+    if (!rolling_direction(ra, w, roll)) continue;
     btManifoldPoint& cp = *static_cast<btManifoldPoint*>(ra.m_originalContactPoint);
     const int link = wheel_links_[w];
-    const btVector3 axle = body_->getLink(link).m_cachedWorldTransform.getBasis().getColumn(2);
-    const btVector3& n = cp.m_normalWorldOnB;
-    btVector3 roll = axle.cross(n);
-    if (roll.length() < kMinSinAxleNormal) continue;
-    roll.normalize();
     const double c = roll.dot(ra.m_contactNormal1), s = roll.dot(rb.m_contactNormal1);
 
     // Rotate the pair: a' = c a + s b (rolling), b' = -s a + c b (lateral).
