@@ -219,6 +219,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
   RunControls controls;
   controls.winch_target_beta_rad.fill(std::numeric_limits<double>::quiet_NaN());
   controls.winch_tension_N.fill(std::numeric_limits<double>::quiet_NaN());
+  controls.wheel_torque_Nm.fill(std::numeric_limits<double>::quiet_NaN());
   std::array<bool, 3> winch_engaged{};
   bool done = false;
   std::int64_t tick = 0;
@@ -415,7 +416,8 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
                                  sc.robot.arm_damping_Nm_s_per_rad * beta_rate +
                                  winches[i].joint_torque_Nm(tension[i], beta);
       world.add_arm_torque(i, applied.arm_torque_Nm[i]);
-      tau_wheel[i] = robot::apply_limits_Nm(a.wheel_motor, tau_cmd[i], x.wheel_rate_rad_s[i]);
+      const double commanded_Nm = std::isnan(controls.wheel_torque_Nm[i]) ? tau_cmd[i] : controls.wheel_torque_Nm[i];
+      tau_wheel[i] = robot::apply_limits_Nm(a.wheel_motor, commanded_Nm, x.wheel_rate_rad_s[i]);
       current[i] = robot::winding_current_A(a.wheel_motor, tau_wheel[i], x.wheel_rate_rad_s[i]);
       world.add_wheel_torque(i, tau_wheel[i]);
       applied.wheel_torque_Nm[i] = tau_wheel[i];

@@ -84,6 +84,10 @@ struct RunControls {
   // Tension mode (robot::RescueWinch::command_tension_N); NaN = none. Takes precedence over the
   // angle target.
   std::array<double, 3> winch_tension_N{};
+  // Wheel torque command (N m) in place of the stabilizer's; NaN = the stabilizer's. Applied through
+  // the wheel motor's speed-torque limits like the stabilizer's command (for a controller run from a
+  // hook, e.g. balancing on two wheels).
+  std::array<double, 3> wheel_torque_Nm{};
 };
 // Everything applied to the Bullet world in one tick (for replaying a run in a bare world).
 struct Actuation {

@@ -20,11 +20,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "config/load.hpp"
 #include "report/run_files.hpp"
 #include "robot/drag.hpp"
+#include "robot/gear_motor.hpp"
 #include "robot/winch.hpp"
 #include "sim/assets.hpp"
 #include "sim/run.hpp"
@@ -312,6 +314,48 @@ TEST(RescueCompliance, AnUnloadedUpperWheelStillStallsAtACrownStep) {
     EXPECT_GT(max_spin, 15.0) << "tension " << tension;
     EXPECT_LT(r.result.distance_m, 0.72) << "stopped at the step (s = 1.2 m)";
   }
+}
+
+// A hook's wheel torque command replaces the stabilizer's for the ticks it is set (NaN hands back),
+// through the wheel motor's speed-torque limits like the stabilizer's own command.
+TEST(RunHooks, AWheelTorqueCommandReplacesTheStabilizersThroughTheMotorLimits) {
+  Drive d;
+  d.still_water = true;
+  d.distance_m = 0.2;
+  sim::Assets a = sim::build_assets(drive_scenario(d));
+  const double dt = a.dt_s;
+  const std::int64_t from = std::llround(3.0 / dt), to = std::llround(3.05 / dt);
+  std::vector<std::array<double, 3>> applied;
+  std::vector<std::int64_t> ticks;
+  sim::RunHooks hooks;
+  hooks.before_actuation = [&](std::int64_t tick, sim::RunControls& c) {
+    if (tick >= from && tick < to) c.wheel_torque_Nm = {0.05, -0.05, 50.0};
+    else c.wheel_torque_Nm.fill(std::numeric_limits<double>::quiet_NaN());
+  };
+  hooks.after_actuation = [&](std::int64_t tick, const sim::Actuation& act) {
+    ticks.push_back(tick);
+    applied.push_back(act.wheel_torque_Nm);
+  };
+  std::vector<double> rate3;  // wheel 3's rate after each step: the next tick's motor speed
+  hooks.after_step = [&](std::int64_t, const physics::PhysicsWorld& w) { rate3.push_back(w.read_state().wheel_rate_rad_s[2]); };
+  const sim::RunResult r = sim::run(a, hooks);
+  ASSERT_GT(ticks.size(), static_cast<std::size_t>(to + 10)) << r.outcome_detail;
+  for (std::size_t k = 0; k < ticks.size(); ++k) {
+    const std::int64_t t = ticks[k];
+    if (t >= from && t < to) {
+      ASSERT_EQ(applied[k][0], 0.05) << t;
+      ASSERT_EQ(applied[k][1], -0.05) << t;
+      // Far beyond stall: the motor's speed-torque line at the wheel's speed, below the stall torque.
+      ASSERT_EQ(applied[k][2], robot::apply_limits_Nm(a.wheel_motor, 50.0, rate3[k - 1])) << t;
+      ASSERT_LT(applied[k][2], a.wheel_motor.stall_torque_Nm) << t;
+    }
+  }
+  // Before and after the window the stabilizer drives: small forward torques, not the hook's.
+  const std::size_t before = static_cast<std::size_t>(from - 1), after = static_cast<std::size_t>(to + 5);
+  ASSERT_EQ(ticks[before], from - 1);
+  EXPECT_LT(std::abs(applied[before][2]), 0.2);
+  EXPECT_NE(applied[before][0], 0.05);
+  EXPECT_NE(applied[after][0], 0.05);
 }
 
 std::string slurp(const std::filesystem::path& p) {
