@@ -6,5 +6,6 @@ add_library(inpipe_control STATIC
   stabilizer.cpp
   odometry.cpp
   phase_machine.cpp
-  rescue_machine.cpp)
+  rescue_machine.cpp
+  two_wheel_balance.cpp)
 target_link_libraries(inpipe_control PUBLIC inpipe_core)

@@ -24,12 +24,16 @@
 #include <sstream>
 
 #include "config/load.hpp"
+#include "control/two_wheel_balance.hpp"
+#include "core/euler.hpp"
+#include "core/rng.hpp"
 #include "report/run_files.hpp"
 #include "robot/drag.hpp"
 #include "robot/gear_motor.hpp"
 #include "robot/winch.hpp"
 #include "sim/assets.hpp"
 #include "sim/run.hpp"
+#include "sim/two_wheel.hpp"
 
 namespace inpipe {
 namespace {
@@ -356,6 +360,138 @@ TEST(RunHooks, AWheelTorqueCommandReplacesTheStabilizersThroughTheMotorLimits) {
   EXPECT_LT(std::abs(applied[before][2]), 0.2);
   EXPECT_NE(applied[before][0], 0.05);
   EXPECT_NE(applied[after][0], 0.05);
+}
+
+// ---- Balancing on two wheels in still water (control/two_wheel_balance.hpp, from a run hook) ----
+// The winch folds arm 1 (the upper arm) onto its fold stop from t = kTensionOn_s (position mode),
+// lifting wheel 1 off the wall; from the tick wheel 1 leaves the wall the hook drives wheels 2 and 3
+// with the two-wheel balancer (designed on sim::two_wheel_balance_params at that arm angle, the
+// scenario's IMU noise on its inputs) and wheel 1 with 0 N m. After kHold_s the string is released;
+// 0.1 s after wheel 1 is back on the wall the stabilizer takes over again.
+constexpr double kHold_s = 3.0;
+
+struct BalanceRun {
+  LoopRun loop;
+  double t_off_s = std::nan("");      // wheel 1 left the wall
+  double longest_off_s = 0.0;         // longest stretch with wheel 1 off the wall
+  double t_handback_s = std::nan("");
+  double tilt_min_rad = 1e9, tilt_max_rad = -1e9, heading_max_rad = 0.0;  // settled: 1 s after engaging .. release
+  double speed_sum_mps = 0.0;
+  int settled_ticks = 0;
+  double trim_tilt_rad = 0.0;
+};
+
+BalanceRun run_balancing(bool balance, std::uint64_t seed = 1) {
+  Drive d;
+  d.still_water = true;
+  config::Scenario sc = drive_scenario(d);
+  sc.monitor.lost_contact_s = 10.0;  // wheel 1 is off the wall on purpose
+  sc.sim.seed = seed;
+  BalanceRun br{{sim::build_assets(sc), {}, {}}};
+  const sim::Assets& a = br.loop.assets;
+  const double dt = a.dt_s;
+  const double beta_up = a.multibody.beta_min_rad;
+  control::TwoWheelBalancer balancer(sim::two_wheel_balance_params(a, beta_up), dt, d.speed_mps, a.torque_limit_Nm);
+  br.trim_tilt_rad = balancer.trim().tilt_rad;
+  Rng noise(derive_seed(seed, 100));
+  physics::RobotState x;
+  bool have = false, contact1 = true, engaged = false;
+  double t_engaged = std::nan(""), contact_since = 0.0, off_since = 0.0;
+  sim::RunHooks hooks;
+  hooks.after_step = [&](std::int64_t tick, const physics::PhysicsWorld& w) {
+    x = w.read_state();
+    have = true;
+    const double t = static_cast<double>(tick + 1) * dt;
+    const bool c = w.read_wheel_contacts()[0].in_contact();
+    if (!c && contact1) off_since = t;
+    if (c && !contact1) contact_since = t;
+    if (!c) br.longest_off_s = std::max(br.longest_off_s, t - off_since);
+    if (!c && std::isnan(br.t_off_s) && t > kTensionOn_s) br.t_off_s = t;
+    contact1 = c;
+  };
+  hooks.before_actuation = [&](std::int64_t tick, sim::RunControls& c) {
+    const double t = static_cast<double>(tick) * dt;
+    const bool holding = t >= kTensionOn_s && t < kTensionOn_s + kHold_s;
+    c.winch_target_beta_rad[0] = holding ? beta_up : std::numeric_limits<double>::quiet_NaN();
+    if (balance && holding && !contact1 && !engaged && std::isnan(t_engaged)) {
+      engaged = true;
+      t_engaged = t;
+    }
+    if (engaged && !holding && contact1 && t - contact_since >= 0.1) {
+      engaged = false;
+      br.t_handback_s = t;
+    }
+    c.wheel_torque_Nm.fill(std::numeric_limits<double>::quiet_NaN());
+    if (!engaged || !have) return;
+    const Eigen::Isometry3d X_WP = a.route.frame_at(a.route.nearest_s(x.X_WB.translation()));
+    const Euler123 e = euler123_from_rotation(X_WP.linear().transpose() * x.X_WB.linear());
+    const Eigen::Vector3d rates = euler123_rate_matrix(e).inverse() * (x.X_WB.linear().transpose() * x.w_WB_W);
+    const double v = x.v_WB_W.dot(X_WP.linear().col(0));
+    control::TwoWheelObservation o;
+    o.tilt_rad = e.yaw_rad + noise.normal(0.0, a.scenario.sensors.imu_angle_noise_rad);
+    o.tilt_rate_rad_s = rates.z() + noise.normal(0.0, a.scenario.sensors.imu_rate_noise_rad_s);
+    o.heading_rad = e.pitch_rad + noise.normal(0.0, a.scenario.sensors.imu_angle_noise_rad);
+    o.heading_rate_rad_s = rates.y() + noise.normal(0.0, a.scenario.sensors.imu_rate_noise_rad_s);
+    o.forward_speed_mps = v + noise.normal(0.0, a.scenario.sensors.speed_noise_mps);
+    const Eigen::Vector3d tau = balancer.torques(o);
+    c.wheel_torque_Nm = {tau(0), tau(1), tau(2)};
+    if (holding && t >= t_engaged + 1.0) {
+      br.tilt_min_rad = std::min(br.tilt_min_rad, e.yaw_rad);
+      br.tilt_max_rad = std::max(br.tilt_max_rad, e.yaw_rad);
+      br.heading_max_rad = std::max(br.heading_max_rad, std::abs(e.pitch_rad));
+      br.speed_sum_mps += v;
+      ++br.settled_ticks;
+    }
+  };
+  br.loop.result = sim::run(a, hooks);
+  return br;
+}
+
+// The model's numbers for this robot: the mass is the robot's, G lies ahead of and above the lower
+// wheels' axle line, so the balanced robot leans back.
+TEST(TwoWheelBalanceLoop, TheModelOfTheRobotWithWheel1Lifted) {
+  Drive still;
+  still.still_water = true;
+  const sim::Assets a = sim::build_assets(drive_scenario(still));
+  const control::TwoWheelBalanceParams p = sim::two_wheel_balance_params(a, a.multibody.beta_min_rad);
+  EXPECT_EQ(p.flow_velocity_mps, 0.0);
+  EXPECT_NEAR(p.mass_kg, a.model.mass_kg, 1e-12);
+  EXPECT_GT(p.com_from_axle_m.x(), 0.0);
+  EXPECT_GT(p.com_from_axle_m.y(), 0.0);
+  // The lower contacts' half-track: R sin 60 deg on the (faceted) wall, within the wheel's size.
+  EXPECT_NEAR(p.half_track_m, a.stance_geometry.pipe_radius_m * std::sin(M_PI / 3.0), 0.01);
+  std::printf("[figures] two-wheel model: G - A = (%.1f, %.1f) mm, O - A = (%.1f, %.1f) mm, I_zz %.3e kg m^2, "
+              "half-track %.1f mm, trim tilt at 0.05 m/s in still water %.2f deg\n",
+              p.com_from_axle_m.x() * 1e3, p.com_from_axle_m.y() * 1e3, p.centre_from_axle_m.x() * 1e3,
+              p.centre_from_axle_m.y() * 1e3, p.inertia_zz_G_kgm2, p.half_track_m * 1e3,
+              control::two_wheel_trim(p, 0.05).tilt_rad * 180.0 / M_PI);
+}
+
+// Measured (seeds 1-4, and 0.02 and 0.1 m/s with a hold of 5 s in the exploratory runs): wheel 1 off
+// the wall for the whole hold, tilt settled at 11.5-12.1 deg (the model's trim 13.7 deg), heading
+// within 0.02 deg; the robot lands wheel 1 and drives on. Without the balancer it tips.
+TEST(TwoWheelBalanceLoop, InStillWaterTheBalancerHoldsTheRobotOnTwoWheels) {
+  const BalanceRun off = run_balancing(false);
+  EXPECT_EQ(off.loop.result.outcome, sim::Outcome::unstable) << off.loop.result.outcome_detail;
+  EXPECT_LT(off.loop.result.sim_time_s, kTensionOn_s + 1.0);
+
+  const BalanceRun on = run_balancing(true);
+  const sim::RunResult& r = on.loop.result;
+  EXPECT_EQ(r.outcome, sim::Outcome::passed) << r.outcome_detail;
+  EXPECT_GE(on.longest_off_s, 2.0);
+  EXPECT_FALSE(std::isnan(on.t_handback_s)) << "wheel 1 landed and the stabilizer took over";
+  ASSERT_GT(on.settled_ticks, 1000);
+  const double r2d = 180.0 / M_PI;
+  const double mean_speed = on.speed_sum_mps / on.settled_ticks;
+  std::printf("[figures] two wheels in still water at 0.05 m/s: wheel 1 off %.2f s after the pull, off for %.2f s; "
+              "settled tilt %.2f..%.2f deg (model trim %.2f), heading <= %.3f deg, mean speed %.4f m/s; "
+              "stabilizer back at %.2f s\n",
+              on.t_off_s - kTensionOn_s, on.longest_off_s, on.tilt_min_rad * r2d, on.tilt_max_rad * r2d,
+              on.trim_tilt_rad * r2d, on.heading_max_rad * r2d, mean_speed, on.t_handback_s);
+  EXPECT_LT((on.tilt_max_rad - on.tilt_min_rad) * r2d, 1.5);
+  EXPECT_NEAR(0.5 * (on.tilt_max_rad + on.tilt_min_rad), on.trim_tilt_rad, 3.0 / r2d);
+  EXPECT_LT(on.heading_max_rad * r2d, 0.5);
+  EXPECT_NEAR(mean_speed, 0.05, 0.015);
 }
 
 std::string slurp(const std::filesystem::path& p) {

@@ -5,6 +5,7 @@ add_executable(test_control
   test_stabilizer.cpp
   test_odometry.cpp
   test_phase_machine.cpp
-  test_rescue_machine.cpp)
+  test_rescue_machine.cpp
+  test_two_wheel_balance.cpp)
 target_link_libraries(test_control PRIVATE inpipe_control GTest::gtest_main)
 gtest_discover_tests(test_control)
