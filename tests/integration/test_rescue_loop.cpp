@@ -180,6 +180,7 @@ constexpr double kTensionOn_s = 5.0;  // 4 s after the drive starts: at s = 0.69
 struct Drive {
   double speed_mps = 0.05;
   bool still_water = false;      // flow speed 0 instead of the drag fit's
+  double flow_mps = std::nan("");  // else this flow speed (against the robot), when set
   std::string obstacle;          // an inline obstacles entry, or none
   double distance_m = 1.0;
 };
@@ -191,6 +192,7 @@ config::Scenario drive_scenario(const Drive& d) {
        "network: {file: ../../pipes/straight_14in.yaml}\n";
   if (!d.obstacle.empty()) y << "obstacles:\n  - " << d.obstacle << "\n";
   if (d.still_water) y << "flow: {speed_mps: 0}\n";
+  else if (!std::isnan(d.flow_mps)) y << "flow: {speed_mps: " << d.flow_mps << "}\n";
   y << "goal: {distance_m: " << d.distance_m << ", speed_mps: " << d.speed_mps
     << ", acceleration_mps2: 0.2, timeout_s: 40}\n"
        "start: {axial_position_m: 0.5, settle_s: 1}\n"
@@ -381,9 +383,14 @@ struct BalanceRun {
   double trim_tilt_rad = 0.0;
 };
 
-BalanceRun run_balancing(bool balance, std::uint64_t seed = 1) {
-  Drive d;
-  d.still_water = true;
+// The lift: from kTensionOn_s for kHold_s, or (lift_from_s_m set) while the body's arc length is
+// in [lift_from_s_m, lift_to_s_m).
+struct Lift {
+  double from_s_m = std::nan(""), to_s_m = std::nan("");
+};
+
+BalanceRun run_balancing(bool balance, std::uint64_t seed = 1, Drive d = Drive{}, Lift lift = Lift{}) {
+  if (std::isnan(d.flow_mps)) d.still_water = true;
   config::Scenario sc = drive_scenario(d);
   sc.monitor.lost_contact_s = 10.0;  // wheel 1 is off the wall on purpose
   sc.sim.seed = seed;
@@ -411,7 +418,11 @@ BalanceRun run_balancing(bool balance, std::uint64_t seed = 1) {
   };
   hooks.before_actuation = [&](std::int64_t tick, sim::RunControls& c) {
     const double t = static_cast<double>(tick) * dt;
-    const bool holding = t >= kTensionOn_s && t < kTensionOn_s + kHold_s;
+    bool holding = t >= kTensionOn_s && t < kTensionOn_s + kHold_s;
+    if (!std::isnan(lift.from_s_m)) {
+      const double s_m = have ? a.route.nearest_s(x.X_WB.translation()) : 0.0;
+      holding = lift.from_s_m <= s_m && s_m < lift.to_s_m;
+    }
     c.winch_target_beta_rad[0] = holding ? beta_up : std::numeric_limits<double>::quiet_NaN();
     if (balance && holding && !contact1 && !engaged && std::isnan(t_engaged)) {
       engaged = true;
@@ -492,6 +503,40 @@ TEST(TwoWheelBalanceLoop, InStillWaterTheBalancerHoldsTheRobotOnTwoWheels) {
   EXPECT_NEAR(0.5 * (on.tilt_max_rad + on.tilt_min_rad), on.trim_tilt_rad, 3.0 / r2d);
   EXPECT_LT(on.heading_max_rad * r2d, 0.5);
   EXPECT_NEAR(mean_speed, 0.05, 0.015);
+}
+
+// Against a low flow the balanced robot leans forward instead (drag at the body centre, above the
+// axle line, tips it back; G moves ahead to hold it); the lean steers the lower wheels together
+// (their axles are not parallel to the tilt axis), the body stays low and the lifted wheel 1 clears
+// the crown by 24 mm. A 20 mm crown step at 0.05 m/s against a 0.2 m/s flow:
+// the stabilizer alone stalls at it (stuck); lifting wheel 1 from s = 1.0 m to 1.4 m with the
+// balancer passes it without touching, lands and drives on. Measured (seeds 1-4, 15 and 20 mm): the
+// same outcomes; tilt -12.0 deg settled (model trim -10.6 deg).
+TEST(TwoWheelBalanceLoop, AgainstALowFlowTheBalancedLiftPassesACrownStepTheStabilizerStallsAt) {
+  Drive d;
+  d.flow_mps = 0.2;
+  d.distance_m = 1.2;
+  d.obstacle = "{kind: step, at_s_m: 1.2, height_mm: 20, length_mm: 80, angle_deg: 180, span_deg: 75}";
+  Lift never;
+  never.from_s_m = never.to_s_m = 99.0;
+  const BalanceRun off = run_balancing(false, 1, d, never);
+  EXPECT_EQ(off.loop.result.outcome, sim::Outcome::stuck) << off.loop.result.outcome_detail;
+  EXPECT_LT(off.loop.result.distance_m, 0.72) << "stopped at the step (s = 1.2 m)";
+  Lift lift;
+  lift.from_s_m = 1.0;
+  lift.to_s_m = 1.4;
+  const BalanceRun on = run_balancing(true, 1, d, lift);
+  const sim::RunResult& r = on.loop.result;
+  EXPECT_EQ(r.outcome, sim::Outcome::passed) << r.outcome_detail;
+  EXPECT_FALSE(std::isnan(on.t_handback_s)) << "wheel 1 landed beyond the step and the stabilizer took over";
+  EXPECT_GE(on.longest_off_s, 5.0) << "wheel 1 stayed off the wall over the whole step";
+  const double r2d = 180.0 / M_PI;
+  std::printf("[figures] 20 mm crown step, 0.2 m/s flow against, 0.05 m/s: off %s at %.3f m; balanced lift %s, wheel 1 "
+              "off for %.2f s, settled tilt %.2f..%.2f deg (model trim %.2f), heading <= %.3f deg\n",
+              sim::to_string(off.loop.result.outcome).c_str(), off.loop.result.distance_m, sim::to_string(r.outcome).c_str(),
+              on.longest_off_s, on.tilt_min_rad * r2d, on.tilt_max_rad * r2d, on.trim_tilt_rad * r2d, on.heading_max_rad * r2d);
+  EXPECT_LT(on.tilt_max_rad, 0.0) << "leaning forward";
+  EXPECT_LT(on.heading_max_rad * r2d, 0.5);
 }
 
 std::string slurp(const std::filesystem::path& p) {
