@@ -32,6 +32,7 @@
 #include <cmath>
 
 #include "control/riccati.hpp"
+#include "control/stabilizer.hpp"
 
 namespace inpipe::control {
 
@@ -49,15 +50,16 @@ struct TwoWheelBalanceParams {
   double gravity_mps2 = 9.81;      // horizontal pipe
 };
 
-// Bryson tolerances (1 / max^2), assumed like the stabilizer's defaults (StabilizerTuning), which
-// they equal.
+// Bryson tolerances (1 / max^2): the stabilizer's defaults (StabilizerTuning, assumed there), taken
+// from it so that the two controllers are tuned alike.
 struct TwoWheelBalanceTuning {
-  double max_tilt_rad = 2.0 * M_PI / 180.0;
-  double max_rate_rad_s = 20.0 * M_PI / 180.0;
-  double max_speed_error_mps = 0.01;
-  double max_speed_error_integral_m = 0.01;
-  double max_torque_Nm = 0.3;
-  double heading_integral_time_s = 1.0;  // integral of psi weighted as max_tilt * this
+  double max_tilt_rad = StabilizerTuning{}.max_angle_rad;
+  double max_rate_rad_s = StabilizerTuning{}.max_rate_rad_s;
+  double max_speed_error_mps = StabilizerTuning{}.max_speed_error_mps;
+  double max_speed_error_integral_m = StabilizerTuning{}.max_speed_error_integral_m;
+  double max_torque_Nm = StabilizerTuning{}.max_torque_Nm;
+  // integral of psi weighted as max_tilt * this
+  double heading_integral_time_s = StabilizerTuning{}.angle_integral_time_s;
 };
 
 struct TwoWheelObservation {
