@@ -193,7 +193,9 @@ TEST(DefaultStudy, SeedsArePairedAcrossRescueModes) {
     EXPECT_EQ(t.seed, inpipe::derive_seed(st.seed, point * st.seeds + t.replicate)) << t.index;
     const auto key = std::make_tuple(t.obstacle, t.height_m, t.replicate);
     const auto [it, fresh] = by_pair.emplace(key, t.seed);
-    if (!fresh) EXPECT_EQ(it->second, t.seed) << "modes of one point and replicate differ at trial " << t.index;
+    if (!fresh) {
+      EXPECT_EQ(it->second, t.seed) << "modes of one point and replicate differ at trial " << t.index;
+    }
     distinct.insert(t.seed);
   }
   EXPECT_EQ(distinct.size(), by_pair.size());
