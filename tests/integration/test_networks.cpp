@@ -209,7 +209,9 @@ TEST_P(BendDrive, PassesWithTheAnglesWithinTwoDegrees) {
     if (smp.phase == "approach" && smp.s_m < bend->s_begin_m) approached = true;
     if (smp.phase == "turn" && smp.s_m > bend->s_begin_m && smp.s_m < bend->s_end_m) turned = true;
     if (smp.phase == "straight" && smp.s_m > bend->s_end_m) straight_after = true;
-    if (smp.phase == "turn") EXPECT_LE(smp.speed_ref_mps, 0.05 + 1e-9) << "crossing faster than the turn speed";
+    if (smp.phase == "turn") {
+      EXPECT_LE(smp.speed_ref_mps, 0.05 + 1e-9) << "crossing faster than the turn speed";
+    }
   }
   EXPECT_TRUE(approached);
   EXPECT_TRUE(turned);
@@ -260,7 +262,9 @@ TEST_P(TeeRunDrive, PassesWithTheOpeningBetweenTwoWheels) {
     if (smp.phase == "approach" && smp.s_m < tee->s_begin_m) approached = true;
     if (smp.phase == "turn" && smp.s_m > tee->s_begin_m && smp.s_m < tee->s_end_m) crossed = true;
     if (smp.phase == "straight" && smp.s_m > tee->s_end_m) straight_after = true;
-    if (smp.phase == "turn") EXPECT_LE(smp.speed_ref_mps, 0.05 + 1e-9);
+    if (smp.phase == "turn") {
+      EXPECT_LE(smp.speed_ref_mps, 0.05 + 1e-9);
+    }
   }
   EXPECT_TRUE(approached);
   EXPECT_TRUE(crossed);
