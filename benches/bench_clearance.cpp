@@ -30,9 +30,11 @@ using inpipe::clearance::TrackProbe;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kR_m = 0.5 * 0.3556;  // 14 in pipe, inner diameter 0.3556 m
-// Filled in main(): the measured cost of one tick of the default run, and the default query rate.
+// Filled in main(): the measured cost of one tick of the default run, the default query rate, and
+// the distance the default drive covers between two queries.
 double g_tick_us = 0.0;
 int g_ticks_per_query = 0;
+double g_travel_per_query_m = 0.0;
 
 // The mound of obstacle_spec.hpp in frame D: h = H cos^2(pi (x - L/2)/L) cos^2(pi z / W).
 std::shared_ptr<octomap::OcTree> mound(double res_m, double H_m, double L_m, double W_m) {
@@ -149,6 +151,7 @@ int main() {
   {  // The tick: the default scenario's run (3 m at 0.2 m/s), timed whole, per tick; median of 3.
     const inpipe::config::Scenario sc = inpipe::config::default_scenario();
     g_ticks_per_query = sc.rescue.clearance_every_ticks;
+    g_travel_per_query_m = sc.goal.speed_mps * g_ticks_per_query / sc.sim.tick_hz;
     const inpipe::sim::Assets assets = inpipe::sim::build_assets(sc);
     std::vector<double> us;
     for (int rep = 0; rep < 3; ++rep) {
@@ -189,9 +192,9 @@ int main() {
   report("on the mound: wheel 0 at x = 1.1 (contact point on the wall line under the sediment)",
          scene, {wheel(1.1, a[0]), wheel(1.1, a[1]), wheel(1.1, a[2])});
 
-  const double step_m = 0.2 * g_ticks_per_query * 1e-3;  // travel between queries at 0.2 m/s, 1 kHz
-  std::printf("approach and cross: floor wheel x = 0.5 -> 1.4 m, a query every %.1f mm (0.2 m/s)\n", 1e3 * step_m);
-  approach(scene, step_m);
+  std::printf("approach and cross: floor wheel x = 0.5 -> 1.4 m, a query every %.1f mm (the default drive)\n",
+              1e3 * g_travel_per_query_m);
+  approach(scene, g_travel_per_query_m);
 
   // The optional wall: the same clear case with the 14 in wall mesh (64 around, 50 mm rings,
   // 1 m chunks) in the scene as well.

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -148,28 +149,12 @@ class Prober {
   // box's bottom; returns the upper end of the final bracket (within `step` above the truth),
   // n_max if the obstacle reaches it. Objects that miss at some height are dropped: a box that
   // starts higher is a subset, it misses too.
-  double tallest(std::vector<int> live, Extent e, double n_lo, double n_max, double step) {
-    double lo = n_lo;
-    double hi = n_max;
-    while (hi - lo > step) {
-      const double mid = 0.5 * (lo + hi);
-      e.n0 = mid;
-      e.n1 = n_max;
-      std::vector<int> h = hitting(live, e);
-      if (h.empty()) {
-        hi = mid;
-      } else {
-        lo = mid;
-        live.swap(h);
-      }
-    }
-    return hi;
-  }
-
-  // Same contract as tallest(), searched outward from a guess of the answer (a previous query's):
-  // the bracket (guess - step, guess] is tried first; the side that fails is widened by doubling
-  // steps, and the bracket found is bisected as in tallest(). Two calls when the guess holds.
-  double tallest_near(std::vector<int> live, Extent e, double n_lo, double n_max, double step, double guess) {
+  //
+  // With a guess of the answer (a previous query's; NaN: none) the bracket (guess - step, guess]
+  // is tried first, the side that fails is widened by doubling steps, and the bracket found is
+  // bisected: two calls when the guess holds. Without one, the bisection starts from [n_lo, n_max].
+  double tallest(std::vector<int> live, Extent e, double n_lo, double n_max, double step,
+                 double guess = std::numeric_limits<double>::quiet_NaN()) {
     double lo = n_lo, hi = n_max;  // a box from lo hits; from hi it misses (or hi is n_max)
     const auto above = [&](double n) {  // true: hit (lo = n, live narrowed); false: hi = n
       e.n0 = n;
@@ -183,19 +168,21 @@ class Prober {
       live.swap(h);
       return true;
     };
-    const double g = std::clamp(guess, n_lo, n_max);
-    const double first = std::max(n_lo, g - step);
-    if (first > n_lo && !above(first)) {
-      for (double d = 2.0 * step;; d *= 2.0) {  // widen downward until a box hits
-        const double c = hi - d;
-        if (c <= n_lo) break;  // lo stays n_lo, which is known to hit
-        if (above(c)) break;
-      }
-    } else if (g < n_max && g > lo && above(g)) {
-      for (double d = 2.0 * step;; d *= 2.0) {  // widen upward until a box misses
-        const double c = lo + d;
-        if (c >= n_max) break;  // hi stays n_max
-        if (!above(c)) break;
+    if (!std::isnan(guess)) {
+      const double g = std::clamp(guess, n_lo, n_max);
+      const double first = std::max(n_lo, g - step);
+      if (first > n_lo && !above(first)) {
+        for (double d = 2.0 * step;; d *= 2.0) {  // widen downward until a box hits
+          const double c = hi - d;
+          if (c <= n_lo) break;  // lo stays n_lo, which is known to hit
+          if (above(c)) break;
+        }
+      } else if (g < n_max && g > lo && above(g)) {
+        for (double d = 2.0 * step;; d *= 2.0) {  // widen upward until a box misses
+          const double c = lo + d;
+          if (c >= n_max) break;  // hi stays n_max
+          if (!above(c)) break;
+        }
       }
     }
     while (hi - lo > step) above(0.5 * (lo + hi));
@@ -353,10 +340,10 @@ TrackClearance look_ahead_impl(const ClearanceScene& scene, const TrackProbe& p,
   out.obstacle_ahead = true;
   out.distance_m = first * p.station_m;
 
+  constexpr double kNoGuess = std::numeric_limits<double>::quiet_NaN();
   if (!p.want_height_at_first) {
-    out.height_m = guess ? prober.tallest_near(in_column, column, p.height_tolerance_m, p.max_height_m,
-                                               p.height_step_m, guess->height_m)
-                         : prober.tallest(in_column, column, p.height_tolerance_m, p.max_height_m, p.height_step_m);
+    out.height_m = prober.tallest(in_column, column, p.height_tolerance_m, p.max_height_m, p.height_step_m,
+                                  guess ? guess->height_m : kNoGuess);
     out.fcl_calls = prober.calls();
     return out;
   }
@@ -370,15 +357,12 @@ TrackClearance look_ahead_impl(const ClearanceScene& scene, const TrackProbe& p,
     cell.u0 = 0.0;
     cell_live = live;
   }
-  out.height_at_first_m =
-      guess ? prober.tallest_near(cell_live, cell, p.height_tolerance_m, p.max_height_m, p.height_step_m,
-                                  guess->height_at_first_m)
-            : prober.tallest(cell_live, cell, p.height_tolerance_m, p.max_height_m, p.height_step_m);
+  out.height_at_first_m = prober.tallest(cell_live, cell, p.height_tolerance_m, p.max_height_m, p.height_step_m,
+                                         guess ? guess->height_at_first_m : kNoGuess);
   // Tallest over the whole column: at least the first cell's lower bracket end.
   const double known_lo = std::max(p.height_tolerance_m, out.height_at_first_m - p.height_step_m);
-  out.height_m = guess ? prober.tallest_near(in_column, column, known_lo, p.max_height_m, p.height_step_m,
-                                             std::max(guess->height_m, known_lo))
-                       : prober.tallest(in_column, column, known_lo, p.max_height_m, p.height_step_m);
+  out.height_m = prober.tallest(in_column, column, known_lo, p.max_height_m, p.height_step_m,
+                                guess ? std::max(guess->height_m, known_lo) : kNoGuess);
   out.height_m = std::max(out.height_m, out.height_at_first_m);
   out.fcl_calls = prober.calls();
   return out;

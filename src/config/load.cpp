@@ -36,22 +36,12 @@ std::optional<Map> section(const Map& root, const std::string& key, std::vector<
 // A robot file's document. A file may start from another robot file: `base: PATH` (relative to
 // the file) takes every parameter of that file and the keys given here replace or add to them.
 // The base must be a complete robot on its own (checked, with errors naming the base file); the
-// merged document's errors name this file. Bases may chain, at most kMaxRobotBases deep.
-constexpr int kMaxRobotBases = 4;
-YAML::Node robot_document(const std::string& path, const std::string& context, const ReadFile& read, int depth) {
-  YAML::Node doc = parse_document(read(path, context), path);
-  if (!doc.IsMap() || !doc["base"]) return doc;
-  const Where w{path, "base"};
-  if (depth >= kMaxRobotBases)
-    w.fail("robot files may start from a base at most " + std::to_string(kMaxRobotBases) +
-           " deep (is there a cycle of base files?)");
-  const std::string base_file =
-      resolve(std::filesystem::path(path).parent_path().string(), to_text(doc["base"], w));
-  const YAML::Node base = robot_document(base_file, " (base of " + path + ")", read, depth + 1);
-  parse_robot(base, Where{base_file, ""});  // the base is a whole robot by itself
-  YAML::Node rest = YAML::Clone(doc);
-  rest.remove("base");
-  return overlay(base, rest);
+// merged document's errors name this file.
+YAML::Node robot_document(const std::string& path, const std::string& context, const ReadFile& read) {
+  return document_with_base(path, context, read, {"base", "robot files", "base files"},
+                            [](YAML::Node& base, const std::string& base_file) {
+                              parse_robot(base, Where{base_file, ""});  // the base is a whole robot by itself
+                            });
 }
 
 void read_robot(const Map& root, const std::string& base_dir, const ReadFile& read, Scenario& s) {
@@ -67,7 +57,7 @@ void read_robot(const Map& root, const std::string& base_dir, const ReadFile& re
     s.robot_file = resolve(base_dir, to_text(*m.find("file"), m.at("file")));
     const YAML::Node doc = robot_document(s.robot_file, " (robot.file of " + s.source_file +
                                                           "; a relative path is resolved against its directory)",
-                                          read, 0);
+                                          read);
     s.robot = parse_robot(doc, Where{s.robot_file, ""});
   }
   if (m.find("arm_module")) {
@@ -204,16 +194,7 @@ void read_obstacles(const Map& root, const std::string& base_dir, const ReadFile
 }
 
 void read_flow(const Map& m, FlowConfig& f) {
-  const Range range = closed(0, 3, si_unit("m/s"));
-  if (const YAML::Node* n = m.find("speed_mps")) {
-    f.speed_fitted = n->IsScalar() && n->Scalar() == "fitted";
-    if (f.speed_fitted) {
-      f.speed_mps = 0.0;
-    } else {
-      if (!is_number(*n)) m.at("speed_mps").fail("expected a number " + range.describe(si_unit("m/s")) + " or \"fitted\"");
-      quantity(m, "speed", kSpeed, range, f.speed_mps);
-    }
-  }
+  flow_speed(m, "speed", f);
   if (m.find("direction"))
     f.direction = choice(m, "direction", {"against", "with"}) == "against" ? FlowDirection::against : FlowDirection::with;
 }
@@ -366,7 +347,7 @@ SedimentPlacement load_sediment_recipe_file(const std::string& path) {
 }
 
 robot::RobotParams load_robot_file(const std::string& path) {
-  return parse_robot(robot_document(path, "", read_disk, 0), Where{path, ""});
+  return parse_robot(robot_document(path, "", read_disk), Where{path, ""});
 }
 
 }  // namespace inpipe::config

@@ -203,4 +203,38 @@ YAML::Node overlay(const YAML::Node& base, const YAML::Node& over) {
 }
 
 
+YAML::Node document_with_base(const std::string& path, const std::string& context,
+                              const std::function<std::string(const std::string&, const std::string&)>& read,
+                              const BaseChain& chain,
+                              const std::function<void(YAML::Node& base, const std::string& base_file)>& check_base,
+                              int depth) {
+  YAML::Node doc = parse_document(read(path, context), path);
+  if (!doc.IsMap() || !doc[chain.key]) return doc;
+  const Where w{path, chain.key};
+  if (depth >= kMaxBaseDepth)
+    w.fail(chain.files + " may start from a base at most " + std::to_string(kMaxBaseDepth) +
+           " deep (is there a cycle of " + chain.bases + "?)");
+  const std::string base_file =
+      resolve(std::filesystem::path(path).parent_path().string(), to_text(doc[chain.key], w));
+  YAML::Node base = document_with_base(base_file, " (base of " + path + ")", read, chain, check_base, depth + 1);
+  check_base(base, base_file);
+  YAML::Node rest = YAML::Clone(doc);
+  rest.remove(chain.key);
+  return overlay(base, rest);
+}
+
+void flow_speed(const Map& m, const std::string& base, FlowConfig& f) {
+  const std::string key = base + "_mps";
+  const YAML::Node* n = m.find(key);
+  if (!n) return;
+  const Range range = closed(0, 3, si_unit("m/s"));
+  f.speed_fitted = n->IsScalar() && n->Scalar() == "fitted";
+  if (f.speed_fitted) {
+    f.speed_mps = 0.0;
+    return;
+  }
+  if (!is_number(*n)) m.at(key).fail("expected a number " + range.describe(si_unit("m/s")) + " or \"fitted\"");
+  quantity(m, base, kSpeed, range, f.speed_mps);
+}
+
 }  // namespace inpipe::config::detail

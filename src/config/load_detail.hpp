@@ -4,10 +4,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "config/scenario.hpp"
 #include "config/units.hpp"
 #include "network/network_spec.hpp"
 #include "obstacles/obstacle_spec.hpp"
@@ -76,6 +78,27 @@ std::string read_file(const std::string& path, const std::string& what, const st
 // `over` laid on a copy of `base` (robot files' and studies' `base:`): a map in both that is not a
 // {value, unit, source, note} parameter is merged key by key; anything else replaces the base's node.
 YAML::Node overlay(const YAML::Node& base, const YAML::Node& over);
+// The flow speed at `base`_mps (a scenario's flow.speed_mps, a study's flow_speed_mps): "fitted"
+// (the drag fit's speed, filled in later) or a number in [0, 3] m/s; absent leaves f as it is.
+void flow_speed(const Map& m, const std::string& base, FlowConfig& f);
+// How a file names the file it starts from: the key (`base`, `base_study`) and, for the error when
+// the chain is too deep, what such files are called ("robot files") and what their bases are
+// ("base files").
+struct BaseChain {
+  std::string key;
+  std::string files;
+  std::string bases;
+};
+constexpr int kMaxBaseDepth = 4;
+// The document of `path` (read(path, context), parsed), laid over the document its chain.key names
+// (a path relative to `path`'s directory, read the same way, at most kMaxBaseDepth deep); without
+// the key, the document itself. check_base(base, base_file) is called on each base before the
+// overlay: it checks the base as a whole document (errors name the base file) and may rewrite it.
+YAML::Node document_with_base(const std::string& path, const std::string& context,
+                              const std::function<std::string(const std::string&, const std::string&)>& read,
+                              const BaseChain& chain,
+                              const std::function<void(YAML::Node& base, const std::string& base_file)>& check_base,
+                              int depth = 0);
 // A path relative to base_dir (unless absolute), normalised.
 std::string resolve(const std::string& base_dir, const std::string& path);
 

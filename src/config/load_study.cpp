@@ -32,7 +32,9 @@ const std::string kEmbeddedStudyName = "<embedded default study>";
 // scenario loader's 0.3 m: the robot (body and trailing wheels) is within 0.3 m of its centre.
 constexpr double kRobotRoom_m = 0.3;
 
-std::string read_disk(const std::string& path) { return read_file(path, "study file"); }
+std::string read_disk(const std::string& path, const std::string& context) {
+  return read_file(path, "study file", context);
+}
 
 bool is_name(const std::string& s) {
   if (s.empty()) return false;
@@ -155,17 +157,7 @@ Study parse_study(const YAML::Node& doc, const std::string& file, const std::str
   }
   // Overrides of the base scenario's flow speed and speed reference, so that one base serves studies
   // in still water and against the fitted flow (the resolved trial files carry the values used).
-  if (const YAML::Node* n = root.find("flow_speed_mps")) {
-    const Range range = closed(0, 3, si_unit("m/s"));
-    if (n->IsScalar() && n->Scalar() == "fitted") {
-      st.base.flow.speed_fitted = true;
-      st.base.flow.speed_mps = 0.0;
-    } else {
-      if (!is_number(*n)) root.at("flow_speed_mps").fail("expected a number " + range.describe(si_unit("m/s")) + " or \"fitted\"");
-      quantity(root, "flow_speed", kSpeed, range, st.base.flow.speed_mps);
-      st.base.flow.speed_fitted = false;
-    }
-  }
+  flow_speed(root, "flow_speed", st.base.flow);
   quantity(root, "goal_speed", kSpeed, open_closed(0, 1.56, si_unit("m/s")), st.base.goal.speed_mps);
   if (!st.base.obstacles.empty() || !st.base.sediment.empty())
     root.at("base_scenario").fail("the base scenario must have no obstacles and no sediment: the study adds them");
@@ -224,31 +216,22 @@ std::string height_text(double h_m) {
 // A study file's document. A study may start from another: `base_study: PATH` (relative to the
 // file) takes every key of that study and the keys given here replace it (obstacles, a list, is
 // replaced whole). The base must be a valid study on its own (errors name it); a relative
-// base_scenario it gives is kept relative to the base's directory. At most kMaxStudyBases deep.
-constexpr int kMaxStudyBases = 4;
-YAML::Node study_document(const std::string& path, int depth) {
-  YAML::Node doc = parse_document(read_disk(path), path);
-  if (!doc.IsMap() || !doc["base_study"]) return doc;
-  const Where w{path, "base_study"};
-  if (depth >= kMaxStudyBases)
-    w.fail("studies may start from a base at most " + std::to_string(kMaxStudyBases) +
-           " deep (is there a cycle of base studies?)");
-  const std::string dir = std::filesystem::path(path).parent_path().string();
-  const std::string base_file = resolve(dir, to_text(doc["base_study"], w));
-  const std::string base_dir = std::filesystem::path(base_file).parent_path().string();
-  YAML::Node base = study_document(base_file, depth + 1);
-  parse_study(base, base_file, base_dir);  // the base is a whole study by itself
-  if (base["base_scenario"] && base["base_scenario"].IsScalar() && base["base_scenario"].Scalar() != "default")
-    base["base_scenario"] = std::filesystem::absolute(resolve(base_dir, base["base_scenario"].Scalar()))
-                                .lexically_normal()
-                                .string();
-  YAML::Node rest = YAML::Clone(doc);
-  rest.remove("base_study");
-  return overlay(base, rest);
+// base_scenario it gives is kept relative to the base's directory.
+YAML::Node study_document(const std::string& path) {
+  return document_with_base(
+      path, "", read_disk,
+      {"base_study", "studies", "base studies"}, [](YAML::Node& base, const std::string& base_file) {
+        const std::string base_dir = std::filesystem::path(base_file).parent_path().string();
+        parse_study(base, base_file, base_dir);  // the base is a whole study by itself
+        if (base["base_scenario"] && base["base_scenario"].IsScalar() && base["base_scenario"].Scalar() != "default")
+          base["base_scenario"] = std::filesystem::absolute(resolve(base_dir, base["base_scenario"].Scalar()))
+                                      .lexically_normal()
+                                      .string();
+      });
 }
 
 Study load_study_file(const std::string& path) {
-  return parse_study(study_document(path, 0), path, std::filesystem::path(path).parent_path().string());
+  return parse_study(study_document(path), path, std::filesystem::path(path).parent_path().string());
 }
 
 Study load_study_text(const std::string& yaml, const std::string& display_name, const std::string& base_dir) {

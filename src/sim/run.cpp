@@ -237,7 +237,6 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
   std::array<double, 3> last_current{}, last_tension{};
   // Predictive: the last clearance answer per wheel and the arc length it was taken at; between
   // queries its distance is dead-reckoned by the distance driven since (clamped at 0: over it).
-  std::array<control::WheelClearance, 3> query{};
   double query_s_m = 0.0;
   std::array<clearance::TrackClearance, 3> last_look{};  // each wheel's last answer: the next query's hint
   std::int64_t next_query_tick = 0;
@@ -337,17 +336,16 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
             const clearance::TrackClearance c = clearance::look_ahead(
                 *a.clearance, wheel_probe(a, x, i, sensed.s_m), last_look[i], sensed.s_m - query_s_m);
             last_look[i] = c;
-            query[i].obstacle_ahead = c.obstacle_ahead;
-            query[i].distance_m = c.obstacle_ahead ? c.distance_m : std::numeric_limits<double>::infinity();
-            query[i].height_m = c.obstacle_ahead ? c.height_m : 0.0;
           }
           query_s_m = sensed.s_m;
           next_query_tick = tick + sc.rescue.clearance_every_ticks;
         }
         for (int i = 0; i < 3; ++i) {
-          clearance_now[i] = query[i];
-          if (query[i].obstacle_ahead)
-            clearance_now[i].distance_m = std::max(0.0, query[i].distance_m - (sensed.s_m - query_s_m));
+          const clearance::TrackClearance& c = last_look[i];
+          clearance_now[i].obstacle_ahead = c.obstacle_ahead;
+          clearance_now[i].distance_m = c.obstacle_ahead ? std::max(0.0, c.distance_m - (sensed.s_m - query_s_m))
+                                                         : std::numeric_limits<double>::infinity();
+          clearance_now[i].height_m = c.obstacle_ahead ? c.height_m : 0.0;
         }
         control::RescueInput in;
         in.t_s = static_cast<double>(tick) * dt;
