@@ -75,8 +75,10 @@ TwoWheelBalancer::TwoWheelBalancer(const TwoWheelBalanceParams& p, double dt_s, 
   check_params(p);
   check(dt_s > 0.0 && torque_limit_Nm > 0.0, "two-wheel balance: dt_s and torque_limit_Nm must be > 0");
   check(tuning.max_tilt_rad > 0.0 && tuning.max_rate_rad_s > 0.0 && tuning.max_speed_error_mps > 0.0 &&
-            tuning.max_speed_error_integral_m > 0.0 && tuning.max_torque_Nm > 0.0 && tuning.heading_integral_time_s > 0.0,
+            tuning.max_speed_error_integral_m > 0.0 && tuning.max_torque_Nm > 0.0 && tuning.heading_integral_time_s > 0.0 &&
+            tuning.engage_rate_rad_s > 0.0,
         "two-wheel balance: every tuning tolerance must be > 0");
+  engage_rate_rad_s_ = tuning.engage_rate_rad_s;
   trim_ = two_wheel_trim(p, speed_reference_mps);
   // Linearize in (tilt, tilt_dot, x_A_dot), then change to the measured (tilt, tilt_dot, v_O),
   // v_O = x_A_dot + tilt_dot (R'(tilt) (O - A))_x.
@@ -121,9 +123,22 @@ TwoWheelBalancer::TwoWheelBalancer(const TwoWheelBalanceParams& p, double dt_s, 
   heading_lqr_ = solve_dare(heading_d_.Ad, heading_d_.Bd, q3.asDiagonal().toDenseMatrix(), R1);
 }
 
+void TwoWheelBalancer::engage(double tilt_now_rad) {
+  reset_integrals();
+  tilt_offset_rad_ = tilt_now_rad - trim_.tilt_rad;
+}
+
+void TwoWheelBalancer::track_speed_reference(double speed_mps) {
+  if (speed_mps == speed_reference_mps_) return;
+  trim_ = two_wheel_trim(p_, speed_mps);
+  speed_reference_mps_ = speed_mps;
+}
+
 Eigen::Vector3d TwoWheelBalancer::torques(const TwoWheelObservation& obs) {
   const double speed_error = obs.forward_speed_mps - speed_reference_mps_;
-  Eigen::Vector4d s(obs.tilt_rad - trim_.tilt_rad, obs.tilt_rate_rad_s, speed_error, speed_integral_m_);
+  const double step_rad = engage_rate_rad_s_ * dt_s_;
+  tilt_offset_rad_ -= std::clamp(tilt_offset_rad_, -step_rad, step_rad);
+  Eigen::Vector4d s(obs.tilt_rad - trim_.tilt_rad - tilt_offset_rad_, obs.tilt_rate_rad_s, speed_error, speed_integral_m_);
   const double tau_sum = trim_.torque_sum_Nm - (tilt_lqr_.K * s)(0);
   const Eigen::Vector3d sh(obs.heading_rad, obs.heading_rate_rad_s, heading_integral_rad_s_);
   const double diff = -(heading_lqr_.K * sh)(0);

@@ -60,6 +60,10 @@ struct TwoWheelBalanceTuning {
   double max_torque_Nm = StabilizerTuning{}.max_torque_Nm;
   // integral of psi weighted as max_tilt * this
   double heading_integral_time_s = StabilizerTuning{}.angle_integral_time_s;
+  // engage(): the tilt reference moves to the trim at this rate. Assumed: the rate tolerance (20 deg/s).
+  // Measured on rescue_demo (seeds 1-2): both rescue modes pass at 20 and 60 deg/s; at 20 the lower
+  // wheels stay within -2.1 rad/s at the engagement (no slip back).
+  double engage_rate_rad_s = StabilizerTuning{}.max_rate_rad_s;
 };
 
 struct TwoWheelObservation {
@@ -89,6 +93,15 @@ class TwoWheelBalancer {
   // a torque saturated (anti-windup).
   Eigen::Vector3d torques(const TwoWheelObservation& obs);
   void reset_integrals() { speed_integral_m_ = heading_integral_rad_s_ = 0.0; }
+  // Taking over a robot at tilt_now_rad: the integrals start at 0 and the tilt the controller
+  // regulates to starts at tilt_now and moves to the trim at engage_rate_rad_s, so that the
+  // controller does not answer the whole difference at once (at the lift-off the robot can be
+  // 26 deg from the trim; answered at once, the command saturates and both wheels slip).
+  void engage(double tilt_now_rad);
+  // A new speed reference: the trim (tilt and torque) is recomputed for it, the gains stay those of
+  // the design speed (the speed enters the linearization only through the drag, c |v - v_flow|).
+  void track_speed_reference(double speed_mps);
+  double speed_reference_mps() const { return speed_reference_mps_; }
 
   const TwoWheelTrim& trim() const { return trim_; }
   // Continuous tilt plant in the measured states [tilt, tilt rate, v_O] (before the integrator).
@@ -108,6 +121,8 @@ class TwoWheelBalancer {
   DiscreteModel tilt_d_, heading_d_;
   LqrResult tilt_lqr_, heading_lqr_;
   double speed_integral_m_ = 0.0, heading_integral_rad_s_ = 0.0;
+  double engage_rate_rad_s_ = 0.0;
+  double tilt_offset_rad_ = 0.0;  // tilt reference - trim, decaying to 0 after engage()
 };
 
 }  // namespace inpipe::control

@@ -110,5 +110,42 @@ TEST(TwoWheelBalance, HeadingIsTurnedBackByTheDifferentialAndTorquesAreClamped) 
   EXPECT_EQ(std::abs(sat(2)), 0.2);
 }
 
+// engage(): the first command after taking over a robot far from the trim is the command at the
+// trim (tilt error 0: torque sum = trim torque, here with zero rate, speed error and heading), and
+// the reference reaches the trim after |tilt_now - trim| / engage_rate: 25 deg at 20 deg/s = 1.25 s.
+TEST(TwoWheelBalance, EngagingMovesTheReferenceToTheTrimAtTheEngageRate) {
+  const double dt = 0.001;
+  TwoWheelBalancer b(robot_like(), dt, 0.05, 1.0);
+  const double trim = b.trim().tilt_rad, deg = M_PI / 180.0;
+  TwoWheelObservation o;
+  o.forward_speed_mps = 0.05;
+  o.tilt_rad = trim + 25.0 * deg;
+  b.engage(o.tilt_rad);
+  const Eigen::Vector3d first = b.torques(o);
+  // After one step the reference moved 0.02 deg toward the trim: the error is 0.02 deg.
+  const double k_tilt = b.tilt_design().K(0, 0);
+  EXPECT_NEAR(first(1) + first(2), b.trim().torque_sum_Nm - k_tilt * 20.0 * deg * dt, 1e-12);
+  EXPECT_EQ(first(1), first(2));
+  for (int k = 1; k < 1250; ++k) b.torques(o);  // 1250 steps in all: the reference is the trim
+  TwoWheelObservation at_trim = o;
+  at_trim.tilt_rad = trim;
+  TwoWheelBalancer fresh(robot_like(), dt, 0.05, 1.0);
+  const Eigen::Vector3d after = b.torques(at_trim);
+  const Eigen::Vector3d ref = fresh.torques(at_trim);
+  EXPECT_NEAR(after(1), ref(1), 1e-12);
+  EXPECT_NEAR(after(2), ref(2), 1e-12);
+}
+
+TEST(TwoWheelBalance, ANewSpeedReferenceMovesTheTrimNotTheGains) {
+  TwoWheelBalancer b(robot_like(), 0.001, 0.05, 1.0);
+  const Eigen::MatrixXd K = b.tilt_design().K;
+  b.track_speed_reference(0.0);
+  EXPECT_EQ(b.speed_reference_mps(), 0.0);
+  const TwoWheelTrim t0 = two_wheel_trim(robot_like(), 0.0);
+  EXPECT_EQ(b.trim().tilt_rad, t0.tilt_rad);
+  EXPECT_EQ(b.trim().torque_sum_Nm, t0.torque_sum_Nm);
+  EXPECT_EQ(b.tilt_design().K, K);
+}
+
 }  // namespace
 }  // namespace inpipe::control
