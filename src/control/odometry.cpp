@@ -95,8 +95,18 @@ OdometryStep odometry_step(const OdometryParams& p, const OdometryState& state, 
   const double med = median3(ds[0], ds[1], ds[2]);
   const double tol_m = p.slip_speed_tolerance_mps * dt_s + p.quantum_tolerance_m + p.relative_tolerance * std::abs(med);
   std::array<bool, 3> used{};
-  const double travel_m = combine_wheel_travel(p.combine, ds, tol_m, &used);
-  if (p.combine == OdometryCombine::reject_outlier) {
+  double travel_m = 0.0;
+  const int on_wall = !in.off_wall[0] + !in.off_wall[1] + !in.off_wall[2];
+  check(on_wall > 0, "odometry: at least one wheel must be on the wall");
+  if (on_wall < 3) {
+    for (int i = 0; i < 3; ++i) {
+      used[i] = !in.off_wall[i];
+      if (used[i]) travel_m += ds[i] / on_wall;
+    }
+  } else {
+    travel_m = combine_wheel_travel(p.combine, ds, tol_m, &used);
+  }
+  if (on_wall == 3 && p.combine == OdometryCombine::reject_outlier) {
     for (int i = 0; i < 3; ++i) {
       if (!used[i]) ++s.rejected_steps[i];
     }

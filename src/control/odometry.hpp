@@ -77,6 +77,10 @@ struct OdometryInput {
   std::array<double, 3> encoder_angle_rad{};  // cumulative readings, + = rolling forward
   double pitch_rate_rad_s = 0.0;              // body y; 0 if not measured
   double yaw_rate_rad_s = 0.0;                // body z; 0 if not measured
+  // Wheels the controller holds off the wall (the rescue's balanced lift of wheel 1): their
+  // encoders say nothing about the travel and are left out; the others are combined by their mean
+  // (with a wheel left out there is no median to test the rest against).
+  std::array<bool, 3> off_wall{};
 };
 
 struct OdometryOutput {

@@ -109,6 +109,29 @@ TEST(Odometry, OneSlippingWheelIsRejected) {
   }
 }
 
+TEST(Odometry, AWheelHeldOffTheWallIsLeftOut) {
+  // Wheel 1 lifted (the rescue's balanced lift) spins at 20 rad/s: 0.2 rad per 10 ms step, a rim
+  // travel of 0.0104 m against the lower wheels' 0.0005 m. Left out, s is the lower wheels' mean:
+  // 100 steps of 0.0005 m = 0.05 m.
+  OdometryParams p;
+  OdometryState st = odometry_step(p, OdometryState{}, readings(0.0, 0.0, 0.0, 0.0)).state;
+  for (int k = 1; k <= 100; ++k) {
+    OdometryInput in;
+    in.t_s = 0.01 * k;
+    in.encoder_angle_rad = {0.2 * k, 0.0005 * k / p.wheel_radius_m, (0.0005 * k + (k % 2) * 1e-5) / p.wheel_radius_m};
+    in.off_wall = {true, false, false};
+    const OdometryStep os = odometry_step(p, st, in);
+    st = os.state;
+    ASSERT_EQ(os.output.used, (std::array<bool, 3>{false, true, true}));
+  }
+  EXPECT_NEAR(st.s_m, 0.05, 1e-12);  // wheel 3's odd-step jitter of 1e-5 m telescopes away
+  EXPECT_EQ(st.rejected_steps[0], 0) << "left out, not rejected";
+  OdometryInput none;
+  none.t_s = 1.01;
+  none.off_wall = {true, true, true};
+  EXPECT_THROW(odometry_step(p, st, none), std::logic_error);
+}
+
 TEST(Odometry, RejectionThresholdIsTheDocumentedTolerance) {
   // Median 0.002 m, dt 0.01 s: tolerance 0.00125 m. A wheel 0.0012 m ahead is kept (mean of three),
   // one 0.0013 m ahead is rejected (mean of the other two).
