@@ -46,6 +46,15 @@ Findings reactive_findings(const RescueParams& p, const RescueState& s, const Re
   return f;
 }
 
+// two_wheel_balance: the upper arm (arm 1) is lifted to its fold stop and balanced on the lower two.
+bool balanced_lift(const RescueParams& p, int i) { return p.two_wheel_balance && i == 0; }
+
+ArmTarget lift_target(const RescueParams& p) { return ArmTarget{lift_angle_rad(p), false, 0.0}; }
+
+double pass_distance_m(const RescueParams& p, const std::array<bool, 3>& arms) {
+  return balanced_lift(p, 0) && arms[0] ? p.balanced_pass_distance_m : p.pass_distance_m;
+}
+
 struct Prediction {
   std::array<bool, 3> candidate{};  // an obstacle worth acting on is reported ahead of the wheel
   std::array<bool, 3> within{};     // ... and it is within its trigger distance
@@ -59,8 +68,9 @@ Prediction predict(const RescueParams& p, const RescueState& s, const RescueInpu
     const WheelClearance& c = in.clearance[i];
     if (!c.obstacle_ahead || !(c.height_m >= p.min_obstacle_height_m)) continue;
     pr.candidate[i] = true;
-    pr.target[i] = arm_angle_for_clearance(p.arm, wheel_reach_m(p.arm, s.beta_baseline_rad[i]), c.height_m,
-                                           p.clearance_margin_m);
+    pr.target[i] = balanced_lift(p, i) ? lift_target(p)
+                                       : arm_angle_for_clearance(p.arm, wheel_reach_m(p.arm, s.beta_baseline_rad[i]),
+                                                                 c.height_m, p.clearance_margin_m);
     const double d_trig = predictive_trigger_distance_m(p, in.v_est_mps, in.arm_angle_rad[i], pr.target[i].beta_rad);
     pr.within[i] = c.distance_m <= d_trig;
   }
@@ -95,14 +105,14 @@ RescueEvent make_event(const RescueState& s, const RescueInput& in) {
 }
 
 // Starts (or restarts, for a retry) the retraction of the affected arms; logs the event.
-void start_retract(RescueState& s, const RescueInput& in, RescueOutput& o) {
+void start_retract(RescueState& s, const RescueInput& in, RescueOutput& o, bool log_event = true) {
   enter(s, RescueStateKind::retract, in.t_s);
   for (int i = 0; i < 3; ++i) {
     if (s.arms[i]) s.retract_started_s[i] = in.t_s;
     s.tension_relaxed[i] = false;
   }
   s.failure_pending = false;
-  o.event = make_event(s, in);
+  if (log_event) o.event = make_event(s, in);
 }
 
 void set_target(RescueState& s, int i, const ArmTarget& a) {
@@ -129,13 +139,24 @@ void activate(const RescueParams& p, RescueState& s, const RescueInput& in, Resc
       const WheelClearance& c = in.clearance[i];
       const double h = c.obstacle_ahead && c.height_m > 0.0 ? c.height_m : p.reactive_height_m;
       set_target(s, i,
-                 arm_angle_for_clearance(p.arm, wheel_reach_m(p.arm, s.beta_baseline_rad[i]), h, p.clearance_margin_m));
+                 balanced_lift(p, i)
+                     ? lift_target(p)
+                     : arm_angle_for_clearance(p.arm, wheel_reach_m(p.arm, s.beta_baseline_rad[i]), h, p.clearance_margin_m));
     }
   }
   // Pass ends pass_distance beyond where the (first) obstacle's leading edge is.
-  s.s_pass_end_m = in.s_est_m + nearest_m + p.pass_distance_m;
+  s.s_pass_end_m = in.s_est_m + nearest_m + pass_distance_m(p, arms);
   s.v_plan_mps = std::max(p.pass_speed_mps, in.v_est_mps);
-  start_retract(s, in, o);
+  if (trigger != RescueTrigger::predicted && balanced_lift(p, 0) && arms[0] && p.backup_distance_m > 0.0) {
+    // A reactive lift of wheel 1 starts with the robot stalled and tilted at the obstacle: back off
+    // first on three wheels, so the stabilizer restores the stance before the lift.
+    enter(s, RescueStateKind::backup, in.t_s);
+    s.s_failure_m = in.s_est_m;
+    s.pre_lift_backup = true;
+    o.event = make_event(s, in);
+  } else {
+    start_retract(s, in, o);
+  }
 }
 
 // Predictive: arms whose obstacle comes within its trigger distance during retract/pass join in.
@@ -146,13 +167,14 @@ void grow_arms(const RescueParams& p, RescueState& s, const RescueInput& in, con
     set_target(s, i, pr.target[i]);
     s.retract_started_s[i] = in.t_s;
     s.tension_relaxed[i] = false;
-    s.s_pass_end_m = std::max(s.s_pass_end_m, in.s_est_m + std::max(0.0, in.clearance[i].distance_m) + p.pass_distance_m);
+    s.s_pass_end_m = std::max(s.s_pass_end_m, in.s_est_m + std::max(0.0, in.clearance[i].distance_m) + pass_distance_m(p, s.arms));
   }
 }
 
 bool over_budget(const RescueParams& p, const RescueState& s, double t_s) {
   for (int i = 0; i < 3; ++i) {
-    if (s.arms[i] && t_s - s.retract_started_s[i] > p.max_retracted_time_s[i] + kTimeEps_s) return true;
+    const double budget_s = balanced_lift(p, i) ? p.balanced_max_retracted_time_s : p.max_retracted_time_s[i];
+    if (s.arms[i] && t_s - s.retract_started_s[i] > budget_s + kTimeEps_s) return true;
   }
   return false;
 }
@@ -255,6 +277,8 @@ int arm_for_deviation(const RescueParams& p, double pitch_rad, double yaw_rad) {
   return best;
 }
 
+double lift_angle_rad(const RescueParams& p) { return p.arm.beta_min_rad; }
+
 double predictive_trigger_distance_m(const RescueParams& p, double v_mps, double beta_now_rad, double beta_target_rad) {
   const double travel_rad = std::max(0.0, beta_now_rad - beta_target_rad);
   return p.predict_margin_m + std::max(0.0, v_mps) * travel_rad / p.arm_retract_rate_rad_s;
@@ -286,6 +310,9 @@ void validate(const RescueParams& p) {
         "rescue: failure parameters");
   check(p.upper_arm_sector_rad >= 0.0 && p.upper_arm_sector_rad <= M_PI / 3.0,
         "rescue: upper_arm_sector_rad in [0, 60] deg");
+  check(p.lift_detect_rad > 0.0 && p.lift_tolerance_rad >= 0.0 && p.landing_tension_N > 0.0 && p.landing_hold_s >= 0.0 &&
+            p.balanced_max_retracted_time_s > 0.0 && p.balanced_pass_distance_m >= 0.0,
+        "rescue: two-wheel balance parameters");
 }
 
 RescueStep rescue_step(const RescueParams& p, const RescueState& state, const RescueInput& in) {
@@ -308,6 +335,23 @@ RescueStep rescue_step(const RescueParams& p, const RescueState& state, const Re
     const Findings reactive = reactive_findings(p, s, in);
     const Prediction pr = predict(p, s, in);
     if (s.kind == RescueStateKind::retract || s.kind == RescueStateKind::pass) update_tension(p, s, in);
+    // Balancing: the landing of wheel 1 once its string is released (any state but retract/pass).
+    bool landed_now = false;
+    if (s.balancing && s.kind != RescueStateKind::retract && s.kind != RescueStateKind::pass) {
+      const bool slack = in.string_tension_N[0] < p.landing_tension_N &&
+                         in.arm_angle_rad[0] < p.arm.beta_max_rad - p.lift_detect_rad;
+      if (!slack) {
+        s.landed_since_s = kNaN;
+      } else if (std::isnan(s.landed_since_s)) {
+        s.landed_since_s = t;
+      }
+      if (slack && t - s.landed_since_s >= p.landing_hold_s - kTimeEps_s) {
+        s.balancing = false;
+        s.landed_since_s = kNaN;
+        o.balance_ended = true;
+        landed_now = true;
+      }
+    }
 
     switch (s.kind) {
       case RescueStateKind::idle: {
@@ -341,7 +385,8 @@ RescueStep rescue_step(const RescueParams& p, const RescueState& state, const Re
         grow_arms(p, s, in, pr);
         bool at_target = true;
         for (int i = 0; i < 3; ++i) {
-          if (s.arms[i] && in.arm_angle_rad[i] > s.beta_target_rad[i] + p.retract_tolerance_rad) at_target = false;
+          const double tolerance_rad = balanced_lift(p, i) ? p.lift_tolerance_rad : p.retract_tolerance_rad;
+          if (s.arms[i] && in.arm_angle_rad[i] > s.beta_target_rad[i] + tolerance_rad) at_target = false;
         }
         if (over_budget(p, s, t)) {
           enter(s, RescueStateKind::extend, t);
@@ -380,6 +425,9 @@ RescueStep rescue_step(const RescueParams& p, const RescueState& state, const Re
         for (int i = 0; i < 3; ++i) {
           if (s.arms[i] && std::abs(in.arm_angle_rad[i] - s.beta_baseline_rad[i]) > p.extend_tolerance_rad) back = false;
         }
+        // A balanced lift ends on the landing: the tilted body may hold arm 1 off its baseline.
+        if (landed_now) back = true;
+        if (s.balancing) back = false;
         if (back || t - s.state_since_s >= p.extend_timeout_s - kTimeEps_s) {
           if (s.failure_pending) {
             fail(p, s, in, FailureKind::obstacle, o);
@@ -398,7 +446,7 @@ RescueStep rescue_step(const RescueParams& p, const RescueState& state, const Re
         } else if (std::isnan(s.settled_since_s)) {
           s.settled_since_s = t;
         }
-        if (settled && t - s.settled_since_s >= p.recover_hold_s - kTimeEps_s) {
+        if (settled && !s.balancing && t - s.settled_since_s >= p.recover_hold_s - kTimeEps_s) {
           enter(s, RescueStateKind::idle, t);
           s.failed_attempts = 0;
           s.arms = {};
@@ -411,13 +459,23 @@ RescueStep rescue_step(const RescueParams& p, const RescueState& state, const Re
       }
       case RescueStateKind::backup: {
         if (in.s_est_m <= s.s_failure_m - p.backup_distance_m || t - s.state_since_s >= p.backup_timeout_s - kTimeEps_s) {
-          start_retract(s, in, o);
+          start_retract(s, in, o, !s.pre_lift_backup);  // the activation was logged when it began
+          s.pre_lift_backup = false;
         }
         break;
       }
       case RescueStateKind::stuck:
         o.outcome = RescueOutcome::stuck;
         break;
+    }
+
+    // Balancing: the lift-off of wheel 1 while its arm is being folded.
+    if (p.two_wheel_balance && !s.balancing && s.arms[0] &&
+        (s.kind == RescueStateKind::retract || s.kind == RescueStateKind::pass) &&
+        in.arm_angle_rad[0] < s.beta_baseline_rad[0] - p.lift_detect_rad) {
+      s.balancing = true;
+      s.landed_since_s = kNaN;
+      o.balance_started = true;
     }
 
     // ---- outputs of the state now in force ----
@@ -452,14 +510,21 @@ RescueStep rescue_step(const RescueParams& p, const RescueState& state, const Re
       case RescueStateKind::backup:
         o.speed_override_mps = -p.backup_speed_mps;
         break;
-      case RescueStateKind::idle:
       case RescueStateKind::detect:
+        // A balanced lift is made at pass speed (the balancer's design speed; at 0.2 m/s against a
+        // 0.2 m/s flow its trim leans the robot forward 41 deg, past the monitor's 30): slow down
+        // while it is approached (never faster than the plan).
+        if (p.two_wheel_balance && pr.candidate[0])
+          o.speed_override_mps = std::min(p.pass_speed_mps, std::max(0.0, in.speed_reference_mps));
+        break;
+      case RescueStateKind::idle:
         break;
     }
   }
 
   o.state = s.kind;
   o.active = is_active(s.kind);
+  o.balance_two_wheels = s.balancing;
   o.activations = s.activations;
   s.t_prev_s = t;
   return out;

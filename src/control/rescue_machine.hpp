@@ -16,6 +16,8 @@
 //              reported ahead of a wheel)------------------------------------------------> detect
 //   detect  --(reactive condition held detect_confirm_s / predicted obstacle within its trigger
 //              distance): ACTIVATION (counted, event logged) ------------------------> retract
+//              (two_wheel_balance, a reactive activation of arm 1 with backup_distance_m > 0:
+//              -> backup first, then retract without a second event; see below)
 //   detect  --(no condition left)--------------------------------------------------------> idle
 //   retract --(every affected arm within retract_tolerance of its target)--------------> pass
 //   retract --(retract_timeout_s)------------------------------------------------> FAILURE(obstacle)
@@ -41,7 +43,9 @@
 //            the trigger distance was computed for, braking to a stop short of the obstacle if the
 //            arm is late
 //   pass:    targets held, pass_speed;  extend: released, 0;  recover: released, 0;
-//   backup:  released, -backup_speed;   stuck: released, 0;  idle/detect: none, no override.
+//   backup:  released, -backup_speed;   stuck: released, 0;  idle: none, no override;
+//   detect:  none, no override, except with two_wheel_balance while an obstacle is reported ahead
+//            of wheel 1: min(pass_speed, the plan's speed).
 // Tension limit: while an affected arm's string tension is >= its limit the command is relaxed to
 // (measured beta + tension_relax_rad), i.e. the winch pays out instead of pulling; it pulls again
 // once the tension falls below tension_release_fraction * limit (hysteresis).
@@ -75,6 +79,16 @@
 //    last long enough to pass anything at pass speed: an obstacle on the crown ends in retries and
 //    `stuck` unless the budget is raised (e.g. once a test shows the stabilizer holds with a partly
 //    retracted upper arm that still touches the wall).
+//    With two_wheel_balance on (opt-in), an upper-arm lift is a balanced pass instead: arm 1 is
+//    folded to its fold stop whatever the height (the balancer is designed at that angle), within
+//    lift_tolerance_rad; from the step its angle is lift_detect_rad below the baseline (the wheel is off
+//    the wall) the output asks the loop to drive the lower wheels with control/two_wheel_balance.hpp
+//    instead of the stabilizer; the budget is balanced_max_retracted_time_s and the pass lasts
+//    balanced_pass_distance_m; after the release, balancing ends once string 1 has been slack (below
+//    landing_tension_N, the arm below its raised stop) for landing_hold_s: the wheel is on the wall
+//    again. Extend then ends on that landing (or its timeout), and balancing outlasts any state
+//    until the wheel has landed, because stopping it with the wheel up tips the robot
+//    (docs/physics-findings.md section 9).
 //  - In the V stance the lower arms already rest on their fold stop (beta_min), so their retraction
 //    gains nothing: the target is clamped and the event records the shortfall. Clearing a floor
 //    obstacle under a lower wheel then needs the body to rise, i.e. the upper arm to yield, which
@@ -209,6 +223,31 @@ struct RescueParams {
 
   // Assumed: the upper arm is blamed for a deviation only when the tilt is within 30 deg of it.
   double upper_arm_sector_rad = 30.0 * M_PI / 180.0;
+
+  // --- lifting the upper wheel and balancing on the lower two (opt-in; see the header note) ---
+  bool two_wheel_balance = false;
+  // Arm 1's lift target is its fold stop; the retraction is complete within this tolerance of it.
+  // Inferred: the string stretches under the spring's load (4.4 N / 5000 N/m = 0.9 mm over the
+  // string's 36 mm moment arm: 1.4 deg, measured 1.4 deg in the rescue_demo runs), plus
+  // retract_tolerance_rad's 1 deg of settling.
+  double lift_tolerance_rad = 2.5 * M_PI / 180.0;
+  // Assumed: while the upper wheel is on the wall the wall sets its arm's angle (the lower arms rest
+  // on their fold stops, so the body cannot move toward the crown); once the arm has folded this far
+  // below its baseline, the wheel is off the wall.
+  double lift_detect_rad = 0.5 * M_PI / 180.0;
+  // Landing: the released string pays out at the winch's rate and the spring raises the arm behind
+  // it, so the string stays taut until the wheel meets the wall, then goes slack. Assumed: a tension
+  // below this, held landing_hold_s with the arm below its raised stop, is a landed wheel.
+  double landing_tension_N = 0.5;
+  double landing_hold_s = 0.1;  // assumed: as the hand-back of the balance tests
+  // The upper arm's budget while the robot balances (replaces max_retracted_time_s[0]). Assumed: a
+  // full fold (2.2 s) and a balanced pass of balanced_pass_distance_m at pass speed (4 s), twice.
+  double balanced_max_retracted_time_s = 15.0;
+  // Assumed: a reactive lift does not know the obstacle's length; two wheel diameters (0.2 m) of
+  // body travel beyond the strike carry wheel 1 over a step or block up to that long; a longer one is
+  // struck again after the landing (a new activation). Predictive passes also wait until the query
+  // no longer reports the obstacle under the wheel.
+  double balanced_pass_distance_m = 0.2;
 };
 
 // Throws std::logic_error (check) on non-positive rates/times/speeds, max_retries < 0, or stops out
@@ -272,6 +311,9 @@ struct RescueState {
   bool failure_pending = false;  // an aborted retraction: fail when the extension ends
   int failed_attempts = 0;
   int activations = 0;
+  bool balancing = false;  // two_wheel_balance: wheel 1 is off the wall, the balancer drives
+  bool pre_lift_backup = false;  // a reactive lift of wheel 1 backs off before it retracts
+  double landed_since_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct RescueOutput {
@@ -282,6 +324,10 @@ struct RescueOutput {
   int activations = 0;
   std::optional<RescueEvent> event;  // set on each activation and retry
   RescueOutcome outcome = RescueOutcome::none;  // recovered on the step back to idle; stuck
+  // two_wheel_balance: drive the lower wheels with the two-wheel balancer (wheel 1 at 0 N m) this
+  // step; balance_started / balance_ended mark the steps it begins and ends (reset integrators).
+  bool balance_two_wheels = false;
+  bool balance_started = false, balance_ended = false;
 };
 
 struct RescueStep {
@@ -295,6 +341,9 @@ RescueStep rescue_step(const RescueParams& p, const RescueState& state, const Re
 // The arm blamed for an attitude deviation (0-based), see the header note. Returns -1 when there is
 // no tilt.
 int arm_for_deviation(const RescueParams& p, double pitch_rad, double yaw_rad);
+
+// two_wheel_balance: arm 1's target in a balanced lift, its fold stop beta_min.
+double lift_angle_rad(const RescueParams& p);
 
 // Distance ahead of a wheel at which a predicted obstacle triggers: predict_margin + max(v, 0) *
 // (beta_now - beta_target) / arm_retract_rate, i.e. the arm finishes retracting a margin before the

@@ -405,6 +405,162 @@ TEST(RescueMachine, UpperArmRetractionIsKeptShort) {
   EXPECT_EQ(sc.st.failed_attempts, 1);
 }
 
+// ---------------------------------------------------------------------------------------------
+// two_wheel_balance: the upper wheel is lifted and the robot balanced on the lower two.
+
+// A reactive lift: the nose-up deviation blames arm 1; the machine backs off 0.1 m on three wheels
+// first (one activation event), then folds arm 1 to its fold stop; balancing starts once the arm is
+// lift_detect (0.5 deg) below its baseline; pass lasts 0.2 m beyond the strike, on the 15 s budget;
+// after the release, balancing ends once string 1 has been slack (< 0.5 N) for 0.1 s with the arm
+// below its raised stop, which also ends extend; recover hands back only after that.
+TEST(RescueMachine, BalancedLiftOfTheUpperWheelReactive) {
+  Script sc;
+  sc.p.two_wheel_balance = true;
+  sc.steps(50);
+  const double beta0 = 46.4 * kDeg;
+  sc.in.yaw_rad = 15.0 * kDeg;  // stalled at a crown obstacle, nose up
+  sc.in.v_est_mps = 0.0;
+  sc.steps(4);
+  ASSERT_EQ(sc.out.state, RescueStateKind::backup);
+  ASSERT_EQ(sc.events.size(), 1u);
+  EXPECT_EQ(sc.events[0].arms, (std::array<bool, 3>{true, false, false}));
+  EXPECT_NEAR(sc.events[0].target_beta_rad[0], sc.p.arm.beta_min_rad, 1e-15);  // the fold stop
+  EXPECT_EQ(*sc.out.speed_override_mps, -sc.p.backup_speed_mps);
+  EXPECT_FALSE(sc.out.arm_target_rad[0].has_value());  // the string stays released while backing
+  EXPECT_FALSE(sc.out.balance_two_wheels);
+  const double s_strike = sc.events[0].s_m;
+  sc.in.yaw_rad = 0.0;
+  sc.in.v_est_mps = -0.05;
+  while (sc.out.state == RescueStateKind::backup) sc.step();
+  ASSERT_EQ(sc.out.state, RescueStateKind::retract);
+  EXPECT_LE(sc.in.s_est_m - kDt * -0.05, s_strike - 0.1 + 1e-9);
+  EXPECT_EQ(sc.events.size(), 1u) << "the retraction after the pre-lift backup is not a second event";
+  EXPECT_NEAR(*sc.out.arm_target_rad[0], sc.p.arm.beta_min_rad, 1e-15);
+  EXPECT_EQ(*sc.out.speed_override_mps, 0.0);
+  sc.in.v_est_mps = 0.0;
+  // The wheel leaves the wall: 0.4 deg below the baseline is not yet a lift, 0.6 deg is.
+  sc.in.arm_angle_rad[0] = beta0 - 0.4 * kDeg;
+  sc.step();
+  EXPECT_FALSE(sc.out.balance_two_wheels);
+  sc.in.arm_angle_rad[0] = beta0 - 0.6 * kDeg;
+  sc.step();
+  EXPECT_TRUE(sc.out.balance_two_wheels);
+  EXPECT_TRUE(sc.out.balance_started);
+  sc.step();
+  EXPECT_FALSE(sc.out.balance_started);
+  // Folded to 2 deg above the stop (the string's stretch), within lift_tolerance (2.5 deg): pass.
+  sc.in.arm_angle_rad[0] = sc.p.arm.beta_min_rad + 2.0 * kDeg;
+  sc.step();
+  ASSERT_EQ(sc.out.state, RescueStateKind::pass);
+  EXPECT_NEAR(*sc.out.speed_override_mps, 0.05, 1e-15);
+  // Pass until 0.2 m beyond the strike (s moves at 0.05 m/s: 6 s, under the 15 s budget).
+  sc.in.v_est_mps = 0.05;
+  while (sc.out.state == RescueStateKind::pass) {
+    ASSERT_TRUE(sc.out.balance_two_wheels);
+    sc.step();
+  }
+  ASSERT_EQ(sc.out.state, RescueStateKind::extend);
+  EXPECT_GE(sc.in.s_est_m - kDt * 0.05, s_strike + 0.2 - 1e-9);
+  EXPECT_LT(sc.in.s_est_m - kDt * 0.05, s_strike + 0.2 + 0.05 * kDt + 1e-9);
+  EXPECT_FALSE(sc.out.arm_target_rad[0].has_value());
+  EXPECT_TRUE(sc.out.balance_two_wheels);
+  // The string pays out (taut, 4 N) and the arm rises; the robot leans 12 deg, so the arm's angle
+  // on the wall is not its baseline: only the landing ends extend.
+  sc.in.v_est_mps = 0.0;
+  sc.in.yaw_rad = -12.0 * kDeg;
+  sc.in.string_tension_N[0] = 4.0;
+  sc.in.arm_angle_rad[0] = beta0;  // back at the baseline, but the string still holds it
+  sc.steps(20);
+  EXPECT_EQ(sc.out.state, RescueStateKind::extend);
+  EXPECT_TRUE(sc.out.balance_two_wheels);
+  sc.in.arm_angle_rad[0] = 40.0 * kDeg;
+  sc.in.string_tension_N[0] = 0.3;  // slack: landed
+  sc.steps(10);                     // 0.09 s slack (the first slack step counts as 0)
+  EXPECT_TRUE(sc.out.balance_two_wheels);
+  EXPECT_EQ(sc.out.state, RescueStateKind::extend);
+  sc.step();
+  EXPECT_FALSE(sc.out.balance_two_wheels);
+  EXPECT_TRUE(sc.out.balance_ended);
+  EXPECT_EQ(sc.out.state, RescueStateKind::recover);
+  sc.in.yaw_rad = 0.0;
+  sc.steps(25);
+  EXPECT_EQ(sc.out.state, RescueStateKind::idle);
+  EXPECT_EQ(sc.out.activations, 1);
+}
+
+// A wheel that never lands (slack only at the raised stop: nothing under it) keeps the balancer in
+// charge past extend's timeout, and recover does not hand back while balancing.
+TEST(RescueMachine, BalancingOutlastsTheStatesUntilTheWheelLands) {
+  Script sc;
+  sc.p.two_wheel_balance = true;
+  sc.p.backup_distance_m = 0.0;  // no pre-lift backup: retract at once
+  sc.steps(50);
+  sc.in.yaw_rad = 15.0 * kDeg;
+  sc.in.v_est_mps = 0.0;
+  sc.steps(4);
+  ASSERT_EQ(sc.out.state, RescueStateKind::retract);
+  sc.in.yaw_rad = 0.0;
+  sc.in.arm_angle_rad[0] = sc.p.arm.beta_min_rad;
+  sc.step();
+  ASSERT_TRUE(sc.out.balance_two_wheels);
+  ASSERT_EQ(sc.out.state, RescueStateKind::pass);
+  sc.in.v_est_mps = 0.05;
+  while (sc.out.state == RescueStateKind::pass) sc.step();
+  ASSERT_EQ(sc.out.state, RescueStateKind::extend);
+  sc.in.v_est_mps = 0.0;
+  sc.in.string_tension_N[0] = 0.0;
+  sc.in.arm_angle_rad[0] = sc.p.arm.beta_max_rad;  // at the raised stop: not a landing
+  sc.steps(301);                                   // extend_timeout_s 3 s
+  EXPECT_EQ(sc.out.state, RescueStateKind::recover);
+  EXPECT_TRUE(sc.out.balance_two_wheels);
+  sc.steps(100);
+  EXPECT_EQ(sc.out.state, RescueStateKind::recover) << "attitude settled, but the wheel is still up";
+  EXPECT_TRUE(sc.out.balance_two_wheels);
+  sc.in.arm_angle_rad[0] = 45.0 * kDeg;  // lands
+  sc.steps(11);
+  EXPECT_FALSE(sc.out.balance_two_wheels);
+  sc.steps(21);
+  EXPECT_EQ(sc.out.state, RescueStateKind::idle);
+}
+
+// Predictive with a balanced lift: an obstacle reported ahead of wheel 1 slows the robot to the pass
+// speed while it approaches (detect), the target is the fold stop, the trigger distance is computed
+// for the full fold at the current speed, and the upper arm's budget is the balanced one.
+TEST(RescueMachine, BalancedLiftPredictiveSlowsFirstAndUsesItsBudget) {
+  Script sc;
+  sc.p.mode = RescueMode::predictive;
+  sc.p.two_wheel_balance = true;
+  sc.steps(10);
+  WheelClearance& c = sc.in.clearance[0];
+  c = {true, 0.4, 0.02};
+  sc.step();
+  ASSERT_EQ(sc.out.state, RescueStateKind::detect);
+  EXPECT_NEAR(*sc.out.speed_override_mps, sc.p.pass_speed_mps, 1e-15);
+  sc.in.v_est_mps = 0.05;
+  // Trigger distance: 0.03 + 0.05 * (46.4 - 27.697) deg / 0.4 rad/s = 0.0708 m.
+  const double d_trig = 0.03 + 0.05 * (46.4 - 27.697) * kDeg / 0.4;
+  EXPECT_NEAR(predictive_trigger_distance_m(sc.p, 0.05, 46.4 * kDeg, lift_angle_rad(sc.p)), d_trig, 1e-12);
+  c.distance_m = d_trig + 0.001;
+  sc.step();
+  ASSERT_EQ(sc.out.state, RescueStateKind::detect);
+  c.distance_m = d_trig - 0.001;
+  sc.step();
+  ASSERT_EQ(sc.out.state, RescueStateKind::retract);
+  EXPECT_NEAR(sc.events.back().target_beta_rad[0], sc.p.arm.beta_min_rad, 1e-15);
+  // Held retracted well beyond the default upper-arm budget (0.15 s): still in pass after 5 s.
+  sc.in.arm_angle_rad[0] = sc.p.arm.beta_min_rad + 1.0 * kDeg;
+  c.distance_m = -0.01;  // over it
+  sc.steps(500);
+  EXPECT_EQ(sc.out.state, RescueStateKind::pass);
+  EXPECT_TRUE(sc.out.balance_two_wheels);
+  // ... and released just after the 15 s budget, as a failed attempt.
+  sc.steps(1000);  // 15.00 s after the activation: still within it
+  EXPECT_EQ(sc.out.state, RescueStateKind::pass);
+  sc.step();
+  EXPECT_EQ(sc.out.state, RescueStateKind::extend);
+  EXPECT_TRUE(sc.st.failure_pending);
+}
+
 TEST(RescueMachine, ArmPushedBeyondItsLimitTriggers) {
   Script sc;
   sc.steps(100);  // baseline 46.4 deg
