@@ -261,6 +261,7 @@ void read_rescue(const Map& m, RescueConfig& r) {
   integer(m, "clearance_every_ticks", 1, 100000, r.clearance_every_ticks);
   quantity(m, "horizon", kMeters, open_closed(0, 10, si_unit("m")), r.horizon_m);
   quantity(m, "track_half_width", kMillimeters, open_closed(0, 0.2, si_unit("m")), r.track_half_width_m);
+  if (m.find("two_wheel_balance")) r.two_wheel_balance = choice(m, "two_wheel_balance", {"true", "false"}) == "true";
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& file, const std::string& base_dir,
@@ -309,7 +310,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
                                                "max_speed_mps"}))
     read_monitor(*m, s.monitor);
   if (const auto m = section(root, "rescue", {"mode", "clearance_every_ticks", "horizon_m", "track_half_width_m",
-                                              "track_half_width_mm"})) read_rescue(*m, s.rescue);
+                                              "track_half_width_mm", "two_wheel_balance"}))
+    read_rescue(*m, s.rescue);
 
   // A straight pipe's length is known here; a network's route length only once it is compiled
   // (sim::build_assets checks it there).

@@ -137,6 +137,11 @@ struct RescueConfig {
   // Half the width of the column searched across each wheel's track. Assumed: TrackProbe's default
   // 15 mm (half a narrow tyre); the wheel's sphere collider is wider (docs/physics-findings.md §8).
   double track_half_width_m = 0.015;
+  // Lift the upper wheel and balance on the lower two for an obstacle on the crown
+  // (control::RescueParams::two_wheel_balance; control/two_wheel_balance.hpp). Off by default: the
+  // paper's robot has no such controller, and without it an upper-arm lift tips the robot within
+  // 0.2 s (docs/physics-findings.md section 9).
+  bool two_wheel_balance = false;
 };
 
 struct Scenario {

@@ -57,6 +57,7 @@ std::string summary_json(const sim::Assets& a, const sim::RunResult& r) {
   j["mean_friction_use"] = r.mean_friction_use;
   j["max_friction_use"] = r.max_friction_use;
   j["rescue_mode"] = config::to_string(a.scenario.rescue.mode);
+  j["rescue_two_wheel_balance"] = a.scenario.rescue.two_wheel_balance;
   j["rescue_activations"] = r.rescue_activations;
   // Every activation and retry of the rescue machine, in order.
   nlohmann::ordered_json events = nlohmann::ordered_json::array();
@@ -115,6 +116,8 @@ std::string trajectory_csv(const sim::RunResult& r) {
   for (int i = 1; i <= 3; ++i) o << ",clearance" << i << "_distance_m,clearance" << i << "_height_mm";
   // s_est_m: where the controllers believe the body is (sensors.localization; = s_m with ground truth).
   o << ",s_est_m";
+  // rescue_balancing: 1 while wheel 1 is lifted and the two-wheel balancer drives (rescue.two_wheel_balance).
+  o << ",rescue_balancing";
   o << "\n";
   for (const auto& s : r.trajectory) {
     o << s.tick << ',' << num(s.t_s) << ',' << s.phase << ',' << num(s.s_m) << ',' << num(s.speed_mps)
@@ -137,6 +140,7 @@ std::string trajectory_csv(const sim::RunResult& r) {
       o << ',' << (std::isnan(s.clearance_distance_m[i]) ? std::string("-1") : num(s.clearance_distance_m[i])) << ','
         << num(s.clearance_height_m[i] * 1e3);
     o << ',' << num(s.s_est_m);
+    o << ',' << s.rescue_balancing;
     o << '\n';
   }
   return o.str();

@@ -361,6 +361,7 @@ Assets build_assets(const config::Scenario& s) {
   a.rescue.arm.wheel_radius_m = r.wheel_radius_m;
   a.rescue.arm.beta_min_rad = a.stance_geometry.beta_min_rad;
   a.rescue.arm.beta_max_rad = a.stance_geometry.beta_max_rad;
+  a.rescue.two_wheel_balance = s.rescue.two_wheel_balance;
   control::validate(a.rescue);
   // The largest tension the winch holds: the rescue motor's output stall torque on the spool.
   a.string_tension_limit_N = a.winch.motor.stall_torque_Nm / a.winch.geometry.spool_radius_m;

@@ -14,6 +14,7 @@
 #include "core/euler.hpp"
 #include "core/rng.hpp"
 #include "core/text.hpp"
+#include "sim/two_wheel.hpp"
 
 namespace inpipe::sim {
 
@@ -92,6 +93,10 @@ struct Sensed {
   Eigen::Vector3d offset_P;
   Eigen::Isometry3d X_WP;  // route frame at s_m
 };
+
+// Assumed: the lifted wheel's speed loop (rescue.two_wheel_balance) has a 50 ms time constant, faster
+// than the stabilizer's 0.065 s half-decay time (docs/physics-findings.md section 5).
+constexpr double kLiftedWheelSpin_s = 0.05;
 
 // Ground truth relative to the route, near the previous arc length (the body moves far less than
 // the search window in one tick; the window keeps the cost independent of the route's length).
@@ -234,6 +239,13 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
   const bool predictive = sc.rescue.mode == config::RescueMode::predictive;
   control::RescueState rescue_state;
   control::RescueOutput rescue_out;
+  // rescue.two_wheel_balance: while the machine holds wheel 1 off the wall the lower wheels are
+  // driven by the two-wheel balancer, designed at arm 1's lift target (its fold stop) and the pass
+  // speed; its reference follows the same ramped reference as the stabilizer's.
+  std::optional<control::TwoWheelBalancer> balancer;
+  if (rescue_on && a.rescue.two_wheel_balance)
+    balancer.emplace(two_wheel_balance_params(a, control::lift_angle_rad(a.rescue)), dt * sc.sim.control_every_ticks,
+                     a.rescue.pass_speed_mps, a.torque_limit_Nm);
   std::array<double, 3> last_current{}, last_tension{};
   // Predictive: the last clearance answer per wheel and the arc length it was taken at; between
   // queries its distance is dead-reckoned by the distance driven since (clamped at 0: over it).
@@ -299,6 +311,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
         oin.encoder_angle_rad = control::encoder_readings(encoder_params, truth, encoder_noise);
         oin.pitch_rate_rad_s = sensed.euler_rates.y();
         oin.yaw_rate_rad_s = sensed.euler_rates.z();
+        oin.off_wall[0] = rescue_out.balance_two_wheels;  // the rescue's last step: wheel 1 lifted
         const control::OdometryStep os = control::odometry_step(odometry_params, odometry_state, oin);
         odometry_state = os.state;
         believed = sense_at(a, x, os.output.s_est_m);
@@ -390,7 +403,29 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
           stabilizer.track_speed_reference(planned_mps);
         }
       }
-      tau_cmd = stabilizer.torques(obs);
+      if (rescue_out.balance_two_wheels && balancer) {
+        if (rescue_out.balance_started) balancer->engage(obs.yaw_rad);
+        balancer->track_speed_reference(stabilizer.speed_reference_mps());
+        control::TwoWheelObservation two;
+        two.tilt_rad = obs.yaw_rad;
+        two.tilt_rate_rad_s = obs.yaw_rate_rad_s;
+        two.heading_rad = obs.pitch_rad;
+        two.heading_rate_rad_s = obs.pitch_rate_rad_s;
+        two.forward_speed_mps = obs.forward_speed_mps;
+        tau_cmd = balancer->torques(two);
+      } else {
+        // The stabilizer was out of the loop while the robot balanced: its integrals start afresh.
+        if (rescue_out.balance_ended) stabilizer.reset_integral();
+        tau_cmd = stabilizer.torques(obs);
+      }
+      // While wheel 1 is lifted its motor keeps the rim at the robot's speed (a speed loop with time
+      // constant kLiftedWheelSpin_s on the wheel's own inertia): the stabilizer's torque spins the
+      // unloaded wheel up before the lift is detected, and a spinning wheel would kick the robot when
+      // it lands. (Holding it from the start of the retraction takes wheel 1's torque from the
+      // stabilizer while wheel 1 still carries the robot: reactive lifts at a stall then tip.)
+      if (rescue_out.balance_two_wheels)
+        tau_cmd[0] = a.multibody.wheel_inertia_kgm2.z() / kLiftedWheelSpin_s *
+                     (obs.forward_speed_mps / sc.robot.wheel_radius_m - x.wheel_rate_rad_s[0]);
     }
     if (hooks.before_actuation) hooks.before_actuation(tick, controls);
 
@@ -443,6 +478,9 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
         ++no_contact_run[i];
       }
     }
+    // A wheel lifted on purpose (the balanced lift of wheel 1) is not a lost contact; the rescue
+    // machine's own budget bounds the lift.
+    if (rescue_out.balance_two_wheels) no_contact_run[0] = 0;
     const bool steady = driving && tick >= settle_ticks + transient_ticks;
     const double pitch_deg = std::abs(rad2deg(sensed.euler.pitch_rad));
     const double yaw_deg = std::abs(rad2deg(sensed.euler.yaw_rad));
@@ -498,6 +536,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
       smp.rescue_state = rescue_out.state;
       smp.rescue_activations = rescue_out.activations;
       smp.rescue_trigger = rescue_out.active ? rescue_state.trigger : control::RescueTrigger::none;
+      smp.rescue_balancing = rescue_out.balance_two_wheels ? 1 : 0;
       for (int i = 0; i < 3; ++i) {
         smp.rescue_target_beta_rad[i] = rescue_out.arm_target_rad[i] ? *rescue_out.arm_target_rad[i]
                                                                      : std::numeric_limits<double>::quiet_NaN();

@@ -40,6 +40,7 @@ struct Sample {
   control::RescueStateKind rescue_state = control::RescueStateKind::idle;
   int rescue_activations = 0;
   control::RescueTrigger rescue_trigger = control::RescueTrigger::none;
+  int rescue_balancing = 0;  // 1: wheel 1 lifted, the two-wheel balancer drives (rescue.two_wheel_balance)
   std::array<double, 3> rescue_target_beta_rad{};
   std::array<double, 3> clearance_distance_m{}, clearance_height_m{};
 };

@@ -210,6 +210,7 @@ TEST(Errors, RescueModesOtherThanOff) {
   expect_scenario_error("rescue: {mode: predictive, horizon_m: 0}\n", "rescue.horizon_m", "");
   expect_scenario_error("rescue: {track_half_width_mm: -1}\n", "rescue.track_half_width_mm", "");
   expect_scenario_error("rescue: {mode: off, speed_mps: 1}\n", "rescue.speed_mps", "");
+  expect_scenario_error("rescue: {two_wheel_balance: 1}\n", "rescue.two_wheel_balance", "allowed: true, false");
   // The implemented modes load, and so do the study keys.
   const std::string robot = "robot: {file: smartcrawler.yaml}\n";
   EXPECT_EQ(load_scenario_text(robot + "rescue: {mode: reactive}\n", "test.yaml", kRobots).rescue.mode, RescueMode::reactive);
@@ -220,6 +221,8 @@ TEST(Errors, RescueModesOtherThanOff) {
   EXPECT_EQ(p.rescue.clearance_every_ticks, 5);
   EXPECT_EQ(p.rescue.horizon_m, 0.3);
   EXPECT_DOUBLE_EQ(p.rescue.track_half_width_m, 0.02);
+  EXPECT_FALSE(p.rescue.two_wheel_balance);
+  EXPECT_TRUE(load_scenario_text(robot + "rescue: {two_wheel_balance: true}\n", "test.yaml", kRobots).rescue.two_wheel_balance);
 }
 
 TEST(Errors, MoreThanOneDocument) {

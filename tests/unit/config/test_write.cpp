@@ -164,7 +164,8 @@ TEST(WriteResolved, WheelLateralCreepRoundTripsAndCoulombIsNotWritten) {
   const Scenario c = load_scenario_text("robot: {file: smartcrawler.yaml}\npipe: {inner_diameter_in: 14, wheel_lateral: coulomb}\n",
                                         "coulomb.yaml", kRobots);
   EXPECT_EQ(c.pipe.wheel_lateral.kind, physics::WheelLateral::coulomb);
-  EXPECT_EQ(write_resolved_yaml(c).find("wheel_"), std::string::npos);
+  for (const char* key : {"wheel_lateral", "wheel_cornering", "wheel_creep"})
+    EXPECT_EQ(write_resolved_yaml(c).find(key), std::string::npos) << key;
   EXPECT_EQ(write_resolved_yaml(default_scenario()).find("wheel_lateral"), std::string::npos);
 }
 
