@@ -539,6 +539,143 @@ TEST(TwoWheelBalanceLoop, AgainstALowFlowTheBalancedLiftPassesACrownStepTheStabi
   EXPECT_LT(on.heading_max_rad * r2d, 0.5);
 }
 
+// ---- benches/scenarios/rescue_demo.yaml: the demonstration, run as the file says ----
+// A 20 mm crown step in wheel 1's track, 0.2 m/s flow against, cruise 0.1 m/s, two_wheel_balance on.
+// Measured (seeds 1-8, `inpipe run ... --seed N`): off stuck at s = 1.209 m every time, reactive and
+// predictive passed every time with one activation; lean in the pass -16.3..-3.1 deg (reactive) and
+// -15.8..-11.7 deg (predictive); odometry within 2.5 cm.
+
+config::Scenario demo_scenario(config::RescueMode mode) {
+  config::Scenario sc = config::load_scenario_file(std::string(INPIPE_SOURCE_DIR) + "/benches/scenarios/rescue_demo.yaml");
+  sc.rescue.mode = mode;
+  return sc;
+}
+
+struct DemoFacts {
+  sim::RunResult r;
+  double step_s_m = 0.0;  // where the step begins (the scenario's at_s_m)
+};
+
+DemoFacts run_demo(config::RescueMode mode, bool still_water = false) {
+  config::Scenario sc = demo_scenario(mode);
+  if (still_water) {
+    sc.flow.speed_fitted = false;
+    sc.flow.speed_mps = 0.0;
+  }
+  DemoFacts f;
+  f.step_s_m = sc.obstacles.at(0).at_s_m;
+  f.r = sim::run(sim::build_assets(sc));
+  return f;
+}
+
+// The stabilizer alone: the lower wheels already carry the drag near their friction limit while
+// cruising, so at the step nothing is left to climb it: wheel 1 spins, the robot stops at the step
+// and tilts: stuck. The scenario comment's figures are checked here.
+TEST(RescueDemo, TheStabilizerAloneIsStuckAtTheCrownStep) {
+  const DemoFacts f = run_demo(config::RescueMode::off);
+  const sim::RunResult& r = f.r;
+  EXPECT_EQ(r.outcome, sim::Outcome::stuck) << r.outcome_detail;
+  EXPECT_EQ(r.rescue_activations, 0);
+  const double s_end = r.trajectory.back().s_m;
+  EXPECT_GT(s_end, f.step_s_m - 0.05);
+  EXPECT_LT(s_end, f.step_s_m + 0.03) << "stopped at the step";
+  double use_sum = 0.0, drag_sum = 0.0, wheel1_spin = 0.0, tilt = 0.0;
+  int cruise = 0;
+  const double mu = 0.6;  // robots/smartcrawler.yaml wheel friction x the wall's 1.0
+  for (const sim::Sample& smp : r.trajectory) {
+    if (smp.t_s >= 4.0 && smp.s_m < f.step_s_m - 0.1) {  // cruising, before the step
+      for (int i = 1; i < 3; ++i) use_sum += 0.5 * smp.friction_force_N[i] / (mu * smp.normal_force_N[i]);
+      drag_sum += -smp.drag_N;
+      ++cruise;
+    }
+    if (smp.s_m > f.step_s_m - 0.05) {
+      wheel1_spin = std::max(wheel1_spin, smp.wheel_rate_rad_s[0]);
+      tilt = std::max(tilt, smp.yaw_rad);
+    }
+  }
+  ASSERT_GT(cruise, 100);
+  const double r2d = 180.0 / M_PI;
+  const double use_low = use_sum / cruise;
+  std::printf("[figures] rescue_demo off: drag %.2f N while cruising, lower wheels' mean friction use %.2f; at the "
+              "step wheel 1 spins up to %.1f rad/s, tilt up to %.1f deg; stopped at s = %.3f m (%s)\n",
+              drag_sum / cruise, use_low, wheel1_spin, tilt * r2d, s_end, sim::to_string(r.outcome).c_str());
+  EXPECT_NEAR(drag_sum / cruise, 3.0, 0.1);
+  EXPECT_GT(use_low, 0.9);
+  EXPECT_GT(wheel1_spin, 10.0 * 0.1 / 0.052) << "wheel 1 slips: ten times its rolling rate";
+  EXPECT_GT(tilt * r2d, 15.0);
+}
+
+// Both rescue modes: wheel 1 lifted by its string, the robot balanced on the lower two, the step
+// passed without wheel 1 touching anything, wheel 1 landed beyond it, the stabilizer back in charge.
+void expect_balanced_pass(const DemoFacts& f, control::RescueTrigger trigger) {
+  const sim::RunResult& r = f.r;
+  EXPECT_EQ(r.outcome, sim::Outcome::passed) << r.outcome_detail;
+  EXPECT_EQ(r.rescue_activations, 1);
+  ASSERT_EQ(r.rescue_events.size(), 1u);
+  EXPECT_EQ(r.rescue_events[0].trigger, trigger);
+  EXPECT_EQ(r.rescue_events[0].arms, (std::array<bool, 3>{true, false, false}));
+  double lean_min = 0.0, lean_max = -1.0, pitch_max = 0.0, s_first = -1.0, s_last = -1.0;
+  int pass_samples = 0, pass_contacts = 0, backup_samples = 0;
+  for (const sim::Sample& smp : r.trajectory) {
+    if (smp.rescue_state == control::RescueStateKind::backup) ++backup_samples;
+    if (!smp.rescue_balancing) continue;
+    if (s_first < 0.0) s_first = smp.s_m;
+    s_last = smp.s_m;
+    pitch_max = std::max(pitch_max, std::abs(smp.pitch_rad));
+    if (smp.rescue_state == control::RescueStateKind::pass) {
+      ++pass_samples;
+      pass_contacts += smp.contact[0];
+      lean_min = std::min(lean_min, smp.yaw_rad);
+      lean_max = pass_samples == 1 ? smp.yaw_rad : std::max(lean_max, smp.yaw_rad);
+    }
+  }
+  const double r2d = 180.0 / M_PI;
+  std::printf("[figures] rescue_demo %s: balanced from s = %.3f to %.3f m (step at %.2f m), %d pass samples with "
+              "wheel 1 touching in %d; lean in the pass %.1f..%.1f deg; |pitch| <= %.2f deg; backup samples %d; %s\n",
+              control::to_string(trigger), s_first, s_last, f.step_s_m, pass_samples, pass_contacts, lean_min * r2d,
+              lean_max * r2d, pitch_max * r2d, backup_samples, sim::to_string(r.outcome).c_str());
+  ASSERT_GT(pass_samples, 200);
+  EXPECT_EQ(pass_contacts, 0) << "wheel 1 stayed off the wall and the step over the whole pass";
+  EXPECT_LT(s_first, f.step_s_m - 0.05) << "lifted before wheel 1 (behind the body centre) reached the step";
+  EXPECT_GT(s_last, f.step_s_m + 0.15) << "landed beyond the 80 mm step";
+  EXPECT_LT(lean_max, 0.0) << "leaning forward against the flow";
+  EXPECT_GT(lean_min * r2d, -25.0);
+  EXPECT_LT(pitch_max * r2d, 1.0);
+  // Back on three wheels at the end.
+  EXPECT_EQ(r.trajectory.back().contact, (std::array<int, 3>{1, 1, 1}));
+  EXPECT_EQ(r.trajectory.back().rescue_balancing, 0);
+  if (trigger == control::RescueTrigger::predicted) EXPECT_EQ(backup_samples, 0);
+  else EXPECT_GT(backup_samples, 100) << "the reactive lift backs off the step first";
+}
+
+TEST(RescueDemo, TheReactiveRescueBacksOffLiftsWheel1AndPasses) {
+  expect_balanced_pass(run_demo(config::RescueMode::reactive), control::RescueTrigger::deviation);
+}
+
+TEST(RescueDemo, ThePredictiveRescueLiftsWheel1BeforeTheStepAndPasses) {
+  expect_balanced_pass(run_demo(config::RescueMode::predictive), control::RescueTrigger::predicted);
+}
+
+// The finding the scenario's comment states: in still water the balanced robot leans back instead,
+// the lifted wheel meets the step, and the reactive rescue does not pass (measured: stuck after three
+// attempts; the predictive one passes on its second attempt, scraping wheel 1 over the edge).
+TEST(RescueDemo, InStillWaterTheLiftedWheelMeetsTheStepAndTheRescueFails) {
+  const DemoFacts f = run_demo(config::RescueMode::reactive, true);
+  EXPECT_NE(f.r.outcome, sim::Outcome::passed) << f.r.outcome_detail;
+  int touching = 0;
+  double lean_max = -1.0;
+  for (const sim::Sample& smp : f.r.trajectory) {
+    if (!smp.rescue_balancing || smp.rescue_state != control::RescueStateKind::pass) continue;
+    touching += smp.contact[0];
+    lean_max = std::max(lean_max, smp.yaw_rad);
+  }
+  std::printf("[figures] rescue_demo in still water, reactive: %s; lean in the pass up to %.1f deg; wheel 1 touching "
+              "in %d pass samples\n",
+              sim::to_string(f.r.outcome).c_str(), lean_max * 180.0 / M_PI, touching);
+  EXPECT_GT(lean_max, 0.0) << "leaning back";
+  EXPECT_GT(touching, 0);
+}
+
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p);
   std::stringstream s;
