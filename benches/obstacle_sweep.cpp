@@ -320,7 +320,11 @@ int main(int argc, char** argv) {
        << " trials/s.\n\n"
        << "Each trial: the obstacle starts at s = " << fmt("%g", study.obstacle_at_s_m) << " m; the goal is the body centre "
        << fmt("%g", study.goal_past_obstacle_m) << " m past its far end; timeout = settle + speed ramp + drive at "
-       << "the goal speed + " << fmt("%g", study.timeout_margin_s) << " s. Negotiated = outcome `passed`. "
+       << "the goal speed + " << fmt("%g", study.timeout_margin_s) << " s. Flow "
+       << (study.base.flow.speed_fitted ? std::string("fitted") : fmt("%g", study.base.flow.speed_mps) + " m/s") << " "
+       << config::to_string(study.base.flow.direction)
+       << ", goal speed " << fmt("%g", study.base.goal.speed_mps) << " m/s, rescue.two_wheel_balance "
+       << (study.base.rescue.two_wheel_balance ? "on" : "off") << ". Negotiated = outcome `passed`. "
        << "Intervals are Wilson 95 %. Replay any trial with the command in `trials.csv`.\n\n";
     md << "## Negotiation rate against height\n\n";
     fs::create_directories(out / "plots", ec);

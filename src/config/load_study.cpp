@@ -136,7 +136,8 @@ StudyObstacle read_obstacle(const YAML::Node& node, const Where& where, const Sc
 Study parse_study(const YAML::Node& doc, const std::string& file, const std::string& base_dir) {
   const Map root(doc, Where{file, ""},
                  {"name", "base_scenario", "seed", "seeds", "quick_seeds", "rescue", "obstacle_at_s_m",
-                  "goal_past_obstacle_m", "timeout_margin_s", "flow_speed_mps", "goal_speed_mps", "obstacles"});
+                  "goal_past_obstacle_m", "timeout_margin_s", "flow_speed_mps", "goal_speed_mps", "two_wheel_balance",
+                  "obstacles"});
   Study st;
   st.source_file = file;
   if (const YAML::Node* n = root.find("name")) {
@@ -159,6 +160,8 @@ Study parse_study(const YAML::Node& doc, const std::string& file, const std::str
   // in still water and against the fitted flow (the resolved trial files carry the values used).
   flow_speed(root, "flow_speed", st.base.flow);
   quantity(root, "goal_speed", kSpeed, open_closed(0, 1.56, si_unit("m/s")), st.base.goal.speed_mps);
+  if (root.find("two_wheel_balance"))
+    st.base.rescue.two_wheel_balance = choice(root, "two_wheel_balance", {"true", "false"}) == "true";
   if (!st.base.obstacles.empty() || !st.base.sediment.empty())
     root.at("base_scenario").fail("the base scenario must have no obstacles and no sediment: the study adds them");
   if (const YAML::Node* n = root.find("seed")) st.seed = to_uint64(*n, root.at("seed"));

@@ -4,8 +4,8 @@
 // pipe of a base scenario. Loaded strictly (config/load_detail.hpp): unknown keys, wrong types and
 // out-of-range values are InputErrors naming the study file and the key path.
 //
-// Optional flow_speed_mps (a number or "fitted") and goal_speed_mps replace the base scenario's flow
-// speed and speed reference in every trial.
+// Optional flow_speed_mps (a number or "fitted"), goal_speed_mps and two_wheel_balance (true|false)
+// replace the base scenario's flow speed, speed reference and rescue.two_wheel_balance in every trial.
 //
 // A trial is the base scenario with one obstacle (or sediment deposit) of one height placed at
 // obstacle_at_s_m, the robot rolled by the kind's roll, the goal just past the obstacle, the rescue

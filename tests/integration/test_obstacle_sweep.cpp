@@ -262,6 +262,23 @@ TEST(CompanionStudies, StartFromTheirBaseAndOverrideFlowAndSpeed) {
   const Scenario back = load_scenario_text(write_resolved_yaml(trial_scenario(nine_still, trials.front())), "<r>", ".");
   EXPECT_EQ(back.flow.speed_mps, 0.0);
   EXPECT_EQ(back.goal.speed_mps, 0.2);
+
+  // The crown-step pair: the same sweep with and without the balanced lift.
+  const Study crown = load_study_file(studies + "crown_step.yaml");
+  const Study crown_nb = load_study_file(studies + "crown_step_no_balance.yaml");
+  EXPECT_TRUE(crown.base.rescue.two_wheel_balance);
+  EXPECT_FALSE(crown_nb.base.rescue.two_wheel_balance);
+  EXPECT_FALSE(def.base.rescue.two_wheel_balance);
+  for (const Study* st : {&crown, &crown_nb}) {
+    EXPECT_FALSE(st->base.flow.speed_fitted);
+    EXPECT_EQ(st->base.flow.speed_mps, 0.2);
+    EXPECT_EQ(st->base.goal.speed_mps, 0.1);
+    ASSERT_EQ(st->obstacles.size(), 1u);
+    EXPECT_EQ(st->obstacles[0].heights_m, crown.obstacles[0].heights_m);
+  }
+  const Scenario crown_trial =
+      load_scenario_text(write_resolved_yaml(trial_scenario(crown, study_trials(crown, true).front())), "<r>", ".");
+  EXPECT_TRUE(crown_trial.rescue.two_wheel_balance);
 }
 
 TEST_F(Sweep, BadBaseStudyAndFlowOverrideExit2) {
@@ -273,6 +290,11 @@ TEST_F(Sweep, BadBaseStudyAndFlowOverrideExit2) {
   r = sweep("fast.yaml --quick");
   EXPECT_EQ(r.exit_code, 2) << r;
   EXPECT_NE(r.err.find("fast.yaml: flow_speed_mps: must be"), std::string::npos) << r;
+  write_text(dir_ / "lift.yaml", std::string(kTinyStudy) + "two_wheel_balance: yes\n");
+  r = sweep("lift.yaml --quick");
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("lift.yaml: two_wheel_balance:"), std::string::npos) << r;
+  EXPECT_NE(r.err.find("true, false"), std::string::npos) << r;
   write_text(dir_ / "word.yaml", std::string(kTinyStudy) + "flow_speed_mps: fast\n");
   r = sweep("word.yaml --quick");
   EXPECT_EQ(r.exit_code, 2) << r;
