@@ -259,6 +259,13 @@ void read_rescue(const Map& m, RescueConfig& r) {
     r.mode = mode == "off" ? RescueMode::off : mode == "reactive" ? RescueMode::reactive : RescueMode::predictive;
   }
   integer(m, "clearance_every_ticks", 1, 100000, r.clearance_every_ticks);
+  quantity(m, "clearance_min_travel", kMillimeters, closed(0, 1, si_unit("m")), r.clearance_min_travel_m);
+  integer(m, "clearance_max_every_ticks", 1, 100000, r.clearance_max_every_ticks);
+  if (r.clearance_max_every_ticks < r.clearance_every_ticks)
+    m.at("clearance_max_every_ticks").fail("must be >= rescue.clearance_every_ticks (" +
+                                           std::to_string(r.clearance_every_ticks) + "); it is " +
+                                           std::to_string(r.clearance_max_every_ticks) +
+                                           (m.find("clearance_max_every_ticks") ? "" : " by default"));
   quantity(m, "horizon", kMeters, open_closed(0, 10, si_unit("m")), r.horizon_m);
   quantity(m, "track_half_width", kMillimeters, open_closed(0, 0.2, si_unit("m")), r.track_half_width_m);
   if (m.find("two_wheel_balance")) r.two_wheel_balance = choice(m, "two_wheel_balance", {"true", "false"}) == "true";
@@ -309,7 +316,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
                                                "stuck_min_progress_m", "lost_contact_s", "transient_s",
                                                "max_speed_mps"}))
     read_monitor(*m, s.monitor);
-  if (const auto m = section(root, "rescue", {"mode", "clearance_every_ticks", "horizon_m", "track_half_width_m",
+  if (const auto m = section(root, "rescue", {"mode", "clearance_every_ticks", "clearance_min_travel_m",
+                                              "clearance_min_travel_mm", "clearance_max_every_ticks",
+                                              "horizon_m", "track_half_width_m",
                                               "track_half_width_mm", "two_wheel_balance"}))
     read_rescue(*m, s.rescue);
 

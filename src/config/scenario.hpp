@@ -130,6 +130,15 @@ struct RescueConfig {
   // 1 kHz) is 2 mm of travel at 0.2 m/s, under the query's 5 mm station; between queries the last
   // answer's distance is dead-reckoned by the distance driven.
   int clearance_every_ticks = 10;
+  // ... but only once the robot has moved this far along the route since the last query, or after
+  // clearance_max_every_ticks. Assumed: 1 mm, a fifth of the query's 5 mm station, so that at the
+  // 0.2 m/s cruise (2 mm per 10 ticks) the schedule is every 10 ticks, while a robot standing or
+  // creeping at an obstacle (the pass speed 0.05 m/s: 0.5 mm per 10 ticks) is asked less often.
+  // Measured: the look-ahead's share of a run standing at a full-ring step seen by all three wheels
+  // falls from 6.4 % to below 5 % (docs/performance.md).
+  double clearance_min_travel_m = 0.001;
+  // Assumed: 0.1 s, the upper bound between queries whatever the travel.
+  int clearance_max_every_ticks = 100;
   // How far ahead of each wheel the query looks. Assumed: clearance::TrackProbe's default 0.5 m,
   // several times the machine's predictive trigger distance (0.03 m + 0.2 m/s x 0.9 rad / 0.4 rad/s
   // = 0.48 m at most for a full-range fold at 0.2 m/s).

@@ -259,6 +259,8 @@ std::string write_resolved_yaml(const Scenario& s) {
   Section(o, "rescue")
       ("mode", to_string(s.rescue.mode))
       ("clearance_every_ticks", s.rescue.clearance_every_ticks)
+      ("clearance_min_travel_m", s.rescue.clearance_min_travel_m)
+      ("clearance_max_every_ticks", s.rescue.clearance_max_every_ticks)
       ("horizon_m", s.rescue.horizon_m)
       ("track_half_width_m", s.rescue.track_half_width_m)
       ("two_wheel_balance", std::string(s.rescue.two_wheel_balance ? "true" : "false"));

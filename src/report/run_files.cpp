@@ -58,6 +58,7 @@ std::string summary_json(const sim::Assets& a, const sim::RunResult& r) {
   j["max_friction_use"] = r.max_friction_use;
   j["rescue_mode"] = config::to_string(a.scenario.rescue.mode);
   j["rescue_two_wheel_balance"] = a.scenario.rescue.two_wheel_balance;
+  j["clearance_queries"] = r.clearance_queries;
   j["rescue_activations"] = r.rescue_activations;
   // Every activation and retry of the rescue machine, in order.
   nlohmann::ordered_json events = nlohmann::ordered_json::array();

@@ -251,7 +251,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
   // queries its distance is dead-reckoned by the distance driven since (clamped at 0: over it).
   double query_s_m = 0.0;
   std::array<clearance::TrackClearance, 3> last_look{};  // each wheel's last answer: the next query's hint
-  std::int64_t next_query_tick = 0;
+  std::int64_t next_query_tick = 0, last_query_tick = -1;
   std::array<control::WheelClearance, 3> clearance_now{};
   bool rescue_gave_up = false;
   // The speed reference left the plan (a rescue override): it returns to the plan at the goal's
@@ -344,13 +344,22 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
       }
 
       if (rescue_on && driving) {
-        if (predictive && tick >= next_query_tick) {
+        // A query is due every clearance_every_ticks once the robot has moved clearance_min_travel_m
+        // since the last one (the scene is static: standing or creeping, the answer barely changes),
+        // and at least every clearance_max_every_ticks (the body can tilt without travelling).
+        const bool query_due =
+            tick >= next_query_tick &&
+            (last_query_tick < 0 || std::abs(sensed.s_m - query_s_m) >= sc.rescue.clearance_min_travel_m ||
+             tick - last_query_tick >= sc.rescue.clearance_max_every_ticks);
+        if (predictive && query_due) {
           for (int i = 0; i < 3; ++i) {
             const clearance::TrackClearance c = clearance::look_ahead(
                 *a.clearance, wheel_probe(a, x, i, sensed.s_m), last_look[i], sensed.s_m - query_s_m);
             last_look[i] = c;
           }
           query_s_m = sensed.s_m;
+          last_query_tick = tick;
+          ++res.clearance_queries;
           next_query_tick = tick + sc.rescue.clearance_every_ticks;
         }
         for (int i = 0; i < 3; ++i) {

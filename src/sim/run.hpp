@@ -68,6 +68,7 @@ struct RunResult {
   // of sliding. Mean and maximum over the steady ticks (after the transient, while driving).
   std::array<double, 3> mean_friction_use{}, max_friction_use{};
   int rescue_activations = 0;
+  std::int64_t clearance_queries = 0;  // predictive: look-ahead rounds (one query per wheel each)
   std::vector<control::RescueEvent> rescue_events;  // every activation and retry, in order
   std::vector<Sample> trajectory;
   physics::RobotState final_state;  // the Bullet state after the last tick

@@ -539,6 +539,43 @@ TEST(TwoWheelBalanceLoop, AgainstALowFlowTheBalancedLiftPassesACrownStepTheStabi
   EXPECT_LT(on.heading_max_rad * r2d, 0.5);
 }
 
+// The predictive look-ahead's schedule (rescue.clearance_*): a round every clearance_every_ticks
+// (10) once the robot has moved clearance_min_travel_m (1 mm) since the last, at least every
+// clearance_max_every_ticks (100). On a clear straight at 0.2 m/s a round is due every 10 ticks
+// (2 mm); at 0.05 m/s every 20 ticks (1 mm at 0.05 mm per tick); without the travel gate every 10.
+// Counted over the drive at constant speed (from 2 s after the ramp to the end), by hand.
+TEST(RescueLoop, TheLookAheadIsScheduledByTravel) {
+  const auto rounds = [](double speed_mps, double min_travel_m) {
+    Drive d;
+    d.still_water = true;
+    d.speed_mps = speed_mps;
+    d.distance_m = 0.3;
+    config::Scenario sc = drive_scenario(d);
+    sc.rescue.mode = config::RescueMode::predictive;
+    sc.rescue.clearance_min_travel_m = min_travel_m;
+    const sim::RunResult r = sim::run(sim::build_assets(sc));
+    EXPECT_EQ(r.outcome, sim::Outcome::passed) << r.outcome_detail;
+    const double drive_ticks = static_cast<double>(r.ticks) - 1000.0;  // settle_s 1 at 1 kHz
+    return std::make_pair(static_cast<double>(r.clearance_queries), drive_ticks);
+  };
+  const auto [fast, fast_ticks] = rounds(0.2, 0.001);
+  const auto [slow, slow_ticks] = rounds(0.05, 0.001);
+  const auto [ungated, ungated_ticks] = rounds(0.05, 0.0);
+  std::printf("[figures] look-ahead rounds: 0.2 m/s %.0f in %.0f drive ticks; 0.05 m/s %.0f in %.0f; 0.05 m/s "
+              "without the travel gate %.0f in %.0f\n",
+              fast, fast_ticks, slow, slow_ticks, ungated, ungated_ticks);
+  // By hand. Without the gate: one round per 10 drive ticks, ceil(ticks / 10).
+  EXPECT_NEAR(ungated, std::ceil(ungated_ticks / 10.0), 1.0);
+  // 0.2 m/s: the reference ramps at 0.2 m/s^2. For the first 0.5 s, 10 ticks cover less than 1 mm,
+  // so the gate spaces the rounds by 1 mm (0.025 m: 25 rounds). Then one every 10 ticks: 50 in the
+  // rest of the ramp, and 100 in the 1 s at speed (0.2 m of the 0.3 m). 175 in all.
+  EXPECT_NEAR(fast, 175.0, 3.0);
+  // 0.05 m/s: the ramp takes 0.25 s (6.25 mm, about 6 rounds). After it, 20 ticks cover exactly
+  // 1 mm, so a round comes every 20 or 21 ticks: between 5875 / 21 + 6 = 286 and 5875 / 20 + 7 = 301.
+  EXPECT_GE(slow, 286.0);
+  EXPECT_LE(slow, 301.0);
+}
+
 // ---- benches/scenarios/rescue_demo.yaml: the demonstration, run as the file says ----
 // A 20 mm crown step in wheel 1's track, 0.2 m/s flow against, cruise 0.1 m/s, two_wheel_balance on.
 // Measured (seeds 1-8, `inpipe run ... --seed N`): off stuck at s = 1.209 m every time, reactive and
@@ -707,7 +744,8 @@ TEST(RescueLoop, CliRescueOverridesTheScenarioAndRefusesBadValues) {
                   out.string() + "'"),
             0);
   const std::string resolved = slurp(out / "resolved.yaml");
-  EXPECT_NE(resolved.find("rescue:\n  mode: predictive\n  clearance_every_ticks: 10\n  horizon_m: 0.5\n"),
+  EXPECT_NE(resolved.find("rescue:\n  mode: predictive\n  clearance_every_ticks: 10\n  clearance_min_travel_m: 0.001\n"
+                          "  clearance_max_every_ticks: 100\n  horizon_m: 0.5\n"),
             std::string::npos)
       << resolved;
   EXPECT_NE(slurp(out / "summary.json").find("\"rescue_mode\": \"predictive\""), std::string::npos);

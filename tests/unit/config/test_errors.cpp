@@ -211,6 +211,9 @@ TEST(Errors, RescueModesOtherThanOff) {
   expect_scenario_error("rescue: {track_half_width_mm: -1}\n", "rescue.track_half_width_mm", "");
   expect_scenario_error("rescue: {mode: off, speed_mps: 1}\n", "rescue.speed_mps", "");
   expect_scenario_error("rescue: {two_wheel_balance: 1}\n", "rescue.two_wheel_balance", "allowed: true, false");
+  expect_scenario_error("rescue: {clearance_min_travel_mm: -1}\n", "rescue.clearance_min_travel_mm", "");
+  expect_scenario_error("rescue: {clearance_every_ticks: 200}\n", "rescue.clearance_max_every_ticks",
+                        "must be >= rescue.clearance_every_ticks (200); it is 100 by default");
   // The implemented modes load, and so do the study keys.
   const std::string robot = "robot: {file: smartcrawler.yaml}\n";
   EXPECT_EQ(load_scenario_text(robot + "rescue: {mode: reactive}\n", "test.yaml", kRobots).rescue.mode, RescueMode::reactive);
