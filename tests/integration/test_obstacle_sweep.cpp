@@ -266,10 +266,17 @@ TEST(CompanionStudies, StartFromTheirBaseAndOverrideFlowAndSpeed) {
   // The crown-step pair: the same sweep with and without the balanced lift.
   const Study crown = load_study_file(studies + "crown_step.yaml");
   const Study crown_nb = load_study_file(studies + "crown_step_no_balance.yaml");
+  const Study crown9 = load_study_file(studies + "nine_inch_crown_step.yaml");
+  const Study crown9_nb = load_study_file(studies + "nine_inch_crown_step_no_balance.yaml");
   EXPECT_TRUE(crown.base.rescue.two_wheel_balance);
   EXPECT_FALSE(crown_nb.base.rescue.two_wheel_balance);
+  EXPECT_TRUE(crown9.base.rescue.two_wheel_balance);
+  EXPECT_FALSE(crown9_nb.base.rescue.two_wheel_balance);
   EXPECT_FALSE(def.base.rescue.two_wheel_balance);
-  for (const Study* st : {&crown, &crown_nb}) {
+  EXPECT_EQ(crown9.base.robot.name, "smartcrawler_9in");
+  EXPECT_EQ(crown9_nb.base.robot.name, "smartcrawler_9in");
+  EXPECT_DOUBLE_EQ(crown9_nb.base.pipe.inner_diameter_m, 9 * 0.0254);
+  for (const Study* st : {&crown, &crown_nb, &crown9, &crown9_nb}) {
     EXPECT_FALSE(st->base.flow.speed_fitted);
     EXPECT_EQ(st->base.flow.speed_mps, 0.2);
     EXPECT_EQ(st->base.goal.speed_mps, 0.1);
