@@ -135,7 +135,7 @@ struct RescueConfig {
   // 0.2 m/s cruise (2 mm per 10 ticks) the schedule is every 10 ticks, while a robot standing or
   // creeping at an obstacle (the pass speed 0.05 m/s: 0.5 mm per 10 ticks) is asked less often.
   // Measured: the look-ahead's share of a run standing at a full-ring step seen by all three wheels
-  // falls from 6.4 % to below 5 % (docs/performance.md).
+  // falls from 6.4 % to 4.1 % (docs/performance.md).
   double clearance_min_travel_m = 0.001;
   // Assumed: 0.1 s, the upper bound between queries whatever the travel.
   int clearance_max_every_ticks = 100;
