@@ -579,8 +579,8 @@ TEST(RescueLoop, TheLookAheadIsScheduledByTravel) {
 // ---- benches/scenarios/rescue_demo.yaml: the demonstration, run as the file says ----
 // A 20 mm crown step in wheel 1's track, 0.2 m/s flow against, cruise 0.1 m/s, two_wheel_balance on.
 // Measured (seeds 1-8, `inpipe run ... --seed N`): off stuck at s = 1.209 m every time, reactive and
-// predictive passed every time with one activation; lean in the pass -16.3..-3.1 deg (reactive) and
-// -15.8..-11.7 deg (predictive); odometry within 2.5 cm.
+// predictive passed every time with one activation; lean in the pass -18.3..-2.5 deg (reactive) and
+// -17.1..-11.9 deg (predictive); odometry within 3.1 cm (reactive) and 1.1 cm (predictive).
 
 config::Scenario demo_scenario(config::RescueMode mode) {
   config::Scenario sc = config::load_scenario_file(std::string(INPIPE_SOURCE_DIR) + "/benches/scenarios/rescue_demo.yaml");
