@@ -27,8 +27,9 @@
 #
 # Where it stops working (measured): in still water the balanced robot leans back 12-17 deg instead
 # and the lifted wheel meets the step: the reactive rescue ends stuck, the predictive one passes
-# only on its second attempt, scraping wheel 1 over the edge. At 0.2 m/s cruise the strike itself
-# tips the robot (off and reactive: unstable); the predictive rescue, which lifts before it, passes.
+# only on its third and last attempt, scraping wheel 1 over the edge. At 0.2 m/s cruise the strike
+# itself tips the robot (off and reactive: unstable); the predictive rescue, which lifts before it,
+# passes.
 # At the fitted 0.43 m/s flow no wheel can be lifted at all (section 9).
 name: rescue_demo
 

@@ -695,7 +695,7 @@ TEST(RescueDemo, ThePredictiveRescueLiftsWheel1BeforeTheStepAndPasses) {
 
 // The finding the scenario's comment states: in still water the balanced robot leans back instead,
 // the lifted wheel meets the step, and the reactive rescue does not pass (measured: stuck after three
-// attempts; the predictive one passes on its second attempt, scraping wheel 1 over the edge).
+// attempts; the predictive one passes on its third and last attempt, scraping wheel 1 over the edge).
 TEST(RescueDemo, InStillWaterTheLiftedWheelMeetsTheStepAndTheRescueFails) {
   const DemoFacts f = run_demo(config::RescueMode::reactive, true);
   EXPECT_NE(f.r.outcome, sim::Outcome::passed) << f.r.outcome_detail;
