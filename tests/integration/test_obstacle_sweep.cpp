@@ -276,7 +276,11 @@ TEST(CompanionStudies, StartFromTheirBaseAndOverrideFlowAndSpeed) {
   EXPECT_EQ(crown9.base.robot.name, "smartcrawler_9in");
   EXPECT_EQ(crown9_nb.base.robot.name, "smartcrawler_9in");
   EXPECT_DOUBLE_EQ(crown9_nb.base.pipe.inner_diameter_m, 9 * 0.0254);
-  for (const Study* st : {&crown, &crown_nb, &crown9, &crown9_nb}) {
+  const Study crown_creep = load_study_file(studies + "crown_step_creep.yaml");
+  EXPECT_TRUE(crown_creep.base.rescue.two_wheel_balance);
+  EXPECT_EQ(crown_creep.base.pipe.wheel_lateral.kind, inpipe::physics::WheelLateral::creep);
+  EXPECT_EQ(crown_creep.base.sim.solver_iterations, 300);
+  for (const Study* st : {&crown, &crown_nb, &crown9, &crown9_nb, &crown_creep}) {
     EXPECT_FALSE(st->base.flow.speed_fitted);
     EXPECT_EQ(st->base.flow.speed_mps, 0.2);
     EXPECT_EQ(st->base.goal.speed_mps, 0.1);
