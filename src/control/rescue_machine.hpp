@@ -228,7 +228,7 @@ struct RescueParams {
   bool two_wheel_balance = false;
   // Arm 1's lift target is its fold stop; the retraction is complete within this tolerance of it.
   // Inferred: the string stretches under the spring's load (4.4 N / 5000 N/m = 0.9 mm over the
-  // string's 36 mm moment arm: 1.4 deg, measured 1.4 deg in the rescue_demo runs), plus
+  // string's 36 mm moment arm: 1.4 deg, measured 1.3-1.4 deg in the rescue_demo runs), plus
   // retract_tolerance_rad's 1 deg of settling.
   double lift_tolerance_rad = 2.5 * M_PI / 180.0;
   // Assumed: while the upper wheel is on the wall the wall sets its arm's angle (the lower arms rest
@@ -324,8 +324,9 @@ struct RescueOutput {
   int activations = 0;
   std::optional<RescueEvent> event;  // set on each activation and retry
   RescueOutcome outcome = RescueOutcome::none;  // recovered on the step back to idle; stuck
-  // two_wheel_balance: drive the lower wheels with the two-wheel balancer (wheel 1 at 0 N m) this
-  // step; balance_started / balance_ended mark the steps it begins and ends (reset integrators).
+  // two_wheel_balance: drive the lower wheels with the two-wheel balancer this step (the loop holds
+  // wheel 1's rim at the robot's speed, sim/run.cpp); balance_started / balance_ended mark the steps
+  // it begins and ends (integrators reset).
   bool balance_two_wheels = false;
   bool balance_started = false, balance_ended = false;
 };
