@@ -644,7 +644,7 @@ TEST(RescueDemo, TheStabilizerAloneIsStuckAtTheCrownStep) {
 
 // Both rescue modes: wheel 1 lifted by its string, the robot balanced on the lower two, the step
 // passed without wheel 1 touching anything, wheel 1 landed beyond it, the stabilizer back in charge.
-void expect_balanced_pass(const DemoFacts& f, control::RescueTrigger trigger) {
+void expect_balanced_pass(const DemoFacts& f, control::RescueTrigger trigger, const char* label = "rescue_demo") {
   const sim::RunResult& r = f.r;
   EXPECT_EQ(r.outcome, sim::Outcome::passed) << r.outcome_detail;
   EXPECT_EQ(r.rescue_activations, 1);
@@ -667,9 +667,9 @@ void expect_balanced_pass(const DemoFacts& f, control::RescueTrigger trigger) {
     }
   }
   const double r2d = 180.0 / M_PI;
-  std::printf("[figures] rescue_demo %s: balanced from s = %.3f to %.3f m (step at %.2f m), %d pass samples with "
+  std::printf("[figures] %s %s: balanced from s = %.3f to %.3f m (step at %.2f m), %d pass samples with "
               "wheel 1 touching in %d; lean in the pass %.1f..%.1f deg; |pitch| <= %.2f deg; backup samples %d; %s\n",
-              control::to_string(trigger), s_first, s_last, f.step_s_m, pass_samples, pass_contacts, lean_min * r2d,
+              label, control::to_string(trigger), s_first, s_last, f.step_s_m, pass_samples, pass_contacts, lean_min * r2d,
               lean_max * r2d, pitch_max * r2d, backup_samples, sim::to_string(r.outcome).c_str());
   ASSERT_GT(pass_samples, 200);
   EXPECT_EQ(pass_contacts, 0) << "wheel 1 stayed off the wall and the step over the whole pass";
@@ -691,6 +691,26 @@ TEST(RescueDemo, TheReactiveRescueBacksOffLiftsWheel1AndPasses) {
 
 TEST(RescueDemo, ThePredictiveRescueLiftsWheel1BeforeTheStepAndPasses) {
   expect_balanced_pass(run_demo(config::RescueMode::predictive), control::RescueTrigger::predicted);
+}
+
+// The same lift on the 9 in variant (robots/smartcrawler_9in.yaml in benches/scenarios/
+// straight_9in.yaml, its balancer designed from its own mass properties): rescue_demo's step, flow,
+// speed and rescue settings. Measured (benches/studies/nine_inch_crown_step.yaml, 4 seeds): the
+// stabilizer alone is stuck from 10 mm, both rescue modes pass up to 25 mm.
+TEST(RescueDemo, TheNineInchVariantLiftsWheel1OverTheSameStep) {
+  const config::Scenario demo = demo_scenario(config::RescueMode::off);
+  config::Scenario sc = config::load_scenario_file(std::string(INPIPE_SOURCE_DIR) + "/benches/scenarios/straight_9in.yaml");
+  sc.obstacles = demo.obstacles;
+  sc.flow = demo.flow;
+  sc.goal = demo.goal;
+  sc.rescue = demo.rescue;
+  ASSERT_TRUE(sc.rescue.two_wheel_balance);
+  DemoFacts off{sim::run(sim::build_assets(sc)), demo.obstacles.at(0).at_s_m};
+  EXPECT_EQ(off.r.outcome, sim::Outcome::stuck) << off.r.outcome_detail;
+  sc.rescue.mode = config::RescueMode::predictive;
+  const DemoFacts pred{sim::run(sim::build_assets(sc)), demo.obstacles.at(0).at_s_m};
+  EXPECT_EQ(pred.r.arm_module, "9in");
+  expect_balanced_pass(pred, control::RescueTrigger::predicted, "9 in variant, rescue_demo's step");
 }
 
 // The finding the scenario's comment states: in still water the balanced robot leans back instead,
