@@ -227,8 +227,9 @@ struct RescueParams {
   // --- lifting the upper wheel and balancing on the lower two (opt-in; see the header note) ---
   bool two_wheel_balance = false;
   // Arm 1's lift target is its fold stop; the retraction is complete within this tolerance of it.
-  // Inferred: the string stretches under the spring's load (4.4 N / 5000 N/m = 0.9 mm over the
-  // string's 36 mm moment arm: 1.4 deg, measured 1.3-1.4 deg in the rescue_demo runs), plus
+  // Inferred: the string stretches under the spring's load (4.4 N / 5000 N/m = 0.88 mm over the
+  // string's 37.4 mm moment arm at the fold stop, robot::string_moment_arm_m: 1.35 deg; measured
+  // 1.3-1.4 deg in the rescue_demo runs), plus
   // retract_tolerance_rad's 1 deg of settling.
   double lift_tolerance_rad = 2.5 * M_PI / 180.0;
   // Assumed: while the upper wheel is on the wall the wall sets its arm's angle (the lower arms rest

@@ -267,9 +267,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
   // The smallest bore the wheels fit in: every arm on its fold stop, the body centred (the phase
   // machine stops before a junction into a narrower bore, e.g. a 12 in tee branch for the 14 in
   // module: 170.1 mm of folded reach against 152.4 mm).
-  phase_params.min_bore_radius_m = a.arm_module.pivot_radius_m +
-                                   a.multibody.arm_length_m * std::sin(a.multibody.beta_min_rad) +
-                                   a.multibody.wheel_radius_m;
+  phase_params.min_bore_radius_m = control::wheel_reach_m(a.rescue.arm, a.rescue.arm.beta_min_rad);
   control::PhaseState phase_state;
   std::string phase_label = "drive";
   bool phase_blocked = false;

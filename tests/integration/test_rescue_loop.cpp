@@ -543,7 +543,7 @@ TEST(TwoWheelBalanceLoop, AgainstALowFlowTheBalancedLiftPassesACrownStepTheStabi
 // (10) once the robot has moved clearance_min_travel_m (1 mm) since the last, at least every
 // clearance_max_every_ticks (100). On a clear straight at 0.2 m/s a round is due every 10 ticks
 // (2 mm); at 0.05 m/s every 20 ticks (1 mm at 0.05 mm per tick); without the travel gate every 10.
-// Counted over the drive at constant speed (from 2 s after the ramp to the end), by hand.
+// Counted over the whole drive (from the end of the settle phase), by hand below.
 TEST(RescueLoop, TheLookAheadIsScheduledByTravel) {
   const auto rounds = [](double speed_mps, double min_travel_m) {
     Drive d;
@@ -555,7 +555,7 @@ TEST(RescueLoop, TheLookAheadIsScheduledByTravel) {
     sc.rescue.clearance_min_travel_m = min_travel_m;
     const sim::RunResult r = sim::run(sim::build_assets(sc));
     EXPECT_EQ(r.outcome, sim::Outcome::passed) << r.outcome_detail;
-    const double drive_ticks = static_cast<double>(r.ticks) - 1000.0;  // settle_s 1 at 1 kHz
+    const double drive_ticks = static_cast<double>(r.ticks) - std::round(sc.start.settle_s * sc.sim.tick_hz);
     return std::make_pair(static_cast<double>(r.clearance_queries), drive_ticks);
   };
   const auto [fast, fast_ticks] = rounds(0.2, 0.001);
@@ -591,6 +591,8 @@ config::Scenario demo_scenario(config::RescueMode mode) {
 struct DemoFacts {
   sim::RunResult r;
   double step_s_m = 0.0;  // where the step begins (the scenario's at_s_m)
+  config::Scenario sc;
+  double drag_coeff_N_s2_per_m2 = 0.0, flow_velocity_mps = 0.0;  // the assets' drag law and flow
 };
 
 DemoFacts run_demo(config::RescueMode mode, bool still_water = false) {
@@ -601,7 +603,11 @@ DemoFacts run_demo(config::RescueMode mode, bool still_water = false) {
   }
   DemoFacts f;
   f.step_s_m = sc.obstacles.at(0).at_s_m;
-  f.r = sim::run(sim::build_assets(sc));
+  const sim::Assets a = sim::build_assets(sc);
+  f.r = sim::run(a);
+  f.sc = sc;
+  f.drag_coeff_N_s2_per_m2 = a.drag.coeff_N_s2_per_m2;
+  f.flow_velocity_mps = a.flow_velocity_mps;
   return f;
 }
 
@@ -618,7 +624,7 @@ TEST(RescueDemo, TheStabilizerAloneIsStuckAtTheCrownStep) {
   EXPECT_LT(s_end, f.step_s_m + 0.03) << "stopped at the step";
   double use_sum = 0.0, drag_sum = 0.0, wheel1_spin = 0.0, tilt = 0.0;
   int cruise = 0;
-  const double mu = 0.6;  // robots/smartcrawler.yaml wheel friction x the wall's 1.0
+  const double mu = f.sc.robot.wheel_friction * f.sc.pipe.wall_friction;  // Bullet's combination
   for (const sim::Sample& smp : r.trajectory) {
     if (smp.t_s >= 4.0 && smp.s_m < f.step_s_m - 0.1) {  // cruising, before the step
       for (int i = 1; i < 3; ++i) use_sum += 0.5 * smp.friction_force_N[i] / (mu * smp.normal_force_N[i]);
@@ -636,9 +642,11 @@ TEST(RescueDemo, TheStabilizerAloneIsStuckAtTheCrownStep) {
   std::printf("[figures] rescue_demo off: drag %.2f N while cruising, lower wheels' mean friction use %.2f; at the "
               "step wheel 1 spins up to %.1f rad/s, tilt up to %.1f deg; stopped at s = %.3f m (%s)\n",
               drag_sum / cruise, use_low, wheel1_spin, tilt * r2d, s_end, sim::to_string(r.outcome).c_str());
-  EXPECT_NEAR(drag_sum / cruise, 3.0, 0.1);
+  // The drag law at the cruise speed against the flow, c (v - v_flow)^2 (3.0 N).
+  const double v_rel = f.sc.goal.speed_mps - f.flow_velocity_mps;
+  EXPECT_NEAR(drag_sum / cruise, f.drag_coeff_N_s2_per_m2 * v_rel * v_rel, 0.1);
   EXPECT_GT(use_low, 0.9);
-  EXPECT_GT(wheel1_spin, 10.0 * 0.1 / 0.052) << "wheel 1 slips: ten times its rolling rate";
+  EXPECT_GT(wheel1_spin, 10.0 * f.sc.goal.speed_mps / f.sc.robot.wheel_radius_m) << "wheel 1 slips: ten times its rolling rate";
   EXPECT_GT(tilt * r2d, 15.0);
 }
 
@@ -705,10 +713,13 @@ TEST(RescueDemo, TheNineInchVariantLiftsWheel1OverTheSameStep) {
   sc.goal = demo.goal;
   sc.rescue = demo.rescue;
   ASSERT_TRUE(sc.rescue.two_wheel_balance);
-  DemoFacts off{sim::run(sim::build_assets(sc)), demo.obstacles.at(0).at_s_m};
-  EXPECT_EQ(off.r.outcome, sim::Outcome::stuck) << off.r.outcome_detail;
+  const sim::RunResult off = sim::run(sim::build_assets(sc));
+  EXPECT_EQ(off.outcome, sim::Outcome::stuck) << off.outcome_detail;
   sc.rescue.mode = config::RescueMode::predictive;
-  const DemoFacts pred{sim::run(sim::build_assets(sc)), demo.obstacles.at(0).at_s_m};
+  DemoFacts pred;
+  pred.r = sim::run(sim::build_assets(sc));
+  pred.step_s_m = demo.obstacles.at(0).at_s_m;
+  pred.sc = sc;
   EXPECT_EQ(pred.r.arm_module, "9in");
   expect_balanced_pass(pred, control::RescueTrigger::predicted, "9 in variant, rescue_demo's step");
 }
