@@ -196,8 +196,13 @@ int cmd_sediment(const std::vector<std::string>& args) {
   for (std::size_t i = 1; i < args.size(); ++i) {
     if (!args[i].empty() && args[i][0] == '-')
       throw inpipe::InputError("<command line>", args[i], std::string("unknown option\n") + kUsage);
-    const inpipe::config::SedimentPlacement p = inpipe::config::load_sediment_recipe_file(args[i]);
-    inpipe::obstacles::validate(p.recipe, p.recipe_file, "sediment");
+    inpipe::config::KeySpellings spellings;
+    const inpipe::config::SedimentPlacement p = inpipe::config::load_sediment_recipe_file(args[i], &spellings);
+    try {
+      inpipe::obstacles::validate(p.recipe, p.recipe_file, "sediment");
+    } catch (const inpipe::InputError& e) {
+      throw spellings.as_given(e);  // sediment.height_mm when the recipe gives height_mm
+    }
     if (args[0] == "build") {
       const auto tree = inpipe::obstacles::build_sediment_octree(p.recipe);
       inpipe::obstacles::write_sediment_octree(*tree, p.octree_file);

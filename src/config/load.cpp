@@ -108,7 +108,7 @@ void read_network(const Map& root, const std::string& base_dir, const ReadFile& 
     s.network_file = resolve(base_dir, to_text(*m.find("file"), m.at("file")));
     const std::string text = read(s.network_file, " (network.file of " + s.source_file +
                                                       "; a relative path is resolved against its directory)");
-    s.network = parse_network(parse_document(text, s.network_file), Where{s.network_file, ""});
+    s.network = parse_network(parse_document(text, s.network_file), Where{s.network_file, "", &s.key_spellings});
   }
 }
 
@@ -126,11 +126,12 @@ void read_route(const Map& root, Scenario& s) {
   }
 }
 
-// An obstacles/*.yaml sediment recipe: {sediment: RECIPE, octree: FILE.bt}.
-SedimentPlacement parse_sediment_file(const std::string& text, const std::string& path) {
+// An obstacles/*.yaml sediment recipe: {sediment: RECIPE, octree: FILE.bt}; its keys' spellings
+// recorded in `spellings` (if any).
+SedimentPlacement parse_sediment_file(const std::string& text, const std::string& path, KeySpellings* spellings) {
   SedimentPlacement p;
   p.recipe_file = path;
-  const Map doc(parse_document(text, path), Where{path, ""}, {"sediment", "octree"});
+  const Map doc(parse_document(text, path), Where{path, "", spellings}, {"sediment", "octree"});
   p.recipe = parse_sediment_recipe(doc.need("sediment"), doc.at("sediment"));
   const std::string octree = to_text(doc.need("octree", "required: the stored .bt file, next to this recipe"),
                                      doc.at("octree"));
@@ -156,7 +157,7 @@ void read_sediment(const Map& root, const std::string& base_dir, const ReadFile&
       const SedimentPlacement from_file =
           parse_sediment_file(read(file, " (" + m.at("file").path + " of " + s.source_file +
                                              "; a relative path is resolved against its directory)"),
-                              file);
+                              file, &s.key_spellings);
       p.recipe_file = from_file.recipe_file;
       p.octree_file = from_file.octree_file;
       p.recipe = from_file.recipe;
@@ -181,7 +182,7 @@ void read_obstacles(const Map& root, const std::string& base_dir, const ReadFile
         if (m.find(k)) m.at(k).fail("give either file or the obstacle's own keys, not both");
       const std::string path = resolve(base_dir, to_text(*f, m.at("file")));
       const std::string text = read(path, " (" + m.at("file").path + " of " + s.source_file + ")");
-      const Map doc(parse_document(text, path), Where{path, ""}, {"obstacle"});
+      const Map doc(parse_document(text, path), Where{path, "", &s.key_spellings}, {"obstacle"});
       p.spec = parse_obstacle(Map(doc.need("obstacle"), doc.at("obstacle"), kObstacleKeys));
       p.file = path;
     } else {
@@ -273,11 +274,11 @@ void read_rescue(const Map& m, RescueConfig& r) {
 
 Scenario parse_scenario(const std::string& text, const std::string& file, const std::string& base_dir,
                         const ReadFile& read) {
-  const Map root(parse_document(text, file), Where{file, ""},
-                 {"name", "robot", "network", "route", "pipe", "sediment", "obstacles", "flow", "goal", "start", "sim",
-                  "sensors", "controller", "monitor", "rescue"});
   Scenario s;
   s.source_file = file;
+  const Map root(parse_document(text, file), Where{file, "", &s.key_spellings},
+                 {"name", "robot", "network", "route", "pipe", "sediment", "obstacles", "flow", "goal", "start", "sim",
+                  "sensors", "controller", "monitor", "rescue"});
   if (const YAML::Node* n = root.find("name")) {
     s.name = to_text(*n, root.at("name"));
     if (s.name.empty()) root.at("name").fail("must be a non-empty name");
@@ -353,8 +354,8 @@ Scenario default_scenario() {
   return parse_scenario(kEmbeddedScenario, kEmbedded, kEmbedded + "/benches/scenarios", read);
 }
 
-SedimentPlacement load_sediment_recipe_file(const std::string& path) {
-  return parse_sediment_file(read_disk(path, ""), path);
+SedimentPlacement load_sediment_recipe_file(const std::string& path, KeySpellings* spellings) {
+  return parse_sediment_file(read_disk(path, ""), path, spellings);
 }
 
 robot::RobotParams load_robot_file(const std::string& path) {

@@ -23,6 +23,8 @@ robot::RobotParams load_robot_file(const std::string& path);
 
 // An obstacles/*.yaml sediment recipe file: {sediment: RECIPE, octree: FILE.bt}. The result's
 // recipe_file and octree_file are set (octree relative to the recipe's directory); at_s_m is 0.
-SedimentPlacement load_sediment_recipe_file(const std::string& path);
+// `spellings`, if given, receives how the file spells the recipe's keys (obstacles::validate's
+// errors name them in SI: KeySpellings::as_given).
+SedimentPlacement load_sediment_recipe_file(const std::string& path, KeySpellings* spellings = nullptr);
 
 }  // namespace inpipe::config

@@ -50,6 +50,10 @@ void Where::fail(const std::string& what_is_allowed) const {
   throw InputError(file, path, what_is_allowed);
 }
 
+void Where::spelled(const std::string& canonical, const std::string& given) const {
+  if (spellings) spellings->add(file, key(canonical).path, key(given).path);
+}
+
 YAML::Node parse_document(const std::string& text, const std::string& file) {
   std::vector<YAML::Node> docs;
   try {
@@ -144,14 +148,14 @@ const UnitKeys kAcceleration{{"_mps2", si_unit("m/s^2")}};
 const UnitKeys kTorque{{"_Nm", si_unit("N m")}};
 const UnitKeys kPlain{{"", si_unit("")}};
 
-void quantity(const Map& m, const std::string& base, const UnitKeys& units, const Range& range, double& si,
-              bool required) {
+std::string quantity(const Map& m, const std::string& base, const UnitKeys& units, const Range& range, double& si,
+                     bool required) {
   std::vector<std::string> keys;
   for (const UnitKey& u : units) keys.push_back(base + u.suffix);
   const std::string given = m.one_of(keys);
   if (given.empty()) {
     if (required) m.where().fail("missing " + base + "; give one of " + join(keys));
-    return;
+    return given;
   }
   const Unit& unit = units[std::find(keys.begin(), keys.end(), given) - keys.begin()].unit;
   const YAML::Node& n = *m.find(given);
@@ -160,6 +164,9 @@ void quantity(const Map& m, const std::string& base, const UnitKeys& units, cons
     m.at(given).fail("must be " + range.describe(unit) + ", got " + n.Scalar() +
                      (unit.name.empty() ? "" : " " + unit.name));
   si = v;
+  // Checks after loading name the quantity in SI (height_m); the file may spell it otherwise.
+  for (const std::string& k : keys) m.where().spelled(k, given);
+  return given;
 }
 
 void integer(const Map& m, const std::string& key, int lo, int hi, int& value) {

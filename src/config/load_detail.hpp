@@ -17,13 +17,19 @@
 
 namespace inpipe::config::detail {
 
-// Where a node is: the file being read and the node's dotted key path in it.
+// Where a node is: the file being read and the node's dotted key path in it; and where the load
+// records the keys it reads under another spelling than the canonical one (the scenario being
+// loaded; none when nothing checks the values after loading).
 struct Where {
   std::string file;
   std::string path;
-  Where key(const std::string& k) const { return {file, path.empty() ? k : path + "." + k}; }
-  Where index(std::size_t i) const { return {file, path + "[" + std::to_string(i) + "]"}; }
+  KeySpellings* spellings = nullptr;
+  Where key(const std::string& k) const { return {file, path.empty() ? k : path + "." + k, spellings}; }
+  Where index(std::size_t i) const { return {file, path + "[" + std::to_string(i) + "]", spellings}; }
   [[noreturn]] void fail(const std::string& what_is_allowed) const;
+  // Records that this node's key `canonical` (and any key path under it), as checks after loading
+  // name it, is the key `given` of this node in the file.
+  void spelled(const std::string& canonical, const std::string& given) const;
 };
 
 // The one document in `text`. Malformed YAML: InputError(file, "", "line L, column C: ...").
@@ -67,9 +73,10 @@ extern const UnitKeys kMeters, kMillimeters, kDiameter, kAngle, kRate, kSpeed, k
     kPlain;
 
 // Reads `base` from whichever of its unit keys is given into `si`, checking `range`. When none is
-// given, `si` keeps its default, unless the quantity is `required`.
-void quantity(const Map& m, const std::string& base, const UnitKeys& units, const Range& range, double& si,
-              bool required = false);
+// given, `si` keeps its default, unless the quantity is `required`. Returns the key given ("" for
+// none), and records it as the spelling of the quantity's other keys (Where::spelled).
+std::string quantity(const Map& m, const std::string& base, const UnitKeys& units, const Range& range, double& si,
+                     bool required = false);
 void integer(const Map& m, const std::string& key, int lo, int hi, int& value);
 // The value of `key` (required), one of `allowed`.
 std::string choice(const Map& m, const std::string& key, const std::vector<std::string>& allowed);

@@ -2,7 +2,8 @@
 // (obstacles/*.yaml, or inline in a scenario). Types, units and per-value ranges are checked here;
 // whether the pieces fit together (a bend tighter than the pipe, segments that do not join, an
 // obstacle outside the bore) is checked by network::validate and obstacles::validate, which know
-// the geometry.
+// the geometry. Those checks name values by their canonical keys (SI, the NetworkSpec's fields);
+// the parsers record how the file spells each of them (Where::spelled, config::KeySpellings).
 #include <algorithm>
 #include <cmath>
 
@@ -26,6 +27,7 @@ double direction(const Map& m, const std::string& name_key, const std::string& a
   if (given.empty())
     m.where().fail("missing " + name_key + "; give " + name_key + ": up|down|left|right or " + angle_base +
                    "_deg (0 = up, 90 = right, as seen looking along the pipe)");
+  m.where().spelled(angle_base + "_rad", given);  // network::validate's turn_toward_rad, branch_toward_rad
   if (given == name_key) {
     std::vector<std::string> names;
     for (const NamedTurn& t : kTurns) names.push_back(t.name);
@@ -86,9 +88,11 @@ network::SegmentSpec parse_segment(const YAML::Node& node, const Where& where, d
     quantity(m, "length", kMeters, length, seg.length_m, true);
   } else if (kind == "bend") {
     seg.kind = network::SegmentKind::bend;
-    quantity(m, "angle", kAngle, open_closed(0, 180, kDeg), seg.bend_angle_rad, true);
+    // network::validate names the NetworkSpec's fields: bend_angle_rad, bend_radius_m.
+    m.where().spelled("bend_angle_rad", quantity(m, "angle", kAngle, open_closed(0, 180, kDeg), seg.bend_angle_rad, true));
     const std::string r = m.one_of({"radius_m", "radius_D"});
     if (r.empty()) m.where().fail("missing radius; give radius_m (centreline radius) or radius_D (in inner diameters, e.g. 1.5)");
+    m.where().spelled("bend_radius_m", r);
     if (r == "radius_m") {
       quantity(m, "radius", kMeters, positive(si_unit("m")), seg.bend_radius_m);
     } else {
@@ -105,12 +109,15 @@ network::SegmentSpec parse_segment(const YAML::Node& node, const Where& where, d
   } else {
     seg.kind = network::SegmentKind::tee;
     quantity(m, "run_length", kMeters, length, seg.length_m, true);
+    m.where().spelled("length_m", "run_length_m");  // network::validate names the run's length length_m
     quantity(m, "branch_length", kMeters, length, seg.branch_length_m, true);
     quantity(m, "branch_angle", kAngle, open_closed(0, 180, kDeg), seg.branch_angle_rad);
     seg.branch_toward_rad = direction(m, "branch", "branch_toward");
     quantity(m, "branch_inner_diameter", kDiameter, positive(si_unit("m")), seg.branch_inner_diameter_m, true);
-    if (const YAML::Node* n = m.find("branch_segments"))
+    if (const YAML::Node* n = m.find("branch_segments")) {
       seg.branch = parse_chain(*n, m.at("branch_segments"), seg.branch_inner_diameter_m);
+      m.where().spelled("branch", "branch_segments");  // network::validate's branch[i]: branch_segments[i]
+    }
   }
   return seg;
 }
@@ -135,8 +142,11 @@ network::NetworkSpec parse_network(const YAML::Node& doc, const Where& where) {
       if (!o->IsSequence() || o->size() != 3) st.at("origin_m").fail("expected a point [x, y, z] in metres");
       for (int k = 0; k < 3; ++k) n.origin_W[k] = to_double((*o)[k], st.at("origin_m").index(k));
     }
-    quantity(st, "heading", kAngle, closed(-360, 360, kDeg), n.heading_rad);
-    quantity(st, "inclination", kAngle, closed(-90, 90, kDeg), n.inclination_rad);
+    // network::validate names these NetworkSpec fields heading_rad and inclination_rad.
+    const std::string heading = quantity(st, "heading", kAngle, closed(-360, 360, kDeg), n.heading_rad);
+    const std::string inclination = quantity(st, "inclination", kAngle, closed(-90, 90, kDeg), n.inclination_rad);
+    if (!heading.empty()) m.where().spelled("heading_rad", "start." + heading);
+    if (!inclination.empty()) m.where().spelled("inclination_rad", "start." + inclination);
   }
   n.segments = parse_chain(m.need("segments", "give segments: a list of {kind: straight|bend|reducer|tee, ...}"),
                            m.at("segments"), n.inner_diameter_m);

@@ -94,13 +94,19 @@ StudyObstacle read_obstacle(const YAML::Node& node, const Where& where, const Sc
                "or sediment (a sediment recipe without height and pipe diameter: {kind: mound|bed|dunes, ...})");
   const std::string file = where.file;
   const double R = base_inner_radius_m(base);
+  // How the map spells its keys, for the checks below (they name them in SI). The height_m key
+  // they may name is the study's own placeholder; the heights are the entry's heights_mm.
+  KeySpellings spellings;
   if (what == "obstacle") {
     const YAML::Node copy = without_height(*m.find("obstacle"), m.at("obstacle"), {"height_m", "height_mm"},
                                            "the height is swept: give it in heights_mm, not here");
-    o.obstacle = parse_obstacle(Map(copy, m.at("obstacle"), kObstacleKeys));
+    Where ow = m.at("obstacle");
+    ow.spellings = &spellings;
+    o.obstacle = parse_obstacle(Map(copy, ow, kObstacleKeys));
   } else {
     o.is_sediment = true;
-    const Where sw = m.at("sediment");
+    Where sw = m.at("sediment");
+    sw.spellings = &spellings;
     YAML::Node copy = without_height(*m.find("sediment"), sw,
                                      {"height_m", "height_mm", "pipe_inner_diameter_m", "pipe_inner_diameter_in"},
                                      "is set by the study (height: heights_mm; diameter: the base scenario's pipe)");
@@ -126,7 +132,8 @@ StudyObstacle read_obstacle(const YAML::Node& node, const Where& where, const Sc
           obstacles::validate(s, R, file, m.at("obstacle").path);
         }
       } catch (const InputError& e) {
-        m.at(key).index(j).fail("height " + exact_number(hs[j] * 1000.0) + " mm: " + e.key_path() + ": " + e.detail());
+        m.at(key).index(j).fail("height " + exact_number(hs[j] * 1000.0) + " mm: " +
+                                spellings.as_given(file, e.key_path()) + ": " + e.detail());
       }
     }
   }

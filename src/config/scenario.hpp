@@ -5,9 +5,13 @@
 // Units are in the names; angles are stored in radians even when the file says degrees.
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "core/error.hpp"
 
 #include "network/network_spec.hpp"
 #include "obstacles/obstacle_spec.hpp"
@@ -153,6 +157,29 @@ struct RescueConfig {
   bool two_wheel_balance = false;
 };
 
+// How the loaded files spell the keys that checks after loading name. Those checks run on the
+// loaded SI values (network::validate, obstacles::validate, the straight pipe's and the asset
+// builder's own) and name a value by its canonical key: the SI spelling (obstacles[0].height_m,
+// segments[1].branch_inner_diameter_m) and, in a network, the NetworkSpec's field names
+// (bend_radius_m, a tee's length_m, branch[i]). The loader records, per file, each canonical key
+// (or key prefix) that the file spells otherwise, so that such an error can name the key as the
+// file gives it (obstacles[0].height_mm, segments[1].radius_D, segments[1].branch_segments[0]).
+// Plain data, filled by one load: no state shared between scenarios or threads.
+class KeySpellings {
+ public:
+  // In `file`, the key path `canonical`, and any key path under it (canonical.x, canonical[i]),
+  // is spelled `given`.
+  void add(const std::string& file, const std::string& canonical, const std::string& given);
+  // `key_path` of `file` as the file spells it: each prefix of it that ends a key or an index,
+  // from the shortest, is replaced by its recorded spelling; unrecorded paths are unchanged.
+  std::string as_given(const std::string& file, const std::string& key_path) const;
+  // `e` with its key path as its file spells it; the same file and message.
+  InputError as_given(const InputError& e) const;
+
+ private:
+  std::map<std::pair<std::string, std::string>, std::string> given_;  // (file, canonical) -> given
+};
+
 struct Scenario {
   std::string name = "default";
   std::string source_file;               // where it was loaded from ("<embedded default>" if none)
@@ -174,6 +201,9 @@ struct Scenario {
   ControllerConfig controller;
   MonitorConfig monitor;
   RescueConfig rescue;
+  // How the scenario's files (itself, its network, obstacle and recipe files) spell the keys that
+  // sim::build_assets' checks name canonically. Not part of the run: never written out.
+  KeySpellings key_spellings;
 };
 
 std::string to_string(FlowDirection d);

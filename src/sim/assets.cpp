@@ -119,9 +119,8 @@ robot::ArmModule choose_module(const config::Scenario& s, double pipe_radius_m) 
   return *best;
 }
 
-}  // namespace
-
-Assets build_assets(const config::Scenario& s) {
+// build_assets, its errors naming keys as the checks name them (canonically, in SI).
+Assets assemble(const config::Scenario& s) {
   const robot::RobotParams& r = s.robot;
   // The network, compiled, and the route through it.
   const network::NetworkSpec spec = network_spec(s);
@@ -370,6 +369,18 @@ Assets build_assets(const config::Scenario& s) {
   for (const PlacedObstacle& o : a.obstacles) scene.obstacle_meshes_W.push_back(o.mesh_W);
   a.clearance = std::make_shared<const clearance::ClearanceScene>(scene);
   return a;
+}
+
+}  // namespace
+
+Assets build_assets(const config::Scenario& s) {
+  // The checks here (the network's, the obstacles', the deposits', this file's) name a value by its
+  // canonical key; the file may spell it otherwise (height_mm, radius_D, branch_segments[0]).
+  try {
+    return assemble(s);
+  } catch (const InputError& e) {
+    throw s.key_spellings.as_given(e);
+  }
 }
 
 }  // namespace inpipe::sim

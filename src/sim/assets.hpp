@@ -79,7 +79,8 @@ struct Assets {
 // Throws InputError (file = scenario source, key path named) when the scenario is physically
 // impossible for the robot, e.g. a pipe the chosen arm module cannot span, or its pieces do not fit
 // (a network that does not join, an obstacle outside the bore, an octree file that is not its
-// recipe's).
+// recipe's). The key path is the one the file holds, as it spells it (scenario.key_spellings):
+// obstacles[0].height_mm when the file gave height_mm.
 Assets build_assets(const config::Scenario& scenario);
 
 // Standard gravity [m/s^2].

@@ -346,8 +346,9 @@ TEST_F(Cli, MissingRobotFileIsNamedWithTheScenarioThatRefersToIt) {
 }
 
 TEST_F(Cli, PipeNoArmModuleSpans) {
-  // 9 in passes the loader's range check but is smaller than any module's folded reach.
-  expect_bad_input({"run", fixture("pipe_9in.yaml")}, fixture("pipe_9in.yaml"), "pipe.inner_diameter_m",
+  // 9 in passes the loader's range check but is smaller than any module's folded reach. The key is
+  // the one the file gives: inner_diameter_in.
+  expect_bad_input({"run", fixture("pipe_9in.yaml")}, fixture("pipe_9in.yaml"), "pipe.inner_diameter_in",
                    {"no arm module of robot 'smartcrawler' spans", "module 12in: the pipe is too small"});
 }
 

@@ -110,9 +110,9 @@ class NetworkCli : public ::testing::Test {
   }
 
   // Bad input given to `inpipe run SCENARIO --out DIR --quiet`: exit 2, nothing on stdout, no
-  // output directory, and stderr starts with "inpipe: error: FILE: KEY" (`key` is the entry's path,
-  // or a prefix of it where the product spells the key in SI units: height_mm -> height_m) and
-  // contains each of `says` (what is allowed, the offending value).
+  // output directory, and stderr starts with "inpipe: error: FILE: KEY" (`key` is the entry's path
+  // as the file spells it, e.g. "obstacles[0].height_mm: ", or a prefix of it) and contains each of
+  // `says` (what is allowed, the offending value; values may be stated in SI: "got 0.18 m").
   void expect_bad_run(const std::string& scenario_file, const std::string& file, const std::string& key,
                       const std::vector<std::string>& says) {
     const fs::path out_dir = dir_ / "out_of_a_bad_run";
@@ -197,8 +197,108 @@ segments:
   - {kind: straight, length_m: 2.5}
 )");
   const std::string s = scenario("network: {file: " + net + "}\n");
-  // The key is the canonical bend_radius_m (the file spells it radius_m or radius_D).
-  expect_bad_run(s, net, "segments[1].", {"radius", "greater than the pipe's inner radius 0.1778 m", "got 0.15 m"});
+  expect_bad_run(s, net, "segments[1].radius_m: ", {"greater than the pipe's inner radius 0.1778 m", "got 0.15 m"});
+}
+
+// The same bend given in inner diameters: the error names radius_D, the key the file gives (network::
+// validate names it bend_radius_m, the NetworkSpec's field).
+TEST_F(NetworkCli, BendRadiusInDiametersBelowTheInnerRadiusNamesRadiusD) {
+  const std::string net = write("tight_bend_D.yaml", R"(name: tight_bend_D
+inner_diameter_in: 14
+segments:
+  - {kind: straight, length_m: 2.5}
+  - {kind: bend, id: bend, angle_deg: 90, radius_D: 0.4, turn: left}
+  - {kind: straight, length_m: 2.5}
+)");
+  const std::string s = scenario("network: {file: " + net + "}\n");
+  // 0.4 x 14 in = 0.14224 m; the message states it in m.
+  expect_bad_run(s, net, "segments[1].radius_D: ", {"greater than the pipe's inner radius 0.1778 m", "got 0.14224 m"});
+}
+
+// A bend in a tee's branch chain: the path runs through branch_segments, as the file spells it
+// (network::validate's own path is segments[1].branch[1].bend_radius_m).
+TEST_F(NetworkCli, BendInABranchChainNamesBranchSegmentsAndRadiusD) {
+  const std::string net = write("branch_bend.yaml", R"(name: branch_bend
+inner_diameter_in: 14
+segments:
+  - {kind: straight, length_m: 2.5}
+  - kind: tee
+    id: tee
+    run_length_m: 0.8
+    branch_length_m: 0.5
+    branch_angle_deg: 90
+    branch: left
+    branch_inner_diameter_in: 10
+    branch_segments:
+      - {kind: straight, length_m: 1}
+      - {kind: bend, angle_deg: 90, radius_D: 0.4, turn: up}
+  - {kind: straight, length_m: 2.5}
+)");
+  const std::string s = scenario("network: {file: " + net + "}\nroute: {tee: run}\n");
+  // 0.4 x 10 in = 0.1016 m against the branch's inner radius 0.127 m.
+  expect_bad_run(s, net, "segments[1].branch_segments[1].radius_D: ",
+                 {"greater than the pipe's inner radius 0.127 m", "got 0.1016 m"});
+}
+
+// ---- 1b. Tees that do not fit -----------------------------------------------------------------------
+
+// A 14 in branch on a 14 in run: larger than a tee's branch may be. The file gives the diameter in
+// inches and the error names branch_inner_diameter_in (network::validate: ..._m).
+TEST_F(NetworkCli, TeeBranchDiameterInInchesTooLargeNamesTheInchKey) {
+  const std::string net = write("equal_tee.yaml", R"(name: equal_tee
+inner_diameter_in: 14
+segments:
+  - {kind: straight, length_m: 2.5}
+  - {kind: tee, id: tee, run_length_m: 1.2, branch_length_m: 0.8, branch_angle_deg: 90, branch: left,
+     branch_inner_diameter_in: 14}
+  - {kind: straight, length_m: 2.5}
+)");
+  const std::string s = scenario("network: {file: " + net + "}\nroute: {tee: run}\n");
+  expect_bad_run(s, net, "segments[1].branch_inner_diameter_in: ",
+                 {"tee branch inner diameter must be at most", "got 0.3556 m = 14 in"});
+}
+
+// The same in a second tee inside the first tee's branch chain, given inline in the scenario.
+TEST_F(NetworkCli, NestedTeeBranchDiameterInInchesTooLargeNamesTheInlineKey) {
+  std::string net = kTeeNetwork;
+  const std::string from = "branch: right\n        branch_inner_diameter_in: 10";
+  net.replace(net.find(from), from.size(), "branch: right\n        branch_inner_diameter_in: 12");
+  std::string inlined;  // kTeeNetwork indented under network.inline
+  std::istringstream lines(net);
+  for (std::string line; std::getline(lines, line);) inlined += "    " + line + "\n";
+  const std::string s = scenario("network:\n  inline:\n" + inlined + "route: {tee: branch, side_tee: run}\n");
+  expect_bad_run(s, s, "network.inline.segments[1].branch_segments[1].branch_inner_diameter_in: ",
+                 {"tee branch inner diameter must be at most", "got 0.3048 m = 12 in"});
+}
+
+TEST_F(NetworkCli, TeeBranchAngleInDegreesOutOfRangeNamesTheDegreeKey) {
+  std::string net = kTeeNetwork;
+  net.replace(net.find("branch_angle_deg: 90"), 20, "branch_angle_deg: 30");
+  const std::string s = scenario("network: {file: " + write("tee_30.yaml", net) + "}\nroute: {tee: run}\n");
+  expect_bad_run(s, (dir_ / "tee_30.yaml").string(), "segments[1].branch_angle_deg: ",
+                 {"tee branch angle must be in [45, 90] deg", "got 30 deg"});
+}
+
+// A tee's run length is run_length_m in the file (network::validate: the segment's length_m).
+TEST_F(NetworkCli, TeeRunTooShortNamesRunLength) {
+  std::string net = kTeeNetwork;
+  net.replace(net.find("run_length_m: 0.8"), 17, "run_length_m: 0.2");
+  const std::string s = scenario("network: {file: " + write("short_run.yaml", net) + "}\nroute: {tee: run}\n");
+  expect_bad_run(s, (dir_ / "short_run.yaml").string(), "segments[1].run_length_m: ",
+                 {"tee run length must be at least", "got 0.2 m"});
+}
+
+TEST_F(NetworkCli, ReducerToADiameterInInchesOutOfRangeNamesTheInchKey) {
+  const std::string net = write("reducer_8in.yaml", R"(name: reducer_8in
+inner_diameter_in: 14
+segments:
+  - {kind: straight, length_m: 2.5}
+  - {kind: reducer, length_m: 0.3, to_inner_diameter_in: 8}
+  - {kind: straight, length_m: 2.5}
+)");
+  const std::string s = scenario("network: {file: " + net + "}\n");
+  expect_bad_run(s, net, "segments[1].to_inner_diameter_in: ",
+                 {"reducer end inner diameter must be in [9, 22] in", "8 in"});
 }
 
 // ---- 2. Segments that do not join ------------------------------------------------------------------
@@ -211,7 +311,7 @@ segments:
   - {kind: straight, length_m: 2.5, expect_inner_diameter_in: 12}
 )");
   const std::string s = scenario("network: {file: " + net + "}\n");
-  expect_bad_run(s, net, "segments[1].expect_inner_diameter_",
+  expect_bad_run(s, net, "segments[1].expect_inner_diameter_in: ",
                  {"segments do not join", "14 in", "expects 0.3048 m = 12 in", "reducer"});
 }
 
@@ -223,7 +323,7 @@ segments:
   - {kind: straight, length_m: 2.5, expect_inclination_deg: 30}
 )");
   const std::string s = scenario("network: {file: " + net + "}\n");
-  expect_bad_run(s, net, "segments[1].expect_inclination_",
+  expect_bad_run(s, net, "segments[1].expect_inclination_deg: ",
                  {"segments do not join", "inclination 0 deg", "expects 30 deg"});
 }
 
@@ -241,7 +341,7 @@ TEST_F(NetworkCli, DebrisBlockWiderThanTheBore) {
                                  "/pipes/straight_14in.yaml}\n"
                                  "obstacles:\n  - {kind: debris_block, at_s_m: 2, height_mm: 40, length_mm: 80, "
                                  "width_mm: 300, angle_deg: 0}\n");
-  expect_bad_run(s, s, "obstacles[0].width_m", {"debris block width must be in (0, 0.22", "got 0.3 m"});
+  expect_bad_run(s, s, "obstacles[0].width_mm: ", {"debris block width must be in (0, 0.22", "got 0.3 m"});
 }
 
 // ---- 4. An obstacle taller than the bore allows ----------------------------------------------------
@@ -250,25 +350,66 @@ TEST_F(NetworkCli, WeldBeadAsTallAsTheInnerRadius) {
   const std::string s = scenario("network: {file: " + kRepo +
                                  "/pipes/straight_14in.yaml}\n"
                                  "obstacles:\n  - {kind: weld_bead, at_s_m: 2, height_mm: 180, length_mm: 10}\n");
-  expect_bad_run(s, s, "obstacles[0].height_m", {"(0, R) = (0, 0.1778) m", "got 0.18 m"});
+  expect_bad_run(s, s, "obstacles[0].height_mm: ", {"(0, R) = (0, 0.1778) m", "got 0.18 m"});
+}
+
+// A step given height_mm: 500 in a 14 in pipe: the error names height_mm, the key the file gives
+// (obstacles::validate names it height_m); the message states the value in m.
+TEST_F(NetworkCli, ObstacleHeightInMillimetresTallerThanTheBoreNamesHeightMm) {
+  const std::string s = scenario("network: {file: " + kRepo +
+                                 "/pipes/straight_14in.yaml}\n"
+                                 "obstacles:\n  - {kind: weld_bead, at_s_m: 1.5, height_mm: 5, length_mm: 10}\n"
+                                 "  - {kind: step, at_s_m: 2, height_mm: 500, length_mm: 100, angle_deg: 0, span_deg: 90}\n");
+  expect_bad_run(s, s, "obstacles[1].height_mm: ", {"obstacle height must be in (0, R) = (0, 0.1778) m", "got 0.5 m"});
+}
+
+// Given in SI, the key stays height_m.
+TEST_F(NetworkCli, ObstacleHeightInMetresTallerThanTheBoreNamesHeightM) {
+  const std::string s = scenario("network: {file: " + kRepo +
+                                 "/pipes/straight_14in.yaml}\n"
+                                 "obstacles:\n  - {kind: weld_bead, at_s_m: 2, height_m: 0.5, length_m: 0.01}\n");
+  expect_bad_run(s, s, "obstacles[0].height_m: ", {"(0, R) = (0, 0.1778) m", "got 0.5 m"});
 }
 
 // The same bead from an obstacles/*.yaml file: the bad entry is in that file, at obstacle.height_mm.
-//
-// PRODUCT PROBLEM (left failing on purpose): sim/assets.cpp validates a file obstacle with the
-// scenario's name and key (`SCENARIO: obstacles[0].height_m: ...`), not the obstacle file's
-// (`tall_bead.yaml: obstacle.height_m: ...`).
 TEST_F(NetworkCli, WeldBeadFromAFileAsTallAsTheInnerRadiusNamesTheObstacleFile) {
   const std::string bead = write("tall_bead.yaml", "obstacle: {kind: weld_bead, height_mm: 180, length_mm: 10}\n");
   const std::string s = scenario("network: {file: " + kRepo + "/pipes/straight_14in.yaml}\nobstacles:\n  - {file: " +
                                  bead + ", at_s_m: 2}\n");
-  expect_bad_run(s, bead, "obstacle.height_m", {"(0, R) = (0, 0.1778) m", "got 0.18 m"});
+  expect_bad_run(s, bead, "obstacle.height_mm: ", {"(0, R) = (0, 0.1778) m", "got 0.18 m"});
 }
 
 TEST_F(NetworkCli, SedimentRecipeAsTallAsTheInnerRadiusNamesTheRecipe) {
   const std::string recipe = write("tall_mound.yaml", mound_recipe(5, 180) + "octree: tall_mound.bt\n");
-  expect_bad_run(scenario_with_recipe(recipe), recipe, "sediment.height_m",
+  expect_bad_run(scenario_with_recipe(recipe), recipe, "sediment.height_mm: ",
                  {"deposit height must be in (0, R) = (0, 0.1778) m", "got 0.18 m"});
+}
+
+// `inpipe sediment build` checks the recipe before building: the same error, the same key.
+TEST_F(NetworkCli, SedimentBuildOfATooTallRecipeNamesHeightMm) {
+  const std::string recipe = write("tall_mound.yaml", mound_recipe(5, 500) + "octree: tall_mound.bt\n");
+  const CliResult r = run({"sediment", "build", recipe});
+  expect_bad(r, recipe, "sediment.height_mm: ", {"deposit height must be in (0, R) = (0, 0.1778) m", "got 0.5 m"});
+  EXPECT_FALSE(fs::exists(dir_ / "tall_mound.bt"));
+}
+
+// An inline deposit given height_mm taller than the bore: the scenario's sediment[0].inline.height_mm.
+TEST_F(NetworkCli, InlineDepositHeightInMillimetresTooTallNamesHeightMm) {
+  const std::string s = scenario("network: {file: " + kRepo +
+                                 "/pipes/straight_14in.yaml}\n"
+                                 "sediment:\n  - inline: {kind: bed, pipe_inner_diameter_in: 14, resolution_mm: 5, "
+                                 "length_m: 1, height_mm: 200, ramp_m: 0.3}\n    at_s_m: 2\n");
+  expect_bad_run(s, s, "sediment[0].inline.height_mm: ",
+                 {"deposit height must be in (0, R) = (0, 0.1778) m", "got 0.2 m"});
+}
+
+// A deposit thinner than two voxels, its resolution given in mm: the second height check, the same key.
+TEST_F(NetworkCli, InlineDepositThinnerThanTwoVoxelsNamesHeightMm) {
+  const std::string s = scenario("network: {file: " + kRepo +
+                                 "/pipes/straight_14in.yaml}\n"
+                                 "sediment:\n  - inline: {kind: mound, pipe_inner_diameter_in: 14, resolution_mm: 10, "
+                                 "length_m: 0.3, height_mm: 15, width_mm: 200}\n    at_s_m: 2\n");
+  expect_bad_run(s, s, "sediment[0].inline.height_mm: ", {"at least 2 x the resolution = 0.02 m", "got 0.015 m"});
 }
 
 // ---- 5. Octree files -------------------------------------------------------------------------------
@@ -311,17 +452,14 @@ TEST_F(NetworkCli, OctreeWhoseContentsDifferFromItsRecipe) {
 
 // ---- 6. Routes -------------------------------------------------------------------------------------
 
-// PRODUCT PROBLEM (left failing on purpose): network::validate(route) reports the key as
-// `route.choices.side_tee`; the scenario spells the entry `route.side_tee` (there is no `choices`
-// key in a scenario's route map).
+// The entry is named as the scenario's route map spells it: route.side_tee.
 TEST_F(NetworkCli, RouteNamingATeeThatTheRouteDoesNotReach) {
   const std::string net = write("tee_copy.yaml", kTeeNetwork);
   const std::string s = scenario("network: {file: " + net + "}\nroute: {tee: run, side_tee: branch}\n");
   expect_bad_run(s, s, "route.side_tee: ", {"must name a tee on the route (\"tee\")", "\"side_tee\"", "does not reach"});
 }
 
-// PRODUCT PROBLEM (left failing on purpose): the key is reported as `route.choices`, which is not a
-// key of the scenario; the entry to add is `route.side_tee` (in the `route` map).
+// The key is the scenario's route map, where the entry route.side_tee is to be added.
 TEST_F(NetworkCli, TeeOnTheRouteWithoutAChoice) {
   const std::string net = write("tee_copy.yaml", kTeeNetwork);
   const std::string s = scenario("network: {file: " + net + "}\nroute: {tee: branch}\n");
@@ -340,7 +478,7 @@ TEST_F(NetworkCli, DepositFor14InchPipePlacedIn18InchPipe) {
   const std::string recipe = (dir_ / "mound.yaml").string();
   const std::string s = scenario("network: {file: " + kRepo + "/pipes/straight_18in.yaml}\nsediment:\n  - {file: " +
                                  recipe + ", at_s_m: 2}\n");
-  expect_bad_run(s, recipe, "sediment.pipe_inner_diameter_",
+  expect_bad_run(s, recipe, "sediment.pipe_inner_diameter_in: ",
                  {"made for a pipe of inner diameter 0.3556", "sediment[0]", "inner diameter is 0.4572", s});
 }
 

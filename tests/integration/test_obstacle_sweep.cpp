@@ -157,6 +157,10 @@ TEST_F(Sweep, BadInputExitsTwoNamingFileAndKey) {
       {"mound_too_thin", replace("obstacle: {kind: weld_bead, length_mm: 10}",
                                  "sediment: {kind: mound, resolution_mm: 5, length_m: 0.5, width_mm: 200}"),
        "obstacles[0].heights_mm[0]"},
+      // The check of each height names the map's key as the study spells it (length_mm).
+      {"nodules_too_short", replace("obstacle: {kind: weld_bead, length_mm: 10}",
+                                    "obstacle: {kind: nodules, length_mm: 10, count: 3, seed: 1}"),
+       "obstacles[0].heights_mm[1]: height 6 mm: obstacles[0].obstacle.length_mm: nodules need length >= 2 x height"},
   };
   for (const Case& c : cases) {
     write_text(dir_ / (c.name + ".yaml"), c.text);

@@ -268,5 +268,73 @@ TEST(Errors, RobotVariantKeysAreCheckedAndNamedInTheVariant) {
   expect_error([&] { load_robot_file(bad); }, bad, "wheel.radius.source", "must be paper, inferred or assumed");
 }
 
+// Checks after loading (network::validate, obstacles::validate) name a value by its canonical key:
+// its SI spelling and the NetworkSpec's field names. The loaded scenario records how its files
+// spell those keys, per file; unrecorded paths come back unchanged.
+TEST(Errors, KeySpellingsOfALoadedScenario) {
+  const Scenario s = load_scenario_text(R"(robot: {file: smartcrawler.yaml}
+network:
+  inline:
+    inner_diameter_in: 14
+    start: {heading_deg: 0}
+    segments:
+      - {kind: straight, length_m: 2.5}
+      - kind: tee
+        id: tee
+        run_length_m: 0.8
+        branch_length_m: 0.5
+        branch_angle_deg: 90
+        branch: left
+        branch_inner_diameter_in: 12
+        branch_segments:
+          - {kind: bend, angle_deg: 45, radius_D: 3, turn_toward_deg: 90}
+          - {kind: straight, length_m: 1, expect_inner_diameter_m: 0.3048}
+      - {kind: bend, angle_rad: 0.5, radius_m: 1, turn: up}
+      - {kind: straight, length_m: 2.5}
+route: {tee: run}
+obstacles:
+  - {kind: weld_bead, at_s_m: 1, height_mm: 5, length_m: 0.01}
+sediment:
+  - inline: {kind: mound, pipe_inner_diameter_in: 14, resolution_mm: 10, length_m: 0.3, height_mm: 30, width_mm: 200}
+    at_s_m: 2
+)",
+                                        "test.yaml", kRobots);
+  const KeySpellings& k = s.key_spellings;
+  const auto given = [&](const std::string& canonical) { return k.as_given("test.yaml", canonical); };
+  EXPECT_EQ(given("obstacles[0].height_m"), "obstacles[0].height_mm");
+  EXPECT_EQ(given("obstacles[0].length_m"), "obstacles[0].length_m");  // given in SI
+  EXPECT_EQ(given("obstacles[0].at_s_m"), "obstacles[0].at_s_m");
+  EXPECT_EQ(given("sediment[0].inline.height_m"), "sediment[0].inline.height_mm");
+  EXPECT_EQ(given("sediment[0].inline.resolution_m"), "sediment[0].inline.resolution_mm");
+  EXPECT_EQ(given("sediment[0].inline.pipe_inner_diameter_m"), "sediment[0].inline.pipe_inner_diameter_in");
+  const std::string n = "network.inline.";
+  EXPECT_EQ(given(n + "inner_diameter_m"), n + "inner_diameter_in");
+  EXPECT_EQ(given(n + "heading_rad"), n + "start.heading_deg");
+  EXPECT_EQ(given(n + "segments[1].length_m"), n + "segments[1].run_length_m");
+  EXPECT_EQ(given(n + "segments[1].branch_angle_rad"), n + "segments[1].branch_angle_deg");
+  EXPECT_EQ(given(n + "segments[1].branch_toward_rad"), n + "segments[1].branch");
+  EXPECT_EQ(given(n + "segments[1].branch_inner_diameter_m"), n + "segments[1].branch_inner_diameter_in");
+  EXPECT_EQ(given(n + "segments[1].branch_length_m"), n + "segments[1].branch_length_m");
+  EXPECT_EQ(given(n + "segments[1].branch[0]"), n + "segments[1].branch_segments[0]");
+  EXPECT_EQ(given(n + "segments[1].branch[0].bend_radius_m"), n + "segments[1].branch_segments[0].radius_D");
+  EXPECT_EQ(given(n + "segments[1].branch[0].bend_angle_rad"), n + "segments[1].branch_segments[0].angle_deg");
+  EXPECT_EQ(given(n + "segments[1].branch[0].turn_toward_rad"), n + "segments[1].branch_segments[0].turn_toward_deg");
+  EXPECT_EQ(given(n + "segments[1].branch[1].expect_inner_diameter_m"),
+            n + "segments[1].branch_segments[1].expect_inner_diameter_m");
+  EXPECT_EQ(given(n + "segments[2].bend_radius_m"), n + "segments[2].radius_m");
+  EXPECT_EQ(given(n + "segments[2].bend_angle_rad"), n + "segments[2].angle_rad");
+  EXPECT_EQ(given(n + "segments[2].turn_toward_rad"), n + "segments[2].turn");
+  EXPECT_EQ(given("goal.distance_m"), "goal.distance_m");
+  EXPECT_EQ(given(""), "");
+  // Another file's keys are its own.
+  EXPECT_EQ(k.as_given("other.yaml", "obstacles[0].height_m"), "obstacles[0].height_m");
+  // An InputError keeps its file and message.
+  const InputError e = k.as_given(InputError("test.yaml", "obstacles[0].height_m", "too tall"));
+  EXPECT_EQ(e.file(), "test.yaml");
+  EXPECT_EQ(e.key_path(), "obstacles[0].height_mm");
+  EXPECT_EQ(e.detail(), "too tall");
+  EXPECT_EQ(std::string(e.what()), "test.yaml: obstacles[0].height_mm: too tall");
+}
+
 }  // namespace
 }  // namespace inpipe::config
