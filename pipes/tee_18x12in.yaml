@@ -1,7 +1,7 @@
 # A reducing tee: a 18 in run with a 12 in branch leaving at 90 deg to the left. A route takes it
-# with `route: {tee: run}` (straight through) or `route: {tee: branch}`. Equal tees are not modelled:
-# the branch must be at most 0.9 of the run's bore (an equal tee's intersection curve is tangent to
-# the run wall at its sides, which a triangle mesh cannot represent without slivers).
+# with `route: {tee: run}` (straight through) or `route: {tee: branch}`. A branch may be
+# at most 0.97 of the run's bore (an equal tee's intersection curve is tangent to the run wall at its
+# sides, which the mesher cannot triangulate); tee_near_equal_14in.yaml and _18in.yaml are 0.964 and 0.97.
 name: tee_18x12in
 inner_diameter_in: 18
 segments:

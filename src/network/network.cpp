@@ -22,9 +22,16 @@ constexpr double kMaxNetworkLength_m = 10.0 * kMaxLength_m;
 // sliver along the run that no fitting has.
 constexpr double kMinBranchAngle_rad = M_PI / 4.0;
 constexpr double kMaxBranchAngle_rad = M_PI / 2.0;
-// Equal (or nearly equal) tees make the two cylinders' intersection curve touch itself (tangent
-// branches at the run's sides); 0.9 keeps the opening a clean, star-shaped loop on the run wall.
-constexpr double kMaxBranchToRunDiameter = 0.9;
+// An equal tee's intersection curve touches itself (the two cylinders are tangent at the run's
+// sides), which the column-strip mesher cannot always triangulate: at a ratio of 1 it fails on a
+// 60 deg 18 in and a 90 deg 9 in tee, and on a 16-around 90 deg 14 in tee a facet faces away from
+// the axis.
+// Up to 0.97 every mesh property test holds (measured over ratios 0.90/0.95/0.97 x branch angles
+// 45/60/75/90 deg x 16/32/64 around x 10/14/22 in runs); at 0.98 a 16-around 45 deg tee of 22 in
+// has a facet 47 deg off the axis. 0.97 admits the near-equal tees whose branch the robot's arm
+// modules fit (14 in module: 0.957 and up, docs/physics-findings.md section 8); an equal tee is
+// modelled as 0.97.
+constexpr double kMaxBranchToRunDiameter = 0.97;
 // Beyond where the branch's end ring just clears the run's wall, this much more stub (in branch
 // radii) so that the stub's shortest generator is not a sliver.
 constexpr double kBranchStubMargin_radii = 0.1;
@@ -343,8 +350,10 @@ class Checker {
     diameter(at + ".branch_inner_diameter_m", d_b, "tee branch inner diameter");
     if (!(d_b <= kMaxBranchToRunDiameter * 2.0 * R)) {
       fail(at + ".branch_inner_diameter_m",
-           "tee branch inner diameter must be at most 0.9 x the run's (" + metres_and_inches(0.9 * 2.0 * R) +
-               " here): an equal tee's cylinders meet in a degenerate, self-tangent curve; got " +
+           "tee branch inner diameter must be at most " + num(kMaxBranchToRunDiameter) + " x the run's (" +
+               metres_and_inches(kMaxBranchToRunDiameter * 2.0 * R) +
+               " here): an equal tee's cylinders meet in a degenerate, self-tangent curve (model it as " +
+               num(kMaxBranchToRunDiameter) + "); got " +
                metres_and_inches(d_b));
     }
     const double r = d_b / 2.0;

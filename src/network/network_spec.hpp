@@ -46,7 +46,7 @@ struct SegmentSpec {
   // segments that follow the tee in its own chain.
   double branch_angle_rad = M_PI / 2.0;      // [45, 90] deg between run and branch axes
   double branch_toward_rad = 0.0;            // direction the branch leaves toward (as turn_toward)
-  double branch_inner_diameter_m = 0.0;      // <= 0.9 x the run's inner diameter
+  double branch_inner_diameter_m = 0.0;      // <= 0.97 x the run's inner diameter
   double branch_length_m = 0.0;              // from the run's axis to the branch's end ring
   std::vector<SegmentSpec> branch;           // may be empty (a capped-off branch is still open)
 

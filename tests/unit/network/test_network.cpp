@@ -382,9 +382,13 @@ TEST(NetworkValidate, SegmentsThatDoNotJoinInInclination) {
 }
 
 TEST(NetworkValidate, BranchTooWide) {
+  // An equal tee is refused: 14 in > 0.97 x 14 = 13.58 in.
   expect_input_error(network({tee("t", 1.5, 14 * kIn, 90, 0.0, 0.6)}), "network.segments[0].branch_inner_diameter_m",
-                     {"0.9 x the run's", "degenerate", "0.3556 m = 14 in"});
-  // 12.5 in < 0.9 x 14 = 12.6 in is allowed.
+                     {"0.97 x the run's", "degenerate", "model it as 0.97", "0.3556 m = 14 in"});
+  expect_input_error(network({tee("t", 1.5, 13.6 * kIn, 90, 0.0, 0.6)}), "network.segments[0].branch_inner_diameter_m",
+                     {"0.97 x the run's", "13.6 in"});
+  // 13.58 in = 0.97 x 14 in is allowed (and 12.5 in, as before).
+  EXPECT_NO_THROW(validate(network({tee("t", 1.5, 0.97 * 14 * kIn, 90, 0.0, 0.6)}), "f", "network"));
   EXPECT_NO_THROW(validate(network({tee("t", 1.5, 12.5 * kIn, 90, 0.0, 0.6)}), "f", "network"));
 }
 
@@ -455,7 +459,7 @@ TEST(RouteValidate, MissingAndUnknownChoices) {
       network({straight(1), tee("t1", 1.2, 11 * kIn, 90, 0, 0.5, {straight(1), tee("t2", 1.0, 9 * kIn, 90, 0, 0.5)}),
                straight(1)},
               kD14);
-  // 11 in branch of the 14 in run, 9 in sub-branch: 9 <= 0.9 x 11 holds.
+  // 11 in branch of the 14 in run, 9 in sub-branch: 9 <= 0.97 x 11 holds.
   validate(spec, "t", "network");
   const CompiledNetwork net(spec);
   expect_route_error(net, {}, "route", {"\"t1\"", "run or branch"});

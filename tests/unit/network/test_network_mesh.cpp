@@ -229,7 +229,14 @@ std::vector<MeshCase> cases() {
           tee_case("tee_45_ratio089_n16", 14, 12.5, 45, -2.0, 16, true),
           tee_case("tee_60_right_22_9_n64", 22, 9, 60, M_PI / 2, 64, false),
           tee_case("tee_75_down_9in_n32", 11, 9, 75, M_PI, 32, false),
-          coarse_window_tee()};
+          coarse_window_tee(),
+          // Near-equal tees at the validation limit (branch 0.97 of the run's bore; network.cpp
+          // kMaxBranchToRunDiameter) and the 13.5 in branch of pipes/tee_14x13p5in.yaml.
+          tee_case("tee_90_left_14x13p5_n64", 14, 13.5, 90, -M_PI / 2, 64, false),
+          tee_case("tee_90_up_ratio097_n16", 14, 0.97 * 14, 90, 0.0, 16, true),
+          tee_case("tee_45_ratio097_22in_n16", 22, 0.97 * 22, 45, 0.7, 16, false),
+          tee_case("tee_60_ratio097_10in_n32", 10, 0.97 * 10, 60, -2.0, 32, false),
+          tee_case("tee_75_ratio097_18in_n64", 18, 0.97 * 18, 75, M_PI / 2, 64, false)};
 }
 
 class NetworkMeshProperties : public ::testing::TestWithParam<MeshCase> {
