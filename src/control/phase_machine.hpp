@@ -61,10 +61,11 @@
 // and for this machine's settle check; output.turn_angle_done_rad says how far that is.
 //
 // Measured since (docs/physics-findings.md section 8): no reducing tee's branch of the catalog can
-// be entered by this robot at all (each arm module spans about 1.2 in of bore, a tee's branch is at
-// most 0.9 of the run's), so the machine stops blocked before such a junction (min_bore_radius_m)
-// and the rotation below is never reached in a catalog run; it is kept, untested in physics, for a
-// robot that fits its branch. Crossing a tee's run works only with the opening between two wheels
+// be entered by this robot at all (each arm module spans about 1.2 in of bore), so the machine
+// stops blocked before such a junction (min_bore_radius_m). A near-equal tee whose branch the
+// module fits (14 x 13.5 in, 18 x 17.46 in) opens 149-152 deg of the run's wall: the robot is lost
+// over the opening at every roll before it reaches the tee's centre. So the rotation below is never
+// reached in a physics run; it is kept, untested in physics, for a robot that could get there. Crossing a tee's run works only with the opening between two wheels
 // (a roll window), which the machine cannot command: roll is unactuated.
 // Doubts, not resolved here (the logic does what the brief specifies):
 //  - Rotating in place at a tee tilts the wheels' contact ring: a wheel at angle 90 deg from the

@@ -339,6 +339,82 @@ TEST_P(TeeBranchDrive, StopsBeforeABranchTheWheelsCannotFit) {
 
 INSTANTIATE_TEST_SUITE_P(Catalog, TeeBranchDrive, ::testing::Values("tee_branch_14x12in", "tee_branch_18x12in"));
 
+// The near-equal tees (pipes/tee_near_equal_14in.yaml: 13.5 in branch, ratio 0.964;
+// tee_near_equal_18in.yaml: 17.46 in, 0.97), whose branch bore the arm module's folded wheels fit.
+// The analytic bound of docs/physics-findings.md section 8: the opening spans 2 asin(ratio) of the
+// run's wall (149 and 152 deg), more than the 120 deg between two wheels, so at every roll some
+// wheel's track crosses it, and the robot, which the stabilizer can hold only on three wheels, is
+// lost there, whether it runs through or heads for the branch (the phase machine drives to the
+// tee's centre before it rotates). Rolls every 15 deg over [-60, 60] deg cover every placement of
+// the three identical arms. Each drive: the catalog tee scenario with the near-equal network,
+// started 1.5 m in; lost (unstable) between where the opening begins, less half a body, and the
+// tee's centre.
+struct NearEqualCase {
+  const char* scenario;
+  const char* network;
+};
+class NearEqualTeeDrive : public ::testing::TestWithParam<NearEqualCase> {};
+
+TEST_P(NearEqualTeeDrive, LostAtTheOpeningAtEveryRoll) {
+  std::ifstream in(kRepo + "/benches/scenarios/" + GetParam().scenario + ".yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string from = "file: ../../pipes/tee_";
+  const std::size_t at = yaml.find(from);
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t end = yaml.find(".yaml}", at);
+  yaml.replace(at, end - at, "file: ../../pipes/" + std::string(GetParam().network));
+  const config::Scenario file =
+      config::load_scenario_text(yaml, GetParam().scenario, kRepo + "/benches/scenarios");
+  const sim::Assets base = sim::build_assets(file);
+  const auto tee = base.route.next_junction(0.0);
+  ASSERT_TRUE(tee.has_value());
+  ASSERT_EQ(tee->kind, network::SegmentKind::tee);
+  const double R = base.route.radius_at(tee->s_begin_m);
+  const double ratio = tee->branch_radius_m / R;
+  const double opening_deg = 2.0 * std::asin(ratio) * 180.0 / M_PI;
+  EXPECT_GT(opening_deg, 120.0);
+  const double folded_reach = base.arm_module.pivot_radius_m +
+                              file.robot.arm_length_m * std::sin(base.multibody.beta_min_rad) + file.robot.wheel_radius_m;
+  EXPECT_LT(folded_reach, tee->branch_radius_m) << "the module must fit the branch for this case to mean anything";
+  // The tee's centre (the branch axis meets the run's) and where the opening begins on the run.
+  ASSERT_TRUE(file.network.has_value());
+  ASSERT_EQ(file.network->segments.at(tee->segment).kind, network::SegmentKind::tee);
+  const double centre = tee->s_begin_m + 0.5 * file.network->segments.at(tee->segment).length_m;
+  const double opening_begins = centre - tee->branch_radius_m;
+  double s_min = INFINITY, s_max = -INFINITY;
+  for (double roll_deg = -60.0; roll_deg <= 60.0; roll_deg += 15.0) {
+    SCOPED_TRACE(roll_deg);
+    sim::Assets a = base;
+    config::Scenario& sc = a.scenario;
+    sc.start.roll_rad = roll_deg * M_PI / 180.0;
+    sc.start.axial_position_m = 1.5;
+    sc.goal.distance_m = centre + 0.8 - sc.start.axial_position_m;
+    const sim::RunResult r = sim::run(a);
+    EXPECT_EQ(r.outcome, sim::Outcome::unstable) << r.outcome_detail;
+    const double s_end = sc.start.axial_position_m + r.distance_m;
+    EXPECT_GT(s_end, opening_begins - 0.12) << "lost before the opening";
+    EXPECT_LT(s_end, centre) << "lost only past the tee's centre";
+    s_min = std::min(s_min, s_end);
+    s_max = std::max(s_max, s_end);
+  }
+  std::cout << "[figures] " << GetParam().scenario << " with " << GetParam().network << ": ratio " << ratio
+            << ", opening " << opening_deg << " deg; lost at every roll, s = " << s_min << ".." << s_max
+            << " m (opening begins " << opening_begins << " m, centre " << centre << " m)\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalog, NearEqualTeeDrive,
+                         ::testing::Values(NearEqualCase{"tee_run_14x12in", "tee_near_equal_14in"},
+                                           NearEqualCase{"tee_branch_14x12in", "tee_near_equal_14in"},
+                                           NearEqualCase{"tee_run_18x12in", "tee_near_equal_18in"},
+                                           NearEqualCase{"tee_branch_18x12in", "tee_near_equal_18in"}),
+                         [](const ::testing::TestParamInfo<NearEqualCase>& info) {
+                           // "run_near_equal_14in", "branch_near_equal_18in"
+                           const std::string sc = info.param.scenario;
+                           return sc.substr(4, sc.find('_', 4) - 4) + "_" + std::string(info.param.network).substr(4);
+                         });
+
 }  // namespace
 }  // namespace inpipe
 
