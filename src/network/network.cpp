@@ -391,6 +391,15 @@ double tee_branch_ring_clear_length_m(double R, double r, double angle) {
   return (R + r * std::cos(angle)) / std::sin(angle);
 }
 
+std::optional<AxialInterval> tee_opening_on_run_line(double R, double r, double angle, double phi) {
+  const double c = std::cos(phi), sn = std::sin(phi);
+  const double disc = r * r - R * R * sn * sn;
+  if (!(c > 0.0) || !(disc > 0.0)) return std::nullopt;
+  const double root = std::sqrt(disc), sa = std::sin(angle);
+  const double mid = R * c * std::cos(angle);
+  return AxialInterval{(mid - root) / sa, (mid + root) / sa};
+}
+
 double tee_opening_half_length_m(double R, double r, double angle) {
   // The intersection curve's farthest point along the run, at the branch's generator on the far
   // side (psi = pi): t = (R + r cos a) / sin a, x = t cos a + r sin a.

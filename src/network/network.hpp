@@ -36,6 +36,20 @@ double tee_branch_ring_clear_length_m(double run_radius_m, double branch_radius_
 // sin(angle), which is never farther from the centre.
 double tee_opening_half_length_m(double run_radius_m, double branch_radius_m, double branch_angle_rad);
 
+// Where a straight line of a tee's run wall (the generator at angle phi about the run's axis from
+// the branch's direction) runs through the branch's opening: [begin, end] along the run's axis from
+// the tee's centre (where the axes meet; positive toward the side the branch leans to), m. None when
+// the line misses the opening: R |sin phi| >= r, or the far half of the wall (cos phi <= 0).
+// The generator's point u x + R e(phi) is on the branch cylinder (axis cos(a) x + sin(a) d through
+// the centre, radius r) where sin^2(a) u^2 - 2 R cos(phi) sin(a) cos(a) u + R^2 (1 - cos^2(phi)
+// sin^2(a)) - r^2 = 0, i.e. u = (R cos(phi) cos(a) -/+ sqrt(r^2 - R^2 sin^2(phi))) / sin(a); both
+// roots lie on the branch's side of the run's axis when cos(phi) > 0 (r <= R).
+struct AxialInterval {
+  double begin_m = 0.0, end_m = 0.0;
+};
+std::optional<AxialInterval> tee_opening_on_run_line(double run_radius_m, double branch_radius_m,
+                                                     double branch_angle_rad, double phi_rad);
+
 // One smooth piece of centreline: a straight line (straight, reducer, tee run, tee branch leg) or a
 // circular arc (bend). t is the arc length from the leg's start, in [0, length_m].
 struct CentrelineLeg {

@@ -334,6 +334,52 @@ TEST(TeeGeometry, LimitsByHand) {
   EXPECT_NEAR(tee_opening_half_length_m(0.2, 0.1, M_PI / 4), 0.2 + std::sqrt(2.0) * 0.1, 1e-15);
 }
 
+// The opening along one line of the run's wall against a brute-force scan: points u x + R e(phi)
+// (x the run's axis, e(phi) = cos(phi) d + sin(phi) (x cross d), d the branch's direction) stepped
+// every 10 um along the axis, each tested directly against the branch cylinder (distance from the
+// axis cos(a) x + sin(a) d below r, on the branch's side of the run's axis).
+TEST(TeeGeometry, OpeningOnARunLineAgreesWithABruteForceScan) {
+  const Eigen::Vector3d x(1, 0, 0), d(0, 1, 0), side(0, 0, 1);
+  int crossed = 0, missed = 0;
+  for (const double ratio : {0.5, 0.857, 0.964, 0.97}) {
+    for (const double angle_deg : {45.0, 60.0, 90.0}) {
+      for (double phi_deg = -180.0; phi_deg < 180.0; phi_deg += 7.5) {
+        const double R = 0.1778, r = ratio * R, a = angle_deg * M_PI / 180.0, phi = phi_deg * M_PI / 180.0;
+        const Eigen::Vector3d b = std::cos(a) * x + std::sin(a) * d;
+        const Eigen::Vector3d e = std::cos(phi) * d + std::sin(phi) * side;
+        const double step = 1e-5;
+        double lo = INFINITY, hi = -INFINITY;
+        for (double u = -4 * R; u <= 4 * R; u += step) {
+          const Eigen::Vector3d q = u * x + R * e;
+          const double along = q.dot(b);
+          if (along > 0.0 && (q - along * b).norm() < r) {
+            lo = std::min(lo, u);
+            hi = std::max(hi, u);
+          }
+        }
+        SCOPED_TRACE(::testing::Message() << "ratio " << ratio << ", " << angle_deg << " deg, phi " << phi_deg);
+        const std::optional<AxialInterval> got = tee_opening_on_run_line(R, r, a, phi);
+        if (!std::isfinite(lo)) {
+          // Missed, or touched at a point (a tangent line: R |sin phi| = r to rounding).
+          EXPECT_TRUE(!got.has_value() || got->end_m - got->begin_m < 2 * step);
+          ++missed;
+          continue;
+        }
+        ++crossed;
+        ASSERT_TRUE(got.has_value());
+        EXPECT_NEAR(got->begin_m, lo, step);
+        EXPECT_NEAR(got->end_m, hi, step);
+      }
+    }
+  }
+  EXPECT_GT(crossed, 20);
+  EXPECT_GT(missed, 20);
+  // The crown line of the branch (phi = 0) reaches as far as tee_opening_half_length_m says.
+  const std::optional<AxialInterval> top = tee_opening_on_run_line(0.2, 0.1, M_PI / 4, 0.0);
+  ASSERT_TRUE(top.has_value());
+  EXPECT_NEAR(top->end_m, tee_opening_half_length_m(0.2, 0.1, M_PI / 4), 1e-15);
+}
+
 // --- bad input: key path and message ---
 
 void expect_input_error(const NetworkSpec& spec, const std::string& key, const std::vector<std::string>& parts) {
