@@ -66,7 +66,8 @@ Prediction predict(const RescueParams& p, const RescueState& s, const RescueInpu
   if (p.mode != RescueMode::predictive) return pr;
   for (int i = 0; i < 3; ++i) {
     const WheelClearance& c = in.clearance[i];
-    if (!c.obstacle_ahead || !(c.height_m >= p.min_obstacle_height_m)) continue;
+    if (!c.obstacle_ahead) continue;
+    if (c.wall_gap ? !balanced_lift(p, i) : !(c.height_m >= p.min_obstacle_height_m)) continue;
     pr.candidate[i] = true;
     pr.target[i] = balanced_lift(p, i) ? lift_target(p)
                                        : arm_angle_for_clearance(p.arm, wheel_reach_m(p.arm, s.beta_baseline_rad[i]),

@@ -53,7 +53,8 @@
 // Which arm (geometry; mu_i = 0, 120, 240 deg about body x from body y, eq. (20)):
 //  - current: the wheel(s) whose current exceeds the threshold: the blocked wheel draws the current.
 //  - arm angle: the arm(s) folded beyond arm_push_limit below their running baseline.
-//  - predicted: the wheel(s) whose clearance query reports the obstacle.
+//  - predicted: the wheel(s) whose clearance query reports the obstacle, or, for wheel 1 with
+//    two_wheel_balance, a gap in the wall across its track (WheelClearance::wall_gap).
 //  - deviation: the arm toward which the nose tilted. Reason: a wheel held back by an obstacle at
 //    direction u_i = (0, cos mu_i, sin mu_i) loses traction F while the other two keep pushing; the
 //    moment of that missing traction, -F x at r_c u_i, is F r_c (x cross u_i), which turns the nose
@@ -261,6 +262,12 @@ struct WheelClearance {
                                                                 // leading edge along the axis; <= 0
                                                                 // once the wheel is over it
   double height_m = 0.0;  // radially inward from the wall, in this wheel's track
+  // The hazard is a gap in the wall (a tee's opening across this wheel's track, from the pipe map)
+  // rather than something rising from it; height_m is 0. Only a balanced lift has a remedy for it:
+  // a lifted, balanced wheel 1 is carried over the gap (two_wheel_balance); a lower arm already
+  // rests on its fold stop, and the upper arm's 0.15 s budget without the balancer is far shorter
+  // than a gap, so for them a gap is not acted on.
+  bool wall_gap = false;
 };
 
 struct RescueInput {

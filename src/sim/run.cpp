@@ -143,6 +143,37 @@ clearance::TrackProbe wheel_probe(const Assets& a, const physics::RobotState& x,
   return p;
 }
 
+// Gaps in the wall from the pipe map, for the predictive rescue: where wheel i's track line crosses
+// the opening of a tee that the route runs straight through (network::tee_opening_on_run_line), as
+// a WheelClearance with wall_gap set: distance from the wheel's contact to the gap's near end (<= 0
+// over it) while that end is within the look-ahead horizon, until the contact is one wheel radius
+// past the far end (assumed: the landing wheel, a sphere of radius r_w, then clears the far rim).
+// Gaps shorter than a wheel diameter are not reported (assumed: the tyre bridges them; the 14 x 12
+// in tee's measured roll window, 19 deg, is much wider than the 2 deg in which no track crosses
+// its opening, so wheels cross the opening's edges unharmed, docs/physics-findings.md section 8).
+// Like the phase machine, this works from where the robot believes it is: arc length s_est (the
+// wheels' contact plane) and roll (wheel i's direction in the pipe frame is mu_i + roll from y_P
+// toward z_P, mu_i = 0, 120, 240 deg; core/euler.hpp: R_PB = Rx(roll) Ry Rz), so a lean during a
+// balanced pass, which moves the lifted wheel along the axis, does not move the gap.
+control::WheelClearance wall_gap_ahead(const Assets& a, double s_est_m, double roll_rad, int i) {
+  control::WheelClearance g;
+  const std::optional<network::Junction> n = a.route.next_junction(s_est_m);
+  if (!n || n->kind != network::SegmentKind::tee || !n->choice || *n->choice != network::TeeChoice::run) return g;
+  const double wheel_angle = roll_rad + i * (2.0 * M_PI / 3.0);
+  const double opening_angle = std::atan2(n->opening_toward_P.z(), n->opening_toward_P.y());
+  const std::optional<network::AxialInterval> gap = network::tee_opening_on_run_line(
+      n->radius_begin_m, n->branch_radius_m, n->angle_rad, wheel_angle - opening_angle);
+  const double r_w = a.scenario.robot.wheel_radius_m;
+  if (!gap || gap->end_m - gap->begin_m < 2.0 * r_w) return g;
+  const double u_wheel = s_est_m - 0.5 * (n->s_begin_m + n->s_end_m);  // from the tee's centre
+  const double distance = gap->begin_m - u_wheel;
+  if (distance > a.scenario.rescue.horizon_m || u_wheel > gap->end_m + r_w) return g;
+  g.obstacle_ahead = true;
+  g.wall_gap = true;
+  g.distance_m = distance;
+  return g;
+}
+
 // The route's next junction as the phase machine sees it (control/phase_machine.hpp). A tee taken
 // into its branch ends, for the machine, at the tee's centre (where the route leaves the run).
 control::JunctionAhead junction_ahead(const network::Route& route, double s_m) {
@@ -251,6 +282,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
   // queries its distance is dead-reckoned by the distance driven since (clamped at 0: over it).
   double query_s_m = 0.0;
   std::array<clearance::TrackClearance, 3> last_look{};  // each wheel's last answer: the next query's hint
+  std::array<control::WheelClearance, 3> last_gap{};      // each wheel's last wall gap (the map's)
   std::int64_t next_query_tick = 0, last_query_tick = -1;
   std::array<control::WheelClearance, 3> clearance_now{};
   bool rescue_gave_up = false;
@@ -354,6 +386,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
             const clearance::TrackClearance c = clearance::look_ahead(
                 *a.clearance, wheel_probe(a, x, i, sensed.s_m), last_look[i], sensed.s_m - query_s_m);
             last_look[i] = c;
+            last_gap[i] = wall_gap_ahead(a, believed.s_m, believed.euler.roll_rad, i);
           }
           query_s_m = sensed.s_m;
           last_query_tick = tick;
@@ -366,6 +399,14 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
           clearance_now[i].distance_m = c.obstacle_ahead ? std::max(0.0, c.distance_m - (sensed.s_m - query_s_m))
                                                          : std::numeric_limits<double>::infinity();
           clearance_now[i].height_m = c.obstacle_ahead ? c.height_m : 0.0;
+          clearance_now[i].wall_gap = false;
+          // A wall gap nearer than the nearest obstacle is reported instead (the machine acts on the
+          // nearest hazard of a wheel).
+          const double gap_m = last_gap[i].distance_m - (sensed.s_m - query_s_m);
+          if (last_gap[i].obstacle_ahead && (!c.obstacle_ahead || gap_m < clearance_now[i].distance_m)) {
+            clearance_now[i] = last_gap[i];
+            clearance_now[i].distance_m = std::max(0.0, gap_m);
+          }
         }
         control::RescueInput in;
         in.t_s = static_cast<double>(tick) * dt;

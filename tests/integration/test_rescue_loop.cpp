@@ -27,6 +27,7 @@
 #include "control/two_wheel_balance.hpp"
 #include "core/euler.hpp"
 #include "core/rng.hpp"
+#include "network/network.hpp"
 #include "report/run_files.hpp"
 #include "robot/drag.hpp"
 #include "robot/gear_motor.hpp"
@@ -788,6 +789,93 @@ TEST(RescueLoop, CliRescueOverridesTheScenarioAndRefusesBadValues) {
   EXPECT_EQ(header.rfind("tick,t_s,phase,s_m,", 0), 0u);
   fs::remove_all(dir);
 }
+
+// The crown tees (benches/scenarios/tee_run_crown_*.yaml): straight through a near-equal tee whose
+// branch leaves upward, so that the opening lies across wheel 1's track only, against a 0.2 m/s
+// flow. The opening on wheel 1's line, from the tee's geometry (network::tee_opening_on_run_line at
+// phi = 0, a brute-force-checked formula), is [centre - r, centre + r]. The stabilizer alone loses
+// the wall there (not passed, and the run ends over the opening); the paper's reactive rescue acts
+// only once the wheel has dropped (not passed); the predictive rescue, told of the gap by the pipe
+// map, lifts wheel 1 before it and carries the robot across on the balancer: passed, one
+// activation of arm 1, balanced over the whole opening with wheel 1 touching nothing there, the
+// stabilizing angles back within 2 deg after the tee. Started 1.5 m in to keep the suite short.
+struct CrownRun {
+  sim::RunResult r;
+  double gap_begin_m = 0.0, gap_end_m = 0.0;  // arc lengths of the opening on wheel 1's line
+  double tee_end_m = 0.0;
+};
+CrownRun run_crown(const char* scenario, config::RescueMode mode) {
+  config::Scenario sc =
+      config::load_scenario_file(std::string(INPIPE_SOURCE_DIR) + "/benches/scenarios/" + scenario + ".yaml");
+  sc.rescue.mode = mode;
+  sc.start.axial_position_m = 1.5;
+  sc.goal.distance_m -= 1.0;
+  const sim::Assets a = sim::build_assets(sc);
+  CrownRun out;
+  const auto tee = a.route.next_junction(0.0);
+  EXPECT_TRUE(tee && tee->kind == network::SegmentKind::tee && tee->choice == network::TeeChoice::run);
+  if (!tee) return out;
+  EXPECT_NEAR(tee->opening_toward_P.y(), 1.0, 1e-12) << "the branch leaves upward";
+  const auto gap = network::tee_opening_on_run_line(tee->radius_begin_m, tee->branch_radius_m, tee->angle_rad, 0.0);
+  EXPECT_TRUE(gap.has_value());
+  if (!gap) return out;
+  const double centre = 0.5 * (tee->s_begin_m + tee->s_end_m);
+  out.gap_begin_m = centre + gap->begin_m;
+  out.gap_end_m = centre + gap->end_m;
+  out.tee_end_m = tee->s_end_m;
+  out.r = sim::run(a);
+  return out;
+}
+
+class CrownTee : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CrownTee, OnlyThePredictiveBalancedLiftCrossesTheOpening) {
+  for (const config::RescueMode mode : {config::RescueMode::off, config::RescueMode::reactive}) {
+    const CrownRun c = run_crown(GetParam(), mode);
+    const double s_end = c.r.trajectory.back().s_m;
+    std::printf("[figures] %s, rescue %s: %s at s = %.3f m (opening on wheel 1's line %.3f..%.3f m)\n", GetParam(),
+                config::to_string(mode).c_str(), sim::to_string(c.r.outcome).c_str(), s_end, c.gap_begin_m,
+                c.gap_end_m);
+    EXPECT_NE(c.r.outcome, sim::Outcome::passed);
+    EXPECT_GT(s_end, c.gap_begin_m - 0.05) << "lost before the opening";
+    EXPECT_LT(s_end, c.gap_end_m) << "lost beyond the opening";
+  }
+  const CrownRun c = run_crown(GetParam(), config::RescueMode::predictive);
+  const sim::RunResult& r = c.r;
+  EXPECT_EQ(r.outcome, sim::Outcome::passed) << r.outcome_detail;
+  EXPECT_EQ(r.rescue_activations, 1);
+  ASSERT_EQ(r.rescue_events.size(), 1u);
+  EXPECT_EQ(r.rescue_events[0].trigger, control::RescueTrigger::predicted);
+  EXPECT_EQ(r.rescue_events[0].arms, (std::array<bool, 3>{true, false, false}));
+  double s_first = -1.0, s_last = -1.0, lean = 0.0, after = 0.0;
+  int over_gap = 0, touching_over_gap = 0, unbalanced_over_gap = 0;
+  for (const sim::Sample& smp : r.trajectory) {
+    if (smp.s_m > c.gap_begin_m && smp.s_m < c.gap_end_m) {
+      ++over_gap;
+      touching_over_gap += smp.contact[0];
+      unbalanced_over_gap += smp.rescue_balancing == 0;
+    }
+    if (smp.s_m > c.tee_end_m + 0.3)
+      after = std::max(after, std::max(std::abs(smp.pitch_rad), std::abs(smp.yaw_rad)) * 180.0 / M_PI);
+    if (!smp.rescue_balancing) continue;
+    if (s_first < 0.0) s_first = smp.s_m;
+    s_last = smp.s_m;
+    lean = std::min(lean, smp.yaw_rad * 180.0 / M_PI);
+  }
+  std::printf("[figures] %s, rescue predictive: %s; balanced from s = %.3f to %.3f m, %d samples over the opening "
+              "with wheel 1 touching in %d; lean down to %.1f deg; max |angle| %.2f deg after the tee\n",
+              GetParam(), sim::to_string(r.outcome).c_str(), s_first, s_last, over_gap, touching_over_gap, lean, after);
+  ASSERT_GT(over_gap, 300);
+  EXPECT_EQ(unbalanced_over_gap, 0) << "balanced over the whole opening";
+  EXPECT_EQ(touching_over_gap, 0) << "wheel 1 touched nothing over the opening";
+  EXPECT_LT(s_first, c.gap_begin_m);
+  EXPECT_GT(s_last, c.gap_end_m);
+  EXPECT_LT(after, 2.0);
+  EXPECT_EQ(r.trajectory.back().contact, (std::array<int, 3>{1, 1, 1}));
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalog, CrownTee, ::testing::Values("tee_run_crown_14x13p5in", "tee_run_crown_18x17p46in"),
+                         [](const ::testing::TestParamInfo<const char*>& info) { return std::string(info.param); });
 
 }  // namespace
 }  // namespace inpipe

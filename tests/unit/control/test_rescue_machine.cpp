@@ -561,6 +561,61 @@ TEST(RescueMachine, BalancedLiftPredictiveSlowsFirstAndUsesItsBudget) {
   EXPECT_TRUE(sc.st.failure_pending);
 }
 
+// A gap in the wall (a tee's opening, WheelClearance::wall_gap, height 0) is acted on only as a
+// balanced lift of wheel 1: ahead of wheel 1 with two_wheel_balance it triggers like an obstacle
+// (arm 1 to its fold stop at the trigger distance, held while the wheel is over the gap, released
+// past it); ahead of a lower wheel, or of wheel 1 without the balancer, it is never acted on.
+TEST(RescueMachine, WallGapsAreActedOnOnlyAsABalancedLift) {
+  const WheelClearance gap{true, 0.3, 0.0, true};
+  for (const bool balance : {false, true}) {
+    for (int wheel = 0; wheel < 3; ++wheel) {
+      SCOPED_TRACE(::testing::Message() << "balance " << balance << ", wheel " << wheel + 1);
+      Script sc;
+      sc.p.mode = RescueMode::predictive;
+      sc.p.two_wheel_balance = balance;
+      sc.in.v_est_mps = 0.05;
+      sc.in.speed_reference_mps = 0.05;
+      sc.steps(10);
+      sc.in.clearance[wheel] = gap;
+      for (double d = 0.3; d > -0.3; d -= 0.005) {
+        sc.in.clearance[wheel].distance_m = d;
+        sc.step();
+      }
+      const bool acted = balance && wheel == 0;
+      EXPECT_EQ(sc.st.activations, acted ? 1 : 0);
+      if (!acted) {
+        EXPECT_EQ(sc.out.state, RescueStateKind::idle);
+        continue;
+      }
+      ASSERT_EQ(sc.events.size(), 1u);
+      EXPECT_EQ(sc.events[0].trigger, RescueTrigger::predicted);
+      EXPECT_EQ(sc.events[0].arms, (std::array<bool, 3>{true, false, false}));
+      EXPECT_NEAR(sc.events[0].target_beta_rad[0], sc.p.arm.beta_min_rad, 1e-15);
+    }
+  }
+  // The balanced lift's pass lasts while the gap is reported under the wheel, beyond s_pass_end.
+  Script sc;
+  sc.p.mode = RescueMode::predictive;
+  sc.p.two_wheel_balance = true;
+  sc.in.v_est_mps = 0.05;
+  sc.steps(10);
+  sc.in.clearance[0] = WheelClearance{true, 0.01, 0.0, true};
+  sc.step();
+  ASSERT_EQ(sc.out.state, RescueStateKind::detect);
+  sc.step();
+  ASSERT_EQ(sc.out.state, RescueStateKind::retract);
+  sc.in.arm_angle_rad[0] = sc.p.arm.beta_min_rad + 1.0 * kDeg;
+  sc.in.clearance[0].distance_m = 0.0;  // over the gap
+  sc.step();
+  ASSERT_EQ(sc.out.state, RescueStateKind::pass);
+  const double s_pass_end = sc.st.s_pass_end_m;
+  while (sc.in.s_est_m < s_pass_end + 0.1) sc.step();
+  EXPECT_EQ(sc.out.state, RescueStateKind::pass) << "released while the wheel is over the gap";
+  sc.in.clearance[0] = WheelClearance{};  // past the gap
+  sc.step();
+  EXPECT_EQ(sc.out.state, RescueStateKind::extend);
+}
+
 TEST(RescueMachine, ArmPushedBeyondItsLimitTriggers) {
   Script sc;
   sc.steps(100);  // baseline 46.4 deg

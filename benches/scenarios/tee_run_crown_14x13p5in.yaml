@@ -1,0 +1,115 @@
+# Straight through a near-equal tee whose branch leaves upward (pipes/tee_near_equal_up_14in.yaml:
+# 14 x 13.5 in, a riser tee), against a low 0.2 m/s flow, with the predictive rescue and the
+# balanced lift. `inpipe run benches/scenarios/tee_run_crown_14x13p5in.yaml --rescue off|reactive|predictive`.
+# Outcomes (seed 1; predictive seeds 1-8): off lost_contact at s = 2.79 m, reactive unstable at
+# 2.79 m, predictive passed with one activation (tests/integration/test_rescue_loop.cpp CrownTee.*,
+# docs/physics-findings.md section 8).
+#
+# The opening spans 2 asin(13.5/14) = 149 deg of the run's wall around the crown: in the upright V
+# stance (roll 0) it lies across the track of wheel 1, the upper wheel, from s = 2.729 to 3.071 m
+# (the tee's centre at 2.9 m +- the branch radius); the lower wheels, 120 deg from the crown, run
+# 45 deg clear of it. No roll puts the opening between two wheels (it is wider than 120 deg), so
+# this tee cannot be crossed on three wheels at all.
+#
+# Why the stabilizer alone fails: over the opening wheel 1 has no wall; its arm rises until the
+# string (held at its length by the idle winch) catches it at about 51 deg, the wheel spins free
+# (35 rad/s) and the three-wheel stabilizer, left with two wheels, cannot hold the attitude: the
+# nose swings up to 15 deg and the robot creeps, wheel 1 off the wall for more than the monitor's
+# 0.5 s. The paper's reactive rescue acts only on the resulting deviation, after the wheel has
+# dropped: unstable.
+#
+# Why the predictive rescue passes: the controller knows the pipe map. 0.5 m ahead it sees the
+# opening across wheel 1's track (the map's gap, sim/run.cpp wall_gap_ahead) and, with
+# rescue.two_wheel_balance, folds arm 1 onto its fold stop before wheel 1 reaches the opening: the
+# wheel leaves the wall on solid pipe, the two-wheel balancer carries the robot across on the lower
+# wheels (leaning forward against the flow down to -17 deg, the lower wheels pressed with up to
+# 59 N), wheel 1 touches nothing over the opening and, released once the robot is a wheel radius
+# past it, lands at s = 3.16 m on the far side; the stabilizer takes over, its angles within 0.11
+# deg after the tee.
+#
+# Where it stops working (measured, seed 1): at the fitted 0.43 m/s flow no wheel can be lifted
+# (section 9): unstable at s = 2.42 m. In still water it passes, with two activations.
+name: tee_run_crown_14x13p5in
+
+robot: {file: ../../robots/smartcrawler.yaml, arm_module: auto}
+
+network: {file: ../../pipes/tee_near_equal_up_14in.yaml}
+route: {tee: run}
+
+# Wall meshing (the defaults of scenario.hpp, spelled out).
+pipe:
+  segments_around: 64
+  ring_spacing_m: 0.25
+  bend_ring_spacing_m: 0.05
+  chunk_length_m: 1
+
+# A low flow, against the direction of travel (as rescue_demo.yaml): at the drag fit's 0.43 m/s no
+# wheel can be lifted at all (docs/physics-findings.md section 9).
+flow:
+  speed_mps: 0.2
+  direction: against
+
+# Drive 4.5 m at 0.2 m/s (the phase machine slows to 0.05 m/s through junctions); the timeout counts the settle phase too.
+goal:
+  distance_m: 4.5
+  speed_mps: 0.2
+  acceleration_mps2: 0.2
+  timeout_s: 80
+
+# Body centre 0.5 m into the pipe, aligned; settle 1 s at zero speed before driving.
+# Roll -25 deg: measured window (seed 1, this file otherwise unchanged) in which the run passes with
+# |pitch|, |yaw| under 2 deg: -34 to -15 deg (wheel 3 below the opening's lower tip, wheel 1 above its
+# upper one, or a few degrees inside, where the gap is short). Lost (unstable) at -35 and beyond and
+# at -14 and above, roll 0 included: a lower wheel or the upper wheel crosses the opening, the body
+# loses that wheel's support, sinks toward the opening, the upper wheel unloads and spins up, and
+# the flow pushes the robot back while it yaws (docs/physics-findings.md section 8). Near the edges
+# the outcome depends on the seed (-37: lost at seed 3, passed at seed 2 with a 4 deg yaw excursion).
+start:
+  axial_position_m: 0.5
+  settle_s: 1
+  roll_deg: 0
+  pitch_deg: 0
+  yaw_deg: 0
+
+# 1 kHz physics, control every tick, a record every 10 ticks.
+sim:
+  tick_hz: 1000
+  control_every_ticks: 1
+  record_every_ticks: 10
+  seed: 1
+  solver_iterations: 30
+
+# Measurement noise (white, std per control sample). Assumed: MEMS-IMU-class values, not from the paper;
+# the controllers localize by wheel odometry.
+sensors:
+  imu_angle_noise_deg: 0.05
+  imu_rate_noise_deg_s: 0.2
+  speed_noise_mps: 0.002
+  localization: odometry      # wheel odometry from the start (ground_truth: the true arc length)
+  encoder_noise_deg: 0.1      # assumed: a 1000-count encoder's reading noise
+  encoder_counts_per_rev: 1000
+
+# Bryson's-rule tolerances for the LQR weights (assumed; the scenario.hpp defaults), and the
+# multi-phase motion controller.
+controller:
+  max_angle_deg: 2
+  max_rate_deg_s: 20
+  max_speed_error_mps: 0.01
+  max_speed_error_integral_m: 0.01
+  max_torque_Nm: 0.3
+  phase_machine: true         # stop before each junction, cross it at 0.05 m/s
+
+# Run outcome thresholds (the scenario.hpp defaults).
+monitor:
+  unstable_angle_deg: 30      # |pitch| or |yaw| beyond -> unstable
+  stuck_window_s: 5           # less progress than stuck_min_progress_m in this window -> stuck
+  stuck_min_progress_m: 0.02
+  lost_contact_s: 0.5         # any wheel out of contact this long -> lost_contact
+  transient_s: 2              # after drive start; max angles are measured after it
+  max_speed_mps: 5            # beyond -> physics_fault
+
+# Self-rescue: off, reactive (the paper's: strikes and deviations) or predictive (FCL look-ahead);
+# `inpipe run ... --rescue MODE` overrides it.
+rescue:
+  mode: predictive
+  two_wheel_balance: true
