@@ -127,7 +127,16 @@ struct NodeWalk {
 void write_sediment_octree(const octomap::OcTree& tree, const std::string& path) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw InputError(path, "", "cannot open the sediment octree file for writing");
-  tree.writeBinaryConst(out);
+  // OctoMap's writeBinaryConst(ostream) writes these header lines and then the data, but also
+  // prints " done." on stderr; the same bytes, written here without it (the files in obstacles/
+  // rebuild byte for byte).
+  out << kBinaryHeader << "\n"
+      << "# (feel free to add / change comments, but leave the first line as it is!)\n#\n"
+      << "id " << tree.getTreeType() << "\n"
+      << "size " << tree.size() << "\n"
+      << "res " << tree.getResolution() << "\n"
+      << "data\n";
+  tree.writeBinaryData(out);
   out.close();
   if (!out) throw InputError(path, "", "writing the sediment octree file failed");
 }

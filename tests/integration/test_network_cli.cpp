@@ -138,6 +138,7 @@ class NetworkCli : public ::testing::Test {
     const CliResult r = run({"sediment", "build", path});
     EXPECT_EQ(r.exit_code, 0) << r;
     EXPECT_TRUE(fs::is_regular_file(dir_ / octree)) << r;
+    EXPECT_EQ(r.err, "") << "nothing on stderr (OctoMap's own writer prints \" done.\")\n" << r;
     return path;
   }
 
