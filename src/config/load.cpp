@@ -302,9 +302,14 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   if (const auto m = section(root, "start", {"axial_position_m", "settle_s", "roll_deg", "roll_rad", "pitch_deg",
                                              "pitch_rad", "yaw_deg", "yaw_rad", "clamped"}))
     read_start(*m, s.start);
+  bool iterations_given = false;
   if (const auto m = section(root, "sim", {"tick_hz", "control_every_ticks", "record_every_ticks", "seed",
-                                           "solver_iterations"}))
+                                           "solver_iterations"})) {
     read_sim(*m, s.sim);
+    iterations_given = m->find("solver_iterations") != nullptr;
+  }
+  if (s.pipe.wheel_lateral.kind == physics::WheelLateral::creep && !iterations_given)
+    s.sim.solver_iterations = kCreepSolverIterations;
   if (const auto m = section(root, "sensors", {"imu_angle_noise_deg", "imu_angle_noise_rad", "imu_rate_noise_deg_s",
                                                "imu_rate_noise_rad_s", "speed_noise_mps", "localization",
                                                "encoder_noise_deg", "encoder_noise_rad", "encoder_counts_per_rev"}))

@@ -71,8 +71,13 @@ struct SimConfig {
   int control_every_ticks = 1;
   int record_every_ticks = 10;
   std::uint64_t seed = 1;
-  int solver_iterations = 30;
+  int solver_iterations = 30;  // kCreepSolverIterations when the file chooses creep and gives none
 };
+// Inferred (docs/physics-findings.md section 3.1): with pipe.wheel_lateral: creep the V stance's
+// wedge mode converges by a few per cent per Gauss-Seidel iteration; at 30 the rest state is not
+// converged, at 300 it is (the statics oracle's wall forces within 1.0 %). A scenario file that
+// chooses creep without giving sim.solver_iterations gets this many; one that gives a number gets it.
+constexpr int kCreepSolverIterations = 300;
 
 enum class Localization { ground_truth, odometry };
 

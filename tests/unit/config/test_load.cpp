@@ -149,6 +149,21 @@ TEST(LoadScenario, MissingKeysTakeTheHeaderDefaults) {
   EXPECT_EQ(s.sensors.imu_angle_noise_rad, 0.0);
 }
 
+// The creep contact needs 300 solver iterations (docs/physics-findings.md section 3.1): chosen
+// without sim.solver_iterations it gets them; a number the file gives is kept, and the Coulomb
+// contact keeps the default 30.
+TEST(LoadScenario, CreepWithoutSolverIterationsGetsThreeHundred) {
+  const auto iterations = [](const std::string& extra) {
+    return load_scenario_text("robot: {file: smartcrawler.yaml}\n" + extra, "creep.yaml", kSource + "/robots")
+        .sim.solver_iterations;
+  };
+  EXPECT_EQ(iterations("pipe: {inner_diameter_in: 14, wheel_lateral: creep}\n"), 300);
+  EXPECT_EQ(iterations("pipe: {inner_diameter_in: 14, wheel_lateral: creep}\nsim: {seed: 3}\n"), 300);
+  EXPECT_EQ(iterations("pipe: {inner_diameter_in: 14, wheel_lateral: creep}\nsim: {solver_iterations: 30}\n"), 30);
+  EXPECT_EQ(iterations("pipe: {inner_diameter_in: 14, wheel_lateral: coulomb}\n"), 30);
+  EXPECT_EQ(iterations("pipe: {inner_diameter_in: 14}\n"), 30);
+}
+
 TEST(LoadScenario, AcceptsAlternativeUnitsAndNumberForms) {
   const Scenario s = load_scenario_text(
       "robot: {file: smartcrawler.yaml, arm_module: 16in}\n"
