@@ -65,8 +65,10 @@
 // stops blocked before such a junction (min_bore_radius_m). A near-equal tee whose branch the
 // module fits (14 x 13.5 in, 18 x 17.46 in) opens 149-152 deg of the run's wall: the robot is lost
 // over the opening at every roll before it reaches the tee's centre. So the rotation below is never
-// reached in a physics run; it is kept, untested in physics, for a robot that could get there. Crossing a tee's run works only with the opening between two wheels
-// (a roll window), which the machine cannot command: roll is unactuated.
+// reached in a physics run; it is kept, untested in physics, for a robot that could get there.
+// Crossing a tee's run works only with the opening between two wheels (a roll window), which the
+// machine cannot command: roll is unactuated; or, with the opening across wheel 1's track, with the
+// predictive rescue's balanced lift at low flow (rescue_machine.hpp, WheelClearance::wall_gap).
 // Doubts, not resolved here (the logic does what the brief specifies):
 //  - Rotating in place at a tee tilts the wheels' contact ring: a wheel at angle 90 deg from the
 //    rotation axis sits at r_c cos(alpha) from the pipe axis after a rotation alpha, so it needs a

@@ -148,9 +148,10 @@ clearance::TrackProbe wheel_probe(const Assets& a, const physics::RobotState& x,
 // a WheelClearance with wall_gap set: distance from the wheel's contact to the gap's near end (<= 0
 // over it) while that end is within the look-ahead horizon, until the contact is one wheel radius
 // past the far end (assumed: the landing wheel, a sphere of radius r_w, then clears the far rim).
-// Gaps shorter than a wheel diameter are not reported (assumed: the tyre bridges them; the 14 x 12
-// in tee's measured roll window, 19 deg, is much wider than the 2 deg in which no track crosses
-// its opening, so wheels cross the opening's edges unharmed, docs/physics-findings.md section 8).
+// Gaps shorter than a wheel diameter are not reported (assumed: the tyre bridges them; in the
+// 14 x 12 in tee, at the edge of its measured roll window, -34 deg, wheel 1's track crosses 77 mm
+// of the opening and the robot passes; at -40 deg, 137 mm, it is lost, docs/physics-findings.md
+// section 8).
 // Like the phase machine, this works from where the robot believes it is: arc length s_est (the
 // wheels' contact plane) and roll (wheel i's direction in the pipe frame is mu_i + roll from y_P
 // toward z_P, mu_i = 0, 120, 240 deg; core/euler.hpp: R_PB = Rx(roll) Ry Rz), so a lean during a
