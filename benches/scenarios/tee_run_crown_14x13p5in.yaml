@@ -28,7 +28,9 @@
 # deg after the tee.
 #
 # Where it stops working (measured, seed 1): at the fitted 0.43 m/s flow no wheel can be lifted
-# (section 9): unstable at s = 2.42 m. In still water it passes, with two activations.
+# (section 9): unstable at s = 2.42 m. In still water it passes, with two activations. Started
+# rolled, it passes from -20 to 20 deg; at +-30 deg the balanced robot rolls on to 50-60 deg over
+# the opening, wheel 1 does not land, and the run ends unstable past the tee.
 name: tee_run_crown_14x13p5in
 
 robot: {file: ../../robots/smartcrawler.yaml, arm_module: auto}
