@@ -8,8 +8,8 @@
 # The opening spans 2 asin(13.5/14) = 149 deg of the run's wall around the crown: in the upright V
 # stance (roll 0) it lies across the track of wheel 1, the upper wheel, from s = 2.729 to 3.071 m
 # (the tee's centre at 2.9 m +- the branch radius); the lower wheels, 120 deg from the crown, run
-# 45 deg clear of it. No roll puts the opening between two wheels (it is wider than 120 deg), so
-# this tee cannot be crossed on three wheels at all.
+# 45 deg clear of it. No roll puts the opening between two wheels (it is wider than 120 deg); the
+# same tee with its branch to the side is lost at every roll on three wheels (NearEqualTeeDrive.*).
 #
 # Why the stabilizer alone fails: over the opening wheel 1 has no wall; its arm rises until the
 # string (held at its length by the idle winch) catches it at about 51 deg, the wheel spins free
