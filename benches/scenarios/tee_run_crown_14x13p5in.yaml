@@ -19,7 +19,7 @@
 # dropped: unstable.
 #
 # Why the predictive rescue passes: the controller knows the pipe map. 0.5 m ahead it sees the
-# opening across wheel 1's track (the map's gap, sim/run.cpp wall_gap_ahead) and, with
+# opening across wheel 1's track (the map's gap, sim/run.cpp wall_gaps_ahead) and, with
 # rescue.two_wheel_balance, folds arm 1 onto its fold stop before wheel 1 reaches the opening: the
 # wheel leaves the wall on solid pipe, the two-wheel balancer carries the robot across on the lower
 # wheels (leaning forward against the flow down to -17 deg, the lower wheels pressed with up to

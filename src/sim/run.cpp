@@ -143,7 +143,7 @@ clearance::TrackProbe wheel_probe(const Assets& a, const physics::RobotState& x,
   return p;
 }
 
-// Gaps in the wall from the pipe map, for the predictive rescue: where wheel i's track line crosses
+// Gaps in the wall from the pipe map, for the predictive rescue: where each wheel's track line crosses
 // the opening of a tee that the route runs straight through (network::tee_opening_on_run_line), as
 // a WheelClearance with wall_gap set: distance from the wheel's contact to the gap's near end (<= 0
 // over it) while that end is within the look-ahead horizon, until the contact is one wheel radius
@@ -154,25 +154,26 @@ clearance::TrackProbe wheel_probe(const Assets& a, const physics::RobotState& x,
 // section 8).
 // Like the phase machine, this works from where the robot believes it is: arc length s_est (the
 // wheels' contact plane) and roll (wheel i's direction in the pipe frame is mu_i + roll from y_P
-// toward z_P, mu_i = 0, 120, 240 deg; core/euler.hpp: R_PB = Rx(roll) Ry Rz), so a lean during a
+// toward z_P, mu_i the arm's angle; core/euler.hpp: R_PB = Rx(roll) Ry Rz), so a lean during a
 // balanced pass, which moves the lifted wheel along the axis, does not move the gap.
-control::WheelClearance wall_gap_ahead(const Assets& a, double s_est_m, double roll_rad, int i) {
-  control::WheelClearance g;
+std::array<control::WheelClearance, 3> wall_gaps_ahead(const Assets& a, double s_est_m, double roll_rad) {
+  std::array<control::WheelClearance, 3> gaps{};
   const std::optional<network::Junction> n = a.route.next_junction(s_est_m);
-  if (!n || n->kind != network::SegmentKind::tee || !n->choice || *n->choice != network::TeeChoice::run) return g;
-  const double wheel_angle = roll_rad + i * (2.0 * M_PI / 3.0);
+  if (!n || n->kind != network::SegmentKind::tee || !n->choice || *n->choice != network::TeeChoice::run) return gaps;
   const double opening_angle = std::atan2(n->opening_toward_P.z(), n->opening_toward_P.y());
-  const std::optional<network::AxialInterval> gap = network::tee_opening_on_run_line(
-      n->radius_begin_m, n->branch_radius_m, n->angle_rad, wheel_angle - opening_angle);
   const double r_w = a.scenario.robot.wheel_radius_m;
-  if (!gap || gap->end_m - gap->begin_m < 2.0 * r_w) return g;
   const double u_wheel = s_est_m - 0.5 * (n->s_begin_m + n->s_end_m);  // from the tee's centre
-  const double distance = gap->begin_m - u_wheel;
-  if (distance > a.scenario.rescue.horizon_m || u_wheel > gap->end_m + r_w) return g;
-  g.obstacle_ahead = true;
-  g.wall_gap = true;
-  g.distance_m = distance;
-  return g;
+  for (int i = 0; i < 3; ++i) {
+    const std::optional<network::AxialInterval> gap = network::tee_opening_on_run_line(
+        n->radius_begin_m, n->branch_radius_m, n->angle_rad, roll_rad + a.multibody.arms[i].mu_rad - opening_angle);
+    if (!gap || gap->end_m - gap->begin_m < 2.0 * r_w) continue;
+    const double distance = gap->begin_m - u_wheel;
+    if (distance > a.scenario.rescue.horizon_m || u_wheel > gap->end_m + r_w) continue;
+    gaps[i].obstacle_ahead = true;
+    gaps[i].wall_gap = true;
+    gaps[i].distance_m = distance;
+  }
+  return gaps;
 }
 
 // The route's next junction as the phase machine sees it (control/phase_machine.hpp). A tee taken
@@ -387,8 +388,8 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
             const clearance::TrackClearance c = clearance::look_ahead(
                 *a.clearance, wheel_probe(a, x, i, sensed.s_m), last_look[i], sensed.s_m - query_s_m);
             last_look[i] = c;
-            last_gap[i] = wall_gap_ahead(a, believed.s_m, believed.euler.roll_rad, i);
           }
+          last_gap = wall_gaps_ahead(a, believed.s_m, believed.euler.roll_rad);
           query_s_m = sensed.s_m;
           last_query_tick = tick;
           ++res.clearance_queries;
