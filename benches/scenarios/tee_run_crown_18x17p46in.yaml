@@ -37,10 +37,10 @@ goal:
   timeout_s: 80
 
 # Body centre 0.5 m into the pipe, aligned; settle 1 s at zero speed before driving.
-# Roll -25 deg: measured window (seed 1, this file otherwise unchanged) in which the run passes with
-# |pitch|, |yaw| under 2 deg: -50 to -2 deg. Lost (unstable) at -53 and beyond and at 0 and above:
-# the lower wheel on the branch's side (roll 0) or the upper wheel (roll -53) crosses the opening
-# (docs/physics-findings.md section 8).
+# Roll 0: wheel 1 under the branch. Roll window (seed 1, predictive, this file otherwise unchanged,
+# at -40, -30 to 30 every 5 deg, and 40): passed from -15 to 15 deg with |pitch| under 0.27 deg; at
+# +-20, -25, +-30 passed with pitch up to 12-16 deg, at 25 and +-40 unstable. Roll is unactuated,
+# the balancer holds tilt and heading only (docs/physics-findings.md section 8).
 start:
   axial_position_m: 0.5
   settle_s: 1
