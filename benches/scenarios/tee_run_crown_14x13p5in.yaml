@@ -28,9 +28,10 @@
 # deg after the tee.
 #
 # Where it stops working (measured, seed 1): at the fitted 0.43 m/s flow no wheel can be lifted
-# (section 9): unstable at s = 2.42 m. In still water it passes, with two activations. Started
-# rolled, it passes from -20 to 20 deg; at +-30 deg the balanced robot rolls on to 50-60 deg over
-# the opening, wheel 1 does not land, and the run ends unstable past the tee.
+# (section 9): the balancer's trim at the pass speed, -54.6 deg, lies beyond monitor.unstable_angle,
+# so the run refuses the lift and the machine runs as the paper's; the run ends stuck (from 0.5 m
+# in: at s = 2.77 m, no activation). In still water it passes, with two activations. Started
+# rolled: the window below.
 name: tee_run_crown_14x13p5in
 
 robot: {file: ../../robots/smartcrawler.yaml, arm_module: auto}
@@ -59,13 +60,11 @@ goal:
   timeout_s: 80
 
 # Body centre 0.5 m into the pipe, aligned; settle 1 s at zero speed before driving.
-# Roll -25 deg: measured window (seed 1, this file otherwise unchanged) in which the run passes with
-# |pitch|, |yaw| under 2 deg: -34 to -15 deg (wheel 3 below the opening's lower tip, wheel 1 above its
-# upper one, or a few degrees inside, where the gap is short). Lost (unstable) at -35 and beyond and
-# at -14 and above, roll 0 included: a lower wheel or the upper wheel crosses the opening, the body
-# loses that wheel's support, sinks toward the opening, the upper wheel unloads and spins up, and
-# the flow pushes the robot back while it yaws (docs/physics-findings.md section 8). Near the edges
-# the outcome depends on the seed (-37: lost at seed 3, passed at seed 2 with a 4 deg yaw excursion).
+# Roll 0: wheel 1 under the branch. Roll window (seed 1, predictive, this file otherwise unchanged,
+# at -40, -30 to 30 every 5 deg, and 40): passed from -20 to 20 deg with |pitch| under 0.22 deg; at
+# +-25 unstable (the robot, balanced on two wheels that no longer straddle the crown, rolls on);
+# -30 passed with pitch up to 17.9 deg, 30 unstable; +-40 lost_contact. Roll is unactuated, the
+# balancer holds tilt and heading only (docs/physics-findings.md section 8).
 start:
   axial_position_m: 0.5
   settle_s: 1

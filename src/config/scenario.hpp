@@ -158,7 +158,8 @@ struct RescueConfig {
   // Lift the upper wheel and balance on the lower two for an obstacle on the crown
   // (control::RescueParams::two_wheel_balance; control/two_wheel_balance.hpp). Off by default: the
   // paper's robot has no such controller, and without it an upper-arm lift tips the robot within
-  // 0.2 s (docs/physics-findings.md section 9).
+  // 0.2 s (docs/physics-findings.md section 9). A run refuses the lift (and runs the paper's machine)
+  // when the balancer's trim lean at the pass speed lies beyond monitor.unstable_angle (sim/run.cpp).
   bool two_wheel_balance = false;
 };
 

@@ -89,7 +89,9 @@
 //    landing_tension_N, the arm below its raised stop) for landing_hold_s: the wheel is on the wall
 //    again. Extend then ends on that landing (or its timeout), and balancing outlasts any state
 //    until the wheel has landed, because stopping it with the wheel up tips the robot
-//    (docs/physics-findings.md section 9).
+//    (docs/physics-findings.md section 9). The run (sim/run.cpp) turns two_wheel_balance off before
+//    the first step when the balancer's trim lean at the pass speed lies beyond
+//    monitor.unstable_angle: such a lift can only end unstable (against the fitted flow, -54.6 deg).
 //  - In the V stance the lower arms already rest on their fold stop (beta_min), so their retraction
 //    gains nothing: the target is clamped and the event records the shortfall. Clearing a floor
 //    obstacle under a lower wheel then needs the body to rise, i.e. the upper arm to yield, which

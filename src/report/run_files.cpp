@@ -58,6 +58,13 @@ std::string summary_json(const sim::Assets& a, const sim::RunResult& r) {
   j["max_friction_use"] = r.max_friction_use;
   j["rescue_mode"] = config::to_string(a.scenario.rescue.mode);
   j["rescue_two_wheel_balance"] = a.scenario.rescue.two_wheel_balance;
+  // The balancer's trim lean at the pass speed (null without a balancer) and whether the lift was
+  // refused for it (sim/run.cpp: beyond monitor.unstable_angle).
+  if (std::isfinite(r.balance_trim_tilt_deg))
+    j["rescue_balance_trim_tilt_deg"] = r.balance_trim_tilt_deg;
+  else
+    j["rescue_balance_trim_tilt_deg"] = nullptr;
+  j["rescue_balanced_lift_refused"] = r.balanced_lift_refused;
   j["clearance_queries"] = r.clearance_queries;
   j["rescue_activations"] = r.rescue_activations;
   // Every activation and retry of the rescue machine, in order.

@@ -275,10 +275,24 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
   // rescue.two_wheel_balance: while the machine holds wheel 1 off the wall the lower wheels are
   // driven by the two-wheel balancer, designed at arm 1's lift target (its fold stop) and the pass
   // speed; its reference follows the same ramped reference as the stabilizer's.
+  // A lift is refused before the run when the balancer's own trim at the pass speed already lies
+  // beyond monitor.unstable_angle: the lean it would have to hold is the monitor's `unstable`, so
+  // the lift cannot end in a pass (docs/physics-findings.md section 9: against the fitted 0.43 m/s
+  // flow the trim is -54.6 deg, and the robot was lost within 0.34 s of a lift at 0.3 m/s, trim
+  // -31.2 deg). The machine then runs as without two_wheel_balance (the paper's machine), so a crown
+  // obstacle or a gap in the wall ends stuck instead of losing the robot.
+  control::RescueParams rescue_params = a.rescue;
   std::optional<control::TwoWheelBalancer> balancer;
-  if (rescue_on && a.rescue.two_wheel_balance)
+  if (rescue_on && a.rescue.two_wheel_balance) {
     balancer.emplace(two_wheel_balance_params(a, control::lift_angle_rad(a.rescue)), dt * sc.sim.control_every_ticks,
                      a.rescue.pass_speed_mps, a.torque_limit_Nm);
+    res.balance_trim_tilt_deg = rad2deg(balancer->trim().tilt_rad);
+    if (std::abs(balancer->trim().tilt_rad) > sc.monitor.unstable_angle_rad) {
+      res.balanced_lift_refused = true;
+      rescue_params.two_wheel_balance = false;
+      balancer.reset();
+    }
+  }
   std::array<double, 3> last_current{}, last_tension{};
   // Predictive: the last clearance answer per wheel and the arc length it was taken at; between
   // queries its distance is dead-reckoned by the distance driven since (clamped at 0: over it).
@@ -424,7 +438,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
         in.string_tension_N = last_tension;
         in.string_tension_limit_N.fill(a.string_tension_limit_N);
         in.clearance = clearance_now;
-        const control::RescueStep step = control::rescue_step(a.rescue, rescue_state, in);
+        const control::RescueStep step = control::rescue_step(rescue_params, rescue_state, in);
         rescue_state = step.state;
         rescue_out = step.output;
         if (rescue_out.event) res.rescue_events.push_back(*rescue_out.event);
@@ -608,7 +622,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
       res.outcome = Outcome::stuck;
       const control::RescueEvent* last = res.rescue_events.empty() ? nullptr : &res.rescue_events.back();
       res.outcome_detail = "the self-rescue gave up: " + std::to_string(rescue_state.failed_attempts) +
-                           " failed attempts (rescue machine max_retries " + std::to_string(a.rescue.max_retries) +
+                           " failed attempts (rescue machine max_retries " + std::to_string(rescue_params.max_retries) +
                            ")" + (last ? " (the last attempt began at s = " + std::to_string(last->s_m) + " m)" : std::string());
       done = true;
     } else if (phase_blocked) {
@@ -656,6 +670,10 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
     res.distance_m = driving ? sensed.s_m - s_drive_start : 0.0;
     res.sim_time_s = t_s;
   }
+  if (res.balanced_lift_refused && res.outcome != Outcome::passed)
+    res.outcome_detail += "; the balanced lift was refused before the run: its trim lean at the pass speed, " +
+                          message_number(std::round(res.balance_trim_tilt_deg * 10.0) / 10.0) +
+                          " deg, lies beyond monitor.unstable_angle";
   res.ticks = tick;
   res.final_state = world.read_state();
   for (int i = 0; i < 3; ++i) {

@@ -5,6 +5,7 @@
 // Time is an integer tick; t = tick * dt. Same assets and seed give the same result bit for bit.
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,11 @@ struct RunResult {
   // of sliding. Mean and maximum over the steady ticks (after the transient, while driving).
   std::array<double, 3> mean_friction_use{}, max_friction_use{};
   int rescue_activations = 0;
+  // rescue.two_wheel_balance: the balancer's trim lean (tilt, Euler 1-2-3 yaw) at the rescue's pass
+  // speed in this scenario's flow (NaN when no balancer is designed), and whether the lift was
+  // refused because that lean lies beyond monitor.unstable_angle (the machine then runs without it).
+  double balance_trim_tilt_deg = std::numeric_limits<double>::quiet_NaN();
+  bool balanced_lift_refused = false;
   std::int64_t clearance_queries = 0;  // predictive: look-ahead rounds (one query per wheel each)
   std::vector<control::RescueEvent> rescue_events;  // every activation and retry, in order
   std::vector<Sample> trajectory;

@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -804,10 +805,12 @@ struct CrownRun {
   double gap_begin_m = 0.0, gap_end_m = 0.0;  // arc lengths of the opening on wheel 1's line
   double tee_end_m = 0.0;
 };
-CrownRun run_crown(const char* scenario, config::RescueMode mode) {
+CrownRun run_crown(const char* scenario, config::RescueMode mode,
+                   const std::function<void(config::Scenario&)>& change = nullptr) {
   config::Scenario sc =
       config::load_scenario_file(std::string(INPIPE_SOURCE_DIR) + "/benches/scenarios/" + scenario + ".yaml");
   sc.rescue.mode = mode;
+  if (change) change(sc);
   sc.start.axial_position_m = 1.5;
   sc.goal.distance_m -= 1.0;
   const sim::Assets a = sim::build_assets(sc);
@@ -842,6 +845,7 @@ TEST_P(CrownTee, OnlyThePredictiveBalancedLiftCrossesTheOpening) {
   }
   const CrownRun c = run_crown(GetParam(), config::RescueMode::predictive);
   const sim::RunResult& r = c.r;
+  EXPECT_FALSE(r.balanced_lift_refused) << "trim lean " << r.balance_trim_tilt_deg << " deg";
   EXPECT_EQ(r.outcome, sim::Outcome::passed) << r.outcome_detail;
   EXPECT_EQ(r.rescue_activations, 1);
   ASSERT_EQ(r.rescue_events.size(), 1u);
@@ -872,6 +876,49 @@ TEST_P(CrownTee, OnlyThePredictiveBalancedLiftCrossesTheOpening) {
   EXPECT_GT(s_last, c.gap_end_m);
   EXPECT_LT(after, 2.0);
   EXPECT_EQ(r.trajectory.back().contact, (std::array<int, 3>{1, 1, 1}));
+}
+
+// Against the drag fit's 0.43 m/s flow the balanced lift cannot end in a pass: the balancer's trim
+// at the pass speed leans the robot beyond monitor.unstable_angle (physics-findings section 9). The
+// run refuses the lift before it starts (sim/run.cpp) and the machine runs as the paper's: it acts
+// only once wheel 1 has dropped into the opening, backs off and retries, and gives up (stuck)
+// instead of losing the robot before the opening (without the refusal: unstable, s = 2.42 m in
+// 14 in). The refusal follows the scenario's own angle: with monitor.unstable_angle raised past the
+// trim, the lift is made again.
+TEST_P(CrownTee, AgainstTheFittedFlowTheLiftIsRefusedAndTheRunEndsStuck) {
+  const auto fitted = [](config::Scenario& sc) { sc.flow.speed_fitted = true; };
+  const CrownRun c = run_crown(GetParam(), config::RescueMode::predictive, fitted);
+  const sim::RunResult& r = c.r;
+  const double s_end = r.trajectory.back().s_m;
+  std::printf("[figures] %s, fitted flow, rescue predictive: trim lean %.1f deg, %s at s = %.3f m (opening on wheel "
+              "1's line %.3f..%.3f m): %s\n",
+              GetParam(), r.balance_trim_tilt_deg, sim::to_string(r.outcome).c_str(), s_end, c.gap_begin_m,
+              c.gap_end_m, r.outcome_detail.c_str());
+  EXPECT_GT(std::abs(r.balance_trim_tilt_deg), 30.0);
+  EXPECT_TRUE(r.balanced_lift_refused);
+  EXPECT_EQ(r.outcome, sim::Outcome::stuck) << r.outcome_detail;
+  EXPECT_NE(r.outcome_detail.find("the balanced lift was refused"), std::string::npos) << r.outcome_detail;
+  for (const control::RescueEvent& e : r.rescue_events)
+    EXPECT_NE(e.trigger, control::RescueTrigger::predicted) << "a gap is acted on only by a balanced lift";
+  if (!r.rescue_events.empty()) {
+    EXPECT_GT(r.rescue_events[0].s_m, c.gap_begin_m - 0.05) << "activated before the opening";
+  }
+  // Behind the opening by at most the machine's backups (one per retry), not beyond it.
+  const control::RescueParams defaults;
+  EXPECT_GT(s_end, c.gap_begin_m - 0.05 - defaults.max_retries * defaults.backup_distance_m);
+  EXPECT_LT(s_end, c.gap_end_m);
+  for (const sim::Sample& smp : r.trajectory) ASSERT_EQ(smp.rescue_balancing, 0);
+
+  const CrownRun wide = run_crown(GetParam(), config::RescueMode::predictive, [&](config::Scenario& sc) {
+    fitted(sc);
+    sc.monitor.unstable_angle_rad = (std::abs(r.balance_trim_tilt_deg) + 5.0) * M_PI / 180.0;
+  });
+  std::printf("[figures] %s, fitted flow, monitor angle %.1f deg: %s, %d activations\n", GetParam(),
+              std::abs(r.balance_trim_tilt_deg) + 5.0, sim::to_string(wide.r.outcome).c_str(),
+              wide.r.rescue_activations);
+  EXPECT_FALSE(wide.r.balanced_lift_refused);
+  EXPECT_EQ(wide.r.balance_trim_tilt_deg, r.balance_trim_tilt_deg);
+  EXPECT_GE(wide.r.rescue_activations, 1);
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalog, CrownTee, ::testing::Values("tee_run_crown_14x13p5in", "tee_run_crown_18x17p46in"),
