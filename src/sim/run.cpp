@@ -267,7 +267,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
   // Self-rescue: the machine runs every control step once the robot drives (the settle phase is the
   // stabilizer's own start-up). Its inputs are the sensed state of the step: the previous tick's
   // wheel currents and string tensions, the arm angles (encoders), the noisy attitude and speed.
-  // The arc length is the true one (odometry is the phase machine's issue).
+  // The arc length is the one the controllers believe (sensors.localization), as for the phase machine.
   const bool rescue_on = sc.rescue.mode != config::RescueMode::off;
   const bool predictive = sc.rescue.mode == config::RescueMode::predictive;
   control::RescueState rescue_state;
