@@ -54,6 +54,10 @@ void Where::spelled(const std::string& canonical, const std::string& given) cons
   if (spellings) spellings->add(file, key(canonical).path, key(given).path);
 }
 
+void Where::written(const std::string& given, const std::string& text) const {
+  if (spellings) spellings->add_value(file, key(given).path, text);
+}
+
 YAML::Node parse_document(const std::string& text, const std::string& file) {
   std::vector<YAML::Node> docs;
   try {
@@ -166,6 +170,7 @@ std::string quantity(const Map& m, const std::string& base, const UnitKeys& unit
   si = v;
   // Checks after loading name the quantity in SI (height_m); the file may spell it otherwise.
   for (const std::string& k : keys) m.where().spelled(k, given);
+  if (!unit.is_si()) m.where().written(given, n.Scalar() + " " + unit.name);
   return given;
 }
 

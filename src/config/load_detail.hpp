@@ -30,6 +30,9 @@ struct Where {
   // Records that this node's key `canonical` (and any key path under it), as checks after loading
   // name it, is the key `given` of this node in the file.
   void spelled(const std::string& canonical, const std::string& given) const;
+  // Key `given` under this path holds a quantity written `text` in a unit other than SI
+  // (KeySpellings::add_value).
+  void written(const std::string& given, const std::string& text) const;
 };
 
 // The one document in `text`. Malformed YAML: InputError(file, "", "line L, column C: ...").

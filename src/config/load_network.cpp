@@ -98,6 +98,7 @@ network::SegmentSpec parse_segment(const YAML::Node& node, const Where& where, d
     } else {
       double multiple = 0.0;
       quantity(m, "radius_D", kPlain, positive(si_unit("")), multiple);
+      m.where().written("radius_D", m.find("radius_D")->Scalar() + " D");
       seg.bend_radius_m = multiple * diameter_m;
     }
     seg.turn_toward_rad = direction(m, "turn", "turn_toward");

@@ -1,5 +1,7 @@
 #include "config/scenario.hpp"
 
+#include <cctype>
+
 namespace inpipe::config {
 
 void KeySpellings::add(const std::string& file, const std::string& canonical, const std::string& given) {
@@ -22,8 +24,30 @@ std::string KeySpellings::as_given(const std::string& file, const std::string& k
   return out;
 }
 
+void KeySpellings::add_value(const std::string& file, const std::string& given, const std::string& text) {
+  text_[{file, given}] = text;
+}
+
+namespace {
+// `text` occurs in `s` as a whole number with its unit (not as the tail of a longer number).
+bool quotes(const std::string& s, const std::string& text) {
+  for (std::size_t at = s.find(text); at != std::string::npos; at = s.find(text, at + 1)) {
+    const char before = at == 0 ? ' ' : s[at - 1];
+    const char after = at + text.size() < s.size() ? s[at + text.size()] : ' ';
+    if (!std::isdigit(static_cast<unsigned char>(before)) && before != '.' && before != '-' &&
+        !std::isalnum(static_cast<unsigned char>(after)))
+      return true;
+  }
+  return false;
+}
+}  // namespace
+
 InputError KeySpellings::as_given(const InputError& e) const {
-  return InputError(e.file(), as_given(e.file(), e.key_path()), e.detail());
+  const std::string key = as_given(e.file(), e.key_path());
+  const auto it = text_.find({e.file(), key});
+  // Messages state SI values; some also state the file's unit (network::validate: "0.3556 m = 14 in").
+  if (it == text_.end() || quotes(e.detail(), it->second)) return InputError(e.file(), key, e.detail());
+  return InputError(e.file(), key, e.detail() + " (given as " + it->second + ")");
 }
 
 std::string to_string(FlowDirection d) { return d == FlowDirection::against ? "against" : "with"; }

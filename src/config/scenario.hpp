@@ -179,11 +179,17 @@ class KeySpellings {
   // `key_path` of `file` as the file spells it: each prefix of it that ends a key or an index,
   // from the shortest, is replaced by its recorded spelling; unrecorded paths are unchanged.
   std::string as_given(const std::string& file, const std::string& key_path) const;
-  // `e` with its key path as its file spells it; the same file and message.
+  // In `file`, the quantity at key path `given` (as the file spells it) is written `text` in a unit
+  // other than SI ("180 mm", "12 in", "1.5 D"): checks after loading state its SI value.
+  void add_value(const std::string& file, const std::string& given, const std::string& text);
+  // `e` with its key path as its file spells it; the same file and message, followed by
+  // " (given as TEXT)" when the key names a quantity recorded by add_value and the message does not
+  // already quote TEXT.
   InputError as_given(const InputError& e) const;
 
  private:
   std::map<std::pair<std::string, std::string>, std::string> given_;  // (file, canonical) -> given
+  std::map<std::pair<std::string, std::string>, std::string> text_;   // (file, given) -> as written
 };
 
 struct Scenario {

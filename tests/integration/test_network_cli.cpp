@@ -112,17 +112,18 @@ class NetworkCli : public ::testing::Test {
   // Bad input given to `inpipe run SCENARIO --out DIR --quiet`: exit 2, nothing on stdout, no
   // output directory, and stderr starts with "inpipe: error: FILE: KEY" (`key` is the entry's path
   // as the file spells it, e.g. "obstacles[0].height_mm: ", or a prefix of it) and contains each of
-  // `says` (what is allowed, the offending value; values may be stated in SI: "got 0.18 m").
+  // `says` (what is allowed, the offending value; values may be stated in SI, then followed by the
+  // value as the file gives it: "got 0.18 m (given as 180 mm)") and none of `never`.
   void expect_bad_run(const std::string& scenario_file, const std::string& file, const std::string& key,
-                      const std::vector<std::string>& says) {
+                      const std::vector<std::string>& says, const std::vector<std::string>& never = {}) {
     const fs::path out_dir = dir_ / "out_of_a_bad_run";
     const CliResult r = run({"run", scenario_file, "--out", out_dir.string(), "--quiet"});
-    expect_bad(r, file, key, says);
+    expect_bad(r, file, key, says, never);
     EXPECT_FALSE(fs::exists(out_dir)) << "a bad run wrote " << out_dir;
   }
 
   void expect_bad(const CliResult& r, const std::string& file, const std::string& key,
-                  const std::vector<std::string>& says) {
+                  const std::vector<std::string>& says, const std::vector<std::string>& never = {}) {
     EXPECT_EQ(r.exit_code, 2) << r;
     EXPECT_EQ(r.out, "") << r;
     const std::string names = "inpipe: error: " + file + ": " + key;
@@ -130,6 +131,7 @@ class NetworkCli : public ::testing::Test {
     EXPECT_EQ(r.err.find(": : "), std::string::npos) << "no empty key-path field\n" << r;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line on stderr\n" << r;
     for (const auto& s : says) EXPECT_NE(r.err.find(s), std::string::npos) << "stderr should say: " << s << "\n" << r;
+    for (const auto& s : never) EXPECT_EQ(r.err.find(s), std::string::npos) << "stderr should not say: " << s << "\n" << r;
   }
 
   // Writes recipe `name` (with `octree: OCTREE`) and builds its octree with `inpipe sediment build`.
@@ -213,7 +215,8 @@ segments:
 )");
   const std::string s = scenario("network: {file: " + net + "}\n");
   // 0.4 x 14 in = 0.14224 m; the message states it in m.
-  expect_bad_run(s, net, "segments[1].radius_D: ", {"greater than the pipe's inner radius 0.1778 m", "got 0.14224 m"});
+  expect_bad_run(s, net, "segments[1].radius_D: ",
+                 {"greater than the pipe's inner radius 0.1778 m", "got 0.14224 m (given as 0.4 D)"});
 }
 
 // A bend in a tee's branch chain: the path runs through branch_segments, as the file spells it
@@ -238,7 +241,7 @@ segments:
   const std::string s = scenario("network: {file: " + net + "}\nroute: {tee: run}\n");
   // 0.4 x 10 in = 0.1016 m against the branch's inner radius 0.127 m.
   expect_bad_run(s, net, "segments[1].branch_segments[1].radius_D: ",
-                 {"greater than the pipe's inner radius 0.127 m", "got 0.1016 m"});
+                 {"greater than the pipe's inner radius 0.127 m", "got 0.1016 m (given as 0.4 D)"});
 }
 
 // ---- 1b. Tees that do not fit -----------------------------------------------------------------------
@@ -256,7 +259,7 @@ segments:
 )");
   const std::string s = scenario("network: {file: " + net + "}\nroute: {tee: run}\n");
   expect_bad_run(s, net, "segments[1].branch_inner_diameter_in: ",
-                 {"tee branch inner diameter must be at most", "got 0.3556 m = 14 in"});
+                 {"tee branch inner diameter must be at most", "got 0.3556 m = 14 in"}, {"given as"});
 }
 
 // The same in a second tee inside the first tee's branch chain, given inline in the scenario.
@@ -313,7 +316,7 @@ segments:
 )");
   const std::string s = scenario("network: {file: " + net + "}\n");
   expect_bad_run(s, net, "segments[1].expect_inner_diameter_in: ",
-                 {"segments do not join", "14 in", "expects 0.3048 m = 12 in", "reducer"});
+                 {"segments do not join", "14 in", "expects 0.3048 m = 12 in", "reducer"}, {"given as"});
 }
 
 TEST_F(NetworkCli, ExpectedInclinationThatTheChainDoesNotArriveWith) {
@@ -342,7 +345,7 @@ TEST_F(NetworkCli, DebrisBlockWiderThanTheBore) {
                                  "/pipes/straight_14in.yaml}\n"
                                  "obstacles:\n  - {kind: debris_block, at_s_m: 2, height_mm: 40, length_mm: 80, "
                                  "width_mm: 300, angle_deg: 0}\n");
-  expect_bad_run(s, s, "obstacles[0].width_mm: ", {"debris block width must be in (0, 0.22", "got 0.3 m"});
+  expect_bad_run(s, s, "obstacles[0].width_mm: ", {"debris block width must be in (0, 0.22", "got 0.3 m (given as 300 mm)"});
 }
 
 // ---- 4. An obstacle taller than the bore allows ----------------------------------------------------
@@ -351,7 +354,7 @@ TEST_F(NetworkCli, WeldBeadAsTallAsTheInnerRadius) {
   const std::string s = scenario("network: {file: " + kRepo +
                                  "/pipes/straight_14in.yaml}\n"
                                  "obstacles:\n  - {kind: weld_bead, at_s_m: 2, height_mm: 180, length_mm: 10}\n");
-  expect_bad_run(s, s, "obstacles[0].height_mm: ", {"(0, R) = (0, 0.1778) m", "got 0.18 m"});
+  expect_bad_run(s, s, "obstacles[0].height_mm: ", {"(0, R) = (0, 0.1778) m", "got 0.18 m (given as 180 mm)"});
 }
 
 // A step given height_mm: 500 in a 14 in pipe: the error names height_mm, the key the file gives
@@ -361,7 +364,8 @@ TEST_F(NetworkCli, ObstacleHeightInMillimetresTallerThanTheBoreNamesHeightMm) {
                                  "/pipes/straight_14in.yaml}\n"
                                  "obstacles:\n  - {kind: weld_bead, at_s_m: 1.5, height_mm: 5, length_mm: 10}\n"
                                  "  - {kind: step, at_s_m: 2, height_mm: 500, length_mm: 100, angle_deg: 0, span_deg: 90}\n");
-  expect_bad_run(s, s, "obstacles[1].height_mm: ", {"obstacle height must be in (0, R) = (0, 0.1778) m", "got 0.5 m"});
+  expect_bad_run(s, s, "obstacles[1].height_mm: ",
+                 {"obstacle height must be in (0, R) = (0, 0.1778) m", "got 0.5 m (given as 500 mm)"});
 }
 
 // Given in SI, the key stays height_m.
@@ -369,7 +373,7 @@ TEST_F(NetworkCli, ObstacleHeightInMetresTallerThanTheBoreNamesHeightM) {
   const std::string s = scenario("network: {file: " + kRepo +
                                  "/pipes/straight_14in.yaml}\n"
                                  "obstacles:\n  - {kind: weld_bead, at_s_m: 2, height_m: 0.5, length_m: 0.01}\n");
-  expect_bad_run(s, s, "obstacles[0].height_m: ", {"(0, R) = (0, 0.1778) m", "got 0.5 m"});
+  expect_bad_run(s, s, "obstacles[0].height_m: ", {"(0, R) = (0, 0.1778) m", "got 0.5 m"}, {"given as"});
 }
 
 // The same bead from an obstacles/*.yaml file: the bad entry is in that file, at obstacle.height_mm.
@@ -377,20 +381,21 @@ TEST_F(NetworkCli, WeldBeadFromAFileAsTallAsTheInnerRadiusNamesTheObstacleFile) 
   const std::string bead = write("tall_bead.yaml", "obstacle: {kind: weld_bead, height_mm: 180, length_mm: 10}\n");
   const std::string s = scenario("network: {file: " + kRepo + "/pipes/straight_14in.yaml}\nobstacles:\n  - {file: " +
                                  bead + ", at_s_m: 2}\n");
-  expect_bad_run(s, bead, "obstacle.height_mm: ", {"(0, R) = (0, 0.1778) m", "got 0.18 m"});
+  expect_bad_run(s, bead, "obstacle.height_mm: ", {"(0, R) = (0, 0.1778) m", "got 0.18 m (given as 180 mm)"});
 }
 
 TEST_F(NetworkCli, SedimentRecipeAsTallAsTheInnerRadiusNamesTheRecipe) {
   const std::string recipe = write("tall_mound.yaml", mound_recipe(5, 180) + "octree: tall_mound.bt\n");
   expect_bad_run(scenario_with_recipe(recipe), recipe, "sediment.height_mm: ",
-                 {"deposit height must be in (0, R) = (0, 0.1778) m", "got 0.18 m"});
+                 {"deposit height must be in (0, R) = (0, 0.1778) m", "got 0.18 m (given as 180 mm)"});
 }
 
 // `inpipe sediment build` checks the recipe before building: the same error, the same key.
 TEST_F(NetworkCli, SedimentBuildOfATooTallRecipeNamesHeightMm) {
   const std::string recipe = write("tall_mound.yaml", mound_recipe(5, 500) + "octree: tall_mound.bt\n");
   const CliResult r = run({"sediment", "build", recipe});
-  expect_bad(r, recipe, "sediment.height_mm: ", {"deposit height must be in (0, R) = (0, 0.1778) m", "got 0.5 m"});
+  expect_bad(r, recipe, "sediment.height_mm: ",
+             {"deposit height must be in (0, R) = (0, 0.1778) m", "got 0.5 m (given as 500 mm)"});
   EXPECT_FALSE(fs::exists(dir_ / "tall_mound.bt"));
 }
 
@@ -401,7 +406,7 @@ TEST_F(NetworkCli, InlineDepositHeightInMillimetresTooTallNamesHeightMm) {
                                  "sediment:\n  - inline: {kind: bed, pipe_inner_diameter_in: 14, resolution_mm: 5, "
                                  "length_m: 1, height_mm: 200, ramp_m: 0.3}\n    at_s_m: 2\n");
   expect_bad_run(s, s, "sediment[0].inline.height_mm: ",
-                 {"deposit height must be in (0, R) = (0, 0.1778) m", "got 0.2 m"});
+                 {"deposit height must be in (0, R) = (0, 0.1778) m", "got 0.2 m (given as 200 mm)"});
 }
 
 // A deposit thinner than two voxels, its resolution given in mm: the second height check, the same key.
@@ -410,7 +415,8 @@ TEST_F(NetworkCli, InlineDepositThinnerThanTwoVoxelsNamesHeightMm) {
                                  "/pipes/straight_14in.yaml}\n"
                                  "sediment:\n  - inline: {kind: mound, pipe_inner_diameter_in: 14, resolution_mm: 10, "
                                  "length_m: 0.3, height_mm: 15, width_mm: 200}\n    at_s_m: 2\n");
-  expect_bad_run(s, s, "sediment[0].inline.height_mm: ", {"at least 2 x the resolution = 0.02 m", "got 0.015 m"});
+  expect_bad_run(s, s, "sediment[0].inline.height_mm: ",
+                 {"at least 2 x the resolution = 0.02 m", "got 0.015 m (given as 15 mm)"});
 }
 
 // ---- 5. Octree files -------------------------------------------------------------------------------

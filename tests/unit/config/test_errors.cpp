@@ -328,12 +328,24 @@ sediment:
   EXPECT_EQ(given(""), "");
   // Another file's keys are its own.
   EXPECT_EQ(k.as_given("other.yaml", "obstacles[0].height_m"), "obstacles[0].height_m");
-  // An InputError keeps its file and message.
-  const InputError e = k.as_given(InputError("test.yaml", "obstacles[0].height_m", "too tall"));
+  // An InputError keeps its file and message; a quantity the file wrote in another unit than SI is
+  // quoted as written, since the checks state SI values.
+  const InputError e = k.as_given(InputError("test.yaml", "obstacles[0].height_m", "too tall, got 0.005 m"));
   EXPECT_EQ(e.file(), "test.yaml");
   EXPECT_EQ(e.key_path(), "obstacles[0].height_mm");
-  EXPECT_EQ(e.detail(), "too tall");
-  EXPECT_EQ(std::string(e.what()), "test.yaml: obstacles[0].height_mm: too tall");
+  EXPECT_EQ(e.detail(), "too tall, got 0.005 m (given as 5 mm)");
+  EXPECT_EQ(std::string(e.what()), "test.yaml: obstacles[0].height_mm: too tall, got 0.005 m (given as 5 mm)");
+  const auto detail = [&](const std::string& canonical) {
+    return k.as_given(InputError("test.yaml", canonical, "d")).detail();
+  };
+  EXPECT_EQ(detail("obstacles[0].length_m"), "d");  // given in SI: nothing to add
+  EXPECT_EQ(detail("sediment[0].inline.pipe_inner_diameter_m"), "d (given as 14 in)");
+  EXPECT_EQ(detail(n + "segments[1].branch_inner_diameter_m"), "d (given as 12 in)");
+  EXPECT_EQ(detail(n + "segments[1].branch[0].bend_radius_m"), "d (given as 3 D)");
+  EXPECT_EQ(detail(n + "segments[1].branch[0].bend_angle_rad"), "d (given as 45 deg)");
+  EXPECT_EQ(detail(n + "segments[2].bend_angle_rad"), "d");  // angle_rad: SI
+  EXPECT_EQ(detail(n + "segments[1]"), "d");                 // a segment, not a quantity
+  EXPECT_EQ(k.as_given(InputError("other.yaml", "obstacles[0].height_m", "d")).detail(), "d");
 }
 
 }  // namespace
