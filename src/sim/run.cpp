@@ -279,8 +279,9 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
   // beyond monitor.unstable_angle: the lean it would have to hold is the monitor's `unstable`, so
   // the lift cannot end in a pass (docs/physics-findings.md section 9: against the fitted 0.43 m/s
   // flow the trim is -54.6 deg, and the robot was lost within 0.34 s of a lift at 0.3 m/s, trim
-  // -31.2 deg). The machine then runs as without two_wheel_balance (the paper's machine), so a crown
-  // obstacle or a gap in the wall ends stuck instead of losing the robot.
+  // -31.2 deg). The machine then runs as without two_wheel_balance (the paper's machine), and the run
+  // ends as that machine ends it (against the fitted flow, stuck at a crown tee's opening). Within
+  // the angle a lift can still be lost: the refusal rules out only lifts that cannot end in a pass.
   control::RescueParams rescue_params = a.rescue;
   std::optional<control::TwoWheelBalancer> balancer;
   if (rescue_on && a.rescue.two_wheel_balance) {
