@@ -15,6 +15,7 @@
 #include "core/rng.hpp"
 #include "core/text.hpp"
 #include "sim/two_wheel.hpp"
+#include "sim/wall_gaps.hpp"
 
 namespace inpipe::sim {
 
@@ -143,39 +144,6 @@ clearance::TrackProbe wheel_probe(const Assets& a, const physics::RobotState& x,
   return p;
 }
 
-// Gaps in the wall from the pipe map, for the predictive rescue: where each wheel's track line crosses
-// the opening of a tee that the route runs straight through (network::tee_opening_on_run_line), as
-// a WheelClearance with wall_gap set: distance from the wheel's contact to the gap's near end (<= 0
-// over it) while that end is within the look-ahead horizon, until the contact is one wheel radius
-// past the far end (assumed: the landing wheel, a sphere of radius r_w, then clears the far rim).
-// Gaps shorter than a wheel diameter are not reported (assumed: the tyre bridges them; in the
-// 14 x 12 in tee, at the edge of its measured roll window, -34 deg, wheel 1's track crosses 77 mm
-// of the opening and the robot passes; at -40 deg, 137 mm, it is lost, docs/physics-findings.md
-// section 8).
-// Like the phase machine, this works from where the robot believes it is: arc length s_est (the
-// wheels' contact plane) and roll (wheel i's direction in the pipe frame is mu_i + roll from y_P
-// toward z_P, mu_i the arm's angle; core/euler.hpp: R_PB = Rx(roll) Ry Rz), so a lean during a
-// balanced pass, which moves the lifted wheel along the axis, does not move the gap.
-std::array<control::WheelClearance, 3> wall_gaps_ahead(const Assets& a, double s_est_m, double roll_rad) {
-  std::array<control::WheelClearance, 3> gaps{};
-  const std::optional<network::Junction> n = a.route.next_junction(s_est_m);
-  if (!n || n->kind != network::SegmentKind::tee || !n->choice || *n->choice != network::TeeChoice::run) return gaps;
-  const double opening_angle = std::atan2(n->opening_toward_P.z(), n->opening_toward_P.y());
-  const double r_w = a.scenario.robot.wheel_radius_m;
-  const double u_wheel = s_est_m - 0.5 * (n->s_begin_m + n->s_end_m);  // from the tee's centre
-  for (int i = 0; i < 3; ++i) {
-    const std::optional<network::AxialInterval> gap = network::tee_opening_on_run_line(
-        n->radius_begin_m, n->branch_radius_m, n->angle_rad, roll_rad + a.multibody.arms[i].mu_rad - opening_angle);
-    if (!gap || gap->end_m - gap->begin_m < 2.0 * r_w) continue;
-    const double distance = gap->begin_m - u_wheel;
-    if (distance > a.scenario.rescue.horizon_m || u_wheel > gap->end_m + r_w) continue;
-    gaps[i].obstacle_ahead = true;
-    gaps[i].wall_gap = true;
-    gaps[i].distance_m = distance;
-  }
-  return gaps;
-}
-
 // The route's next junction as the phase machine sees it (control/phase_machine.hpp). A tee taken
 // into its branch ends, for the machine, at the tee's centre (where the route leaves the run).
 control::JunctionAhead junction_ahead(const network::Route& route, double s_m) {
@@ -300,6 +268,7 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
   double query_s_m = 0.0;
   std::array<clearance::TrackClearance, 3> last_look{};  // each wheel's last answer: the next query's hint
   std::array<control::WheelClearance, 3> last_gap{};      // each wheel's last wall gap (the map's)
+  Eigen::Vector2d body_offset_est = Eigen::Vector2d::Zero();  // for the wall gaps (sim/wall_gaps.hpp)
   std::int64_t next_query_tick = 0, last_query_tick = -1;
   std::array<control::WheelClearance, 3> clearance_now{};
   bool rescue_gave_up = false;
@@ -404,7 +373,11 @@ RunResult run(const Assets& a, const RunHooks& hooks) {
                 *a.clearance, wheel_probe(a, x, i, sensed.s_m), last_look[i], sensed.s_m - query_s_m);
             last_look[i] = c;
           }
-          last_gap = wall_gaps_ahead(a, believed.s_m, believed.euler.roll_rad);
+          // The body's offset from the pipe's axis is estimated from the arm encoders while every
+          // wheel is on the wall (the rescue idle), and held while the rescue moves an arm.
+          if (!rescue_out.active && !rescue_out.balance_two_wheels)
+            body_offset_est = body_offset_from_arms(a, x.beta_rad, believed.euler.roll_rad);
+          last_gap = wall_gaps_ahead(a, believed.s_m, believed.euler.roll_rad, body_offset_est);
           query_s_m = sensed.s_m;
           last_query_tick = tick;
           ++res.clearance_queries;
