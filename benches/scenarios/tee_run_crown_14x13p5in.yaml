@@ -19,7 +19,7 @@
 # dropped: unstable.
 #
 # Why the predictive rescue passes: the controller knows the pipe map. 0.5 m ahead it sees the
-# opening across wheel 1's track (the map's gap, sim/run.cpp wall_gaps_ahead) and, with
+# opening across wheel 1's track (the map's gap, sim/wall_gaps.hpp) and, with
 # rescue.two_wheel_balance, folds arm 1 onto its fold stop before wheel 1 reaches the opening: the
 # wheel leaves the wall on solid pipe, the two-wheel balancer carries the robot across on the lower
 # wheels (leaning forward against the flow down to -17 deg, the lower wheels pressed with up to
@@ -30,8 +30,9 @@
 # Where it stops working (measured, seed 1): at the fitted 0.43 m/s flow no wheel can be lifted
 # (section 9): the balancer's trim at the pass speed, -54.6 deg, lies beyond monitor.unstable_angle,
 # so the run refuses the lift and the machine runs as the paper's; the run ends stuck (from 0.5 m
-# in: at s = 2.77 m, no activation). In still water it passes, with two activations. Started
-# rolled: the window below.
+# in: at s = 2.77 m, no activation). Against 0.25 and 0.28 m/s the lift is made (trim -21, -27 deg)
+# and the robot is lost while balanced, the lean overshooting past 30 deg; 0-0.2 m/s pass (seeds
+# 1-4). In still water it passes, with two activations. Started rolled: the window below.
 name: tee_run_crown_14x13p5in
 
 robot: {file: ../../robots/smartcrawler.yaml, arm_module: auto}

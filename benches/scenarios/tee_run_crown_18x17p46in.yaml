@@ -8,7 +8,10 @@
 # The opening spans 2 asin(0.97) = 152 deg around the crown, across wheel 1's track from s = 2.678
 # to 3.122 m. Balanced across it the robot leans down to -20 deg, the lower wheels pressed with up
 # to 44 N; wheel 1 touches nothing over the opening and lands at s = 3.17 m; angles within 0.09 deg
-# after the tee.
+# after the tee. Against other flows (seeds 1-4): 0-0.2 m/s passed; 0.25 and 0.28 m/s lost while
+# balanced (trim -22, -28 deg); from 0.3 m/s the lift is refused (trim beyond monitor.unstable_angle):
+# at 0.3 m/s the paper's machine then tips the robot (unstable at s = 2.70 m), at 0.35 m/s and the
+# fitted flow it ends stuck (2.53 m) (docs/physics-findings.md section 8).
 name: tee_run_crown_18x17p46in
 
 robot: {file: ../../robots/smartcrawler.yaml, arm_module: auto}
