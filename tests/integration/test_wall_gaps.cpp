@@ -4,7 +4,9 @@
 // wheel centre), not from the controller's convention (mu_i + roll). Along that wheel's track line,
 // rays are cast outward from the axis every 1 mm across the tee: where none meets the meshed wall
 // within the bore (plus a small margin), the wall is missing. The longest such run of misses is the
-// oracle's gap, compared with where wall_gaps_ahead starts and stops reporting it.
+// oracle's gap, compared with where wall_gaps_ahead starts and stops reporting it. The body's offset
+// from the pipe's axis, which the gaps are computed from, is checked against the body's place in
+// the world first.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -86,6 +88,16 @@ TEST_P(WallGaps, AgreeWithRayCastsOnTheMeshedWall) {
   // are reported. (With the body's offset left out, wheel i taken at mu_i + roll, the near end was
   // off by up to 16 mm at roll 60 deg: the V stance's sag turns the wheels by 3-5.5 deg.)
   constexpr double kTol_m = 0.002;
+  // The offset estimate from the arm angles against the body's own place in the physics world.
+  const Eigen::Vector2d offset = sim::body_offset_from_arms(a, x.beta_rad, sc.start.roll_rad);
+  {
+    const double s_body = a.route.nearest_s(x.X_WB.translation());
+    const Eigen::Vector3d b = a.route.frame_at(s_body).inverse() * x.X_WB.translation();
+    std::printf("[figures] %s roll %+.0f deg: body offset (%.2f, %.2f) mm in the world, (%.2f, %.2f) mm from the arms\n",
+                c.scenario, c.roll_deg, b.y() * 1e3, b.z() * 1e3, offset.x() * 1e3, offset.y() * 1e3);
+    EXPECT_NEAR(offset.x(), b.y(), 2e-4);
+    EXPECT_NEAR(offset.y(), b.z(), 2e-4);
+  }
   const double half_span = R + 0.1;
   for (int i = 0; i < 3; ++i) {
     const Eigen::Isometry3d X = a.route.frame_at(centre);
@@ -94,7 +106,6 @@ TEST_P(WallGaps, AgreeWithRayCastsOnTheMeshedWall) {
     const std::optional<Interval> g = oracle_gap(world, a.route, centre, R, phi, half_span);
     // What the rescue is told at s (the wheels' contact plane) with the robot at this roll, its
     // body's offset estimated from the arm angles as the run does.
-    const Eigen::Vector2d offset = sim::body_offset_from_arms(a, x.beta_rad, sc.start.roll_rad);
     const auto reported = [&](double s) { return sim::wall_gaps_ahead(a, s, sc.start.roll_rad, offset)[i]; };
     std::printf("[figures] %s roll %+.0f deg wheel %d at %.2f deg: ray-cast gap %s", c.scenario, c.roll_deg, i + 1,
                 rad2deg(phi), g ? "" : "none\n");
