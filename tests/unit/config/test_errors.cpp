@@ -346,6 +346,15 @@ sediment:
   EXPECT_EQ(detail(n + "segments[2].bend_angle_rad"), "d");  // angle_rad: SI
   EXPECT_EQ(detail(n + "segments[1]"), "d");                 // a segment, not a quantity
   EXPECT_EQ(k.as_given(InputError("other.yaml", "obstacles[0].height_m", "d")).detail(), "d");
+  // A message that already quotes the value as written gets no trailer; "15 mm" is not "5 mm".
+  const auto height = [&](const std::string& d) {
+    return k.as_given(InputError("test.yaml", "obstacles[0].height_m", d)).detail();
+  };
+  EXPECT_EQ(height("got 0.005 m = 5 mm"), "got 0.005 m = 5 mm");
+  EXPECT_EQ(height("5 mm is too tall"), "5 mm is too tall");
+  EXPECT_EQ(height("at most 15 mm"), "at most 15 mm (given as 5 mm)");
+  EXPECT_EQ(height("at most 0.5 mm"), "at most 0.5 mm (given as 5 mm)");
+  EXPECT_EQ(height("got 5 mmHg"), "got 5 mmHg (given as 5 mm)");
 }
 
 }  // namespace
