@@ -39,7 +39,7 @@ std::optional<Interval> oracle_gap(const physics::PhysicsWorld& world, const net
   // sag inside it (0.21 mm in 14 in, 64 around). Not more: the branch stub's wall leaves the run
   // along the opening's edge, and a ray just inside the edge meets it at a radius that grows only
   // slowly with the distance from the edge near the opening's sides (at 63 deg from the branch,
-  // about 0.47 mm per mm along the axis), so a 2 mm margin counted 4 mm of opening there as wall.
+  // about 0.47 mm per mm along the axis), so a 2 mm margin counted 5 mm of opening at each end as wall (a 120 mm gap for 130 mm).
   constexpr double kMargin_m = 1e-4;
   std::optional<Interval> best, current;
   for (double u = -half_span_m; u <= half_span_m + 1e-12; u += kStep_m) {
@@ -86,7 +86,8 @@ TEST_P(WallGaps, AgreeWithRayCastsOnTheMeshedWall) {
   // 0.2 mm, about 0.5 mm along the axis where a track line crosses the curve at a slant). 2 mm;
   // lines whose gap is within that of the 2 r_w reporting threshold are not judged on whether they
   // are reported. (With the body's offset left out, wheel i taken at mu_i + roll, the near end was
-  // off by up to 16 mm at roll 60 deg: the V stance's sag turns the wheels by 3-5.5 deg.)
+  // off by up to 20.2 mm, wheel 3 of the 18 x 12 in tee at roll 0: the V stance's sag turns the
+  // wheels by 3-5.5 deg about the pipe's axis.)
   constexpr double kTol_m = 0.002;
   // The offset estimate from the arm angles against the body's own place in the physics world.
   const Eigen::Vector2d offset = sim::body_offset_from_arms(a, x.beta_rad, sc.start.roll_rad);
