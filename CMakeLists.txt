@@ -12,30 +12,50 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # No -ffast-math: results must be reproducible bit for bit.
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(PkgConfig REQUIRED)
-# Double-precision Bullet only (NOTES: the single-precision build is what find_package(Bullet) finds).
-pkg_check_modules(BULLET64 REQUIRED IMPORTED_TARGET bullet-float64)
+# What is built besides the library, the inpipe CLI and the bench executables:
+option(INPIPE_BUILD_TESTS "build the test suite (needs GoogleTest)" ON)
+option(INPIPE_WITH_VIEW "build 'inpipe view', the HTML replay (needs npm at build time for three.js)" ON)
 
-enable_testing()
-find_package(GTest REQUIRED)
+include(GNUInstallDirs)
+include(cmake/inpipe_module.cmake)
+include(cmake/inpipe_dependencies.cmake)
 
-# INPIPE_ONLY_MODULES lets a developer configure a subset while other modules are being written,
-# e.g. -DINPIPE_ONLY_MODULES="core;control". Empty (the default) builds everything, including
-# modules added after a build directory was first configured.
-set(INPIPE_ALL_MODULES core network obstacles clearance robot control config physics sim report analysis view cli)
-set(INPIPE_ONLY_MODULES "" CACHE STRING "build only these modules (empty: all)")
-if(INPIPE_ONLY_MODULES)
-  set(INPIPE_MODULES ${INPIPE_ONLY_MODULES})
-else()
-  set(INPIPE_MODULES ${INPIPE_ALL_MODULES})
+# The modules, bottom layer first; each is a static library inpipe::<module> whose public headers
+# live under src/<module>/include/inpipe/<module>/ (docs/architecture.md has the map).
+set(INPIPE_MODULES core network obstacles clearance robot control physics config sim report analysis)
+if(INPIPE_WITH_VIEW)
+  list(APPEND INPIPE_MODULES view)
 endif()
 foreach(m IN LISTS INPIPE_MODULES)
   add_subdirectory(src/${m})
 endforeach()
-add_subdirectory(tests)
-if("cli" IN_LIST INPIPE_MODULES)
-  add_subdirectory(benches)
+add_subdirectory(src/cli)
+add_subdirectory(benches)
+
+# One target that links every module, for projects that do not want to pick.
+add_library(inpipe_all INTERFACE)
+set_target_properties(inpipe_all PROPERTIES EXPORT_NAME inpipe)
+foreach(m IN LISTS INPIPE_MODULES)
+  target_link_libraries(inpipe_all INTERFACE inpipe_${m})
+endforeach()
+add_library(inpipe::inpipe ALIAS inpipe_all)
+install(TARGETS inpipe_all EXPORT inpipeTargets)
+
+# find_package(inpipe) from an installed prefix: lib/cmake/inpipe/inpipeConfig.cmake.
+include(CMakePackageConfigHelpers)
+set(INPIPE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/inpipe)
+install(EXPORT inpipeTargets NAMESPACE inpipe:: DESTINATION ${INPIPE_CMAKE_DIR})
+configure_package_config_file(cmake/inpipeConfig.cmake.in ${PROJECT_BINARY_DIR}/inpipeConfig.cmake
+                              INSTALL_DESTINATION ${INPIPE_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/inpipeConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/inpipeConfig.cmake ${PROJECT_BINARY_DIR}/inpipeConfigVersion.cmake
+              cmake/inpipe_dependencies.cmake
+        DESTINATION ${INPIPE_CMAKE_DIR})
+install(FILES LICENSE CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+if(INPIPE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
 endif()

@@ -14,12 +14,12 @@
 #include <cstdio>
 #include <vector>
 
-#include "clearance/clearance.hpp"
-#include "config/load.hpp"
-#include "network/mesh.hpp"
-#include "network/straight_pipe.hpp"
-#include "sim/assets.hpp"
-#include "sim/run.hpp"
+#include "inpipe/clearance/clearance.hpp"
+#include "inpipe/config/load.hpp"
+#include "inpipe/network/mesh.hpp"
+#include "inpipe/network/straight_pipe.hpp"
+#include "inpipe/sim/assets.hpp"
+#include "inpipe/sim/run.hpp"
 
 namespace {
 

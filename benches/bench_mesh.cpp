@@ -12,8 +12,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "network/network.hpp"
-#include "network/network_mesh.hpp"
+#include "inpipe/network/network.hpp"
+#include "inpipe/network/network_mesh.hpp"
 
 namespace net = inpipe::network;
 

@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "config/load.hpp"
-#include "core/error.hpp"
-#include "sim/assets.hpp"
-#include "sim/run.hpp"
+#include "inpipe/config/load.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/sim/assets.hpp"
+#include "inpipe/sim/run.hpp"
 
 namespace {
 double median(std::vector<double> v) {

@@ -14,11 +14,11 @@
 #include <thread>
 #include <vector>
 
-#include "config/load.hpp"
-#include "core/error.hpp"
-#include "core/rng.hpp"
-#include "sim/assets.hpp"
-#include "sim/run.hpp"
+#include "inpipe/config/load.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/rng.hpp"
+#include "inpipe/sim/assets.hpp"
+#include "inpipe/sim/run.hpp"
 
 namespace {
 

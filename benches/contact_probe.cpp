@@ -12,12 +12,12 @@
 #include <iostream>
 #include <string>
 
-#include "config/load.hpp"
-#include "core/error.hpp"
-#include "core/euler.hpp"
-#include "physics/world.hpp"
-#include "sim/assets.hpp"
-#include "sim/run.hpp"
+#include "inpipe/config/load.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/euler.hpp"
+#include "inpipe/physics/world.hpp"
+#include "inpipe/sim/assets.hpp"
+#include "inpipe/sim/run.hpp"
 
 using namespace inpipe;
 

@@ -43,15 +43,15 @@
 #include <thread>
 #include <vector>
 
-#include "analysis/plot.hpp"
+#include "inpipe/analysis/plot.hpp"
 #include "bench_support.hpp"
-#include "config/mc_study.hpp"
-#include "config/scenario.hpp"
-#include "config/write.hpp"
-#include "core/error.hpp"
-#include "report/rates.hpp"
-#include "sim/assets.hpp"
-#include "sim/run.hpp"
+#include "inpipe/config/mc_study.hpp"
+#include "inpipe/config/scenario.hpp"
+#include "inpipe/config/write.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/report/rates.hpp"
+#include "inpipe/sim/assets.hpp"
+#include "inpipe/sim/run.hpp"
 
 namespace {
 

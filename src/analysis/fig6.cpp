@@ -1,4 +1,4 @@
-#include "analysis/fig6.hpp"
+#include "inpipe/analysis/fig6.hpp"
 
 #include <atomic>
 #include <cmath>
@@ -9,14 +9,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/format.hpp"
-#include "analysis/plot.hpp"
-#include "control/rigid_body_model.hpp"
-#include "core/error.hpp"
-#include "core/euler.hpp"
-#include "robot/drag.hpp"
-#include "sim/assets.hpp"
-#include "sim/run.hpp"
+#include "format.hpp"
+#include "inpipe/analysis/plot.hpp"
+#include "inpipe/control/rigid_body_model.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/euler.hpp"
+#include "inpipe/robot/drag.hpp"
+#include "inpipe/sim/assets.hpp"
+#include "inpipe/sim/run.hpp"
 
 namespace inpipe::analysis {
 namespace {

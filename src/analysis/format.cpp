@@ -1,4 +1,4 @@
-#include "analysis/format.hpp"
+#include "format.hpp"
 
 #include <cstdarg>
 #include <cstdio>

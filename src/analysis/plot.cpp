@@ -1,4 +1,4 @@
-#include "analysis/plot.hpp"
+#include "inpipe/analysis/plot.hpp"
 
 #include <unistd.h>
 
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/error.hpp"
+#include "inpipe/core/error.hpp"
 
 namespace inpipe::analysis {
 namespace {

@@ -1,4 +1,4 @@
-#include "analysis/statics.hpp"
+#include "inpipe/analysis/statics.hpp"
 
 #include <cmath>
 #include <functional>
@@ -7,12 +7,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/format.hpp"
-#include "analysis/plot.hpp"
-#include "core/euler.hpp"
-#include "robot/gear_motor.hpp"
-#include "robot/spring.hpp"
-#include "sim/assets.hpp"
+#include "format.hpp"
+#include "inpipe/analysis/plot.hpp"
+#include "inpipe/core/euler.hpp"
+#include "inpipe/robot/gear_motor.hpp"
+#include "inpipe/robot/spring.hpp"
+#include "inpipe/sim/assets.hpp"
 
 namespace inpipe::analysis {
 namespace {

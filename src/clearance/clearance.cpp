@@ -1,4 +1,4 @@
-#include "clearance/clearance.hpp"
+#include "inpipe/clearance/clearance.hpp"
 
 #include <fcl/config.h>
 #include <fcl/geometry/bvh/BVH_model.h>

@@ -19,18 +19,20 @@
 #include <system_error>
 #include <vector>
 
-#include "analysis/fig6.hpp"
-#include "analysis/plot.hpp"
-#include "analysis/statics.hpp"
-#include "config/load.hpp"
-#include "config/write.hpp"
-#include "core/error.hpp"
-#include "report/run_files.hpp"
-#include "sim/assets.hpp"
-#include "obstacles/sediment.hpp"
-#include "obstacles/voxels.hpp"
-#include "sim/run.hpp"
-#include "view/view.hpp"
+#include "inpipe/analysis/fig6.hpp"
+#include "inpipe/analysis/plot.hpp"
+#include "inpipe/analysis/statics.hpp"
+#include "inpipe/config/load.hpp"
+#include "inpipe/config/write.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/report/run_files.hpp"
+#include "inpipe/sim/assets.hpp"
+#include "inpipe/obstacles/sediment.hpp"
+#include "inpipe/obstacles/voxels.hpp"
+#include "inpipe/sim/run.hpp"
+#ifdef INPIPE_WITH_VIEW
+#include "inpipe/view/view.hpp"
+#endif
 
 namespace {
 
@@ -142,6 +144,17 @@ inpipe::config::RescueMode parse_rescue_mode(const std::string& text) {
   throw inpipe::InputError("<command line>", "--rescue", "\"" + text + "\" is not allowed; allowed: off, reactive, predictive");
 }
 
+// The viewer is optional at build time (INPIPE_WITH_VIEW): without it, asking for it is bad input.
+void require_viewer(const char* what) {
+#ifndef INPIPE_WITH_VIEW
+  throw inpipe::InputError("<command line>", what,
+                           "this inpipe was built without the viewer; configure with -DINPIPE_WITH_VIEW=ON "
+                           "(needs npm at build time)");
+#else
+  (void)what;
+#endif
+}
+
 int cmd_run(const std::vector<std::string>& args) {
   std::string scenario_path, out_dir;
   bool have_seed = false, quiet = false, view = false;
@@ -168,6 +181,7 @@ int cmd_run(const std::vector<std::string>& args) {
       throw inpipe::InputError("<command line>", a, std::string("only one scenario file\n") + kUsage);
     }
   }
+  if (view) require_viewer("--view");
   inpipe::config::Scenario sc = scenario_path.empty() ? inpipe::config::default_scenario()
                                                       : inpipe::config::load_scenario_file(scenario_path);
   if (have_seed) sc.sim.seed = seed;
@@ -178,7 +192,9 @@ int cmd_run(const std::vector<std::string>& args) {
   const inpipe::sim::RunResult result = inpipe::sim::run(assets);
   inpipe::report::write_run_dir(out_dir, assets, result, inpipe::config::write_resolved_yaml(assets.scenario));
   out.keep();
+#ifdef INPIPE_WITH_VIEW
   if (view) inpipe::view::write_html(out_dir, (std::filesystem::path(out_dir) / "view.html").string());
+#endif
   if (!quiet) {
     std::cout << inpipe::report::human_summary(assets, result) << "  output    " << out_dir << "/\n";
     if (view) std::cout << "  view      " << out_dir << "/view.html\n";
@@ -208,12 +224,12 @@ int cmd_sediment(const std::vector<std::string>& args) {
       inpipe::obstacles::write_sediment_octree(*tree, p.octree_file);
       // Read back through the loader's checks, so a written file is known to load.
       inpipe::obstacles::load_sediment_octree(p.octree_file, p.recipe, p.recipe_file, "octree");
-      std::cout << "inpipe sediment: wrote " << p.octree_file << " (" << tree->getNumLeafNodes() << " leaves, "
+      std::cout << "inpipe sediment: wrote " << p.octree_file << " (" << inpipe::obstacles::octree_leaf_count(*tree) << " leaves, "
                 << inpipe::obstacles::count_occupied_voxels(*tree) << " voxels at " << p.recipe.resolution_m * 1e3
                 << " mm)\n";
     } else {
       const auto tree = inpipe::obstacles::load_sediment_octree(p.octree_file, p.recipe, p.recipe_file, "octree");
-      std::cout << "inpipe sediment: " << p.octree_file << " matches its recipe (" << tree->getNumLeafNodes()
+      std::cout << "inpipe sediment: " << p.octree_file << " matches its recipe (" << inpipe::obstacles::octree_leaf_count(*tree)
                 << " leaves)\n";
     }
   }
@@ -247,6 +263,8 @@ double parse_at(const std::string& text) {
 }
 
 int cmd_view(const std::vector<std::string>& args) {
+  require_viewer("view");
+#ifdef INPIPE_WITH_VIEW
   std::string run_dir, out_file, png_file;
   std::optional<double> at;
   bool status = false;
@@ -291,6 +309,9 @@ int cmd_view(const std::vector<std::string>& args) {
     std::cout << "  page      " << line << "\n";
     if (line.rfind("status=ok ", 0) != 0) return 1;
   }
+#else
+  (void)args;
+#endif
   return 0;
 }
 

@@ -26,10 +26,11 @@ add_library(inpipe_config STATIC
   units.cpp
   write.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_default.cpp)
-target_include_directories(inpipe_config PUBLIC ${PROJECT_SOURCE_DIR}/src)
-# robot/params.hpp is header-only plain data: no link to inpipe_robot.
-# network_spec.hpp is plain data; obstacles gives the kinds' names.
-target_link_libraries(inpipe_config PUBLIC inpipe_core inpipe_obstacles Eigen3::Eigen PRIVATE yaml-cpp)
+inpipe_module(config)
+# The scenario holds plain data of lower modules (robot/params.hpp, network/network_spec.hpp,
+# physics/wheel_lateral.hpp, control/rescue_mode.hpp); obstacles gives the kinds' names.
+target_link_libraries(inpipe_config PUBLIC inpipe::core inpipe::network inpipe::obstacles inpipe::robot
+                      inpipe::physics inpipe::control Eigen3::Eigen PRIVATE yaml-cpp)
 
 # Obstacle-negotiation studies (config/study.hpp, benches/obstacle_sweep) and the compiled-in
 # default study, embedded as the default scenario is.

@@ -1,4 +1,4 @@
-#include "config/load.hpp"
+#include "inpipe/config/load.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,10 +8,10 @@
 #include <optional>
 #include <sstream>
 
-#include "config/embedded_default.hpp"
-#include "config/load_detail.hpp"
-#include "config/units.hpp"
-#include "core/error.hpp"
+#include "embedded_default.hpp"
+#include "load_detail.hpp"
+#include "units.hpp"
+#include "inpipe/core/error.hpp"
 
 namespace inpipe::config {
 namespace {
@@ -19,7 +19,6 @@ namespace {
 using namespace detail;
 
 const std::string kEmbedded = "<embedded default>";
-constexpr double kRobotRoom_m = 0.3;  // pipe length kept free beyond the goal for the robot itself
 
 // Returns a file's text, or throws InputError(path, "", "cannot open file<context>").
 using ReadFile = std::function<std::string(const std::string& path, const std::string& context)>;

@@ -1,4 +1,4 @@
-#include "config/load_detail.hpp"
+#include "load_detail.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <regex>
 
-#include "core/error.hpp"
+#include "inpipe/core/error.hpp"
 
 namespace inpipe::config::detail {
 namespace {

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "config/scenario.hpp"
-#include "config/units.hpp"
-#include "network/network_spec.hpp"
-#include "obstacles/obstacle_spec.hpp"
-#include "robot/params.hpp"
+#include "inpipe/config/scenario.hpp"
+#include "units.hpp"
+#include "inpipe/network/network_spec.hpp"
+#include "inpipe/obstacles/obstacle_spec.hpp"
+#include "inpipe/robot/params.hpp"
 
 namespace inpipe::config::detail {
 

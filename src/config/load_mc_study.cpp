@@ -10,12 +10,12 @@
 #include <set>
 #include <sstream>
 
-#include "config/load.hpp"
-#include "config/load_detail.hpp"
-#include "config/mc_study.hpp"
-#include "config/write.hpp"
-#include "core/error.hpp"
-#include "core/rng.hpp"
+#include "inpipe/config/load.hpp"
+#include "load_detail.hpp"
+#include "inpipe/config/mc_study.hpp"
+#include "inpipe/config/write.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/rng.hpp"
 
 namespace inpipe::config {
 namespace {

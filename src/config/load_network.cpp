@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "config/load_detail.hpp"
-#include "core/error.hpp"
+#include "load_detail.hpp"
+#include "inpipe/core/error.hpp"
 
 namespace inpipe::config::detail {
 namespace {

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <set>
 
-#include "config/load_detail.hpp"
-#include "config/robot_schema.hpp"
-#include "core/error.hpp"
+#include "load_detail.hpp"
+#include "robot_schema.hpp"
+#include "inpipe/core/error.hpp"
 
 namespace inpipe::config::detail {
 namespace {

@@ -9,14 +9,14 @@
 #include <fstream>
 #include <sstream>
 
-#include "config/load.hpp"
-#include "config/load_detail.hpp"
-#include "config/study.hpp"
-#include "config/units.hpp"
-#include "core/error.hpp"
-#include "core/rng.hpp"
-#include "obstacles/discrete.hpp"
-#include "obstacles/sediment.hpp"
+#include "inpipe/config/load.hpp"
+#include "load_detail.hpp"
+#include "inpipe/config/study.hpp"
+#include "units.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/rng.hpp"
+#include "inpipe/obstacles/discrete.hpp"
+#include "inpipe/obstacles/sediment.hpp"
 
 namespace inpipe::config {
 namespace detail {
@@ -28,9 +28,6 @@ namespace {
 using namespace detail;
 
 const std::string kEmbeddedStudyName = "<embedded default study>";
-// Room kept between the robot's start and the obstacle, and beyond the goal. Assumed, as the
-// scenario loader's 0.3 m: the robot (body and trailing wheels) is within 0.3 m of its centre.
-constexpr double kRobotRoom_m = 0.3;
 
 std::string read_disk(const std::string& path, const std::string& context) {
   return read_file(path, "study file", context);

@@ -1,4 +1,4 @@
-#include "config/robot_schema.hpp"
+#include "robot_schema.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "config/units.hpp"
-#include "robot/params.hpp"
+#include "units.hpp"
+#include "inpipe/robot/params.hpp"
 
 namespace inpipe::config::detail {
 

@@ -1,4 +1,4 @@
-#include "config/scenario.hpp"
+#include "inpipe/config/scenario.hpp"
 
 #include <cctype>
 

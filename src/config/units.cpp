@@ -1,9 +1,9 @@
-#include "config/units.hpp"
+#include "units.hpp"
 
 #include <charconv>
 #include <cstdio>
 
-#include "core/error.hpp"
+#include "inpipe/core/error.hpp"
 
 namespace inpipe::config::detail {
 namespace {

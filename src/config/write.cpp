@@ -1,12 +1,12 @@
-#include "config/write.hpp"
+#include "inpipe/config/write.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
 
-#include "config/robot_schema.hpp"
-#include "config/units.hpp"
-#include "core/error.hpp"
+#include "robot_schema.hpp"
+#include "units.hpp"
+#include "inpipe/core/error.hpp"
 
 namespace inpipe::config {
 namespace {

@@ -8,4 +8,5 @@ add_library(inpipe_control STATIC
   phase_machine.cpp
   rescue_machine.cpp
   two_wheel_balance.cpp)
-target_link_libraries(inpipe_control PUBLIC inpipe_core)
+inpipe_module(control)
+target_link_libraries(inpipe_control PUBLIC inpipe::core)

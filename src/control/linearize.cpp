@@ -1,10 +1,10 @@
-#include "control/linearize.hpp"
+#include "inpipe/control/linearize.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
-#include "core/error.hpp"
+#include "inpipe/core/error.hpp"
 
 namespace inpipe::control {
 namespace {

@@ -1,9 +1,9 @@
-#include "control/odometry.hpp"
+#include "inpipe/control/odometry.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/error.hpp"
+#include "inpipe/core/error.hpp"
 
 namespace inpipe::control {
 

@@ -1,8 +1,8 @@
-#include "control/phase_machine.hpp"
+#include "inpipe/control/phase_machine.hpp"
 
 #include <algorithm>
 
-#include "core/error.hpp"
+#include "inpipe/core/error.hpp"
 
 namespace inpipe::control {
 

@@ -1,8 +1,8 @@
-#include "control/rescue_machine.hpp"
+#include "inpipe/control/rescue_machine.hpp"
 
 #include <algorithm>
 
-#include "core/error.hpp"
+#include "inpipe/core/error.hpp"
 
 namespace inpipe::control {
 

@@ -1,4 +1,4 @@
-#include "control/riccati.hpp"
+#include "inpipe/control/riccati.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>

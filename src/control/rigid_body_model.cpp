@@ -1,10 +1,10 @@
-#include "control/rigid_body_model.hpp"
+#include "inpipe/control/rigid_body_model.hpp"
 
 #include <Eigen/LU>
 #include <cmath>
 
-#include "core/error.hpp"
-#include "core/euler.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/euler.hpp"
 
 namespace inpipe::control {
 namespace {

@@ -1,8 +1,8 @@
-#include "control/stabilizer.hpp"
+#include "inpipe/control/stabilizer.hpp"
 
 #include <cmath>
 
-#include "core/error.hpp"
+#include "inpipe/core/error.hpp"
 
 namespace inpipe::control {
 

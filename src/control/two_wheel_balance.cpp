@@ -1,11 +1,11 @@
-#include "control/two_wheel_balance.hpp"
+#include "inpipe/control/two_wheel_balance.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "core/error.hpp"
+#include "inpipe/core/error.hpp"
 
 namespace inpipe::control {
 namespace {

@@ -1,3 +1,4 @@
+# core: errors, seeded random numbers, Euler angles, text helpers (Eigen only).
 add_library(inpipe_core STATIC error.cpp rng.cpp euler.cpp text.cpp)
-target_include_directories(inpipe_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+inpipe_module(core)
 target_link_libraries(inpipe_core PUBLIC Eigen3::Eigen)

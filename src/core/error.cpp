@@ -1,4 +1,4 @@
-#include "core/error.hpp"
+#include "inpipe/core/error.hpp"
 
 namespace inpipe {
 

@@ -1,4 +1,4 @@
-#include "core/euler.hpp"
+#include "inpipe/core/euler.hpp"
 
 #include <cmath>
 

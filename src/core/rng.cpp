@@ -1,4 +1,4 @@
-#include "core/rng.hpp"
+#include "inpipe/core/rng.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "core/text.hpp"
+#include "inpipe/core/text.hpp"
 
 #include <sstream>
 

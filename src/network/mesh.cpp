@@ -1,10 +1,10 @@
-#include "network/mesh.hpp"
+#include "inpipe/network/mesh.hpp"
 
 #include <algorithm>
 #include <climits>
 #include <cmath>
 
-#include "core/error.hpp"
+#include "inpipe/core/error.hpp"
 
 namespace inpipe::network {
 

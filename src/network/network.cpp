@@ -1,4 +1,4 @@
-#include "network/network.hpp"
+#include "inpipe/network/network.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <map>
 #include <sstream>
 
-#include "core/error.hpp"
-#include "core/text.hpp"
-#include "network/straight_pipe.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/text.hpp"
+#include "inpipe/network/straight_pipe.hpp"
 
 namespace inpipe::network {
 namespace {

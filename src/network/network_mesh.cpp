@@ -1,4 +1,4 @@
-#include "network/network_mesh.hpp"
+#include "inpipe/network/network_mesh.hpp"
 
 #include <algorithm>
 #include <climits>
@@ -8,8 +8,8 @@
 #include <tuple>
 #include <utility>
 
-#include "core/error.hpp"
-#include "core/text.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/text.hpp"
 
 namespace inpipe::network {
 namespace {

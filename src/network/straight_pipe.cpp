@@ -1,12 +1,12 @@
-#include "network/straight_pipe.hpp"
+#include "inpipe/network/straight_pipe.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
 #include <sstream>
 
-#include "core/error.hpp"
-#include "core/text.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/text.hpp"
 
 namespace inpipe::network {
 namespace {

@@ -1,7 +1,5 @@
 # Module obstacles: sediment recipes -> OctoMap octrees (and the surface the wheels ride on), and
 # discrete wall obstacles -> triangle meshes. Eigen and OctoMap only: no Bullet, FCL or YAML here.
-find_package(octomap REQUIRED)
-
 add_library(inpipe_obstacles STATIC
   obstacle_spec.cpp
   sediment.cpp
@@ -9,5 +7,6 @@ add_library(inpipe_obstacles STATIC
   sediment_surface.cpp
   voxels.cpp
   discrete.cpp)
-target_include_directories(inpipe_obstacles PUBLIC ${PROJECT_SOURCE_DIR}/src ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(inpipe_obstacles PUBLIC inpipe_core inpipe_network Eigen3::Eigen ${OCTOMAP_LIBRARIES})
+inpipe_module(obstacles)
+# OctoMap stays inside: public headers forward-declare octomap::OcTree and octomap::OcTreeKey.
+target_link_libraries(inpipe_obstacles PUBLIC inpipe::core inpipe::network Eigen3::Eigen PRIVATE octomap)

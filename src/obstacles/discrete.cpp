@@ -1,13 +1,13 @@
-#include "obstacles/discrete.hpp"
+#include "inpipe/obstacles/discrete.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
 #include <sstream>
 
-#include "core/error.hpp"
-#include "core/text.hpp"
-#include "core/rng.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/text.hpp"
+#include "inpipe/core/rng.hpp"
 
 namespace inpipe::obstacles {
 

@@ -1,4 +1,4 @@
-#include "obstacles/obstacle_spec.hpp"
+#include "inpipe/obstacles/obstacle_spec.hpp"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "obstacles/sediment.hpp"
+#include "inpipe/obstacles/sediment.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,11 +6,13 @@
 #include <optional>
 #include <sstream>
 
-#include "core/error.hpp"
-#include "core/text.hpp"
-#include "core/rng.hpp"
-#include "network/straight_pipe.hpp"
-#include "obstacles/sediment_profile.hpp"
+#include <octomap/OcTree.h>
+
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/text.hpp"
+#include "inpipe/core/rng.hpp"
+#include "inpipe/network/straight_pipe.hpp"
+#include "sediment_profile.hpp"
 
 namespace inpipe::obstacles {
 

@@ -6,9 +6,11 @@
 #include <optional>
 #include <sstream>
 
-#include "core/error.hpp"
-#include "core/text.hpp"
-#include "obstacles/sediment.hpp"
+#include <octomap/OcTree.h>
+
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/text.hpp"
+#include "inpipe/obstacles/sediment.hpp"
 
 namespace inpipe::obstacles {
 
@@ -123,6 +125,8 @@ struct NodeWalk {
 };
 
 }  // namespace
+
+std::size_t octree_leaf_count(const octomap::OcTree& tree) { return tree.getNumLeafNodes(); }
 
 void write_sediment_octree(const octomap::OcTree& tree, const std::string& path) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);

@@ -4,7 +4,7 @@
 // sediment_occupied go through the same code, so all of them agree bit for bit.
 #include <vector>
 
-#include "obstacles/obstacle_spec.hpp"
+#include "inpipe/obstacles/obstacle_spec.hpp"
 
 namespace inpipe::obstacles::detail {
 

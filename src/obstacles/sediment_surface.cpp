@@ -4,8 +4,10 @@
 #include <map>
 #include <utility>
 
-#include "core/error.hpp"
-#include "obstacles/sediment.hpp"
+#include <octomap/OcTree.h>
+
+#include "inpipe/core/error.hpp"
+#include "inpipe/obstacles/sediment.hpp"
 
 namespace inpipe::obstacles {
 namespace {

@@ -1,9 +1,11 @@
-#include "obstacles/voxels.hpp"
+#include "inpipe/obstacles/voxels.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/error.hpp"
+#include <octomap/OcTree.h>
+
+#include "inpipe/core/error.hpp"
 
 namespace inpipe::obstacles {
 

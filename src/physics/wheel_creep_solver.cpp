@@ -1,4 +1,4 @@
-#include "physics/wheel_creep_solver.hpp"
+#include "wheel_creep_solver.hpp"
 
 #include <cmath>
 #include <stdexcept>

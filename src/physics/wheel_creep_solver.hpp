@@ -25,7 +25,7 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 
-#include "physics/wheel_lateral.hpp"
+#include "inpipe/physics/wheel_lateral.hpp"
 
 namespace inpipe::physics {
 

@@ -1,4 +1,4 @@
-#include "physics/wheel_lateral.hpp"
+#include "inpipe/physics/wheel_lateral.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "physics/world.hpp"
+#include "inpipe/physics/world.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -11,7 +11,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
-#include "physics/wheel_creep_solver.hpp"
+#include "wheel_creep_solver.hpp"
 
 static_assert(sizeof(btScalar) == sizeof(double),
               "inpipe needs double-precision Bullet (pkg-config bullet-float64)");

@@ -1,4 +1,4 @@
-#include "report/rates.hpp"
+#include "inpipe/report/rates.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "report/run_files.hpp"
+#include "inpipe/report/run_files.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/error.hpp"
-#include "core/euler.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/euler.hpp"
 
 namespace inpipe::report {
 

@@ -5,5 +5,5 @@ add_library(inpipe_robot STATIC
   gear_motor.cpp
   winch.cpp
   mass_properties.cpp)
-target_include_directories(inpipe_robot PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(inpipe_robot PUBLIC inpipe_core Eigen3::Eigen)
+inpipe_module(robot)
+target_link_libraries(inpipe_robot PUBLIC inpipe::core Eigen3::Eigen)

@@ -1,4 +1,4 @@
-#include "robot/drag.hpp"
+#include "inpipe/robot/drag.hpp"
 
 #include <cmath>
 #include <stdexcept>

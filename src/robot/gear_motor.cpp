@@ -1,4 +1,4 @@
-#include "robot/gear_motor.hpp"
+#include "inpipe/robot/gear_motor.hpp"
 
 #include <algorithm>
 #include <cmath>

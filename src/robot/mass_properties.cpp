@@ -1,4 +1,4 @@
-#include "robot/mass_properties.hpp"
+#include "inpipe/robot/mass_properties.hpp"
 
 #include <cmath>
 #include <stdexcept>

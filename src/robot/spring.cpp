@@ -1,4 +1,4 @@
-#include "robot/spring.hpp"
+#include "inpipe/robot/spring.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "robot/winch.hpp"
+#include "inpipe/robot/winch.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,19 +1,18 @@
-#include "sim/assets.hpp"
+#include "inpipe/sim/assets.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
-#include "core/error.hpp"
-#include "core/text.hpp"
-#include "robot/mass_properties.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/text.hpp"
+#include "inpipe/robot/mass_properties.hpp"
 
 namespace inpipe::sim {
 
 namespace {
 
-constexpr double kRobotRoom_m = 0.3;  // route length kept free beyond the goal for the robot itself
 
 // The scenario's network: its own, or one straight pipe from the `pipe` section (checked with the
 // straight pipe's own rules, so that its messages name pipe.* keys).
@@ -133,14 +132,14 @@ Assets assemble(const config::Scenario& s) {
   const network::Route& route = a.route;
   // (config checks a straight pipe's length itself, naming pipe.length_m.)
   const double end_m = s.start.axial_position_m + s.goal.distance_m;
-  if (s.network && !(end_m <= route.length_m() - kRobotRoom_m))
+  if (s.network && !(end_m <= route.length_m() - config::kRobotRoom_m))
     throw InputError(s.source_file, "goal.distance_m",
                      "start.axial_position_m + goal.distance_m (" + std::to_string(end_m) +
-                         " m) must be <= the route's length - 0.3 m (" + std::to_string(route.length_m() - kRobotRoom_m) +
+                         " m) must be <= the route's length - 0.3 m (" + std::to_string(route.length_m() - config::kRobotRoom_m) +
                          " m), leaving room for the robot");
   // The start pose is the straight-pipe V stance: the robot (0.3 m either side of its centre) must
   // start on one straight.
-  require_on_straight(route, s.start.axial_position_m - kRobotRoom_m, s.start.axial_position_m + kRobotRoom_m,
+  require_on_straight(route, s.start.axial_position_m - config::kRobotRoom_m, s.start.axial_position_m + config::kRobotRoom_m,
                       s.source_file, "start.axial_position_m", "the robot's start (its centre +- 0.3 m)");
 
   // The wheels meet the meshed wall, whose flat facets lie inside the true circle by up to the
@@ -350,11 +349,7 @@ Assets assemble(const config::Scenario& s) {
 
   // Self-rescue. Every parameter is the machine's default except the mode and the reach model,
   // which is this robot's geometry (the defaults are the 14 in module's same numbers).
-  switch (s.rescue.mode) {
-    case config::RescueMode::off: a.rescue.mode = control::RescueMode::off; break;
-    case config::RescueMode::reactive: a.rescue.mode = control::RescueMode::reactive; break;
-    case config::RescueMode::predictive: a.rescue.mode = control::RescueMode::predictive; break;
-  }
+  a.rescue.mode = s.rescue.mode;
   a.rescue.arm.pivot_radius_m = a.arm_module.pivot_radius_m;
   a.rescue.arm.arm_length_m = r.arm_length_m;
   a.rescue.arm.wheel_radius_m = r.wheel_radius_m;

@@ -1,4 +1,4 @@
-#include "sim/run.hpp"
+#include "inpipe/sim/run.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -8,14 +8,14 @@
 #include <memory>
 #include <optional>
 
-#include "control/odometry.hpp"
-#include "control/phase_machine.hpp"
-#include "core/error.hpp"
-#include "core/euler.hpp"
-#include "core/rng.hpp"
-#include "core/text.hpp"
-#include "sim/two_wheel.hpp"
-#include "sim/wall_gaps.hpp"
+#include "inpipe/control/odometry.hpp"
+#include "inpipe/control/phase_machine.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/euler.hpp"
+#include "inpipe/core/rng.hpp"
+#include "inpipe/core/text.hpp"
+#include "inpipe/sim/two_wheel.hpp"
+#include "inpipe/sim/wall_gaps.hpp"
 
 namespace inpipe::sim {
 

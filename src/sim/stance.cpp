@@ -1,4 +1,4 @@
-#include "sim/stance.hpp"
+#include "inpipe/sim/stance.hpp"
 
 #include <cmath>
 #include <sstream>

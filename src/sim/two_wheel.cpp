@@ -1,9 +1,9 @@
-#include "sim/two_wheel.hpp"
+#include "inpipe/sim/two_wheel.hpp"
 
 #include <cmath>
 #include <vector>
 
-#include "robot/mass_properties.hpp"
+#include "inpipe/robot/mass_properties.hpp"
 
 namespace inpipe::sim {
 

@@ -1,10 +1,10 @@
-#include "sim/wall_gaps.hpp"
+#include "inpipe/sim/wall_gaps.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <optional>
 
-#include "network/network.hpp"
+#include "inpipe/network/network.hpp"
 
 namespace inpipe::sim {
 

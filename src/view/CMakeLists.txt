@@ -33,5 +33,5 @@ add_custom_command(
   VERBATIM)
 
 add_library(inpipe_view STATIC view.cpp ${embedded})
-target_include_directories(inpipe_view PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(inpipe_view PUBLIC inpipe_sim inpipe_config inpipe_network inpipe_obstacles inpipe_core PRIVATE nlohmann_json::nlohmann_json)
+inpipe_module(view)
+target_link_libraries(inpipe_view PUBLIC inpipe::sim inpipe::config inpipe::network inpipe::obstacles inpipe::core PRIVATE nlohmann_json::nlohmann_json)

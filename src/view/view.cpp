@@ -1,4 +1,4 @@
-#include "view/view.hpp"
+#include "inpipe/view/view.hpp"
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -24,12 +24,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "config/load.hpp"
-#include "core/error.hpp"
-#include "core/euler.hpp"
-#include "network/network_mesh.hpp"
-#include "obstacles/sediment.hpp"
-#include "sim/assets.hpp"
+#include "inpipe/config/load.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/euler.hpp"
+#include "inpipe/network/network_mesh.hpp"
+#include "inpipe/obstacles/sediment.hpp"
+#include "inpipe/sim/assets.hpp"
 
 namespace inpipe::view {
 

@@ -3,7 +3,8 @@ add_executable(test_integration test_drive.cpp test_wheel_creep.cpp test_oracle.
 target_compile_definitions(test_integration PRIVATE INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   INPIPE_CLI_BINARY="$<TARGET_FILE:inpipe>")
 add_dependencies(test_integration inpipe)  # test_rescue_loop.cpp runs `inpipe run --rescue`
-target_link_libraries(test_integration PRIVATE inpipe_sim inpipe_config inpipe_report GTest::gtest_main)
+# test_networks.cpp reads a deposit's octree resolution through OctoMap.
+target_link_libraries(test_integration PRIVATE inpipe::sim inpipe::config inpipe::report octomap GTest::gtest_main)
 gtest_discover_tests(test_integration PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
 # The CLI as a user runs it: the real binary, exit codes, stderr and the files it writes.
 add_executable(test_cli test_cli.cpp)
@@ -12,18 +13,20 @@ target_compile_definitions(test_cli PRIVATE INPIPE_CLI_BINARY="$<TARGET_FILE:inp
   INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" INPIPE_CLI_FIXTURES="${PROJECT_SOURCE_DIR}/tests/data/cli")
 add_dependencies(test_cli inpipe)
 gtest_discover_tests(test_cli PROPERTIES LABELS integration)
-# `inpipe view` as a user runs it: the page, its screenshot in headless Chromium (skipped when
-# Chromium is missing), bad input. libpng decodes the screenshot when the build finds it.
-add_executable(test_view test_view.cpp)
-target_link_libraries(test_view PRIVATE GTest::gtest_main)
-target_compile_definitions(test_view PRIVATE INPIPE_CLI_BINARY="$<TARGET_FILE:inpipe>" INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-find_package(PNG QUIET)
-if(PNG_FOUND)
-  target_link_libraries(test_view PRIVATE PNG::PNG)
-  target_compile_definitions(test_view PRIVATE INPIPE_TEST_HAVE_PNG)
+if(INPIPE_WITH_VIEW)
+  # `inpipe view` as a user runs it: the page, its screenshot in headless Chromium (skipped when
+  # Chromium is missing), bad input. libpng decodes the screenshot when the build finds it.
+  add_executable(test_view test_view.cpp)
+  target_link_libraries(test_view PRIVATE GTest::gtest_main)
+  target_compile_definitions(test_view PRIVATE INPIPE_CLI_BINARY="$<TARGET_FILE:inpipe>" INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  find_package(PNG QUIET)
+  if(PNG_FOUND)
+    target_link_libraries(test_view PRIVATE PNG::PNG)
+    target_compile_definitions(test_view PRIVATE INPIPE_TEST_HAVE_PNG)
+  endif()
+  add_dependencies(test_view inpipe)
+  gtest_discover_tests(test_view PROPERTIES LABELS integration)
 endif()
-add_dependencies(test_view inpipe)
-gtest_discover_tests(test_view PROPERTIES LABELS integration)
 # Pipe networks, routes, obstacles and sediment deposits as a user gives them to `inpipe run`: bad
 # input names its file and key path; a small network scenario runs.
 add_executable(test_network_cli test_network_cli.cpp)
@@ -35,7 +38,7 @@ gtest_discover_tests(test_network_cli PROPERTIES LABELS integration)
 # benches/obstacle_sweep as a user runs it: a tiny sweep on 1 and 2 threads (same bytes), a trial's
 # replay command, bad studies and command lines; the compiled-in default study.
 add_executable(test_obstacle_sweep test_obstacle_sweep.cpp)
-target_link_libraries(test_obstacle_sweep PRIVATE inpipe_config nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(test_obstacle_sweep PRIVATE inpipe::config nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_obstacle_sweep PRIVATE INPIPE_SWEEP_BINARY="$<TARGET_FILE:obstacle_sweep>"
   INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_obstacle_sweep obstacle_sweep inpipe)

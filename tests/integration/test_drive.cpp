@@ -8,11 +8,11 @@
 #include <cstdio>
 #include <string>
 
-#include "config/load.hpp"
-#include "core/error.hpp"
-#include "core/euler.hpp"
-#include "sim/assets.hpp"
-#include "sim/run.hpp"
+#include "inpipe/config/load.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/euler.hpp"
+#include "inpipe/sim/assets.hpp"
+#include "inpipe/sim/run.hpp"
 
 namespace inpipe {
 namespace {

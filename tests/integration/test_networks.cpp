@@ -19,13 +19,15 @@
 #include <string>
 #include <vector>
 
-#include "config/load.hpp"
-#include "core/error.hpp"
-#include "core/rng.hpp"
-#include "obstacles/sediment.hpp"
-#include "physics/world.hpp"
-#include "sim/assets.hpp"
-#include "sim/run.hpp"
+#include <octomap/OcTree.h>
+
+#include "inpipe/config/load.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/rng.hpp"
+#include "inpipe/obstacles/sediment.hpp"
+#include "inpipe/physics/world.hpp"
+#include "inpipe/sim/assets.hpp"
+#include "inpipe/sim/run.hpp"
 
 namespace inpipe {
 namespace {

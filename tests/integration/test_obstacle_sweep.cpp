@@ -21,10 +21,10 @@
 
 #include "../../benches/bench_support.hpp"
 #include "cli_support.hpp"
-#include "config/load.hpp"
-#include "config/study.hpp"
-#include "config/write.hpp"
-#include "core/rng.hpp"
+#include "inpipe/config/load.hpp"
+#include "inpipe/config/study.hpp"
+#include "inpipe/config/write.hpp"
+#include "inpipe/core/rng.hpp"
 
 namespace {
 

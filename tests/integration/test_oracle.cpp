@@ -6,12 +6,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "config/load.hpp"
-#include "control/rigid_body_model.hpp"
-#include "control/stabilizer.hpp"
-#include "core/euler.hpp"
-#include "sim/assets.hpp"
-#include "sim/run.hpp"
+#include "inpipe/config/load.hpp"
+#include "inpipe/control/rigid_body_model.hpp"
+#include "inpipe/control/stabilizer.hpp"
+#include "inpipe/core/euler.hpp"
+#include "inpipe/sim/assets.hpp"
+#include "inpipe/sim/run.hpp"
 
 namespace inpipe {
 namespace {

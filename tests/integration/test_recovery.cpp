@@ -5,10 +5,10 @@
 
 #include <cstdio>
 
-#include "config/load.hpp"
-#include "core/euler.hpp"
-#include "sim/assets.hpp"
-#include "sim/run.hpp"
+#include "inpipe/config/load.hpp"
+#include "inpipe/core/euler.hpp"
+#include "inpipe/sim/assets.hpp"
+#include "inpipe/sim/run.hpp"
 
 namespace inpipe {
 namespace {

@@ -6,12 +6,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "config/load.hpp"
-#include "core/euler.hpp"
-#include "robot/gear_motor.hpp"
-#include "robot/winch.hpp"
-#include "sim/assets.hpp"
-#include "sim/run.hpp"
+#include "inpipe/config/load.hpp"
+#include "inpipe/core/euler.hpp"
+#include "inpipe/robot/gear_motor.hpp"
+#include "inpipe/robot/winch.hpp"
+#include "inpipe/sim/assets.hpp"
+#include "inpipe/sim/run.hpp"
 
 namespace inpipe {
 namespace {

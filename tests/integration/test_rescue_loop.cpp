@@ -24,18 +24,18 @@
 #include <limits>
 #include <sstream>
 
-#include "config/load.hpp"
-#include "control/two_wheel_balance.hpp"
-#include "core/euler.hpp"
-#include "core/rng.hpp"
-#include "network/network.hpp"
-#include "report/run_files.hpp"
-#include "robot/drag.hpp"
-#include "robot/gear_motor.hpp"
-#include "robot/winch.hpp"
-#include "sim/assets.hpp"
-#include "sim/run.hpp"
-#include "sim/two_wheel.hpp"
+#include "inpipe/config/load.hpp"
+#include "inpipe/control/two_wheel_balance.hpp"
+#include "inpipe/core/euler.hpp"
+#include "inpipe/core/rng.hpp"
+#include "inpipe/network/network.hpp"
+#include "inpipe/report/run_files.hpp"
+#include "inpipe/robot/drag.hpp"
+#include "inpipe/robot/gear_motor.hpp"
+#include "inpipe/robot/winch.hpp"
+#include "inpipe/sim/assets.hpp"
+#include "inpipe/sim/run.hpp"
+#include "inpipe/sim/two_wheel.hpp"
 
 namespace inpipe {
 namespace {

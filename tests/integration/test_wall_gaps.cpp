@@ -14,13 +14,13 @@
 #include <optional>
 #include <string>
 
-#include "config/load.hpp"
-#include "core/euler.hpp"
-#include "network/network.hpp"
-#include "physics/world.hpp"
-#include "sim/assets.hpp"
-#include "sim/run.hpp"
-#include "sim/wall_gaps.hpp"
+#include "inpipe/config/load.hpp"
+#include "inpipe/core/euler.hpp"
+#include "inpipe/network/network.hpp"
+#include "inpipe/physics/world.hpp"
+#include "inpipe/sim/assets.hpp"
+#include "inpipe/sim/run.hpp"
+#include "inpipe/sim/wall_gaps.hpp"
 
 namespace inpipe {
 namespace {

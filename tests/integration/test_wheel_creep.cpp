@@ -22,12 +22,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "config/load.hpp"
-#include "config/write.hpp"
-#include "report/run_files.hpp"
-#include "robot/spring.hpp"
-#include "sim/assets.hpp"
-#include "sim/run.hpp"
+#include "inpipe/config/load.hpp"
+#include "inpipe/config/write.hpp"
+#include "inpipe/report/run_files.hpp"
+#include "inpipe/robot/spring.hpp"
+#include "inpipe/sim/assets.hpp"
+#include "inpipe/sim/run.hpp"
 
 namespace inpipe {
 namespace {

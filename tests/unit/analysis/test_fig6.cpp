@@ -12,8 +12,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "analysis/fig6.hpp"
-#include "config/load.hpp"
+#include "inpipe/analysis/fig6.hpp"
+#include "inpipe/config/load.hpp"
 
 namespace inpipe::analysis {
 namespace {

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "analysis/statics.hpp"
-#include "config/load.hpp"
+#include "inpipe/analysis/statics.hpp"
+#include "inpipe/config/load.hpp"
 
 namespace inpipe::analysis {
 namespace {

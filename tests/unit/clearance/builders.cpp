@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/rng.hpp"
+#include "inpipe/core/rng.hpp"
 
 namespace inpipe::clearance::testing {
 

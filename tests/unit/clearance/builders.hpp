@@ -6,7 +6,9 @@
 #include <functional>
 #include <memory>
 
-#include "network/mesh.hpp"
+#include <octomap/OcTree.h>
+
+#include "inpipe/network/mesh.hpp"
 
 namespace octomap {
 class OcTree;

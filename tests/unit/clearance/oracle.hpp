@@ -7,8 +7,10 @@
 #include <memory>
 #include <vector>
 
-#include "clearance/clearance.hpp"
-#include "network/mesh.hpp"
+#include <octomap/OcTree.h>
+
+#include "inpipe/clearance/clearance.hpp"
+#include "inpipe/network/mesh.hpp"
 
 namespace octomap {
 class OcTree;

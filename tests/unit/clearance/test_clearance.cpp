@@ -1,6 +1,6 @@
 // look_ahead / ClearanceScene behaviour: culling, input checks, the wall option, thread safety and
 // determinism. The accuracy checks against oracles are in test_oracle_*.cpp.
-#include "clearance/clearance.hpp"
+#include "inpipe/clearance/clearance.hpp"
 
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>

@@ -12,7 +12,7 @@
 #include <cstdio>
 
 #include "builders.hpp"
-#include "clearance/clearance.hpp"
+#include "inpipe/clearance/clearance.hpp"
 
 // Pitfall 7: FCL's pkg-config -std=c++11 must not win over C++17 (this TU includes FCL and links
 // PkgConfig::FCL, whose -std flag src/clearance/CMakeLists.txt strips).

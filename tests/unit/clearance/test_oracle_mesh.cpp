@@ -12,8 +12,8 @@
 #include <string>
 
 #include "builders.hpp"
-#include "clearance/clearance.hpp"
-#include "network/mesh.hpp"
+#include "inpipe/clearance/clearance.hpp"
+#include "inpipe/network/mesh.hpp"
 #include "oracle.hpp"
 
 namespace inpipe::clearance {

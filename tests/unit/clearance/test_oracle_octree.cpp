@@ -16,7 +16,7 @@
 #include <string>
 
 #include "builders.hpp"
-#include "clearance/clearance.hpp"
+#include "inpipe/clearance/clearance.hpp"
 #include "oracle.hpp"
 
 namespace inpipe::clearance {

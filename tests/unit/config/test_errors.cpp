@@ -6,8 +6,8 @@
 #include <functional>
 #include <sstream>
 
-#include "config/load.hpp"
-#include "core/error.hpp"
+#include "inpipe/config/load.hpp"
+#include "inpipe/core/error.hpp"
 
 namespace inpipe::config {
 namespace {

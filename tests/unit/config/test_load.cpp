@@ -1,5 +1,5 @@
 // Loading: the embedded default, the same files from disk, units converted to SI, provenance.
-#include "config/load.hpp"
+#include "inpipe/config/load.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "config/write.hpp"
+#include "inpipe/config/write.hpp"
 
 namespace inpipe::config {
 namespace {

@@ -1,5 +1,5 @@
 // The resolved file: write -> load -> write gives the same text and bit-identical values.
-#include "config/write.hpp"
+#include "inpipe/config/write.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "config/load.hpp"
+#include "inpipe/config/load.hpp"
 
 namespace inpipe::config {
 namespace {

@@ -7,5 +7,5 @@ add_executable(test_control
   test_phase_machine.cpp
   test_rescue_machine.cpp
   test_two_wheel_balance.cpp)
-target_link_libraries(test_control PRIVATE inpipe_control GTest::gtest_main)
+target_link_libraries(test_control PRIVATE inpipe::control GTest::gtest_main)
 gtest_discover_tests(test_control)

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "control/linearize.hpp"
+#include "inpipe/control/linearize.hpp"
 #include "test_params.hpp"
 
 namespace inpipe::control {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "control/odometry.hpp"
-#include "core/rng.hpp"
+#include "inpipe/control/odometry.hpp"
+#include "inpipe/core/rng.hpp"
 
 namespace inpipe::control {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 // The realistic parameter set of the control tests (robot of the paper, horizontal pipe).
-#include "control/rigid_body_model.hpp"
+#include "inpipe/control/rigid_body_model.hpp"
 
 namespace inpipe::control::test {
 

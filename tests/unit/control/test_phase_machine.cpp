@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "control/phase_machine.hpp"
+#include "inpipe/control/phase_machine.hpp"
 
 namespace inpipe::control {
 namespace {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
-#include "control/rescue_machine.hpp"
-#include "core/rng.hpp"
+#include "inpipe/control/rescue_machine.hpp"
+#include "inpipe/core/rng.hpp"
 
 namespace inpipe::control {
 namespace {

@@ -4,7 +4,7 @@
 #include <Eigen/Cholesky>
 #include <cmath>
 
-#include "control/riccati.hpp"
+#include "inpipe/control/riccati.hpp"
 
 namespace inpipe::control {
 namespace {

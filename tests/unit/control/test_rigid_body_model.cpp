@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "control/rigid_body_model.hpp"
-#include "core/euler.hpp"
+#include "inpipe/control/rigid_body_model.hpp"
+#include "inpipe/core/euler.hpp"
 #include "test_params.hpp"
 
 namespace inpipe::control {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "control/stabilizer.hpp"
-#include "core/euler.hpp"
+#include "inpipe/control/stabilizer.hpp"
+#include "inpipe/core/euler.hpp"
 #include "test_params.hpp"
 
 namespace inpipe::control {

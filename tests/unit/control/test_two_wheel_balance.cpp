@@ -6,7 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "control/two_wheel_balance.hpp"
+#include "inpipe/control/two_wheel_balance.hpp"
 
 namespace inpipe::control {
 namespace {

@@ -2,7 +2,7 @@
 // Segment specs by kind, for the network tests (test_network, test_network_mesh).
 #include <cmath>
 
-#include "network/network_spec.hpp"
+#include "inpipe/network/network_spec.hpp"
 
 namespace inpipe::network::testing {
 

@@ -1,4 +1,4 @@
-#include "network/mesh.hpp"
+#include "inpipe/network/mesh.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <set>
 #include <tuple>
 
-#include "core/error.hpp"
+#include "inpipe/core/error.hpp"
 
 namespace inpipe::network {
 namespace {

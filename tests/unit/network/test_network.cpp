@@ -6,9 +6,9 @@
 #include <cmath>
 #include <functional>
 
-#include "core/error.hpp"
-#include "network/network.hpp"
-#include "network/straight_pipe.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/network/network.hpp"
+#include "inpipe/network/straight_pipe.hpp"
 
 namespace inpipe::network {
 namespace {

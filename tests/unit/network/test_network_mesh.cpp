@@ -10,8 +10,8 @@
 #include <set>
 #include <tuple>
 
-#include "core/error.hpp"
-#include "network/network_mesh.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/network/network_mesh.hpp"
 
 namespace inpipe::network {
 namespace {

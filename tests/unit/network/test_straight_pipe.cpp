@@ -1,11 +1,11 @@
-#include "network/straight_pipe.hpp"
+#include "inpipe/network/straight_pipe.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 
-#include "core/error.hpp"
+#include "inpipe/core/error.hpp"
 
 namespace inpipe::network {
 namespace {

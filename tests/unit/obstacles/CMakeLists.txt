@@ -4,7 +4,8 @@ add_executable(test_obstacles
   test_sediment_file.cpp
   test_sediment_validate.cpp
   test_discrete.cpp)
-target_link_libraries(test_obstacles PRIVATE inpipe_obstacles GTest::gtest_main)
+# The octree tests walk OctoMap trees themselves.
+target_link_libraries(test_obstacles PRIVATE inpipe::obstacles octomap GTest::gtest_main)
 # Tests write scratch files; each gets its own name under the build tree.
 target_compile_definitions(test_obstacles PRIVATE INPIPE_TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(test_obstacles)

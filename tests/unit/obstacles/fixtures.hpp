@@ -2,7 +2,7 @@
 // Recipes shared by the obstacles tests. 14 in pipe: D = 0.3556 m, R = 0.1778 m.
 #include <string>
 
-#include "obstacles/obstacle_spec.hpp"
+#include "inpipe/obstacles/obstacle_spec.hpp"
 
 namespace inpipe::obstacles::testing {
 

@@ -7,10 +7,10 @@
 #include <functional>
 #include <limits>
 
-#include "core/error.hpp"
-#include "core/rng.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/rng.hpp"
 #include "fixtures.hpp"
-#include "obstacles/discrete.hpp"
+#include "inpipe/obstacles/discrete.hpp"
 
 namespace inpipe::obstacles {
 namespace {

@@ -7,10 +7,12 @@
 #include <functional>
 #include <sstream>
 
-#include "core/error.hpp"
-#include "core/rng.hpp"
+#include <octomap/OcTree.h>
+
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/rng.hpp"
 #include "fixtures.hpp"
-#include "obstacles/sediment.hpp"
+#include "inpipe/obstacles/sediment.hpp"
 
 namespace inpipe::obstacles {
 namespace {

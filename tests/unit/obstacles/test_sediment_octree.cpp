@@ -6,9 +6,11 @@
 #include <cmath>
 #include <iostream>
 
-#include "core/rng.hpp"
+#include <octomap/OcTree.h>
+
+#include "inpipe/core/rng.hpp"
 #include "fixtures.hpp"
-#include "obstacles/sediment.hpp"
+#include "inpipe/obstacles/sediment.hpp"
 
 namespace inpipe::obstacles {
 namespace {

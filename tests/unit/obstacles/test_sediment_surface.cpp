@@ -8,9 +8,11 @@
 #include <iostream>
 #include <optional>
 
-#include "core/rng.hpp"
+#include <octomap/OcTree.h>
+
+#include "inpipe/core/rng.hpp"
 #include "fixtures.hpp"
-#include "obstacles/sediment.hpp"
+#include "inpipe/obstacles/sediment.hpp"
 
 namespace inpipe::obstacles {
 namespace {

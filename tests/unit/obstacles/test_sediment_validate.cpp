@@ -5,9 +5,9 @@
 #include <functional>
 #include <limits>
 
-#include "core/error.hpp"
+#include "inpipe/core/error.hpp"
 #include "fixtures.hpp"
-#include "obstacles/sediment.hpp"
+#include "inpipe/obstacles/sediment.hpp"
 
 namespace inpipe::obstacles {
 namespace {

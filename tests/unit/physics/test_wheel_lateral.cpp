@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "physics/wheel_lateral.hpp"
+#include "inpipe/physics/wheel_lateral.hpp"
 
 namespace inpipe::physics {
 namespace {

@@ -21,12 +21,12 @@
 
 #include <gtest/gtest.h>
 
-#include "config/load.hpp"
-#include "physics/world.hpp"
-#include "robot/spring.hpp"
-#include "sim/assets.hpp"
-#include "sim/run.hpp"
-#include "sim/stance.hpp"
+#include "inpipe/config/load.hpp"
+#include "inpipe/physics/world.hpp"
+#include "inpipe/robot/spring.hpp"
+#include "inpipe/sim/assets.hpp"
+#include "inpipe/sim/run.hpp"
+#include "inpipe/sim/stance.hpp"
 
 namespace inpipe {
 namespace {

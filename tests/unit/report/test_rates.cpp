@@ -1,5 +1,5 @@
 // report/rates: Wilson score intervals and the critical height, against values worked by hand.
-#include "report/rates.hpp"
+#include "inpipe/report/rates.hpp"
 
 #include <gtest/gtest.h>
 

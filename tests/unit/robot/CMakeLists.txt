@@ -4,5 +4,5 @@ add_executable(test_robot
   test_gear_motor.cpp
   test_winch.cpp
   test_mass_properties.cpp)
-target_link_libraries(test_robot PRIVATE inpipe_robot GTest::gtest_main)
+target_link_libraries(test_robot PRIVATE inpipe::robot GTest::gtest_main)
 gtest_discover_tests(test_robot)

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "robot/drag.hpp"
+#include "inpipe/robot/drag.hpp"
 
 namespace inpipe::robot {
 namespace {

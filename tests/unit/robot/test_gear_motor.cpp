@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "robot/gear_motor.hpp"
+#include "inpipe/robot/gear_motor.hpp"
 
 namespace inpipe::robot {
 namespace {

@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include "robot/mass_properties.hpp"
+#include "inpipe/robot/mass_properties.hpp"
 
 namespace inpipe::robot {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "robot/spring.hpp"
+#include "inpipe/robot/spring.hpp"
 
 namespace inpipe::robot {
 namespace {

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "robot/spring.hpp"
-#include "robot/winch.hpp"
+#include "inpipe/robot/spring.hpp"
+#include "inpipe/robot/winch.hpp"
 
 namespace inpipe::robot {
 namespace {

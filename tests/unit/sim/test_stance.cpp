@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
-#include "config/load.hpp"
-#include "sim/assets.hpp"
-#include "sim/stance.hpp"
+#include "inpipe/config/load.hpp"
+#include "inpipe/sim/assets.hpp"
+#include "inpipe/sim/stance.hpp"
 
 namespace inpipe::sim {
 namespace {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "robot/params.hpp"
+#include "inpipe/robot/params.hpp"
 
 namespace inpipe::analysis {
 

@@ -52,7 +52,7 @@
 #include <memory>
 #include <vector>
 
-#include "network/mesh.hpp"
+#include "inpipe/network/mesh.hpp"
 
 namespace octomap {
 class OcTree;

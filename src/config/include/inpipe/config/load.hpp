@@ -5,8 +5,8 @@
 // default of scenario.hpp, and the resolved file (write.hpp) spells it out.
 #include <string>
 
-#include "config/scenario.hpp"
-#include "robot/params.hpp"
+#include "inpipe/config/scenario.hpp"
+#include "inpipe/robot/params.hpp"
 
 namespace inpipe::config {
 

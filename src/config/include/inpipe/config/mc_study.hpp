@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "config/scenario.hpp"
+#include "inpipe/config/scenario.hpp"
 
 namespace inpipe::config {
 

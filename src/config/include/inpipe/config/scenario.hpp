@@ -11,17 +11,18 @@
 #include <utility>
 #include <vector>
 
-#include "core/error.hpp"
+#include "inpipe/core/error.hpp"
 
-#include "network/network_spec.hpp"
-#include "obstacles/obstacle_spec.hpp"
-#include "physics/wheel_lateral.hpp"
-#include "robot/params.hpp"
+#include "inpipe/control/rescue_mode.hpp"
+#include "inpipe/network/network_spec.hpp"
+#include "inpipe/obstacles/obstacle_spec.hpp"
+#include "inpipe/physics/wheel_lateral.hpp"
+#include "inpipe/robot/params.hpp"
 
 namespace inpipe::config {
 
 enum class FlowDirection { against, with };  // relative to the robot's direction of travel
-enum class RescueMode { off, reactive, predictive };  // control/rescue_machine.hpp
+using RescueMode = control::RescueMode;  // control/rescue_mode.hpp
 
 // The `pipe` section: how the wall is meshed and its friction, for any network; and, when the
 // scenario names no network, the one straight pipe it runs in (the first three fields).
@@ -191,6 +192,10 @@ class KeySpellings {
   std::map<std::pair<std::string, std::string>, std::string> given_;  // (file, canonical) -> given
   std::map<std::pair<std::string, std::string>, std::string> text_;   // (file, given) -> as written
 };
+
+// Route length kept free beyond the goal, and on each side of the start, for the robot itself.
+// Assumed: 0.3 m, about the robot's length (its 0.24 m processor with the arms trailing behind).
+inline constexpr double kRobotRoom_m = 0.3;
 
 struct Scenario {
   std::string name = "default";

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "config/scenario.hpp"
-#include "obstacles/obstacle_spec.hpp"
+#include "inpipe/config/scenario.hpp"
+#include "inpipe/obstacles/obstacle_spec.hpp"
 
 namespace inpipe::config {
 

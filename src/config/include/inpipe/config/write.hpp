@@ -3,7 +3,7 @@
 // that they read back as the same doubles. That file alone replays the run.
 #include <string>
 
-#include "config/scenario.hpp"
+#include "inpipe/config/scenario.hpp"
 
 namespace inpipe::config {
 

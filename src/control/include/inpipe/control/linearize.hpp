@@ -3,7 +3,7 @@
 // reduced plant the stabilizer is designed on.
 #include <Eigen/Core>
 
-#include "control/rigid_body_model.hpp"
+#include "inpipe/control/rigid_body_model.hpp"
 
 namespace inpipe::control {
 

@@ -30,7 +30,7 @@
 #include <array>
 #include <cstdint>
 
-#include "core/rng.hpp"
+#include "inpipe/core/rng.hpp"
 
 namespace inpipe::control {
 

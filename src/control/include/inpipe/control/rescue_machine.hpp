@@ -102,9 +102,10 @@
 #include <limits>
 #include <optional>
 
+#include "inpipe/control/rescue_mode.hpp"
+
 namespace inpipe::control {
 
-enum class RescueMode { off, reactive, predictive };
 enum class RescueStateKind { idle, detect, retract, pass, extend, recover, backup, stuck };
 enum class RescueTrigger { none, deviation, current, arm_angle, predicted };
 enum class RescueOutcome { none, recovered, stuck };

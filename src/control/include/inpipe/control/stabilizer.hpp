@@ -6,9 +6,9 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "control/linearize.hpp"
-#include "control/riccati.hpp"
-#include "control/rigid_body_model.hpp"
+#include "inpipe/control/linearize.hpp"
+#include "inpipe/control/riccati.hpp"
+#include "inpipe/control/rigid_body_model.hpp"
 
 namespace inpipe::control {
 

@@ -33,8 +33,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "control/riccati.hpp"
-#include "control/stabilizer.hpp"
+#include "inpipe/control/riccati.hpp"
+#include "inpipe/control/stabilizer.hpp"
 
 namespace inpipe::control {
 

@@ -11,7 +11,7 @@
 #include <array>
 #include <vector>
 
-#include "network/straight_pipe.hpp"
+#include "inpipe/network/straight_pipe.hpp"
 
 namespace inpipe::network {
 

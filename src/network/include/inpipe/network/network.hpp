@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "network/network_spec.hpp"
+#include "inpipe/network/network_spec.hpp"
 
 namespace inpipe::network {
 

@@ -39,8 +39,8 @@
 #include <string>
 #include <vector>
 
-#include "network/mesh.hpp"
-#include "network/network.hpp"
+#include "inpipe/network/mesh.hpp"
+#include "inpipe/network/network.hpp"
 
 namespace inpipe::network {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "network/mesh.hpp"
-#include "obstacles/obstacle_spec.hpp"
+#include "inpipe/network/mesh.hpp"
+#include "inpipe/obstacles/obstacle_spec.hpp"
 
 namespace inpipe::obstacles {
 

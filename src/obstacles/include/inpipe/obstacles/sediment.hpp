@@ -6,15 +6,14 @@
 // Frame D and the recipe's meaning are in obstacle_spec.hpp; the voxel grid in voxels.hpp.
 // All lengths in metres.
 #include <Eigen/Core>
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <octomap/OcTree.h>
-
-#include "network/mesh.hpp"
-#include "obstacles/obstacle_spec.hpp"
-#include "obstacles/voxels.hpp"
+#include "inpipe/network/mesh.hpp"
+#include "inpipe/obstacles/obstacle_spec.hpp"
+#include "inpipe/obstacles/voxels.hpp"
 
 namespace inpipe::obstacles {
 
@@ -85,6 +84,9 @@ network::TriangleMesh sediment_surface_mesh(const octomap::OcTree& tree, double 
 // Writes `tree` as an OctoMap binary file (.bt: occupied / free bits, pruned as it stands).
 // Throws InputError(path, "", ...) when the file cannot be written.
 void write_sediment_octree(const octomap::OcTree& tree, const std::string& path);
+
+// The number of leaf nodes of a tree (pruned leaves count once), for reports.
+std::size_t octree_leaf_count(const octomap::OcTree& tree);
 
 // Reads a .bt file written for `recipe` (which must be valid) and checks it, throwing
 // InputError(file_for_errors, key_path, message naming `path`) when:

@@ -16,10 +16,16 @@
 // Everywhere in this module a voxel's centre is computed as voxel_centre_m(index, res), never
 // through OctoMap's float point3d, so that the recipe, the octree and the tests agree bit for bit
 // on which centres are inside.
-#include <octomap/OcTree.h>
-
 #include <cstdint>
 #include <vector>
+
+// OctoMap stays inside this module: its types are only named here (octomap::OcTree is what
+// FCL's octree geometry takes, clearance/clearance.hpp); a user that builds or walks a tree
+// includes <octomap/OcTree.h> itself.
+namespace octomap {
+class OcTree;
+class OcTreeKey;
+}  // namespace octomap
 
 namespace inpipe::obstacles {
 

@@ -19,7 +19,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "physics/wheel_lateral.hpp"
+#include "inpipe/physics/wheel_lateral.hpp"
 
 namespace inpipe::physics {
 

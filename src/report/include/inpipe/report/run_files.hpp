@@ -5,7 +5,7 @@
 //   resolved.yaml    the resolved scenario; `inpipe run resolved.yaml` replays the run bit for bit
 #include <string>
 
-#include "sim/run.hpp"
+#include "inpipe/sim/run.hpp"
 
 namespace inpipe::report {
 

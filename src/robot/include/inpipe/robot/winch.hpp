@@ -14,7 +14,7 @@
 // Units: SI (m, rad, N, N m, s).
 #include <Eigen/Core>
 
-#include "robot/gear_motor.hpp"
+#include "inpipe/robot/gear_motor.hpp"
 
 namespace inpipe::robot {
 

@@ -6,22 +6,22 @@
 #include <string>
 #include <vector>
 
-#include "clearance/clearance.hpp"
-#include "config/scenario.hpp"
-#include "control/rescue_machine.hpp"
-#include "control/rigid_body_model.hpp"
-#include "control/stabilizer.hpp"
-#include "network/mesh.hpp"
-#include "network/network.hpp"
-#include "network/network_mesh.hpp"
-#include "obstacles/discrete.hpp"
-#include "obstacles/sediment.hpp"
-#include "physics/world.hpp"
-#include "robot/drag.hpp"
-#include "robot/gear_motor.hpp"
-#include "robot/spring.hpp"
-#include "robot/winch.hpp"
-#include "sim/stance.hpp"
+#include "inpipe/clearance/clearance.hpp"
+#include "inpipe/config/scenario.hpp"
+#include "inpipe/control/rescue_machine.hpp"
+#include "inpipe/control/rigid_body_model.hpp"
+#include "inpipe/control/stabilizer.hpp"
+#include "inpipe/network/mesh.hpp"
+#include "inpipe/network/network.hpp"
+#include "inpipe/network/network_mesh.hpp"
+#include "inpipe/obstacles/discrete.hpp"
+#include "inpipe/obstacles/sediment.hpp"
+#include "inpipe/physics/world.hpp"
+#include "inpipe/robot/drag.hpp"
+#include "inpipe/robot/gear_motor.hpp"
+#include "inpipe/robot/spring.hpp"
+#include "inpipe/robot/winch.hpp"
+#include "inpipe/sim/stance.hpp"
 
 namespace inpipe::sim {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/assets.hpp"
+#include "inpipe/sim/assets.hpp"
 
 namespace inpipe::sim {
 

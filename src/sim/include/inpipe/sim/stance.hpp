@@ -12,7 +12,7 @@
 
 #include <Eigen/Geometry>
 
-#include "robot/params.hpp"
+#include "inpipe/robot/params.hpp"
 
 namespace inpipe::sim {
 

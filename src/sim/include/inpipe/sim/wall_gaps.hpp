@@ -2,8 +2,8 @@
 #include <Eigen/Core>
 #include <array>
 
-#include "control/rescue_machine.hpp"
-#include "sim/assets.hpp"
+#include "inpipe/control/rescue_machine.hpp"
+#include "inpipe/sim/assets.hpp"
 
 namespace inpipe::sim {
 
