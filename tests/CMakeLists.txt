@@ -7,3 +7,11 @@ foreach(m IN LISTS INPIPE_MODULES)
 endforeach()
 add_subdirectory(integration)
 add_subdirectory(negotiation)
+# The installed library as a downstream project uses it (tests/consumer): cmake --install, then
+# find_package(inpipe), build, run a scenario and compare with inpipe run.
+add_test(NAME install.ConsumerProject
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                 -DSCENARIO=${PROJECT_SOURCE_DIR}/benches/scenarios/default.yaml
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_install.cmake)
+set_tests_properties(install.ConsumerProject PROPERTIES LABELS install)

@@ -253,6 +253,7 @@ double parse_stiffness(const std::string& text) {
   return k;
 }
 
+#ifdef INPIPE_WITH_VIEW
 double parse_at(const std::string& text) {
   char* end = nullptr;
   errno = 0;
@@ -261,6 +262,7 @@ double parse_at(const std::string& text) {
     throw inpipe::InputError("<command line>", "--at", "expected a time in seconds >= 0, got '" + text + "'");
   return t;
 }
+#endif
 
 int cmd_view(const std::vector<std::string>& args) {
   require_viewer("view");

@@ -1,0 +1,46 @@
+# ctest install.ConsumerProject: installs this build into a scratch prefix, configures and builds
+# tests/consumer against it with find_package(inpipe), runs a scenario with it, and checks that the
+# run's trajectory.csv and resolved.yaml equal those of `inpipe run` on the same scenario.
+# Variables: BUILD_DIR, SOURCE_DIR, WORK_DIR, SCENARIO.
+foreach(v BUILD_DIR SOURCE_DIR WORK_DIR SCENARIO)
+  if(NOT DEFINED ${v})
+    message(FATAL_ERROR "check_install.cmake: set -D${v}=...")
+  endif()
+endforeach()
+file(REMOVE_RECURSE ${WORK_DIR})
+set(prefix ${WORK_DIR}/prefix)
+
+function(step)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(step_output "${out}" PARENT_SCOPE)
+endfunction()
+
+step(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+foreach(f lib/cmake/inpipe/inpipeConfig.cmake include/inpipe/sim/run.hpp include/inpipe/core/error.hpp bin/inpipe)
+  if(NOT EXISTS ${prefix}/${f})
+    message(FATAL_ERROR "the install has no ${f}")
+  endif()
+endforeach()
+# Module-private headers are not installed.
+if(EXISTS ${prefix}/include/inpipe/config/load_detail.hpp OR EXISTS ${prefix}/include/load_detail.hpp)
+  message(FATAL_ERROR "a module-private header was installed")
+endif()
+step(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer -B ${WORK_DIR}/build
+     -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix})
+step(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+step(${WORK_DIR}/build/consumer ${SCENARIO} ${WORK_DIR}/consumer_run)
+if(NOT step_output MATCHES "outcome passed")
+  message(FATAL_ERROR "the consumer's run did not pass: ${step_output}")
+endif()
+step(${prefix}/bin/inpipe run ${SCENARIO} --out ${WORK_DIR}/cli_run --quiet)
+foreach(f trajectory.csv resolved.yaml)
+  file(SHA256 ${WORK_DIR}/consumer_run/${f} a)
+  file(SHA256 ${WORK_DIR}/cli_run/${f} b)
+  if(NOT a STREQUAL b)
+    message(FATAL_ERROR "${f} of the consumer's run differs from inpipe run's")
+  endif()
+endforeach()
+message(STATUS "consumer project built against ${prefix} and reproduced inpipe run")
