@@ -11,6 +11,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include "direct_contact_solver.hpp"
 #include "wheel_creep_solver.hpp"
 
 static_assert(sizeof(btScalar) == sizeof(double),
@@ -51,6 +52,7 @@ constexpr double kContactProcessingThreshold_m = 2.0e-4;
 }  // namespace
 
 struct WallChunk {
+  Surface surface = Surface::pipe_wall;
   std::vector<btScalar> vertices;
   std::vector<int> indices;
   std::unique_ptr<btTriangleIndexVertexArray> array;
@@ -67,6 +69,7 @@ Wall::Wall(const WallSpec& spec) : impl_(std::make_unique<Impl>()), friction_(sp
   for (std::size_t c = 0; c < spec.chunks.size(); ++c) {
     const Mesh& mesh = spec.chunks[c];
     WallChunk& w = impl_->chunks[c];
+    w.surface = mesh.surface;
     w.vertices.reserve(mesh.vertices_W.size() * 3);
     for (const auto& v : mesh.vertices_W) {
       w.vertices.push_back(v.x());
@@ -91,7 +94,8 @@ struct PhysicsWorld::Impl {
   btDefaultCollisionConfiguration collision_config;
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
-  std::unique_ptr<btMultiBodyConstraintSolver> solver;  // Bullet's, or WheelCreepSolver (step.wheel_lateral)
+  // Bullet's, WheelCreepSolver (step.wheel_lateral) or DirectContactSolver (step.contact)
+  std::unique_ptr<btMultiBodyConstraintSolver> solver;
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
 
   std::shared_ptr<const Wall> wall;
@@ -118,7 +122,9 @@ PhysicsWorld::PhysicsWorld(const MultibodySpec& r, std::shared_ptr<const Wall> w
                            const InitialState& init)
     : impl_(std::make_unique<Impl>()), step_(step) {
   Impl& m = *impl_;
-  if (step.wheel_lateral.kind == WheelLateral::creep)
+  if (step.contact.kind == ContactSolverKind::direct)
+    m.solver = std::make_unique<DirectContactSolver>(step.wheel_lateral, step.contact.settings);
+  else if (step.wheel_lateral.kind == WheelLateral::creep)
     m.solver = std::make_unique<WheelCreepSolver>(step.wheel_lateral);
   else
     m.solver = std::make_unique<btMultiBodyConstraintSolver>();
@@ -138,6 +144,7 @@ PhysicsWorld::PhysicsWorld(const MultibodySpec& r, std::shared_ptr<const Wall> w
     auto object = std::make_unique<btCollisionObject>();
     object->setCollisionShape(const_cast<btBvhTriangleMeshShape*>(c.shape.get()));
     object->setFriction(m.wall->friction());
+    object->setUserIndex(c.surface == Surface::pipe_wall ? kSurfacePipeWall : kSurfaceObstacle);
     object->setRollingFriction(0.0);
     object->setSpinningFriction(0.0);
     object->setCollisionFlags(object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT |
@@ -214,6 +221,7 @@ PhysicsWorld::PhysicsWorld(const MultibodySpec& r, std::shared_ptr<const Wall> w
   }
   m.world->addMultiBody(mb);
   if (auto* creep = dynamic_cast<WheelCreepSolver*>(m.solver.get())) creep->attach(mb, {3, 4, 5});
+  if (auto* direct = dynamic_cast<DirectContactSolver*>(m.solver.get())) direct->attach(mb, {3, 4, 5});
   for (int i = 0; i < 3; ++i) {
     m.limits[i] = std::make_unique<btMultiBodyJointLimitConstraint>(mb, i, r.beta_min_rad,
                                                                    r.beta_max_rad);
@@ -357,6 +365,11 @@ std::array<double, 3> PhysicsWorld::read_arm_limit_impulses() const {
     for (int row = 0; row < l->getNumRows(); ++row) out[i] += l->getAppliedImpulse(row);
   }
   return out;
+}
+
+ContactSolveStats PhysicsWorld::read_contact_solve() const {
+  if (const auto* direct = dynamic_cast<const DirectContactSolver*>(impl_->solver.get())) return direct->stats();
+  return ContactSolveStats{};
 }
 
 std::optional<Eigen::Vector3d> PhysicsWorld::ray_cast(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const {

@@ -12,6 +12,7 @@
 // Phased use, once per tick: add_* (actuate) -> step() (exactly one Bullet step) -> read_* (observe).
 // Bullet clears applied forces and torques after every step; callers re-apply them every tick.
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -19,13 +20,21 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "inpipe/physics/contact_problem.hpp"
 #include "inpipe/physics/wheel_lateral.hpp"
 
 namespace inpipe::physics {
 
+// What a wall chunk is, for the direct contact solver's choice of friction law (StepSpec::contact):
+// a wheel rolling on the pipe wall gets the rolling-tyre law of StepSpec::wheel_lateral; on an
+// obstacle (a discrete obstacle's or a sediment deposit's surface) it gets rigid Coulomb rows.
+// Bullet's solvers (ContactSolverKind::bullet) do not read it.
+enum class Surface { pipe_wall, obstacle };
+
 struct Mesh {
   std::vector<Eigen::Vector3d> vertices_W;
   std::vector<std::array<int, 3>> triangles;  // wound so the normal faces into the pipe
+  Surface surface = Surface::pipe_wall;
 };
 
 struct WallSpec {
@@ -78,11 +87,39 @@ struct MultibodySpec {
   double wheel_friction = 0.0;
 };
 
+// Which solver resolves the contacts and joint stops of a step.
+//  bullet: Bullet's sequential impulses, StepSpec::solver_iterations sweeps from zero (today's path;
+//          with WheelLateral::creep the lateral rows of WheelCreepSolver).
+//  direct: the robot's rows in one dense problem per step, assembled from the joint-space mass
+//          matrix and solved to settings.tolerance_Ns (physics/direct_contact_solver.hpp,
+//          contact_problem.hpp); solver_iterations is not used.
+enum class ContactSolverKind { bullet, direct };
+
+struct ContactSolveSpec {
+  ContactSolverKind kind = ContactSolverKind::bullet;
+  ContactSolveSettings settings;  // direct only
+};
+
+// What the direct solve did (all zero, converged, with ContactSolverKind::bullet).
+struct ContactSolveStats {
+  // The last step.
+  int contact_rows = 0;   // three per contact point
+  int stop_rows = 0;      // joint stops reached
+  int iterations = 0;     // Newton iterations
+  int gauss_seidel_sweeps = 0;
+  double residual_Ns = 0.0;
+  bool converged = true;
+  // Since the world was built.
+  std::int64_t steps = 0, steps_not_converged = 0, total_iterations = 0;
+  double max_residual_Ns = 0.0;
+};
+
 struct StepSpec {
   double dt_s = 0.001;
   int solver_iterations = 30;
   Eigen::Vector3d gravity_W = Eigen::Vector3d(0.0, -9.81, 0.0);
   WheelLateralModel wheel_lateral;   // coulomb (Bullet's rigid friction cone) unless creep is chosen
+  ContactSolveSpec contact;          // bullet unless direct is chosen
 };
 
 struct InitialState {
@@ -152,6 +189,8 @@ class PhysicsWorld {
   // The impulse the joint-limit constraint of each arm applied in the last step (N m s, 0 when the
   // arm is inside its range; diagnostics).
   std::array<double, 3> read_arm_limit_impulses() const;
+  // The direct contact solve's figures (StepSpec::contact).
+  ContactSolveStats read_contact_solve() const;
   bool state_is_finite() const;
   // The first point where the segment from_W -> to_W meets any collision geometry in this world
   // (the wall chunks, obstacle and sediment meshes, and the robot's colliders), or nothing.

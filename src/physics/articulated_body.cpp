@@ -1,0 +1,110 @@
+#include "articulated_body.hpp"
+
+#include <stdexcept>
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+
+static_assert(sizeof(btScalar) == sizeof(double),
+              "inpipe needs double-precision Bullet (pkg-config bullet-float64)");
+
+namespace inpipe::physics {
+
+namespace {
+
+Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+
+Eigen::Matrix3d eig(const btMatrix3x3& m) {
+  Eigen::Matrix3d out;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out(r, c) = m[r][c];
+  return out;
+}
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d s;
+  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return s;
+}
+
+}  // namespace
+
+void ArticulatedBody::read(const btMultiBody& mb) {
+  const int links = mb.getNumLinks();
+  const int bodies = links + 1;
+  ndof_ = mb.getNumDofs() + 6;
+  fixed_base_ = mb.hasFixedBase();
+  parent_.assign(bodies, -1);
+  dof_.assign(bodies, -1);
+  mass_.resize(bodies);
+  com_.resize(bodies);
+  axis_.assign(bodies, Eigen::Vector3d::Zero());
+  pivot_.assign(bodies, Eigen::Vector3d::Zero());
+  inertia_.resize(bodies);
+
+  const Eigen::Matrix3d R_WB = eig(btMatrix3x3(mb.getWorldToBaseRot().inverse()));
+  mass_[0] = mb.getBaseMass();
+  com_[0] = eig(mb.getBasePos());
+  inertia_[0] = R_WB * eig(mb.getBaseInertia()).asDiagonal() * R_WB.transpose();
+  for (int i = 0; i < links; ++i) {
+    const btMultibodyLink& l = mb.getLink(i);
+    if (l.m_jointType != btMultibodyLink::eRevolute || l.m_dofCount != 1)
+      throw std::logic_error("ArticulatedBody: only revolute joints are supported");
+    const int k = i + 1;
+    const Eigen::Matrix3d R = eig(l.m_cachedWorldTransform.getBasis());
+    parent_[k] = l.m_parent + 1;
+    dof_[k] = 6 + l.m_dofOffset;
+    mass_[k] = l.m_mass;
+    com_[k] = eig(l.m_cachedWorldTransform.getOrigin());
+    axis_[k] = R * eig(l.m_axes[0].m_topVec);
+    pivot_[k] = com_[k] - R * eig(l.m_dVector);
+    inertia_[k] = R * eig(l.m_inertiaLocal).asDiagonal() * R.transpose();
+  }
+  assemble_mass_matrix();
+}
+
+void ArticulatedBody::assemble_mass_matrix() {
+  const int bodies = static_cast<int>(mass_.size());
+  M_.setZero(ndof_, ndof_);
+  Jv_.resize(3, ndof_);
+  Jw_.resize(3, ndof_);
+  for (int k = 0; k < bodies; ++k) {
+    // Jacobians of body k's centre-of-mass velocity and angular velocity.
+    Jv_.setZero();
+    Jw_.setZero();
+    if (!fixed_base_) {
+      Jw_.leftCols<3>().setIdentity();
+      Jv_.leftCols<3>() = -skew(com_[k] - com_[0]);
+      Jv_.middleCols<3>(3).setIdentity();
+    }
+    for (int j = k; j > 0; j = parent_[j]) {
+      Jw_.col(dof_[j]) = axis_[j];
+      Jv_.col(dof_[j]) = axis_[j].cross(com_[k] - pivot_[j]);
+    }
+    M_.noalias() += mass_[k] * Jv_.transpose() * Jv_;
+    M_.noalias() += Jw_.transpose() * inertia_[k] * Jw_;
+  }
+  if (fixed_base_) M_.topLeftCorner<6, 6>().setIdentity();
+}
+
+void ArticulatedBody::point_row(int link, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double* row) const {
+  for (int i = 0; i < ndof_; ++i) row[i] = 0.0;
+  if (!fixed_base_) {
+    const Eigen::Vector3d w = (p - com_[0]).cross(d);
+    for (int i = 0; i < 3; ++i) {
+      row[i] = w[i];
+      row[3 + i] = d[i];
+    }
+  }
+  for (int j = link + 1; j > 0; j = parent_[j]) row[dof_[j]] = axis_[j].cross(p - pivot_[j]).dot(d);
+}
+
+Eigen::Vector3d ArticulatedBody::com_velocity(int link, const double* qd) const {
+  const int k = link + 1;
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  if (!fixed_base_)
+    v = Eigen::Vector3d(qd[3], qd[4], qd[5]) + Eigen::Vector3d(qd[0], qd[1], qd[2]).cross(com_[k] - com_[0]);
+  for (int j = k; j > 0; j = parent_[j]) v += axis_[j].cross(com_[k] - pivot_[j]) * qd[dof_[j]];
+  return v;
+}
+
+}  // namespace inpipe::physics

@@ -1,0 +1,216 @@
+// The direct contact solve (StepSpec::contact.kind = direct, physics/direct_contact_solver.hpp) on
+// the default robot in the meshed 14 in pipe, driven by the stabilizer at the physics level
+// (sim/physics_drive.hpp), against things that are not that solver:
+//   - the statics oracle of docs/physics-findings.md section 3.1: at rest in still water, with the
+//     creep law, the wall forces in the cross-section follow from hand statics (the upper arm's
+//     moment balance, then the cross-section's force balance with the weight and no lateral
+//     friction), within 2 %;
+//   - a joint stop holding a folding moment on a clamped base: impulse = net moment x dt;
+//   - its own stopping rule: every step of a settle and a drive converges to the stated
+//     tolerance (the residual per step is printed), and in a still-water drive at 0.1 m/s the lower
+//     wheels use at most 0.2 of their friction.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "inpipe/config/load.hpp"
+#include "inpipe/physics/world.hpp"
+#include "inpipe/robot/spring.hpp"
+#include "inpipe/sim/assets.hpp"
+#include "inpipe/sim/physics_drive.hpp"
+#include "inpipe/sim/run.hpp"
+
+namespace inpipe {
+namespace {
+
+using Eigen::Vector3d;
+
+// The default scenario in still water.
+const sim::Assets& still_water_assets() {
+  static const sim::Assets assets = [] {
+    config::Scenario sc = config::default_scenario();
+    sc.flow.speed_fitted = false;
+    sc.flow.speed_mps = 0.0;
+    return sim::build_assets(sc);
+  }();
+  return assets;
+}
+
+physics::StepSpec direct_creep(const sim::Assets& a) {
+  physics::StepSpec step = sim::step_spec(a);
+  step.contact.kind = physics::ContactSolverKind::direct;
+  step.wheel_lateral.kind = physics::WheelLateral::creep;
+  return step;
+}
+
+struct Rest {
+  std::array<double, 3> normal_N{}, oracle_N{};
+  double upper_torque_Nm = 0.0;
+  physics::ContactSolveStats stats;
+};
+
+// The robot held at rest by the stabilizer for 3 s; forces averaged over the last 0.5 s and the
+// oracle computed from the final pose, as tests/integration/test_wheel_creep.cpp does for the full
+// loop: the upper arm's static moment balance about its pivot
+//   N = M_s / (a cos b) - g (m_arm c / a + m_w) + tau (a sin b + r_w) / (r_w a cos b)
+// (the mesh's crown is a vertex ridge: the reported force is along a facet, 1 / cos(pi / 64)
+// larger), then the cross-section's force balance N_1 n_1 + N_2 n_2 + (0, -N) + m g = 0 with each
+// lower wall force along the normal of the facet under its wheel centre.
+Rest rest(const sim::Assets& a, const physics::StepSpec& step) {
+  physics::PhysicsWorld world(a.multibody, a.wall, step, sim::initial_state(a));
+  sim::PhysicsDrive drive(a, 1e9, 0.0);
+  Rest out;
+  int n = 0;
+  for (int k = 0; k < 3000; ++k) {
+    drive.actuate(k, world);
+    world.step();
+    if (k < 2500) continue;
+    const auto c = world.read_wheel_contacts();
+    for (int i = 0; i < 3; ++i) out.normal_N[i] += c[i].normal_force_N;
+    out.upper_torque_Nm += drive.wheel_torques_Nm()[0];
+    ++n;
+  }
+  for (double& v : out.normal_N) v /= n;
+  out.upper_torque_Nm /= n;
+  out.stats = world.read_contact_solve();
+
+  const physics::RobotState x = world.read_state();
+  const physics::MultibodySpec& m = a.multibody;
+  const Eigen::Isometry3d X_PW = a.route.frame_at(a.route.nearest_s(x.X_WB.translation())).inverse();
+  const double g = a.gravity_W.norm();
+  const int N_around = a.scenario.pipe.segments_around;
+  const double beta = x.beta_rad[0], lever = m.arm_length_m * std::cos(beta);
+  const double upper_N = robot::spring_moment_Nm(a.spring, beta) / lever -
+                         g * (m.arm_mass_kg * m.arm_com_from_pivot_m / m.arm_length_m + m.wheel_mass_kg) +
+                         out.upper_torque_Nm * (m.arm_length_m * std::sin(beta) + m.wheel_radius_m) /
+                             (m.wheel_radius_m * lever);
+  out.oracle_N[0] = upper_N / std::cos(M_PI / N_around);
+  const double dphi = 2.0 * M_PI / N_around;
+  Eigen::Matrix2d A;
+  for (int k = 0; k < 2; ++k) {
+    const Vector3d c = X_PW * x.wheel_centre_W[k + 1];
+    double phi = std::atan2(c.z(), c.y());
+    if (phi < 0.0) phi += 2.0 * M_PI;
+    const double mid = (std::floor(phi / dphi) + 0.5) * dphi;
+    A.col(k) = -Eigen::Vector2d(std::cos(mid), std::sin(mid));
+  }
+  const double mass = m.base_mass_kg + 3.0 * (m.arm_mass_kg + m.wheel_mass_kg);
+  const Vector3d w = mass * (X_PW.linear() * a.gravity_W);
+  const Eigen::Vector2d lower = A.colPivHouseholderQr().solve(-Eigen::Vector2d(w.y() - upper_N, w.z()));
+  out.oracle_N[1] = lower[0];
+  out.oracle_N[2] = lower[1];
+  return out;
+}
+
+TEST(DirectContact, AtRestTheNormalForcesAreTheFrictionlessLateralStatics) {
+  const sim::Assets& a = still_water_assets();
+  const Rest r = rest(a, direct_creep(a));
+  std::printf("[figures] at rest, direct creep, meshed wall: normal forces %.4f / %.4f / %.4f N, statics %.4f / %.4f / "
+              "%.4f N; %lld steps, %.2f Newton iterations per step, max residual %.2e N s\n",
+              r.normal_N[0], r.normal_N[1], r.normal_N[2], r.oracle_N[0], r.oracle_N[1], r.oracle_N[2],
+              static_cast<long long>(r.stats.steps), double(r.stats.total_iterations) / r.stats.steps,
+              r.stats.max_residual_Ns);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.normal_N[i], r.oracle_N[i], 0.02 * r.oracle_N[i]) << "wheel " << i + 1;
+  EXPECT_EQ(r.stats.steps_not_converged, 0);
+}
+
+// Rigid Coulomb at rest is statically indeterminate (the V stance's wedge): the direct solve with a
+// rigid lateral row does not meet the statics, so the oracle above can tell the two laws apart.
+TEST(DirectContact, AtRestRigidCoulombDoesNotMeetTheStatics) {
+  const sim::Assets& a = still_water_assets();
+  physics::StepSpec step = direct_creep(a);
+  step.wheel_lateral.kind = physics::WheelLateral::coulomb;
+  const Rest r = rest(a, step);
+  std::printf("[figures] at rest, direct coulomb: normal forces %.3f / %.3f / %.3f N (statics %.3f / %.3f / %.3f); %lld "
+              "of %lld steps not converged, max residual %.2e N s\n",
+              r.normal_N[0], r.normal_N[1], r.normal_N[2], r.oracle_N[0], r.oracle_N[1], r.oracle_N[2],
+              static_cast<long long>(r.stats.steps_not_converged), static_cast<long long>(r.stats.steps),
+              r.stats.max_residual_Ns);
+  EXPECT_GT(std::max(std::abs(r.normal_N[1] / r.oracle_N[1] - 1.0), std::abs(r.normal_N[2] / r.oracle_N[2] - 1.0)), 0.1);
+}
+
+// Settle 1 s, then drive at 0.1 m/s in still water for 4 s: every step converges; the residual of
+// each step is recorded and its largest value printed with the iteration counts. The lower wheels'
+// mean friction use while driving (|friction| / (mu N), mu = wheel x wall friction), the issue's
+// figure for the V stance, is at most 0.2 (rigid Coulomb at 30 Bullet iterations: 0.94).
+TEST(DirectContact, EveryStepConvergesWhileSettlingAndDriving) {
+  const sim::Assets& a = still_water_assets();
+  const physics::StepSpec step = direct_creep(a);
+  physics::PhysicsWorld world(a.multibody, a.wall, step, sim::initial_state(a));
+  sim::PhysicsDrive drive(a, 1.0, 0.1);
+  const double tol = step.contact.settings.tolerance_Ns;
+  const double mu = a.scenario.robot.wheel_friction * a.scenario.pipe.wall_friction;
+  std::array<int, 8> histogram{};  // Newton iterations per step: 0, 1, ..., 6, >= 7
+  double worst = 0.0, use_sum = 0.0;
+  int use_n = 0, max_rows = 0;
+  for (int k = 0; k < 5000; ++k) {
+    drive.actuate(k, world);
+    world.step();
+    const physics::ContactSolveStats s = world.read_contact_solve();
+    ASSERT_TRUE(s.converged) << "step " << k << ": residual " << s.residual_Ns << " N s after " << s.iterations;
+    worst = std::max(worst, s.residual_Ns);
+    ++histogram[std::min(s.iterations, 7)];
+    max_rows = std::max(max_rows, s.contact_rows + s.stop_rows);
+    if (k >= 3000) {
+      const auto c = world.read_wheel_contacts();
+      for (int i = 1; i < 3; ++i) {
+        ASSERT_TRUE(c[i].in_contact());
+        use_sum += c[i].friction_force_N / (mu * c[i].normal_force_N);
+        ++use_n;
+      }
+    }
+  }
+  const double use = use_sum / use_n;
+  std::printf("[figures] settle 1 s + drive 0.1 m/s, still water, direct creep: every step converged, worst residual "
+              "%.2e N s (tolerance %.0e), at most %d rows; Newton iterations per step 0:%d 1:%d 2:%d 3:%d 4:%d 5:%d 6:%d "
+              ">=7:%d; lower wheels' mean friction use %.3f; speed %.4f m/s\n",
+              worst, tol, max_rows, histogram[0], histogram[1], histogram[2], histogram[3], histogram[4], histogram[5],
+              histogram[6], histogram[7], use,
+              world.read_state().v_WB_W.dot(a.route.frame_at(0.0).linear().col(0)));
+  EXPECT_LE(worst, tol);
+  EXPECT_LE(use, 0.2);
+  EXPECT_NEAR(world.read_state().v_WB_W.x(), 0.1, 0.01);
+}
+
+// A clamped base, every arm on the wall, arm 1 (the upper one, its plane vertical) folded onto its
+// stop by 1 N m: the stop's row holds the net folding moment, impulse = net x dt, with
+//   net = 1 N m - M_s(beta_min) + g (m_arm c + m_w a) cos(beta_min)
+// (the spring opens the arm; the weight of arm and wheel, lever c cos(beta) and a cos(beta)
+// horizontally from the pivot, folds it); the other arms' stops make no row.
+TEST(DirectContact, AJointStopHoldsTheFoldingMoment) {
+  const sim::Assets& a = still_water_assets();
+  physics::MultibodySpec spec = a.multibody;
+  spec.fixed_base = true;
+  physics::PhysicsWorld world(spec, a.wall, direct_creep(a), sim::initial_state(a));
+  const double damping = a.scenario.robot.arm_damping_Nm_s_per_rad;
+  for (int k = 0; k < 600; ++k) {
+    const physics::RobotState x = world.read_state();
+    for (int i = 0; i < 3; ++i)
+      world.add_arm_torque(i, robot::spring_moment_Nm(a.spring, x.beta_rad[i]) - damping * x.beta_rate_rad_s[i] -
+                                  (i == 0 && k >= 300 ? 1.0 : 0.0));
+    world.step();
+    if (k == 299)
+      for (const double l : world.read_arm_limit_impulses()) EXPECT_EQ(l, 0.0);
+  }
+  EXPECT_NEAR(world.read_state().beta_rad[0], spec.beta_min_rad, 1e-3);
+  const auto limits = world.read_arm_limit_impulses();
+  const double weight_Nm = a.gravity_W.norm() * (spec.arm_mass_kg * spec.arm_com_from_pivot_m + spec.wheel_mass_kg * spec.arm_length_m) *
+                           std::cos(spec.beta_min_rad);
+  const double net_Nm = 1.0 - robot::spring_moment_Nm(a.spring, spec.beta_min_rad) + weight_Nm;
+  std::printf("[figures] stop of arm 1: %.6f N m held, statics %.6f N m (spring %.6f, weight %.6f), beta %.6f rad "
+              "(stop %.6f)\n",
+              limits[0] / world.dt_s(), net_Nm, robot::spring_moment_Nm(a.spring, spec.beta_min_rad), weight_Nm,
+              world.read_state().beta_rad[0], spec.beta_min_rad);
+  EXPECT_NEAR(limits[0] / world.dt_s(), net_Nm, 1e-3 * net_Nm) << limits[0];
+  EXPECT_EQ(limits[1], 0.0);
+  EXPECT_EQ(limits[2], 0.0);
+  EXPECT_EQ(world.read_contact_solve().steps_not_converged, 0);
+}
+
+}  // namespace
+}  // namespace inpipe
