@@ -11,6 +11,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include "analytic_wall_collision.hpp"
 #include "direct_contact_solver.hpp"
 #include "wheel_creep_solver.hpp"
 
@@ -62,6 +63,8 @@ struct WallChunk {
 
 struct Wall::Impl {
   std::vector<WallChunk> chunks;
+  std::unique_ptr<AnalyticWall> analytic;  // WallSpec::analytic, when it has pieces
+  std::unique_ptr<AnalyticWallShape> analytic_shape;
 };
 
 Wall::Wall(const WallSpec& spec) : impl_(std::make_unique<Impl>()), friction_(spec.friction) {
@@ -86,11 +89,18 @@ Wall::Wall(const WallSpec& spec) : impl_(std::make_unique<Impl>()), friction_(sp
     btGenerateInternalEdgeInfo(w.shape.get(), w.edge_info.get());
     triangles_ += mesh.triangles.size();
   }
+  if (!spec.analytic.pieces.empty()) {
+    impl_->analytic = std::make_unique<AnalyticWall>(spec.analytic);
+    impl_->analytic_shape = std::make_unique<AnalyticWallShape>(*impl_->analytic);
+  }
 }
+
+bool Wall::has_analytic() const { return impl_->analytic != nullptr; }
 
 Wall::~Wall() = default;
 
 struct PhysicsWorld::Impl {
+  AnalyticWallSphereAlgorithm::CreateFunc analytic_create;  // registered when the wall has pieces
   btDefaultCollisionConfiguration collision_config;
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
@@ -140,6 +150,10 @@ PhysicsWorld::PhysicsWorld(const MultibodySpec& r, std::shared_ptr<const Wall> w
   // Wall: the shared chunks, each as a static collision object of this world. Bullet's collision
   // objects take a non-const shape pointer but only read it during collision detection.
   m.wall = std::move(wall);
+  // With the analytic wall the wheels meet it instead of the meshed pipe wall, which the hull keeps
+  // (collision groups: kPipeMeshGroup, kAnalyticGroup; without it every group is as before).
+  const bool analytic = m.wall->has_analytic();
+  constexpr int kAnalyticGroup = 64, kPipeMeshGroup = 128;
   for (const WallChunk& c : m.wall->impl().chunks) {
     auto object = std::make_unique<btCollisionObject>();
     object->setCollisionShape(const_cast<btBvhTriangleMeshShape*>(c.shape.get()));
@@ -149,8 +163,20 @@ PhysicsWorld::PhysicsWorld(const MultibodySpec& r, std::shared_ptr<const Wall> w
     object->setSpinningFriction(0.0);
     object->setCollisionFlags(object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT |
                               btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
-    m.world->addCollisionObject(object.get(), btBroadphaseProxy::StaticFilter,
-                                btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    const int group = analytic && c.surface == Surface::pipe_wall ? kPipeMeshGroup : btBroadphaseProxy::StaticFilter;
+    m.world->addCollisionObject(object.get(), group, btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    m.wall_objects.push_back(std::move(object));
+  }
+  if (analytic) {
+    register_analytic_wall(m.dispatcher, m.analytic_create);
+    auto object = std::make_unique<btCollisionObject>();
+    object->setCollisionShape(const_cast<AnalyticWallShape*>(m.wall->impl().analytic_shape.get()));
+    object->setFriction(m.wall->friction());
+    object->setRollingFriction(0.0);
+    object->setSpinningFriction(0.0);
+    object->setUserIndex(kSurfacePipeWall);
+    object->setCollisionFlags(object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+    m.world->addCollisionObject(object.get(), kAnalyticGroup, btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
     m.wall_objects.push_back(std::move(object));
   }
 
@@ -203,7 +229,7 @@ PhysicsWorld::PhysicsWorld(const MultibodySpec& r, std::shared_ptr<const Wall> w
   m.base_collider->setContactProcessingThreshold(kContactProcessingThreshold_m);
   m.base_collider->setActivationState(DISABLE_DEACTIVATION);
   m.world->addCollisionObject(m.base_collider.get(), btBroadphaseProxy::DefaultFilter,
-                              btBroadphaseProxy::StaticFilter);
+                              btBroadphaseProxy::StaticFilter | (analytic ? kPipeMeshGroup : 0));
   mb->setBaseCollider(m.base_collider.get());
   m.wheel_shape = std::make_unique<btSphereShape>(r.wheel_radius_m);
   for (int i = 0; i < 3; ++i) {
@@ -216,7 +242,7 @@ PhysicsWorld::PhysicsWorld(const MultibodySpec& r, std::shared_ptr<const Wall> w
     col->setContactProcessingThreshold(kContactProcessingThreshold_m);
     col->setActivationState(DISABLE_DEACTIVATION);
     m.world->addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter,
-                                btBroadphaseProxy::StaticFilter);
+                                btBroadphaseProxy::StaticFilter | (analytic ? kAnalyticGroup : 0));
     mb->getLink(3 + i).m_collider = col.get();
   }
   m.world->addMultiBody(mb);

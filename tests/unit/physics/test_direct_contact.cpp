@@ -5,6 +5,8 @@
 //     creep law, the wall forces in the cross-section follow from hand statics (the upper arm's
 //     moment balance, then the cross-section's force balance with the weight and no lateral
 //     friction), within 2 %;
+//   - Bullet's own sequential-impulse solver with the same creep rows (WheelCreepSolver) run to
+//     3000 iterations on the same scene: the same wheel forces and the same motion;
 //   - a joint stop holding a folding moment on a clamped base: impulse = net moment x dt;
 //   - its own stopping rule: every step of a settle and a drive converges to the stated
 //     tolerance (the residual per step is printed), and in a still-water drive at 0.1 m/s the lower
@@ -21,6 +23,7 @@
 #include "inpipe/config/load.hpp"
 #include "inpipe/physics/world.hpp"
 #include "inpipe/robot/spring.hpp"
+#include "inpipe/sim/analytic_wall.hpp"
 #include "inpipe/sim/assets.hpp"
 #include "inpipe/sim/physics_drive.hpp"
 #include "inpipe/sim/run.hpp"
@@ -39,6 +42,13 @@ const sim::Assets& still_water_assets() {
     return sim::build_assets(sc);
   }();
   return assets;
+}
+
+// The same wall with the analytic pipe wall for the wheels (built once).
+std::shared_ptr<const physics::Wall> analytic_wall() {
+  static const std::shared_ptr<const physics::Wall> wall =
+      std::make_shared<const physics::Wall>(sim::analytic_wall_spec(still_water_assets()));
+  return wall;
 }
 
 physics::StepSpec direct_creep(const sim::Assets& a) {
@@ -60,9 +70,10 @@ struct Rest {
 //   N = M_s / (a cos b) - g (m_arm c / a + m_w) + tau (a sin b + r_w) / (r_w a cos b)
 // (the mesh's crown is a vertex ridge: the reported force is along a facet, 1 / cos(pi / 64)
 // larger), then the cross-section's force balance N_1 n_1 + N_2 n_2 + (0, -N) + m g = 0 with each
-// lower wall force along the normal of the facet under its wheel centre.
-Rest rest(const sim::Assets& a, const physics::StepSpec& step) {
-  physics::PhysicsWorld world(a.multibody, a.wall, step, sim::initial_state(a));
+// lower wall force along the normal of the facet under its wheel centre. On the analytic wall the
+// normals are radial (the upper one vertical, no facet factor).
+Rest rest(const sim::Assets& a, const physics::StepSpec& step, bool analytic = false) {
+  physics::PhysicsWorld world(a.multibody, analytic ? analytic_wall() : a.wall, step, sim::initial_state(a));
   sim::PhysicsDrive drive(a, 1e9, 0.0);
   Rest out;
   int n = 0;
@@ -89,14 +100,14 @@ Rest rest(const sim::Assets& a, const physics::StepSpec& step) {
                          g * (m.arm_mass_kg * m.arm_com_from_pivot_m / m.arm_length_m + m.wheel_mass_kg) +
                          out.upper_torque_Nm * (m.arm_length_m * std::sin(beta) + m.wheel_radius_m) /
                              (m.wheel_radius_m * lever);
-  out.oracle_N[0] = upper_N / std::cos(M_PI / N_around);
+  out.oracle_N[0] = analytic ? upper_N : upper_N / std::cos(M_PI / N_around);
   const double dphi = 2.0 * M_PI / N_around;
   Eigen::Matrix2d A;
   for (int k = 0; k < 2; ++k) {
     const Vector3d c = X_PW * x.wheel_centre_W[k + 1];
     double phi = std::atan2(c.z(), c.y());
     if (phi < 0.0) phi += 2.0 * M_PI;
-    const double mid = (std::floor(phi / dphi) + 0.5) * dphi;
+    const double mid = analytic ? phi : (std::floor(phi / dphi) + 0.5) * dphi;
     A.col(k) = -Eigen::Vector2d(std::cos(mid), std::sin(mid));
   }
   const double mass = m.base_mass_kg + 3.0 * (m.arm_mass_kg + m.wheel_mass_kg);
@@ -117,6 +128,44 @@ TEST(DirectContact, AtRestTheNormalForcesAreTheFrictionlessLateralStatics) {
               r.stats.max_residual_Ns);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.normal_N[i], r.oracle_N[i], 0.02 * r.oracle_N[i]) << "wheel " << i + 1;
   EXPECT_EQ(r.stats.steps_not_converged, 0);
+}
+
+TEST(DirectContact, AtRestOnTheAnalyticWallTheNormalForcesAreTheStatics) {
+  const sim::Assets& a = still_water_assets();
+  const Rest r = rest(a, direct_creep(a), true);
+  std::printf("[figures] at rest, direct creep, analytic wall: normal forces %.4f / %.4f / %.4f N, statics %.4f / %.4f / "
+              "%.4f N; %lld steps, %.2f Newton iterations per step, max residual %.2e N s\n",
+              r.normal_N[0], r.normal_N[1], r.normal_N[2], r.oracle_N[0], r.oracle_N[1], r.oracle_N[2],
+              static_cast<long long>(r.stats.steps), double(r.stats.total_iterations) / r.stats.steps,
+              r.stats.max_residual_Ns);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.normal_N[i], r.oracle_N[i], 0.02 * r.oracle_N[i]) << "wheel " << i + 1;
+  EXPECT_EQ(r.stats.steps_not_converged, 0);
+}
+
+// In a world with the analytic wall the wheels touch it (chunk index = the number of chunks,
+// triangle = the piece) and not the meshed pipe wall, at the wheel's radius from its centre (the
+// contact is the step's, the centre read after the step has moved it by nanometres); the hull stays
+// off both.
+TEST(DirectContact, TheWheelsTouchTheAnalyticWallOnly) {
+  const sim::Assets& a = still_water_assets();
+  const physics::WallSpec spec = sim::analytic_wall_spec(a);
+  physics::PhysicsWorld world(a.multibody, analytic_wall(), direct_creep(a), sim::analytic_initial_state(a));
+  sim::PhysicsDrive drive(a, 1e9, 0.0);
+  for (int k = 0; k < 200; ++k) {
+    drive.actuate(k, world);
+    world.step();
+  }
+  const auto points = world.read_contact_points();
+  const physics::RobotState x = world.read_state();
+  std::array<int, 3> per_wheel{};
+  for (const physics::ContactPoint& c : points) {
+    ASSERT_GE(c.collider, 0) << "the hull touches the wall";
+    EXPECT_EQ(c.chunk, static_cast<int>(spec.chunks.size()));
+    EXPECT_EQ(c.triangle, 0);  // the default network: one straight
+    EXPECT_NEAR((c.point_on_wall_W - x.wheel_centre_W[c.collider]).norm(), a.multibody.wheel_radius_m + c.distance_m, 1e-9);
+    ++per_wheel[c.collider];
+  }
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(per_wheel[i], 1) << "wheel " << i + 1;
 }
 
 // Rigid Coulomb at rest is statically indeterminate (the V stance's wedge): the direct solve with a
@@ -175,6 +224,47 @@ TEST(DirectContact, EveryStepConvergesWhileSettlingAndDriving) {
   EXPECT_LE(worst, tol);
   EXPECT_LE(use, 0.2);
   EXPECT_NEAR(world.read_state().v_WB_W.x(), 0.1, 0.01);
+}
+
+// The same scene stepped by Bullet's sequential impulses with the same creep rows
+// (WheelCreepSolver), 3000 iterations per step: where Bullet's solver converges, the two agree. On
+// the analytic wall (one contact point per wheel; on the mesh a wheel on a facet ridge has two
+// nearly parallel rolling rows, a mode Gauss-Seidel does not settle in 40 000 iterations), from
+// the V stance placed on it (no landing impact: a contact that slides has each solver's own force
+// direction -- Bullet clips the rows' unclipped impulses radially, the direct solve puts the force
+// against the slip -- and the two runs would part). 400 steps: 0.1 s at rest, then the drive's
+// ramp. Every wheel's normal and friction force within 0.1 % (+ 0.1 mN), the base's position
+// within 1 um.
+TEST(DirectContact, AgreesWithBulletsSolverRunToConvergence) {
+  const sim::Assets& a = still_water_assets();
+  physics::StepSpec bullet = sim::step_spec(a);
+  bullet.wheel_lateral.kind = physics::WheelLateral::creep;
+  bullet.solver_iterations = 3000;
+  const physics::InitialState init = sim::analytic_initial_state(a);
+  physics::PhysicsWorld reference(a.multibody, analytic_wall(), bullet, init);
+  physics::PhysicsWorld direct(a.multibody, analytic_wall(), direct_creep(a), init);
+  sim::PhysicsDrive drive_ref(a, 0.1, 0.1), drive_direct(a, 0.1, 0.1);
+  double worst_force = 0.0, worst_pos = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    drive_ref.actuate(k, reference);
+    drive_direct.actuate(k, direct);
+    reference.step();
+    direct.step();
+    const auto cr = reference.read_wheel_contacts(), cd = direct.read_wheel_contacts();
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(cd[i].normal_force_N, cr[i].normal_force_N, 1e-3 * cr[i].normal_force_N + 1e-4)
+          << "step " << k << " wheel " << i + 1;
+      EXPECT_NEAR(cd[i].friction_force_N, cr[i].friction_force_N, 1e-3 * cr[i].friction_force_N + 1e-4)
+          << "step " << k << " wheel " << i + 1;
+      worst_force = std::max({worst_force, std::abs(cd[i].normal_force_N - cr[i].normal_force_N),
+                              std::abs(cd[i].friction_force_N - cr[i].friction_force_N)});
+    }
+    worst_pos = std::max(worst_pos, (reference.read_state().X_WB.translation() - direct.read_state().X_WB.translation()).norm());
+  }
+  std::printf("[figures] direct vs Bullet at 3000 iterations (creep, analytic wall), 400 steps: worst wheel "
+              "force difference %.2e N, worst base position difference %.2e m\n",
+              worst_force, worst_pos);
+  EXPECT_LT(worst_pos, 1e-6);
 }
 
 // A clamped base, every arm on the wall, arm 1 (the upper one, its plane vertical) folded onto its

@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "inpipe/physics/analytic_wall.hpp"
 #include "inpipe/physics/contact_problem.hpp"
 #include "inpipe/physics/wheel_lateral.hpp"
 
@@ -40,6 +41,11 @@ struct Mesh {
 struct WallSpec {
   std::vector<Mesh> chunks;
   double friction = 1.0;
+  // Opt-in: the pipe wall as the network describes it (sim/analytic_wall.hpp). With pieces, the
+  // wheels collide with it instead of the chunks whose surface is Surface::pipe_wall; the hull
+  // keeps colliding with those chunks, and every chunk of Surface::obstacle stays for both. Its
+  // contacts are reported (read_contact_points) with chunk = chunks.size() and triangle = the piece.
+  AnalyticWallSpec analytic;
 };
 
 // The pipe wall's collision geometry: one BVH triangle mesh per chunk with its internal-edge
@@ -53,6 +59,7 @@ class Wall {
   Wall& operator=(const Wall&) = delete;
   double friction() const { return friction_; }
   std::size_t triangle_count() const { return triangles_; }
+  bool has_analytic() const;
   struct Impl;
   const Impl& impl() const { return *impl_; }
 
