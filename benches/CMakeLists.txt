@@ -18,3 +18,6 @@ target_link_libraries(bench_trials PRIVATE inpipe::sim inpipe::config Threads::T
 # Per-tick contact points, triangles and joint-limit impulses over a stretch of a run (diagnostics).
 add_executable(contact_probe contact_probe.cpp)
 target_link_libraries(contact_probe PRIVATE inpipe::sim inpipe::config)
+# A physics tick on each contact path (mesh/analytic wall, Bullet's solver/the direct solve), side by side.
+add_executable(bench_contact bench_contact.cpp)
+target_link_libraries(bench_contact PRIVATE inpipe::sim inpipe::config)

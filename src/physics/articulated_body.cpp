@@ -1,5 +1,7 @@
 #include "articulated_body.hpp"
 
+#include <algorithm>
+#include <array>
 #include <stdexcept>
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -63,26 +65,35 @@ void ArticulatedBody::read(const btMultiBody& mb) {
 }
 
 void ArticulatedBody::assemble_mass_matrix() {
+  // Body k moves with the base's six coordinates (floating base) and its ancestors' joints: its
+  // Jacobian has at most 6 + depth nonzero columns, each a pair (v, w) of 3-vectors. Summed pair
+  // by pair into the upper triangle, M(p, q) += m_k v_p . v_q + w_p . (I_k w_q), then mirrored.
   const int bodies = static_cast<int>(mass_.size());
   M_.setZero(ndof_, ndof_);
-  Jv_.resize(3, ndof_);
-  Jw_.resize(3, ndof_);
+  constexpr int kMaxColumns = 6 + 16;
+  std::array<int, kMaxColumns> index{};
+  std::array<Eigen::Vector3d, kMaxColumns> v, w, Iw;
   for (int k = 0; k < bodies; ++k) {
-    // Jacobians of body k's centre-of-mass velocity and angular velocity.
-    Jv_.setZero();
-    Jw_.setZero();
+    int n = 0;
     if (!fixed_base_) {
-      Jw_.leftCols<3>().setIdentity();
-      Jv_.leftCols<3>() = -skew(com_[k] - com_[0]);
-      Jv_.middleCols<3>(3).setIdentity();
+      const Eigen::Vector3d r = com_[k] - com_[0];
+      for (int a = 0; a < 3; ++a) {
+        const Eigen::Vector3d e = Eigen::Vector3d::Unit(a);
+        index[n] = a, w[n] = e, v[n] = e.cross(r), ++n;              // omega_base
+        index[n] = 3 + a, w[n].setZero(), v[n] = e, ++n;             // v_base
+      }
     }
     for (int j = k; j > 0; j = parent_[j]) {
-      Jw_.col(dof_[j]) = axis_[j];
-      Jv_.col(dof_[j]) = axis_[j].cross(com_[k] - pivot_[j]);
+      if (n == kMaxColumns) throw std::logic_error("ArticulatedBody: chain too deep");
+      index[n] = dof_[j], w[n] = axis_[j], v[n] = axis_[j].cross(com_[k] - pivot_[j]), ++n;
     }
-    M_.noalias() += mass_[k] * Jv_.transpose() * Jv_;
-    M_.noalias() += Jw_.transpose() * inertia_[k] * Jw_;
+    for (int p = 0; p < n; ++p) Iw[p] = inertia_[k] * w[p];
+    for (int p = 0; p < n; ++p)
+      for (int q = p; q < n; ++q)
+        M_(std::min(index[p], index[q]), std::max(index[p], index[q])) += mass_[k] * v[p].dot(v[q]) + w[p].dot(Iw[q]);
   }
+  for (int i = 0; i < ndof_; ++i)
+    for (int j = 0; j < i; ++j) M_(i, j) = M_(j, i);
   if (fixed_base_) M_.topLeftCorner<6, 6>().setIdentity();
 }
 

@@ -11,7 +11,7 @@
 // Every body k (the base, k = 0, and link i, k = i + 1) has its centre of mass c_k, and
 //   omega_k = omega_b + sum_{j <= k} a_j qd_j,     v_k = v_b + omega_b x (c_k - c_b) + sum_{j <= k} a_j x (c_k - o_j) qd_j
 // over the revolute joints j on the path from the base to k (axis a_j through the pivot o_j, world),
-// so M = sum_k m_k Jv_k^T Jv_k + Jw_k^T I_k Jw_k (composite inertia by brute force: 7 bodies).
+// so M = sum_k m_k Jv_k^T Jv_k + Jw_k^T I_k Jw_k, summed over each body's nonzero columns only.
 // A fixed base keeps its six coordinates in qd (Bullet's layout); their rows and columns of M are
 // the identity and they are excluded from every response (their velocity change is zero).
 #include <vector>
@@ -51,7 +51,7 @@ class ArticulatedBody {
   std::vector<double> mass_;
   std::vector<Eigen::Vector3d> com_, axis_, pivot_;
   std::vector<Eigen::Matrix3d> inertia_;  // about the centre of mass, world axes
-  Eigen::MatrixXd M_, Jv_, Jw_;
+  Eigen::MatrixXd M_;
 };
 
 }  // namespace inpipe::physics

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 #include <stdexcept>
 #include <string>
 
@@ -94,9 +96,56 @@ void ContactSolver::prepare(const ContactRows& rows) {
 }
 
 double ContactSolver::evaluate(const ContactRows& rows, const Eigen::VectorXd& lambda, Eigen::VectorXd& F) {
-  w_.noalias() = rows.W * lambda;
-  w_ += rows.b;
+  // w = W lambda + b, column by column (plain loops: at these sizes faster than Eigen's kernels).
+  const int m = rows.rows();
+  w_ = rows.b;
+  for (int j = 0; j < m; ++j) {
+    const double l = lambda[j];
+    if (l == 0.0) continue;
+    const double* col = rows.W.col(j).data();
+    for (int i = 0; i < m; ++i) w_[i] += col[i] * l;
+  }
   return natural_map(rows, r_, lambda, w_, F);
+}
+
+// In-place LU factorization with partial pivoting of the m x m row-major matrix a (piv[k]: the
+// row exchanged with row k); false when a pivot is zero.
+bool ContactSolver::lu_factor(int m) {
+  double* a = J_.data();
+  piv_.resize(static_cast<std::size_t>(m));
+  for (int k = 0; k < m; ++k) {
+    int p = k;
+    for (int i = k + 1; i < m; ++i)
+      if (std::abs(a[i * m + k]) > std::abs(a[p * m + k])) p = i;
+    piv_[static_cast<std::size_t>(k)] = p;
+    if (a[p * m + k] == 0.0) return false;
+    if (p != k)
+      for (int j = 0; j < m; ++j) std::swap(a[k * m + j], a[p * m + j]);
+    const double inv = 1.0 / a[k * m + k];
+    for (int i = k + 1; i < m; ++i) {
+      const double f = a[i * m + k] * inv;
+      a[i * m + k] = f;
+      if (f == 0.0) continue;
+      for (int j = k + 1; j < m; ++j) a[i * m + j] -= f * a[k * m + j];
+    }
+  }
+  return true;
+}
+
+// x := A^-1 x with the factors of lu_factor.
+void ContactSolver::lu_solve(int m, Eigen::VectorXd& x) const {
+  const double* a = J_.data();
+  for (int k = 0; k < m; ++k) std::swap(x[k], x[piv_[static_cast<std::size_t>(k)]]);
+  for (int i = 1; i < m; ++i) {
+    double sum = x[i];
+    for (int j = 0; j < i; ++j) sum -= a[i * m + j] * x[j];
+    x[i] = sum;
+  }
+  for (int i = m - 1; i >= 0; --i) {
+    double sum = x[i];
+    for (int j = i + 1; j < m; ++j) sum -= a[i * m + j] * x[j];
+    x[i] = sum / a[i * m + i];
+  }
 }
 
 // The generalized Jacobian of F at lambda (w_ must hold W lambda + b), into J_.
@@ -168,8 +217,11 @@ ContactSolveResult ContactSolver::solve(const ContactRows& rows, Eigen::VectorXd
   while (best_res > settings_.tolerance_Ns && out.iterations < settings_.max_iterations) {
     ++out.iterations;
     jacobian(rows, lambda);
-    lu_.compute(J_);
-    step_.noalias() = lu_.solve(-F_);
+    step_ = -F_;
+    if (lu_factor(m))
+      lu_solve(m, step_);
+    else
+      step_.setConstant(std::numeric_limits<double>::quiet_NaN());
     const double merit = F_.squaredNorm();
     bool accepted = false;
     if (step_.allFinite()) {

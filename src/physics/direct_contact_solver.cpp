@@ -219,7 +219,13 @@ void DirectContactSolver::assemble(const btContactSolverInfo& info) {
     rows_.unilateral.push_back(row);
   }
   // Velocities before the impulses and the targets.
-  const Eigen::VectorXd u = J_ * v;
+  u_.resize(m);
+  for (int r = 0; r < m; ++r) {
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) sum += J_(r, i) * v[i];
+    u_[r] = sum;
+  }
+  const Eigen::VectorXd& u = u_;
   for (int k = 0; k < np; ++k) {
     const Point& pt = points_[k];
     const double restitution =
@@ -232,14 +238,63 @@ void DirectContactSolver::assemble(const btContactSolverInfo& info) {
     const int row = 3 * np + static_cast<int>(s);
     rows_.b[row] = u[row] - stops_[s].target;
   }
-  // W = J M^-1 J^T + C + eps I.
-  llt_.compute(art_.mass_matrix());
-  if (llt_.info() != Eigen::Success) throw std::logic_error("DirectContactSolver: mass matrix not positive definite");
-  X_ = llt_.solve(J_.transpose());
-  rows_.W.noalias() = J_ * X_;
+  // W = J M^-1 J^T + C + eps I, from the Cholesky factor M = L L^T: Y = L^-1 J^T, W = Y^T Y.
+  // Plain loops: at these sizes (n = 12, m ~ 10-20) they beat Eigen's blocked kernels several fold.
+  cholesky(art_.mass_matrix());
+  Y_.resize(n, m);
+  for (int r = 0; r < m; ++r) {
+    double* y = Y_.col(r).data();
+    for (int i = 0; i < n; ++i) {
+      double sum = J_(r, i);
+      for (int k = 0; k < i; ++k) sum -= L_(i, k) * y[k];
+      y[i] = sum / L_(i, i);
+    }
+  }
+  rows_.W.resize(m, m);
+  for (int r = 0; r < m; ++r)
+    for (int c = r; c < m; ++c) {
+      double sum = 0.0;
+      const double* a = Y_.col(r).data();
+      const double* b = Y_.col(c).data();
+      for (int i = 0; i < n; ++i) sum += a[i] * b[i];
+      rows_.W(r, c) = rows_.W(c, r) = sum;
+    }
   rows_.W.diagonal() += compliance_;
   const double eps = m > 0 ? kRegularization * rows_.W.diagonal().maxCoeff() : 0.0;
   rows_.W.diagonal().array() += eps;
+}
+
+void DirectContactSolver::cholesky(const Eigen::MatrixXd& M) {
+  const int n = static_cast<int>(M.rows());
+  L_.setZero(n, n);
+  for (int j = 0; j < n; ++j) {
+    double d = M(j, j);
+    for (int k = 0; k < j; ++k) d -= L_(j, k) * L_(j, k);
+    if (!(d > 0.0)) throw std::logic_error("DirectContactSolver: mass matrix not positive definite");
+    L_(j, j) = std::sqrt(d);
+    for (int i = j + 1; i < n; ++i) {
+      double sum = M(i, j);
+      for (int k = 0; k < j; ++k) sum -= L_(i, k) * L_(j, k);
+      L_(i, j) = sum / L_(j, j);
+    }
+  }
+}
+
+// dv = M^-1 J^T lambda = L^-T (Y lambda).
+void DirectContactSolver::velocity_change() {
+  const int n = static_cast<int>(Y_.rows()), m = static_cast<int>(Y_.cols());
+  dv_.setZero(n);
+  for (int r = 0; r < m; ++r) {
+    const double l = lambda_[r];
+    if (l == 0.0) continue;
+    const double* y = Y_.col(r).data();
+    for (int i = 0; i < n; ++i) dv_[i] += y[i] * l;
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    double sum = dv_[i];
+    for (int k = i + 1; k < n; ++k) sum -= L_(k, i) * dv_[k];
+    dv_[i] = sum / L_(i, i);
+  }
 }
 
 void DirectContactSolver::warm_start() {
@@ -329,7 +384,7 @@ void DirectContactSolver::solveMultiBodyGroup(btCollisionObject** /*bodies*/, in
   stats_.max_residual_Ns = std::max(stats_.max_residual_Ns, r.residual_Ns);
   if (!r.converged) ++stats_.steps_not_converged;
   // The velocity change, applied where Bullet's solver applies its own (processed after the solve).
-  dv_.noalias() = X_ * lambda_;
+  velocity_change();
   body_->applyDeltaVeeMultiDof2(dv_.data(), 1.0);
   write_back();
 }

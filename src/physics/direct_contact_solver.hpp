@@ -36,7 +36,6 @@
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "articulated_body.hpp"
@@ -98,6 +97,8 @@ class DirectContactSolver : public btMultiBodyConstraintSolver {
   void merge_duplicates();
   void choose_directions(const btContactSolverInfo& info);
   void assemble(const btContactSolverInfo& info);
+  void cholesky(const Eigen::MatrixXd& M);
+  void velocity_change();
   void warm_start();
   void write_back();
 
@@ -114,9 +115,9 @@ class DirectContactSolver : public btMultiBodyConstraintSolver {
   std::vector<std::array<double, 2>> stop_cache_;  // per limits_ entry, per row
   std::vector<btMultiBodyJointLimitConstraint*> stop_cache_keys_;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J_;  // rows' Jacobians (m x n)
-  Eigen::MatrixXd X_;                                                          // M^-1 J^T (n x m)
-  Eigen::VectorXd compliance_, lambda_, dv_;
-  Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::MatrixXd L_;  // Cholesky factor of M (lower)
+  Eigen::MatrixXd Y_;  // L^-1 J^T (n x m)
+  Eigen::VectorXd compliance_, lambda_, dv_, u_;
   ContactRows rows_;
   ContactSolveStats stats_;
 };

@@ -23,7 +23,7 @@
 // where P_s projects onto the disc of radius s; F = 0 exactly at a solution of the conditions above.
 // r_i = 1 / W_ii, and r_t = 2 / (W_t1t1 + W_t2t2) for both rows of a pair (one r per pair keeps the
 // sliding force opposite to the slip). Each iteration solves J_F d = -F with the generalized
-// Jacobian J_F (dense LU with partial pivoting) and backtracks on |F|^2 (halving, at most 30 times).
+// Jacobian J_F (dense LU with partial pivoting; a zero pivot counts as no descent) and backtracks on |F|^2 (halving, at most 30 times).
 // Where Newton stalls (no step decreases |F|, or three steps in a row shorter than 0.1) projected
 // Gauss-Seidel sweeps move the iterate instead, 4 the first time and twice as many each further
 // time (at most 512), and Newton resumes from there.
@@ -33,7 +33,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/LU>
 
 namespace inpipe::physics {
 
@@ -79,11 +78,13 @@ class ContactSolver {
   double evaluate(const ContactRows& rows, const Eigen::VectorXd& lambda, Eigen::VectorXd& F);
   void jacobian(const ContactRows& rows, const Eigen::VectorXd& lambda);
   void gauss_seidel_sweep(const ContactRows& rows, Eigen::VectorXd& lambda);
+  bool lu_factor(int m);
+  void lu_solve(int m, Eigen::VectorXd& x) const;
 
   ContactSolveSettings settings_;
   Eigen::VectorXd r_, w_, F_, F_trial_, step_, trial_, best_;
-  Eigen::MatrixXd J_;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J_;  // J_F, then its LU factors
+  std::vector<int> piv_;
   std::vector<int> kind_;  // per row: -1 unilateral, else 3 k + 0/1/2 for contact k's n / t1 / t2
 };
 
