@@ -214,7 +214,16 @@ ContactSolveResult ContactSolver::solve(const ContactRows& rows, Eigen::VectorXd
   constexpr int kHalvings = 30;
   constexpr int kMaxSweeps = 512;
   int short_steps = 0, sweeps = 4;
+  bool restarted = lambda.isZero(0.0);
   while (best_res > settings_.tolerance_Ns && out.iterations < settings_.max_iterations) {
+    if (!restarted && out.iterations == settings_.restart_after) {
+      // A warm start that has not converged by now is a poor start: once, from zero instead.
+      lambda.setZero();
+      res = evaluate(rows, lambda, F_);
+      short_steps = 0;
+      sweeps = 4;
+      restarted = true;
+    }
     ++out.iterations;
     jacobian(rows, lambda);
     step_ = -F_;

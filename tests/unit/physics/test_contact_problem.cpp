@@ -7,8 +7,8 @@
 //     cone mu lambda_n, and is mu lambda_n against the slip otherwise;
 //   - a compliant tangent row: the implicit damper lambda = -c dt v_new of physics/wheel_lateral.hpp;
 //   - random problems (random Jacobians, mass matrices, friction, compliances, stops and
-//     velocities): every one converges, and its impulses satisfy the sign, complementarity, cone
-//     and stick-or-slide conditions to the stated precision; projected Gauss-Seidel run 20 000
+//     velocities): every one converges, from zero and from a random start, and its impulses
+//     satisfy the sign, complementarity, cone and stick-or-slide conditions to the stated precision; projected Gauss-Seidel run 20 000
 //     sweeps on well-conditioned ones reaches the same impulses.
 #include <gtest/gtest.h>
 
@@ -171,6 +171,11 @@ TEST(ContactProblem, RandomProblemsConvergeToSolutions) {
     worst_violation = std::max(worst_violation, violation(p, lambda) / scale);
     worst_iterations = std::max(worst_iterations, r.iterations);
     sweeps += r.gauss_seidel_sweeps;
+    // From a wrong warm start (random impulses of the solution's size) too.
+    VectorXd warm = VectorXd::Random(p.rows()) * scale;
+    const ContactSolveResult rw = solver.solve(p, warm);
+    ASSERT_TRUE(rw.converged) << "trial " << trial << " from a random start: residual " << rw.residual_Ns;
+    worst_violation = std::max(worst_violation, violation(p, warm) / scale);
   }
   std::printf("[figures] 400 random problems (1-6 contacts, 0-3 stops, 12 dof): at most %d Newton iterations, %d "
               "Gauss-Seidel sweeps in all, worst condition violation %.2e of the largest impulse\n",

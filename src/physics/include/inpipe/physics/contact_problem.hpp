@@ -26,9 +26,10 @@
 // Jacobian J_F (dense LU with partial pivoting; a zero pivot counts as no descent) and backtracks on |F|^2 (halving, at most 30 times).
 // Where Newton stalls (no step decreases |F|, or three steps in a row shorter than 0.1) projected
 // Gauss-Seidel sweeps move the iterate instead, 4 the first time and twice as many each further
-// time (at most 512), and Newton resumes from there.
+// time (at most 512), and Newton resumes from there. A warm start that has not converged after
+// restart_after iterations (default 20) is dropped once: the iteration goes on from zero.
 // Stopping rule: max_i |F_i| <= tolerance_Ns (default 1e-11 N s: 1e-8 N of force at dt = 1 ms), or
-// max_iterations (default 50) reached; the iterate with the smallest residual is returned, and the
+// max_iterations (default 100) reached; the iterate with the smallest residual is returned, and the
 // result says whether it met the tolerance.
 #include <vector>
 
@@ -51,7 +52,8 @@ struct ContactRows {
 
 struct ContactSolveSettings {
   double tolerance_Ns = 1e-11;
-  int max_iterations = 50;
+  int max_iterations = 100;
+  int restart_after = 20;
 };
 
 struct ContactSolveResult {
