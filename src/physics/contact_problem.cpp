@@ -96,7 +96,7 @@ void ContactSolver::prepare(const ContactRows& rows) {
 }
 
 double ContactSolver::evaluate(const ContactRows& rows, const Eigen::VectorXd& lambda, Eigen::VectorXd& F) {
-  // w = W lambda + b, column by column (plain loops: at these sizes faster than Eigen's kernels).
+  // w = W lambda + b, column by column (plain loops, as in direct_contact_solver.cpp).
   const int m = rows.rows();
   w_ = rows.b;
   for (int j = 0; j < m; ++j) {

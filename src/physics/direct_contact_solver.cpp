@@ -239,7 +239,7 @@ void DirectContactSolver::assemble(const btContactSolverInfo& info) {
     rows_.b[row] = u[row] - stops_[s].target;
   }
   // W = J M^-1 J^T + C + eps I, from the Cholesky factor M = L L^T: Y = L^-1 J^T, W = Y^T Y.
-  // Plain loops: at these sizes (n = 12, m ~ 10-20) they beat Eigen's blocked kernels several fold.
+  // Plain loops: the matrices are too small for Eigen's blocked kernels to pay for their set-up.
   cholesky(art_.mass_matrix());
   Y_.resize(n, m);
   for (int r = 0; r < m; ++r) {

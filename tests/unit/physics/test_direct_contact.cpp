@@ -186,7 +186,8 @@ TEST(DirectContact, AtRestRigidCoulombDoesNotMeetTheStatics) {
 // Settle 1 s, then drive at 0.1 m/s in still water for 4 s: every step converges; the residual of
 // each step is recorded and its largest value printed with the iteration counts. The lower wheels'
 // mean friction use while driving (|friction| / (mu N), mu = wheel x wall friction), the issue's
-// figure for the V stance, is at most 0.2 (rigid Coulomb at 30 Bullet iterations: 0.94).
+// figure for the V stance, is at most 0.2 (issue 16; docs/physics-findings.md section 3.1 has
+// rigid Coulomb's).
 TEST(DirectContact, EveryStepConvergesWhileSettlingAndDriving) {
   const sim::Assets& a = still_water_assets();
   const physics::StepSpec step = direct_creep(a);
@@ -229,7 +230,7 @@ TEST(DirectContact, EveryStepConvergesWhileSettlingAndDriving) {
 // The same scene stepped by Bullet's sequential impulses with the same creep rows
 // (WheelCreepSolver), 3000 iterations per step: where Bullet's solver converges, the two agree. On
 // the analytic wall (one contact point per wheel; on the mesh a wheel on a facet ridge has two
-// nearly parallel rolling rows, a mode Gauss-Seidel does not settle in 40 000 iterations), from
+// nearly parallel rolling rows, a mode Gauss-Seidel converges on only very slowly), from
 // the V stance placed on it (no landing impact: a contact that slides has each solver's own force
 // direction -- Bullet clips the rows' unclipped impulses radially, the direct solve puts the force
 // against the slip -- and the two runs would part). 400 steps: 0.1 s at rest, then the drive's
@@ -267,6 +268,29 @@ TEST(DirectContact, AgreesWithBulletsSolverRunToConvergence) {
   EXPECT_LT(worst_pos, 1e-6);
 }
 
+// Same inputs, same result: two worlds on the direct solve and the analytic wall, driven alike,
+// end in the same state bit for bit (the warm-start cache, the merge of duplicate points and the
+// Newton iterations depend on nothing else).
+TEST(DirectContact, SameInputsGiveTheSameStateBitForBit) {
+  const sim::Assets& a = still_water_assets();
+  std::array<physics::RobotState, 2> end;
+  for (int w = 0; w < 2; ++w) {
+    physics::PhysicsWorld world(a.multibody, analytic_wall(), direct_creep(a), sim::analytic_initial_state(a));
+    sim::PhysicsDrive drive(a, 0.2, 0.2);
+    for (int k = 0; k < 1500; ++k) {
+      drive.actuate(k, world);
+      world.step();
+    }
+    end[w] = world.read_state();
+  }
+  EXPECT_TRUE(end[0].X_WB.matrix() == end[1].X_WB.matrix());
+  EXPECT_TRUE(end[0].v_WB_W == end[1].v_WB_W);
+  EXPECT_TRUE(end[0].w_WB_W == end[1].w_WB_W);
+  EXPECT_EQ(end[0].beta_rad, end[1].beta_rad);
+  EXPECT_EQ(end[0].wheel_rate_rad_s, end[1].wheel_rate_rad_s);
+  EXPECT_GT(end[0].X_WB.translation().x() - sim::analytic_initial_state(a).X_WB.translation().x(), 0.1);
+}
+
 // A clamped base, every arm on the wall, arm 1 (the upper one, its plane vertical) folded onto its
 // stop by 1 N m: the stop's row holds the net folding moment, impulse = net x dt, with
 //   net = 1 N m - M_s(beta_min) + g (m_arm c + m_w a) cos(beta_min)
@@ -284,8 +308,9 @@ TEST(DirectContact, AJointStopHoldsTheFoldingMoment) {
       world.add_arm_torque(i, robot::spring_moment_Nm(a.spring, x.beta_rad[i]) - damping * x.beta_rate_rad_s[i] -
                                   (i == 0 && k >= 300 ? 1.0 : 0.0));
     world.step();
-    if (k == 299)
+    if (k == 299) {
       for (const double l : world.read_arm_limit_impulses()) EXPECT_EQ(l, 0.0);
+    }
   }
   EXPECT_NEAR(world.read_state().beta_rad[0], spec.beta_min_rad, 1e-3);
   const auto limits = world.read_arm_limit_impulses();
