@@ -176,19 +176,21 @@ int main(int argc, char** argv) {
                   f.finite ? "" : "  (state not finite)");
     }
     if (only.empty() || only == "loop") {
-      // Today's full loop over the same ticks (the default run, truncated).
+      // Today's full loop over the same ticks (the scenario's run, ended by the timeout unless it
+      // reaches its goal first).
       config::Scenario full = sc;
       full.start.settle_s = settle_s;
       full.goal.timeout_s = seconds;
-      full.goal.distance_m = 1e3;
       const sim::Assets a = sim::build_assets(full);
       std::vector<double> us;
+      std::int64_t loop_ticks = 0;
       for (int r = 0; r < repeats; ++r) {
         const sim::RunResult res = sim::run(a);
         us.push_back(res.wall_time_s / static_cast<double>(res.ticks) * 1e6);
+        loop_ticks = res.ticks;
       }
-      std::printf("  %-16s %9.2f   (sim::run, today's default path: sensing, noise, monitor, recording)\n", "loop",
-                  median(us));
+      std::printf("  %-16s %9.2f   (sim::run on today's path: sensing, noise, monitor, recording; %lld ticks)\n", "loop",
+                  median(us), static_cast<long long>(loop_ticks));
     }
     std::printf("  'lower use' is |friction| / (mu N) of the lower wheels, 'lower N' their normal force, both while "
                 "driving (after the ramp's first second); 'it/step' the direct solve's Newton iterations per step, 'missed' its steps above the tolerance, 'max res' its largest residual (N s)\n");

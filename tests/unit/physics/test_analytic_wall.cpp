@@ -206,12 +206,9 @@ struct Sample {
   double gap = 0.0;
 };
 
-TEST(AnalyticWall, AgreesWithTheMeshedWallWithinItsSag) {
-  const network::CompiledNetwork net = test_network();
-  const physics::AnalyticWall wall(sim::analytic_wall(net));
-  network::MeshOptions mo;  // the scenario defaults: 64 around, 0.25 m rings, 0.05 m in bends
-  const std::vector<network::TriangleMesh> mesh = network::mesh_network(net, mo);
-  const int N = mo.segments_around;
+// Sphere centres near every kind of wall of test_network(): 40 of each, 1 mm into the wall to
+// 1 mm clear of it.
+std::vector<Sample> samples_near_every_wall(const network::CompiledNetwork& net) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   std::vector<Sample> samples;
@@ -264,6 +261,16 @@ TEST(AnalyticWall, AgreesWithTheMeshedWallWithinItsSag) {
       samples.push_back({"tee edge", Vector3d(lip + (kRho + gap) * bisector), lip, gap});
     }
   }
+  return samples;
+}
+
+TEST(AnalyticWall, AgreesWithTheMeshedWallWithinItsSag) {
+  const network::CompiledNetwork net = test_network();
+  const physics::AnalyticWall wall(sim::analytic_wall(net));
+  network::MeshOptions mo;  // the scenario defaults: 64 around, 0.25 m rings, 0.05 m in bends
+  const std::vector<network::TriangleMesh> mesh = network::mesh_network(net, mo);
+  const int N = mo.segments_around;
+  const std::vector<Sample> samples = samples_near_every_wall(net);
   struct Worst {
     double sep = 0, angle = 0, point = 0;
     int n = 0;
