@@ -13,7 +13,9 @@
 //      deeper) a normal row (target -d/dt for a gap d > 0, -erp2 d/dt for a
 //      penetration, plus restitution) and two friction rows; per joint stop that is reached
 //      (Bullet's rule: the coordinate at or past its bound) one row (target -erp p/dt for a
-//      penetration p above the split-impulse threshold, else 0);
+//      penetration p above the split-impulse threshold, else 0). Not carried over: a stop's
+//      impulse bound (m_maxAppliedImpulse, 100 N m s per step, never reached here) and rolling or
+//      spinning friction (zero on every collider of this world);
 //   3. chooses the friction rows' directions: for a wheel against a surface tagged pipe wall (see
 //      kSurfacePipeWall) the rolling direction axle x n and the lateral direction n x rolling (a
 //      normal within ~11.5 deg of the axle -- a wheel's side -- keeps arbitrary directions); with
