@@ -3,6 +3,7 @@
 //   inpipe view RUN_DIR [--out FILE.html] [--png FILE.png [--at SECONDS]] [--status]
 //   inpipe statics [--stiffness K_N_per_mm] [--json] [--plot DIR]
 //   inpipe torques [--json] [--plot DIR] [--quick]
+//   inpipe sediment build|check RECIPE.yaml...
 // Exit codes: 0 done (for run: the simulation ran, whatever its outcome), 2 bad input, 1 internal error.
 #include <unistd.h>
 

@@ -12,7 +12,8 @@
 namespace inpipe::obstacles {
 namespace {
 // Half-width of the averaging window, in columns (assumed: 2, a 5 x 5 window, spans a terrace of
-// the 20 deg bed ramps at 10 mm voxels; measured effect in docs/physics-findings.md).
+// the 20 deg bed ramps at 10 mm voxels; measured effect: docs/physics-findings.md section 8,
+// "Sediment surface").
 constexpr int kSmoothHalfWidth = 2;
 }  // namespace
 

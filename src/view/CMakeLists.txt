@@ -7,7 +7,7 @@ if(NOT INPIPE_NPM OR NOT INPIPE_NODE)
   message(FATAL_ERROR
     "inpipe's viewer (src/view) needs npm and Node.js at build time to fetch three.js from the npm "
     "registry (src/view/web/package-lock.json). Install npm (Debian package 'npm', or Node.js with npm); "
-    "the cli module needs the viewer, so only a configuration without both cli and view (-DINPIPE_ONLY_MODULES=...) builds without npm.")
+    "or configure with -DINPIPE_WITH_VIEW=OFF to build without the viewer (inpipe view and run --view).")
 endif()
 
 set(web_src ${CMAKE_CURRENT_SOURCE_DIR}/web)

@@ -17,8 +17,9 @@
 
 namespace inpipe::obstacles {
 
-// Most leaf voxels a deposit may need (an upper estimate from its bounding cross-section): about
-// 0.3 GB of octree nodes and ~20 s to build; beyond that the resolution is too fine for its size.
+// Most leaf voxels a deposit may need (an upper estimate from its bounding cross-section); beyond
+// that the resolution is too fine for its size. What a tree near the limit costs in memory and
+// build time: docs/performance.md, "Sediment octrees".
 constexpr double kMaxSedimentVoxels = 1e7;
 constexpr double kMaxSedimentLength_m = 20.0;
 // How far below the wall the surface mesh puts the vertices of columns without sediment: 5x the
@@ -55,7 +56,7 @@ std::vector<VoxelIndex> sediment_voxels(const SedimentRecipe& recipe);
 
 // An octree (leaf = the recipe's resolution, coordinates = frame D) holding exactly
 // sediment_voxels(recipe) as occupied (log-odds at the clamping maximum); free space is left
-// unknown. Inner occupancy updated, pruned. A 30 mm mound at 5 mm: ~1 ms (see the tests).
+// unknown. Inner occupancy updated, pruned. Build times: docs/performance.md, "Sediment octrees".
 std::shared_ptr<octomap::OcTree> build_sediment_octree(const SedimentRecipe& recipe);
 
 // Top (upper face) of the highest occupied voxel in the octree column holding (x_D, z_D), or

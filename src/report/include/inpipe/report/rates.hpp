@@ -1,7 +1,8 @@
 #pragma once
 // Negotiation rates from repeated trials: the Wilson score interval of a binomial proportion and the
 // critical height at which a rate falls through a level (benches/obstacle_sweep).
-// /work/shared/NOTES.md ("Statistics for negotiation rates"): report rates with Wilson 95 % intervals.
+// Rates are reported with Wilson 95 % intervals: unlike the normal (Wald) interval they stay inside
+// [0, 1] and do not collapse to zero width at 0 or n successes, the usual result of a small sweep.
 #include <optional>
 #include <vector>
 

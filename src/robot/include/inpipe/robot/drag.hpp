@@ -1,7 +1,7 @@
 #pragma once
 // Quadratic hydrodynamic drag on the robot, fitted through the paper's two points
-// (Section IV-C: 6.3 N with the robot stopped, 18 N moving at 0.3 m/s). NOTES: those two values are
-// read off Fig. 6 / inferred from the motor torques, not stated as a drag law by the paper.
+// (Section IV-C: 6.3 N with the robot stopped, 18 N moving at 0.3 m/s, the range of Fig. 6). The
+// paper states the two forces but no drag law: the quadratic law through them is inferred.
 //
 // Model, robot moving against the flow at ground speed v (v >= 0 upstream), flow speed v_flow:
 //   F = c (v_flow + v)^2,  relative speed v_flow + v > 0.
