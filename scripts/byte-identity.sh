@@ -10,9 +10,9 @@
 #                                                     and compare
 #
 # Both builds read the same input files (this checkout's benches/, pipes/, obstacles/, robots/),
-# and write into folders of the same relative layout, so paths inside outputs agree. Wall-clock
-# figures are the only content removed before comparing: `wall_time_s` in summary.json and lines
-# reporting wall time in study reports.
+# and write into folders of the same relative layout. Before comparing, what depends on the clock
+# or on where things live is normalised (see run_outputs): wall times, the replay commands' path to
+# the binary, the checkout's path, and the resume journal rows.csv.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 
@@ -58,6 +58,9 @@ run_outputs() {
   local rel
   rel=$(realpath --relative-to="$out" "$bin")
   find "$out" -name rows.csv -delete
+  # Inputs are named by absolute path in resolved.yaml comments, report.md and shard.meta: the
+  # checkout's path becomes <root>, so that two checkouts compare.
+  grep -rlF "$root" "$out" | xargs -r sed -i "s#$root#<root>#g"
   find "$out" -name summary.json -exec sed -i '/"wall_time_s"/d' {} +
   find "$out" \( -name report.md -o -name trials.csv \) -exec sed -i -E \
     -e "s#$rel run #<inpipe> run #g" \
