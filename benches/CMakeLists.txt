@@ -8,13 +8,15 @@ target_link_libraries(bench_clearance PRIVATE inpipe::clearance inpipe::sim inpi
 add_executable(bench_network_tick bench_network_tick.cpp)
 target_link_libraries(bench_network_tick PRIVATE inpipe::sim inpipe::config)
 # Negotiation rate against obstacle height per obstacle kind and rescue mode (benches/studies/).
+# Sharded and resumable, like monte_carlo (the runner of src/study).
 add_executable(obstacle_sweep obstacle_sweep.cpp)
-target_link_libraries(obstacle_sweep PRIVATE inpipe::sim inpipe::config inpipe::report inpipe::analysis Threads::Threads)
+target_link_libraries(obstacle_sweep PRIVATE inpipe::study inpipe::config)
 # Monte Carlo over uncertain parameters, sharded and resumable (benches/studies/monte_carlo*.yaml).
 add_executable(monte_carlo monte_carlo.cpp)
-target_link_libraries(monte_carlo PRIVATE inpipe::sim inpipe::config inpipe::report inpipe::analysis Threads::Threads)
+target_link_libraries(monte_carlo PRIVATE inpipe::study inpipe::config)
+# Trials per minute on 1 and 2 threads (the thread pool of core/parallel.hpp).
 add_executable(bench_trials bench_trials.cpp)
-target_link_libraries(bench_trials PRIVATE inpipe::sim inpipe::config Threads::Threads)
+target_link_libraries(bench_trials PRIVATE inpipe::study inpipe::sim inpipe::config)
 # Per-tick contact points, triangles and joint-limit impulses over a stretch of a run (diagnostics).
 add_executable(contact_probe contact_probe.cpp)
 target_link_libraries(contact_probe PRIVATE inpipe::sim inpipe::config)

@@ -5,20 +5,19 @@
 // figures and the projected time of 1000 trials; asserts nothing about time.
 //
 // usage: bench_trials [--trials N]
-#include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "inpipe/config/load.hpp"
 #include "inpipe/core/error.hpp"
+#include "inpipe/core/parallel.hpp"
 #include "inpipe/core/rng.hpp"
 #include "inpipe/sim/assets.hpp"
 #include "inpipe/sim/run.hpp"
+#include "inpipe/study/command_line.hpp"
 
 namespace {
 
@@ -32,14 +31,9 @@ std::pair<double, double> run_trials(const inpipe::config::Scenario& base, int n
     assets.push_back(inpipe::sim::build_assets(sc));
   }
   std::vector<double> sim_s(static_cast<std::size_t>(n), 0.0);
-  std::atomic<int> next{0};
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::thread> pool;
-  for (int w = 0; w < threads; ++w)
-    pool.emplace_back([&] {
-      for (int i = next++; i < n; i = next++) sim_s[static_cast<std::size_t>(i)] = inpipe::sim::run(assets[static_cast<std::size_t>(i)]).sim_time_s;
-    });
-  for (auto& t : pool) t.join();
+  inpipe::parallel_for(static_cast<std::size_t>(n), threads,
+                       [&](std::size_t i) { sim_s[i] = inpipe::sim::run(assets[i]).sim_time_s; });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   double total = 0.0;
   for (const double s : sim_s) total += s;
@@ -50,18 +44,18 @@ std::pair<double, double> run_trials(const inpipe::config::Scenario& base, int n
 
 int main(int argc, char** argv) {
   int trials = 12;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--trials" && i + 1 < argc) {
-      trials = std::atoi(argv[++i]);
-      if (trials < 2 || trials > 10000) {
-        std::fprintf(stderr, "bench_trials: error: <command line>: --trials: must be an integer in [2, 10000]\n");
-        return 2;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (a == "--trials" && i + 1 < argc) {
+        trials = static_cast<int>(inpipe::study::parse_integer(a, argv[++i], 2, 10000));
+      } else {
+        throw inpipe::InputError("<command line>", a, "usage: bench_trials [--trials N]");
       }
-    } else {
-      std::fprintf(stderr, "bench_trials: error: <command line>: %s: usage: bench_trials [--trials N]\n", a.c_str());
-      return 2;
     }
+  } catch (const inpipe::InputError& e) {
+    std::fprintf(stderr, "bench_trials: error: %s\n", e.what());
+    return 2;
   }
   inpipe::config::Scenario base = inpipe::config::default_scenario();
   base.goal.distance_m = 1.8;  // with the 1 s settle and the ramp: about 10 s of simulated time

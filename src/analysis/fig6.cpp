@@ -1,9 +1,7 @@
 #include "inpipe/analysis/fig6.hpp"
 
-#include <atomic>
+#include <algorithm>
 #include <cmath>
-#include <exception>
-#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -14,6 +12,7 @@
 #include "inpipe/control/rigid_body_model.hpp"
 #include "inpipe/core/error.hpp"
 #include "inpipe/core/euler.hpp"
+#include "inpipe/core/parallel.hpp"
 #include "inpipe/robot/drag.hpp"
 #include "inpipe/sim/assets.hpp"
 #include "inpipe/sim/run.hpp"
@@ -176,26 +175,12 @@ TorqueReport compute_torques(const config::Scenario& base, const TorqueOptions& 
   std::vector<std::size_t> paper_index;
   for (const PaperTorque& p : kPaperTorques) paper_index.push_back(find(p.speed_mps, p.slope_deg));
 
-  // Independent runs on all cores; each is deterministic, so the order does not matter.
+  // Independent runs on all cores; each is deterministic and stored by index.
   std::vector<TorqueCase> done(specs.size());
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  const auto worker = [&] {
-    for (std::size_t i; (i = next++) < specs.size();) {
-      try {
-        done[i] = run_torque_case(base, specs[i].first, specs[i].second, opt.hold_s);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-      }
-    }
-  };
-  const std::size_t threads = std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(), specs.size()));
-  std::vector<std::thread> pool;
-  for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  parallel_for(specs.size(), threads, [&](std::size_t i) {
+    done[i] = run_torque_case(base, specs[i].first, specs[i].second, opt.hold_s);
+  });
 
   rep.grid.assign(done.begin(), done.begin() + rep.grid_speeds_mps.size() * rep.grid_slopes_deg.size());
   for (std::size_t k = 0; k < kPaperTorques.size(); ++k) {

@@ -1,7 +1,8 @@
 // benches/obstacle_sweep as a user runs it: a tiny sweep (one obstacle kind, two heights, one rescue
 // mode, one seed) on 1 and on 2 threads writes the same sweep.csv, trials.csv and trial scenarios
-// byte for byte; a trial's replay command reproduces its outcome; bad studies and command lines exit
-// 2 naming the file and the key. Also the compiled-in default study and the trial scenarios it makes.
+// byte for byte, and so do two shard processes merged; a trial's replay command reproduces its
+// outcome; bad studies, command lines and merges exit 2 naming the file and the key. Also the
+// compiled-in default study and the trial scenarios it makes.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -12,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <map>
+#include <regex>
 #include <set>
 #include <tuple>
 #include <string>
@@ -19,11 +21,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "../../benches/bench_support.hpp"
 #include "cli_support.hpp"
 #include "inpipe/config/load.hpp"
 #include "inpipe/config/study.hpp"
 #include "inpipe/config/write.hpp"
+#include "inpipe/core/text.hpp"
 #include "inpipe/core/rng.hpp"
 
 namespace {
@@ -64,7 +66,7 @@ class Sweep : public ::testing::Test {
   fs::path dir_;
 };
 
-using inpipe::bench::csv_fields;  // the parser of the files the sweep writes
+using inpipe::csv_fields;  // the parser of the files the sweep writes
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> v;
@@ -133,6 +135,58 @@ TEST_F(Sweep, SameBytesOnOneAndTwoThreadsAndReplays) {
   EXPECT_EQ(summary.at("seed").get<std::uint64_t>(), std::stoull(first[5]));
 }
 
+// Every file under dir, relative to it.
+std::set<std::string> files_under(const fs::path& dir) {
+  std::set<std::string> f;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) f.insert(fs::relative(e.path(), dir).string());
+  return f;
+}
+
+// Two shards run as separate processes at the same time, merged into the path of the single run
+// (trials.csv names it): the same files, byte for byte, but for report.md's sentence on how it ran.
+TEST_F(Sweep, MergedShardProcessesWriteTheSingleRunsFiles) {
+  write_text(dir_ / "tiny.yaml", kTinyStudy);
+  const CliResult one = sweep("tiny.yaml --threads 2 --out sw");
+  ASSERT_EQ(one.exit_code, 0) << one;
+  fs::rename(dir_ / "sw", dir_ / "single");
+  const CliResult shards = sh("(" + sh_quote(kSweep) + " tiny.yaml --shard 0/2 --out s0 & " + sh_quote(kSweep) +
+                              " tiny.yaml --shard 1/2 --out s1 & wait)");
+  ASSERT_EQ(shards.exit_code, 0) << shards;
+  EXPECT_TRUE(fs::exists(dir_ / "s0/shard.meta"));
+  EXPECT_FALSE(fs::exists(dir_ / "s0/sweep.csv"));  // a shard alone has no sweep table
+  const CliResult merged = sweep("merge s1 s0 --out sw");
+  ASSERT_EQ(merged.exit_code, 0) << merged;
+  EXPECT_NE(merged.out.find("obstacle,height_mm,rescue"), std::string::npos) << merged;
+  const std::set<std::string> files = files_under(dir_ / "single");
+  EXPECT_EQ(files_under(dir_ / "sw"), files);
+  EXPECT_TRUE(files.count("sweep.csv") && files.count("trials.csv") && files.count("trials/0001.yaml"));
+  const std::regex how(R"(in every rescue mode\) [^\n]*\.\n)");
+  for (const std::string& f : files) {
+    std::string a = read_text(dir_ / "single" / f), b = read_text(dir_ / "sw" / f);
+    if (f == "report.md") {
+      EXPECT_NE(b.find("in every rescue mode) merged from 2 shard directories."), std::string::npos) << b;
+      a = std::regex_replace(a, how, "");
+      b = std::regex_replace(b, how, "");
+    }
+    EXPECT_EQ(a, b) << f;
+  }
+
+  // Merges that cannot be: a shard missing, the same shard twice, no --out, no directory.
+  CliResult r = sweep("merge s0 --out m");
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("1 of 2 trial indices are missing (1)"), std::string::npos) << r;
+  fs::copy(dir_ / "s0", dir_ / "s0copy", fs::copy_options::recursive);
+  r = sweep("merge s0 s0copy --out m");
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("twice"), std::string::npos) << r;
+  EXPECT_EQ(sweep("merge s0 s1").exit_code, 2);
+  EXPECT_EQ(sweep("merge --out m").exit_code, 2);
+  r = sweep("merge single --out m");  // a complete unsharded run keeps no store
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("shard.meta: missing: not a directory written by obstacle_sweep"), std::string::npos) << r;
+}
+
 TEST_F(Sweep, BadInputExitsTwoNamingFileAndKey) {
   struct Case {
     std::string name, text, needle;
@@ -162,6 +216,7 @@ TEST_F(Sweep, BadInputExitsTwoNamingFileAndKey) {
                                     "obstacle: {kind: nodules, length_mm: 10, count: 3, seed: 1}"),
        "obstacles[0].heights_mm[1]: height 6 mm: obstacles[0].obstacle.length_mm: nodules need length >= 2 x height"},
   };
+  write_text(dir_ / "tiny_ok.yaml", base);  // 2 trials: 3 shards are too many
   for (const Case& c : cases) {
     write_text(dir_ / (c.name + ".yaml"), c.text);
     const CliResult r = sweep(c.name + ".yaml --out o");
@@ -170,7 +225,9 @@ TEST_F(Sweep, BadInputExitsTwoNamingFileAndKey) {
     EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.name << "\n" << r;
   }
   for (const std::string& args : {std::string("--threads 0"), std::string("--threads x"), std::string("--bogus"),
-                                  std::string("--out"), std::string("missing.yaml")}) {
+                                  std::string("--out"), std::string("missing.yaml"), std::string("--shard 2/2"),
+                                  std::string("--shard 1"), std::string("--shard -1/2"),
+                                  std::string("tiny_ok.yaml --shard 0/3 --out o")}) {
     const CliResult r = sweep(args);
     EXPECT_EQ(r.exit_code, 2) << r;
     EXPECT_NE(r.err.find("obstacle_sweep: error:"), std::string::npos) << r;

@@ -1,0 +1,65 @@
+#pragma once
+// The one runner of every study kind: a fixed list of trials -> for each trial of this shard not
+// yet in the row store, on a few threads: its scenario, written resolved (trials/...yaml, which
+// `inpipe run` replays), its assets, the full loop, its row appended to the journal. A trial's
+// row depends only on (study, index), so the rows are the same on any number of threads, any
+// sharding, and across interruptions (store.hpp).
+#include <cstddef>
+#include <filesystem>
+#include <string>
+
+#include "inpipe/config/scenario.hpp"
+#include "inpipe/sim/run.hpp"
+#include "inpipe/study/store.hpp"
+
+namespace inpipe::study {
+
+// How a trial's run ended: its result, or the message of the exception it threw (when the kind
+// records run errors as rows; result is then null).
+struct TrialRun {
+  const sim::RunResult* result = nullptr;
+  std::string error;
+};
+
+// A study kind as the runner sees it.
+class TrialList {
+ public:
+  virtual ~TrialList() = default;
+  // The study's identity for shard.meta: trials is the size of the list, columns the rows' header.
+  virtual const StudyIdentity& identity() const = 0;
+  // Where trial i's resolved scenario goes, relative to the output directory ("trials/0007.yaml").
+  virtual std::string scenario_file(std::size_t i) const = 0;
+  // Trial i's scenario. An InputError (the trial makes an invalid scenario) stops the study.
+  virtual config::Scenario scenario(std::size_t i) const = 0;
+  // Trial i's row: one CSV record (no line break) whose first field is i.
+  virtual std::string row(std::size_t i, const config::Scenario& scenario, const TrialRun& run) const = 0;
+  // true: an exception other than InputError while building the assets or running becomes a row
+  // (TrialRun::error) and the study goes on; false: it stops the study.
+  virtual bool records_run_errors() const { return false; }
+};
+
+struct RunOptions {
+  fs::path out;          // the output directory (created)
+  int threads = 1;       // workers, >= 1
+  Shard shard;           // which trials this process runs
+  bool progress = false; // a progress line on stderr (done/total, trials/s, time left)
+};
+
+struct RunSummary {
+  Rows rows;               // every row of this shard, finished here or before
+  std::size_t ran = 0;     // trials run by this call
+  std::size_t resumed = 0; // rows found in the store
+  int threads = 0;         // workers used
+  double wall_s = 0.0;     // of this call's trials
+};
+
+// Runs the shard's trials that the store in opt.out does not hold yet. A new directory gets the
+// store's metadata; one of another study or shard is refused (InputError naming --out). A trial
+// that stops the study is rethrown (the lowest index) after the others in flight have finished;
+// the rows finished so far stay in the journal.
+RunSummary run_shard(const TrialList& list, const RunOptions& opt);
+
+// The text of a table: the header line, then every row, in index order.
+std::string table_text(const std::string& header, const Rows& rows);
+
+}  // namespace inpipe::study

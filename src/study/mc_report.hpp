@@ -1,0 +1,15 @@
+#pragma once
+// report.md of a Monte Carlo directory, made from its metadata and rows alone, so that a merge
+// writes the one an unsharded run writes (private to the study module).
+#include <filesystem>
+#include <string>
+
+#include "inpipe/study/store.hpp"
+
+namespace inpipe::study {
+
+// `how` ends the first paragraph (how the rows were made). Draws plots into out/plots when
+// gnuplot is on PATH.
+std::string mc_report(const ShardMeta& meta, const Rows& rows, const std::filesystem::path& out, const std::string& how);
+
+}  // namespace inpipe::study

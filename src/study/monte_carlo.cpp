@@ -1,0 +1,114 @@
+#include "inpipe/study/monte_carlo.hpp"
+
+#include <cstdio>
+
+#include "files.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/text.hpp"
+#include "inpipe/study/columns.hpp"
+#include "mc_report.hpp"
+
+namespace inpipe::study {
+namespace {
+
+// What a row is made from: the trial, its drawn values and its run (a null result: it threw).
+struct McTrial {
+  std::size_t index;
+  std::uint64_t seed;
+  const std::vector<double>& values;
+  const TrialRun& run;
+};
+
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
+// A number of the run's result; "0" in the row of a trial that threw.
+Column<McTrial> result_number(const char* name, const char* fmt, double sim::RunResult::*member) {
+  return {name, [fmt, member](const McTrial& t) { return t.run.result ? format(fmt, t.run.result->*member) : "0"; }};
+}
+
+// The rows' columns: the trial, one column per parameter, the run's outcome and figures.
+std::vector<Column<McTrial>> columns(const config::McStudy& study) {
+  std::vector<Column<McTrial>> c{
+      {"trial", [](const McTrial& t) { return std::to_string(t.index); }},
+      {"seed", [](const McTrial& t) { return std::to_string(t.seed); }},
+  };
+  for (std::size_t p = 0; p < study.parameters.size(); ++p)
+    c.push_back({study.parameters[p].name, [p](const McTrial& t) { return format("%.6g", t.values.at(p)); }});
+  const std::vector<Column<McTrial>> result{
+      {"outcome", [](const McTrial& t) { return t.run.result ? sim::to_string(t.run.result->outcome) : "error"; }},
+      result_number("distance_m", "%.4f", &sim::RunResult::distance_m),
+      result_number("sim_time_s", "%.3f", &sim::RunResult::sim_time_s),
+      result_number("max_abs_pitch_deg", "%.3f", &sim::RunResult::max_abs_pitch_deg),
+      result_number("max_abs_yaw_deg", "%.3f", &sim::RunResult::max_abs_yaw_deg),
+      result_number("max_abs_pitch_deg_all", "%.3f", &sim::RunResult::max_abs_pitch_deg_all),
+      result_number("max_abs_yaw_deg_all", "%.3f", &sim::RunResult::max_abs_yaw_deg_all),
+      {"rescue_activations",
+       [](const McTrial& t) { return t.run.result ? std::to_string(t.run.result->rescue_activations) : "0"; }},
+      {"outcome_detail",
+       [](const McTrial& t) { return one_line(t.run.result ? t.run.result->outcome_detail : t.run.error); }},
+      {"scenario", [](const McTrial& t) { return mc_scenario_file(t.index); }},
+  };
+  c.insert(c.end(), result.begin(), result.end());
+  return c;
+}
+
+}  // namespace
+
+McTrials::McTrials(const config::McStudy& study, std::size_t trials) : study_(study) {
+  id_ = mc_identity_template();
+  id_.name = study.name;
+  id_.file = study.source_file;
+  id_.hash = study.hash;
+  id_.trials = trials > 0 ? trials : static_cast<std::size_t>(study.trials);
+  id_.columns = header_text(columns(study));
+}
+
+std::string McTrials::scenario_file(std::size_t i) const { return mc_scenario_file(i); }
+
+config::Scenario McTrials::scenario(std::size_t i) const {
+  return config::mc_trial_scenario(study_, i, config::mc_draw(study_, i));
+}
+
+std::string McTrials::row(std::size_t i, const config::Scenario& scenario, const TrialRun& run) const {
+  const std::vector<double> values = config::mc_draw(study_, i);
+  return row_text(columns(study_), McTrial{i, scenario.sim.seed, values, run});
+}
+
+StudyIdentity mc_identity_template() {
+  StudyIdentity id;
+  id.format = "inpipe-monte-carlo-shard 1";
+  id.program = "monte_carlo";
+  return id;
+}
+
+std::string mc_scenario_file(std::size_t i) { return format("trials/%06zu.yaml", i); }
+
+RunSummary run_monte_carlo(const config::McStudy& study, std::size_t trials, const RunOptions& opt) {
+  const McTrials list(study, trials);
+  const RunSummary s = run_shard(list, opt);
+  const ShardMeta meta{list.identity(), opt.shard};
+  write_file(opt.out / "trials.csv", table_text(meta.study.columns, s.rows));
+  const std::string how = "shard " + opt.shard.text() + ", " + std::to_string(s.ran) + " run here on " +
+                          std::to_string(s.threads) + " thread(s) in " + format("%.1f", s.wall_s) + " s" +
+                          (s.resumed ? ", " + std::to_string(s.resumed) + " resumed from " + kRowsName : "") + ".";
+  write_file(opt.out / "report.md", mc_report(meta, s.rows, opt.out, how));
+  return s;
+}
+
+Rows merge_monte_carlo(const std::vector<fs::path>& dirs, const fs::path& out) {
+  const Merged m = merge_shards(dirs, out, mc_identity_template());
+  make_directory(out / "trials");
+  copy_scenarios(m, out, mc_scenario_file);
+  write_store(out, m.meta, m.rows);
+  write_file(out / "trials.csv", table_text(m.meta.study.columns, m.rows));
+  const std::string how =
+      "merged from " + std::to_string(dirs.size()) + " shard director" + (dirs.size() == 1 ? "y" : "ies") + ".";
+  write_file(out / "report.md", mc_report(m.meta, m.rows, out, how));
+  return m.rows;
+}
+
+}  // namespace inpipe::study

@@ -1,0 +1,128 @@
+#include "inpipe/study/runner.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <system_error>
+#include <vector>
+
+#include "files.hpp"
+#include "inpipe/config/write.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/parallel.hpp"
+#include "inpipe/core/text.hpp"
+#include "inpipe/sim/assets.hpp"
+
+namespace inpipe::study {
+namespace {
+
+// The store of opt.out for this study and shard: its metadata written when new, checked when not.
+ShardMeta open_store(const TrialList& list, const RunOptions& opt) {
+  ShardMeta meta{list.identity(), opt.shard};
+  std::error_code ec;
+  if (!fs::exists(opt.out / kMetaName, ec)) {
+    write_file(opt.out / kMetaName, meta_text(meta));
+    return meta;
+  }
+  const ShardMeta old = read_meta(opt.out, meta.study);
+  if (!old.study.same_study(meta.study) || old.shard.index != meta.shard.index || old.shard.count != meta.shard.count) {
+    const auto text = [](const ShardMeta& m) {
+      return "shard " + m.shard.text() + " of " + std::to_string(m.study.trials) + " trials of study " + m.study.name +
+             " (hash " + m.study.hash + ")";
+    };
+    throw InputError((opt.out / kMetaName).string(), "--out",
+                     "this directory holds " + text(old) + ", not " + text(meta) + "; give another --out or remove it");
+  }
+  return meta;
+}
+
+// One trial: its scenario written resolved, then its run; the row.
+std::string run_one(const TrialList& list, std::size_t i, const fs::path& out) {
+  const config::Scenario sc = list.scenario(i);
+  write_file(out / list.scenario_file(i), config::write_resolved_yaml(sc));
+  std::optional<sim::RunResult> result;
+  TrialRun run;
+  try {
+    const sim::Assets assets = sim::build_assets(sc);
+    result = sim::run(assets);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    if (!list.records_run_errors()) throw;
+    run.error = std::string("exception: ") + e.what();
+  } catch (...) {
+    if (!list.records_run_errors()) throw;
+    run.error = "exception of unknown type";
+  }
+  run.result = result ? &*result : nullptr;
+  return list.row(i, sc, run);
+}
+
+// The progress line on stderr: done of this shard's trials, the rate of this call, time left.
+ParallelProgress progress_line(const RunOptions& opt, const std::string& program, std::size_t resumed,
+                               std::size_t todo, std::chrono::steady_clock::time_point t0) {
+  ParallelProgress p;
+  if (!opt.progress) return p;
+  p.report = [=](std::size_t d) {
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double rate = el > 0 ? d / el : 0.0;
+    std::fprintf(stderr, "\r%s: %zu/%zu trials, %.2f trials/s, %s left   ", program.c_str(), resumed + d,
+                 resumed + todo, rate, d > 0 ? format("%.0f s", (todo - d) / rate).c_str() : "?");
+    std::fflush(stderr);
+  };
+  return p;
+}
+
+}  // namespace
+
+RunSummary run_shard(const TrialList& list, const RunOptions& opt) {
+  const StudyIdentity& id = list.identity();
+  check(opt.threads >= 1 && opt.shard.count >= 1 && opt.shard.index >= 0 && opt.shard.index < opt.shard.count,
+        "run_shard: threads and shard in range");
+  if (static_cast<std::size_t>(opt.shard.count) > id.trials)
+    throw InputError("<command line>", "--shard",
+                     "N = " + std::to_string(opt.shard.count) + " shards for " + std::to_string(id.trials) +
+                         " trials: N must be <= the trials");
+  make_directory(opt.out / "trials");
+  const ShardMeta meta = open_store(list, opt);
+  RunSummary s;
+  s.rows = read_journal(opt.out, meta, true);
+  s.resumed = s.rows.size();
+  std::vector<std::size_t> todo;
+  for (std::size_t k = static_cast<std::size_t>(opt.shard.index); k < id.trials; k += static_cast<std::size_t>(opt.shard.count))
+    if (!s.rows.count(k)) todo.push_back(k);
+
+  std::FILE* journal = std::fopen((opt.out / kRowsName).c_str(), "ab");
+  if (!journal) throw InputError((opt.out / kRowsName).string(), "--out", "cannot open for appending");
+  std::mutex mu;
+  const auto body = [&](std::size_t j) {
+    const std::size_t i = todo[j];
+    const std::string row = run_one(list, i, opt.out);
+    const std::lock_guard<std::mutex> lock(mu);
+    std::fputs((row + "\n").c_str(), journal);
+    std::fflush(journal);
+    ::fdatasync(::fileno(journal));
+    s.rows.emplace(i, row);
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    s.threads = parallel_for(todo.size(), opt.threads, body, progress_line(opt, id.program, s.resumed, todo.size(), t0));
+  } catch (...) {
+    std::fclose(journal);
+    if (opt.progress) std::fprintf(stderr, "\n");
+    throw;
+  }
+  std::fclose(journal);
+  if (opt.progress) std::fprintf(stderr, "\n");
+  s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  s.ran = todo.size();
+  return s;
+}
+
+std::string table_text(const std::string& header, const Rows& rows) { return header + "\n" + rows_text(rows); }
+
+}  // namespace inpipe::study

@@ -1,0 +1,142 @@
+#include "inpipe/study/sweep.hpp"
+
+#include <algorithm>
+
+#include "files.hpp"
+#include "inpipe/config/write.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/text.hpp"
+#include "inpipe/study/columns.hpp"
+#include "sweep_report.hpp"
+
+namespace inpipe::study {
+namespace {
+
+const char* const kFormat = "inpipe-obstacle-sweep-shard 1";
+const char* const kEmbeddedStudy = "<embedded default study>";
+
+std::string mm(double m) { return format("%.6g", m * 1000.0); }
+
+// What a row is made from: the trial and its result (the sweep records no run errors).
+struct SweepTrial {
+  std::size_t index;
+  const config::TrialPoint& point;
+  const std::string& obstacle;
+  const sim::RunResult& result;
+};
+
+// The rows' columns (trials.csv adds the scenario file and the replay command). The angles are
+// the maxima including the start-up transient.
+const std::vector<Column<SweepTrial>>& columns() {
+  static const std::vector<Column<SweepTrial>> c{
+      {"trial", [](const SweepTrial& t) { return std::to_string(t.index); }},
+      {"obstacle", [](const SweepTrial& t) { return t.obstacle; }},
+      {"height_mm", [](const SweepTrial& t) { return mm(t.point.height_m); }},
+      {"rescue", [](const SweepTrial& t) { return config::to_string(t.point.mode); }},
+      {"replicate", [](const SweepTrial& t) { return std::to_string(t.point.replicate); }},
+      {"seed", [](const SweepTrial& t) { return std::to_string(t.point.seed); }},
+      {"outcome", [](const SweepTrial& t) { return sim::to_string(t.result.outcome); }},
+      {"distance_m", [](const SweepTrial& t) { return format("%.4f", t.result.distance_m); }},
+      {"sim_time_s", [](const SweepTrial& t) { return format("%.3f", t.result.sim_time_s); }},
+      {"rescue_activations", [](const SweepTrial& t) { return std::to_string(t.result.rescue_activations); }},
+      {"max_abs_pitch_deg", [](const SweepTrial& t) { return format("%.3f", t.result.max_abs_pitch_deg_all); }},
+      {"max_abs_yaw_deg", [](const SweepTrial& t) { return format("%.3f", t.result.max_abs_yaw_deg_all); }},
+      {"outcome_detail", [](const SweepTrial& t) { return t.result.outcome_detail; }},
+  };
+  return c;
+}
+
+// Four digits, more when the study has 10,000 trials or more.
+std::string trial_name(std::size_t index, std::size_t total) {
+  const int width = std::max<int>(4, static_cast<int>(std::to_string(total ? total - 1 : 0).size()));
+  return format("%0*zu", width, index);
+}
+
+std::vector<std::string> scenario_files(const SweepTrials& list) {
+  std::vector<std::string> f;
+  for (std::size_t i = 0; i < list.points().size(); ++i) f.push_back(list.scenario_file(i));
+  return f;
+}
+
+// Writes trials.csv and, when the rows hold every trial, sweep.csv and report.md.
+SweepResult write_outputs(const SweepTrials& list, const Rows& rows, const fs::path& out, const std::string& how) {
+  SweepResult r;
+  const std::string& columns = list.identity().columns;
+  write_file(out / "trials.csv", sweep_trials_csv(columns, rows, out, scenario_files(list)));
+  r.complete = rows.size() == list.points().size();
+  if (!r.complete) return r;
+  const SweepReport rep = write_sweep_report(list.study(), list.quick(), list.points(), rows, columns, out, how);
+  r.sweep_csv = rep.sweep_csv;
+  r.no_plot = rep.no_plot;
+  return r;
+}
+
+}  // namespace
+
+SweepTrials::SweepTrials(const config::Study& study, bool quick)
+    : study_(study), quick_(quick), points_(config::study_trials(study, quick)) {
+  id_ = sweep_identity_template();
+  id_.name = study.name;
+  id_.file = study.source_file;
+  id_.extra = {{"quick", quick ? "true" : "false"}};
+  id_.trials = points_.size();
+  id_.columns = header_text(columns());
+  // The hash covers every trial's resolved scenario, so a changed study, base study, base scenario
+  // or robot file all show.
+  std::string all = std::string(kFormat) + "\n";
+  for (std::size_t i = 0; i < points_.size(); ++i) all += config::write_resolved_yaml(scenario(i));
+  id_.hash = fnv1a64_hex(all);
+}
+
+std::string SweepTrials::scenario_file(std::size_t i) const {
+  return "trials/" + trial_name(i, points_.size()) + ".yaml";
+}
+
+config::Scenario SweepTrials::scenario(std::size_t i) const { return config::trial_scenario(study_, points_.at(i)); }
+
+std::string SweepTrials::row(std::size_t i, const config::Scenario&, const TrialRun& run) const {
+  check(run.result != nullptr, "sweep: a row has its run's result");
+  const config::TrialPoint& p = points_.at(i);
+  return row_text(columns(), SweepTrial{i, p, study_.obstacles.at(p.obstacle).name, *run.result});
+}
+
+StudyIdentity sweep_identity_template() {
+  StudyIdentity id;
+  id.format = kFormat;
+  id.program = "obstacle_sweep";
+  id.extra = {{"quick", ""}};
+  return id;
+}
+
+SweepResult run_sweep(const config::Study& study, bool quick, const RunOptions& opt) {
+  const SweepTrials list(study, quick);
+  RunSummary run = run_shard(list, opt);
+  std::string how = "on " + std::to_string(run.threads) + " thread" + (run.threads == 1 ? "" : "s") + ": " +
+                    format("%.1f", run.wall_s) + " s wall, " + format("%.2f", run.ran / run.wall_s) + " trials/s";
+  if (run.resumed) how += " (" + std::to_string(run.resumed) + " more resumed from " + kRowsName + ")";
+  SweepResult r = write_outputs(list, run.rows, opt.out, how);
+  if (r.complete && opt.shard.count == 1) remove_store(opt.out);
+  r.run = std::move(run);
+  return r;
+}
+
+SweepResult merge_sweep(const std::vector<fs::path>& dirs, const fs::path& out) {
+  const Merged m = merge_shards(dirs, out, sweep_identity_template());
+  const StudyIdentity& id = m.meta.study;
+  const fs::path meta_file = dirs.front() / kMetaName;
+  const std::string quick = id.extra.at(0).second;
+  if (quick != "true" && quick != "false") throw InputError(meta_file.string(), "quick", "must be true or false");
+  const config::Study study = id.file == kEmbeddedStudy ? config::default_study() : config::load_study_file(id.file);
+  const SweepTrials list(study, quick == "true");
+  if (!list.identity().same_study(id))
+    throw InputError(meta_file.string(), "study_hash",
+                     "the study " + id.file + " now gives other trials (hash " + list.identity().hash + ", " +
+                         std::to_string(list.identity().trials) + " trials) than the shards ran (hash " + id.hash +
+                         ", " + std::to_string(id.trials) + " trials): it changed since");
+  make_directory(out / "trials");
+  copy_scenarios(m, out, [&](std::size_t i) { return list.scenario_file(i); });
+  const std::string how = "merged from " + std::to_string(dirs.size()) + " shard director" + (dirs.size() == 1 ? "y" : "ies");
+  return write_outputs(list, m.rows, out, how);
+}
+
+}  // namespace inpipe::study

@@ -1,0 +1,101 @@
+// The Monte Carlo kind on a tiny study (3 short trials, 4 parameters): the columns are the
+// documented ones in their order; a row's drawn values and seed are config::mc_draw's and
+// mc_trial_seed's, its outcome that of running the trial's scenario directly; two threads and
+// two merged shards write the same trials.csv and scenario files; the row of a trial that threw.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "fixtures.hpp"
+#include "inpipe/config/mc_study.hpp"
+#include "inpipe/core/text.hpp"
+#include "inpipe/sim/assets.hpp"
+#include "inpipe/study/monte_carlo.hpp"
+
+namespace {
+
+using namespace inpipe_test;
+using namespace inpipe;
+using namespace inpipe::study;
+
+const char* const kTinyStudy = R"(name: tiny_mc
+seed: 11
+trials: 3
+base_scenario:
+  inline:
+    name: tiny_base
+    pipe: {inner_diameter_in: 14, length_m: 2}
+    goal: {distance_m: 0.25, speed_mps: 0.2, acceleration_mps2: 0.2, timeout_s: 6}
+    start: {axial_position_m: 0.5, settle_s: 0.5}
+    obstacles:
+      - {kind: weld_bead, at_s_m: 1.2, height_mm: 2, length_mm: 10}
+parameters:
+  - {field: robot.wheel_friction, distribution: uniform, low: 0.5, high: 0.7, source: assumed, note: test}
+  - {field: flow.speed_mps, distribution: normal, mean: 0.4, stddev: 0.1, low: 0.2, high: 0.6, source: assumed, note: test}
+  - {field: obstacle.height_mm, distribution: uniform, low: 1, high: 3, source: assumed, note: test}
+  - {field: pipe.inner_diameter_in, distribution: choice, values: [12, 14], source: assumed, note: test}
+)";
+
+RunOptions options(const fs::path& out, int threads, Shard shard = {}) {
+  RunOptions o;
+  o.out = out;
+  o.threads = threads;
+  o.shard = shard;
+  return o;
+}
+
+TEST(McKind, RowsAreTheDrawsAndDirectRunsAndMergeToTheSameFiles) {
+  const fs::path dir = fresh_dir();
+  const config::McStudy st = config::load_mc_study_text(kTinyStudy, "tiny_mc.yaml", dir.string());
+  const McTrials list(st, 0);
+  EXPECT_EQ(list.identity().trials, 3u);
+  EXPECT_EQ(list.identity().columns,
+            "trial,seed,robot.wheel_friction,flow.speed_mps,obstacle.height_mm,pipe.inner_diameter_in,outcome,"
+            "distance_m,sim_time_s,max_abs_pitch_deg,max_abs_yaw_deg,max_abs_pitch_deg_all,max_abs_yaw_deg_all,"
+            "rescue_activations,outcome_detail,scenario");
+
+  const RunSummary two = run_monte_carlo(st, 0, options(dir / "two", 2));
+  ASSERT_EQ(two.rows.size(), 3u);
+  for (const auto& [i, row] : two.rows) {
+    const std::vector<std::string> f = csv_fields(row);
+    ASSERT_EQ(f.size(), 16u) << row;
+    EXPECT_EQ(f[0], std::to_string(i));
+    EXPECT_EQ(f[1], std::to_string(config::mc_trial_seed(st, i)));
+    const std::vector<double> v = config::mc_draw(st, i);
+    for (std::size_t p = 0; p < v.size(); ++p) EXPECT_EQ(f[2 + p], format("%.6g", v[p])) << p;
+    const sim::RunResult direct = sim::run(sim::build_assets(config::mc_trial_scenario(st, i, v)));
+    EXPECT_EQ(f[6], sim::to_string(direct.outcome));
+    EXPECT_EQ(f[7], format("%.4f", direct.distance_m));
+    EXPECT_EQ(f[15], mc_scenario_file(i));
+  }
+
+  run_monte_carlo(st, 0, options(dir / "s0", 1, Shard{0, 2}));
+  run_monte_carlo(st, 0, options(dir / "s1", 1, Shard{1, 2}));
+  EXPECT_EQ(csv_records(read_text(dir / "s1/trials.csv")).size(), 2u);  // the header and trial 1
+  const Rows merged = merge_monte_carlo({dir / "s0", dir / "s1"}, dir / "merged");
+  EXPECT_EQ(merged, two.rows);
+  EXPECT_EQ(read_text(dir / "merged/trials.csv"), read_text(dir / "two/trials.csv"));
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_EQ(read_text(dir / "merged" / mc_scenario_file(i)), read_text(dir / "two" / mc_scenario_file(i)));
+  EXPECT_NE(read_text(dir / "merged/report.md").find("## Outcome rates"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "merged" / kMetaName));  // Monte Carlo keeps its store
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+// A trial whose run threw: outcome `error`, every figure 0, the message on one line.
+TEST(McKind, TheRowOfATrialThatThrew) {
+  const fs::path dir = fresh_dir();
+  const config::McStudy st = config::load_mc_study_text(kTinyStudy, "tiny_mc.yaml", dir.string());
+  const McTrials list(st, 0);
+  const std::vector<double> v = config::mc_draw(st, 2);
+  TrialRun run;
+  run.error = "exception: boom\nat line 2";
+  std::string expected = "2," + std::to_string(config::mc_trial_seed(st, 2));
+  for (double x : v) expected += "," + format("%.6g", x);
+  expected += ",error,0,0,0,0,0,0,0,exception: boom at line 2,trials/000002.yaml";
+  EXPECT_EQ(list.row(2, list.scenario(2), run), expected);
+  fs::remove_all(dir);
+}
+
+}  // namespace

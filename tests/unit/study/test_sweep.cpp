@@ -1,0 +1,154 @@
+// The sweep kind end to end on a tiny study (one weld bead at 1 and 6 mm, rescue off, one seed):
+// one thread and two write the same files; two shards merged write the directory of the single
+// run byte for byte (report.md but for the sentence saying how it ran); sweep.csv's counts are
+// those of trials.csv's outcomes; a complete unsharded run keeps no store; a merge refuses a study
+// file that changed since the shards ran.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fixtures.hpp"
+#include "inpipe/config/study.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/core/text.hpp"
+#include "inpipe/study/sweep.hpp"
+
+namespace {
+
+using namespace inpipe_test;
+using namespace inpipe;
+using namespace inpipe::study;
+
+const char* const kTinyStudy = R"(name: tiny
+base_scenario: default
+seed: 7
+seeds: 1
+quick_seeds: 1
+rescue: [off]
+obstacle_at_s_m: 0.8
+goal_past_obstacle_m: 0.2
+timeout_margin_s: 3
+obstacles:
+  - name: weld_bead
+    obstacle: {kind: weld_bead, length_mm: 10}
+    heights_mm: [1, 6]
+    quick_heights_mm: [1, 6]
+)";
+
+RunOptions options(const fs::path& out, int threads, Shard shard = {}) {
+  RunOptions o;
+  o.out = out;
+  o.threads = threads;
+  o.shard = shard;
+  return o;
+}
+
+// report.md without the end of its first paragraph's sentence on how it ran.
+std::string without_how(const std::string& report) {
+  return std::regex_replace(report, std::regex(R"(in every rescue mode\) [^\n]*\.\n)"), "in every rescue mode) <how>.\n");
+}
+
+// Every file of a equals the one of b (report.md: but for how it ran), and they hold the same files.
+void expect_same_directory(const fs::path& a, const fs::path& b) {
+  const std::set<std::string> fa = files_under(a), fb = files_under(b);
+  EXPECT_EQ(fa, fb);
+  for (const std::string& f : fa) {
+    if (f == "report.md") {
+      EXPECT_EQ(without_how(read_text(a / f)), without_how(read_text(b / f)));
+    } else {
+      EXPECT_EQ(read_text(a / f), read_text(b / f)) << f;
+    }
+  }
+}
+
+class SweepKind : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fresh_dir();
+    write_text(dir_ / "tiny.yaml", kTinyStudy);
+    study_ = config::load_study_file((dir_ / "tiny.yaml").string());
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+  fs::path dir_;
+  config::Study study_;
+};
+
+TEST_F(SweepKind, ThreadsAndMergedShardsWriteTheSameDirectory) {
+  const fs::path sw = dir_ / "sw";
+  const SweepResult one = run_sweep(study_, false, options(sw, 1));
+  ASSERT_TRUE(one.complete);
+  EXPECT_FALSE(fs::exists(sw / kMetaName));  // a complete unsharded run keeps no store
+  EXPECT_FALSE(fs::exists(sw / kRowsName));
+  for (const char* f : {"sweep.csv", "trials.csv", "report.md", "trials/0000.yaml", "trials/0001.yaml"})
+    EXPECT_TRUE(fs::exists(sw / f)) << f;
+  EXPECT_EQ(read_text(sw / "sweep.csv"), one.sweep_csv);
+  fs::rename(sw, dir_ / "single");
+
+  const SweepResult two = run_sweep(study_, false, options(sw, 2));
+  EXPECT_EQ(two.run.threads, 2);
+  expect_same_directory(dir_ / "single", sw);
+  fs::remove_all(sw);
+
+  // Two shards, then merged into the single run's path (trials.csv names the output directory).
+  const SweepResult s0 = run_sweep(study_, false, options(dir_ / "s0", 1, Shard{0, 2}));
+  const SweepResult s1 = run_sweep(study_, false, options(dir_ / "s1", 1, Shard{1, 2}));
+  EXPECT_FALSE(s0.complete);
+  EXPECT_FALSE(fs::exists(dir_ / "s0/sweep.csv"));
+  EXPECT_TRUE(fs::exists(dir_ / "s1" / kMetaName));
+  EXPECT_EQ(s1.run.rows.size(), 1u);
+  const SweepResult merged = merge_sweep({dir_ / "s1", dir_ / "s0"}, sw);
+  ASSERT_TRUE(merged.complete);
+  EXPECT_EQ(merged.sweep_csv, one.sweep_csv);
+  expect_same_directory(dir_ / "single", sw);
+  EXPECT_NE(read_text(sw / "report.md").find("in every rescue mode) merged from 2 shard directories.\n"), std::string::npos);
+}
+
+TEST_F(SweepKind, SweepCountsAreTheOutcomesOfTheTrials) {
+  const SweepResult r = run_sweep(study_, true, options(dir_ / "sw", 2));
+  ASSERT_TRUE(r.complete);
+  // Count trials.csv's outcomes per (obstacle, height, rescue) by hand.
+  std::map<std::string, std::map<std::string, int>> counted;
+  const std::vector<std::string> trials = csv_records(read_text(dir_ / "sw/trials.csv"));
+  ASSERT_EQ(trials.size(), 3u);
+  for (std::size_t k = 1; k < trials.size(); ++k) {
+    const std::vector<std::string> f = csv_fields(trials[k]);
+    ++counted[f[1] + "," + f[2] + "," + f[3]][f[6]];
+  }
+  const std::vector<std::string> sweep = csv_records(r.sweep_csv);
+  ASSERT_EQ(sweep.size(), 3u);
+  const std::vector<std::string> head = csv_fields(sweep[0]);
+  for (std::size_t k = 1; k < sweep.size(); ++k) {
+    const std::vector<std::string> f = csv_fields(sweep[k]);
+    std::map<std::string, int>& c = counted[f[0] + "," + f[1] + "," + f[2]];
+    EXPECT_EQ(std::stoi(f[3]), 1);
+    EXPECT_EQ(std::stoi(f[4]), c["passed"]) << sweep[k];
+    for (std::size_t col = 8; col < head.size(); ++col) EXPECT_EQ(std::stoi(f[col]), c[head[col]]) << head[col];
+  }
+}
+
+TEST_F(SweepKind, AMergeRefusesAStudyThatChangedSinceTheShardsRan) {
+  run_sweep(study_, true, options(dir_ / "s0", 1, Shard{0, 2}));
+  run_sweep(study_, true, options(dir_ / "s1", 1, Shard{1, 2}));
+  std::string changed = kTinyStudy;
+  changed.replace(changed.find("seed: 7"), 7, "seed: 8");
+  write_text(dir_ / "tiny.yaml", changed);
+  try {
+    merge_sweep({dir_ / "s0", dir_ / "s1"}, dir_ / "m");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key_path(), "study_hash");
+    EXPECT_NE(std::string(e.what()).find("changed since"), std::string::npos) << e.what();
+  }
+  // A shard of the quick study does not merge with one of the full study.
+  write_text(dir_ / "tiny.yaml", kTinyStudy);
+  run_sweep(study_, false, options(dir_ / "f1", 1, Shard{1, 2}));
+  EXPECT_THROW(merge_sweep({dir_ / "s0", dir_ / "f1"}, dir_ / "m"), InputError);
+}
+
+}  // namespace
