@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "format.hpp"
+#include "inpipe/core/text.hpp"
 #include "inpipe/analysis/plot.hpp"
 #include "inpipe/control/rigid_body_model.hpp"
 #include "inpipe/core/error.hpp"

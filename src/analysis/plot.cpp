@@ -9,18 +9,12 @@
 #include <stdexcept>
 
 #include "inpipe/core/error.hpp"
+#include "inpipe/core/text.hpp"
 
 namespace inpipe::analysis {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Single-quotes an argument for /bin/sh.
-std::string sh_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 
 }  // namespace
 
@@ -46,7 +40,7 @@ void run_gnuplot(const std::string& dir, const std::string& script_name, const s
   write_plot_file(dir, script_name, script);
   std::error_code ec;
   for (const auto& png : png_names) fs::remove(fs::path(dir) / png, ec);  // a stale PNG proves nothing
-  const std::string cmd = "cd " + sh_quote(dir) + " && gnuplot " + sh_quote(script_name);
+  const std::string cmd = "cd " + sh_word(dir) + " && gnuplot " + sh_word(script_name);
   const int status = std::system(cmd.c_str());
   if (status != 0) throw std::runtime_error("gnuplot failed on " + (fs::path(dir) / script_name).string());
   for (const auto& png : png_names) {

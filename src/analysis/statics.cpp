@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "format.hpp"
+#include "inpipe/core/text.hpp"
 #include "inpipe/analysis/plot.hpp"
 #include "inpipe/core/euler.hpp"
 #include "inpipe/robot/gear_motor.hpp"
