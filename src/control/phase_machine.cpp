@@ -67,6 +67,159 @@ void finish_turn(PhaseState& s) {
   s.hold_since_s = kNaN;
 }
 
+// straight -> approach once the nearest stop point is within approach_distance_m.
+void step_straight(const PhaseParams& p, PhaseState& s, const PhaseInput& in) {
+  const StopCandidate c = nearest_stop(p, s, in);
+  if (c.target != StopTarget::none && c.stop_m - in.s_est_m <= p.approach_distance_m) {
+    s.phase = Phase::approach;
+    s.target = c.target;
+    if (c.target == StopTarget::junction) s.junction = in.junction;
+    s.hold_since_s = kNaN;
+  }
+}
+
+// approach: back to straight when the stop point moved away (with hysteresis); once stopped there
+// and held, done (the goal), blocked (a bore too narrow) or the junction's turn.
+void step_approach(const PhaseParams& p, PhaseState& s, const PhaseInput& in) {
+  const StopCandidate c = nearest_stop(p, s, in);
+  const double d = c.stop_m - in.s_est_m;
+  if (c.target == StopTarget::none || d > p.approach_distance_m + p.approach_hysteresis_m) {
+    s.phase = Phase::straight;
+    s.target = StopTarget::none;
+    s.hold_since_s = kNaN;
+    return;
+  }
+  if (c.target != s.target) s.hold_since_s = kNaN;
+  s.target = c.target;
+  if (c.target == StopTarget::junction) s.junction = in.junction;
+  if (update_hold(p, s.hold_since_s, in, d)) {
+    s.hold_since_s = kNaN;
+    if (c.target == StopTarget::goal) {
+      s.phase = Phase::done;
+    } else if (junction_blocked(p, s.junction)) {
+      s.phase = Phase::blocked;
+    } else {
+      s.phase = Phase::turn;
+      s.turn_step = s.junction.kind == JunctionAhead::tee_branch ? TurnStep::rotate : TurnStep::drive_through;
+      s.rotate_elapsed_s = 0.0;
+    }
+  }
+}
+
+// turn: drive_through ends at the junction's end; rotate -> settle -> exit -> straight at a tee branch.
+void step_turn(const PhaseParams& p, PhaseState& s, const PhaseInput& in) {
+  const JunctionAhead& j = s.junction;
+  switch (s.turn_step) {
+    case TurnStep::drive_through:
+      if (in.s_est_m >= j.s_end_m) finish_turn(s);
+      break;
+    case TurnStep::rotate:
+      if (s.rotate_elapsed_s >= j.angle_rad / p.branch_rotation_rate_rad_s - kTimeEps_s) {
+        s.turn_step = TurnStep::settle;
+        s.hold_since_s = kNaN;
+      }
+      break;
+    case TurnStep::settle:
+      if (update_hold(p, s.hold_since_s, in, -kInf)) {
+        s.turn_step = TurnStep::exit;
+        s.hold_since_s = kNaN;
+      }
+      break;
+    case TurnStep::exit:
+      if (in.s_est_m >= j.s_end_m + p.branch_exit_distance_m) finish_turn(s);
+      break;
+    case TurnStep::none:
+      check(false, "phase machine: turn without a turn step");
+  }
+}
+
+// At most one transition: done and blocked absorb; rescue is entered from any other phase and
+// left to the phase it interrupted (hold timers and the speed ramp restart).
+void transition(const PhaseParams& p, PhaseState& s, const PhaseInput& in) {
+  if (s.phase == Phase::done || s.phase == Phase::blocked) return;
+  if (s.phase == Phase::rescue) {
+    if (!in.rescue_active) {
+      s.phase = s.resume_phase;
+      s.hold_since_s = kNaN;
+      s.v_ref_prev_mps = 0.0;
+    }
+    return;
+  }
+  if (in.rescue_active) {
+    s.resume_phase = s.phase;
+    s.phase = Phase::rescue;
+    return;
+  }
+  switch (s.phase) {
+    case Phase::straight: step_straight(p, s, in); break;
+    case Phase::approach: step_approach(p, s, in); break;
+    case Phase::turn: step_turn(p, s, in); break;
+    default: break;
+  }
+}
+
+// The speed target (before the ramp) and the attitude-rate feed-forward of a phase.
+struct Command {
+  double v_target_mps = 0.0;
+  Eigen::Vector2d ff = Eigen::Vector2d::Zero();  // (pitch rate, yaw rate), body frame
+};
+
+Command turn_command(const PhaseParams& p, const PhaseState& s, const PhaseInput& in, PhaseOutput& o) {
+  Command cmd;
+  const JunctionAhead& j = s.junction;
+  switch (s.turn_step) {
+    case TurnStep::drive_through:
+      cmd.v_target_mps = p.turn_speed_mps;
+      if (j.kind == JunctionAhead::bend) {
+        cmd.v_target_mps = std::min(cmd.v_target_mps, p.max_turn_rate_rad_s * j.bend_radius_m);
+        if (in.s_est_m >= j.s_begin_m && in.s_est_m < j.s_end_m) {
+          const double rate = std::clamp(in.v_est_mps / j.bend_radius_m, -p.max_turn_rate_rad_s,
+                                         p.max_turn_rate_rad_s);
+          cmd.ff = turn_rate_split(rate, j.turn_toward_yz, in.roll_rad);
+        }
+      }
+      break;
+    case TurnStep::rotate:
+      cmd.ff = turn_rate_split(p.branch_rotation_rate_rad_s, j.turn_toward_yz, in.roll_rad);
+      o.turn_angle_done_rad = std::min(j.angle_rad, p.branch_rotation_rate_rad_s * s.rotate_elapsed_s);
+      break;
+    case TurnStep::settle:
+      o.turn_angle_done_rad = j.angle_rad;
+      break;
+    case TurnStep::exit:
+      cmd.v_target_mps = p.turn_speed_mps;
+      o.turn_angle_done_rad = j.angle_rad;
+      break;
+    case TurnStep::none:
+      break;
+  }
+  return cmd;
+}
+
+// The command of the phase now in force; approach and turn also fill in their outputs.
+Command phase_command(const PhaseParams& p, const PhaseState& s, const PhaseInput& in, PhaseOutput& o) {
+  Command cmd;
+  switch (s.phase) {
+    case Phase::straight:
+      cmd.v_target_mps = p.cruise_speed_mps;
+      break;
+    case Phase::approach: {
+      const StopCandidate c = nearest_stop(p, s, in);
+      o.distance_to_stop_m = c.stop_m - in.s_est_m;
+      cmd.v_target_mps = approach_speed_mps(p, o.distance_to_stop_m);
+      break;
+    }
+    case Phase::turn:
+      cmd = turn_command(p, s, in, o);
+      break;
+    case Phase::rescue:
+    case Phase::blocked:
+    case Phase::done:
+      break;
+  }
+  return cmd;
+}
+
 }  // namespace
 
 const char* to_string(Phase p) {
@@ -159,144 +312,20 @@ PhaseStep phase_step(const PhaseParams& p, const PhaseState& state, const PhaseI
   // The rotation commanded over the last period happened, whatever this step decides.
   if (s.phase == Phase::turn && s.turn_step == TurnStep::rotate) s.rotate_elapsed_s += dt_s;
 
-  // ---- transition (at most one) ----
-  if (s.phase == Phase::done || s.phase == Phase::blocked) {
-    // absorbing
-  } else if (s.phase == Phase::rescue) {
-    if (!in.rescue_active) {
-      s.phase = s.resume_phase;
-      s.hold_since_s = kNaN;
-      s.v_ref_prev_mps = 0.0;
-    }
-  } else if (in.rescue_active) {
-    s.resume_phase = s.phase;
-    s.phase = Phase::rescue;
-  } else {
-    switch (s.phase) {
-      case Phase::straight: {
-        const StopCandidate c = nearest_stop(p, s, in);
-        if (c.target != StopTarget::none && c.stop_m - in.s_est_m <= p.approach_distance_m) {
-          s.phase = Phase::approach;
-          s.target = c.target;
-          if (c.target == StopTarget::junction) s.junction = in.junction;
-          s.hold_since_s = kNaN;
-        }
-        break;
-      }
-      case Phase::approach: {
-        const StopCandidate c = nearest_stop(p, s, in);
-        const double d = c.stop_m - in.s_est_m;
-        if (c.target == StopTarget::none || d > p.approach_distance_m + p.approach_hysteresis_m) {
-          s.phase = Phase::straight;
-          s.target = StopTarget::none;
-          s.hold_since_s = kNaN;
-          break;
-        }
-        if (c.target != s.target) s.hold_since_s = kNaN;
-        s.target = c.target;
-        if (c.target == StopTarget::junction) s.junction = in.junction;
-        if (update_hold(p, s.hold_since_s, in, d)) {
-          s.hold_since_s = kNaN;
-          if (c.target == StopTarget::goal) {
-            s.phase = Phase::done;
-          } else if (junction_blocked(p, s.junction)) {
-            s.phase = Phase::blocked;
-          } else {
-            s.phase = Phase::turn;
-            s.turn_step = s.junction.kind == JunctionAhead::tee_branch ? TurnStep::rotate : TurnStep::drive_through;
-            s.rotate_elapsed_s = 0.0;
-          }
-        }
-        break;
-      }
-      case Phase::turn: {
-        const JunctionAhead& j = s.junction;
-        switch (s.turn_step) {
-          case TurnStep::drive_through:
-            if (in.s_est_m >= j.s_end_m) finish_turn(s);
-            break;
-          case TurnStep::rotate:
-            if (s.rotate_elapsed_s >= j.angle_rad / p.branch_rotation_rate_rad_s - kTimeEps_s) {
-              s.turn_step = TurnStep::settle;
-              s.hold_since_s = kNaN;
-            }
-            break;
-          case TurnStep::settle:
-            if (update_hold(p, s.hold_since_s, in, -kInf)) {
-              s.turn_step = TurnStep::exit;
-              s.hold_since_s = kNaN;
-            }
-            break;
-          case TurnStep::exit:
-            if (in.s_est_m >= j.s_end_m + p.branch_exit_distance_m) finish_turn(s);
-            break;
-          case TurnStep::none:
-            check(false, "phase machine: turn without a turn step");
-        }
-        break;
-      }
-      default:
-        break;
-    }
-  }
+  transition(p, s, in);
 
-  // ---- output of the phase now in force ----
   PhaseOutput& o = out.output;
-  double v_target = 0.0;
-  Eigen::Vector2d ff = Eigen::Vector2d::Zero();
-  switch (s.phase) {
-    case Phase::straight:
-      v_target = p.cruise_speed_mps;
-      break;
-    case Phase::approach: {
-      const StopCandidate c = nearest_stop(p, s, in);
-      o.distance_to_stop_m = c.stop_m - in.s_est_m;
-      v_target = approach_speed_mps(p, o.distance_to_stop_m);
-      break;
-    }
-    case Phase::turn: {
-      const JunctionAhead& j = s.junction;
-      switch (s.turn_step) {
-        case TurnStep::drive_through:
-          v_target = p.turn_speed_mps;
-          if (j.kind == JunctionAhead::bend) {
-            v_target = std::min(v_target, p.max_turn_rate_rad_s * j.bend_radius_m);
-            if (in.s_est_m >= j.s_begin_m && in.s_est_m < j.s_end_m) {
-              const double rate = std::clamp(in.v_est_mps / j.bend_radius_m, -p.max_turn_rate_rad_s,
-                                             p.max_turn_rate_rad_s);
-              ff = turn_rate_split(rate, j.turn_toward_yz, in.roll_rad);
-            }
-          }
-          break;
-        case TurnStep::rotate:
-          ff = turn_rate_split(p.branch_rotation_rate_rad_s, j.turn_toward_yz, in.roll_rad);
-          o.turn_angle_done_rad = std::min(j.angle_rad, p.branch_rotation_rate_rad_s * s.rotate_elapsed_s);
-          break;
-        case TurnStep::settle:
-          o.turn_angle_done_rad = j.angle_rad;
-          break;
-        case TurnStep::exit:
-          v_target = p.turn_speed_mps;
-          o.turn_angle_done_rad = j.angle_rad;
-          break;
-        case TurnStep::none:
-          break;
-      }
-      break;
-    }
-    case Phase::rescue:
-    case Phase::blocked:
-    case Phase::done:
-      break;
-  }
+  const Command cmd = phase_command(p, s, in, o);
+  // Increases are limited to acceleration_mps2; decreases are immediate.
+  const double v_target = cmd.v_target_mps;
   double v_out = v_target;
   if (v_target > s.v_ref_prev_mps) v_out = std::min(v_target, s.v_ref_prev_mps + p.acceleration_mps2 * dt_s);
 
   o.phase = s.phase;
   o.turn_step = s.phase == Phase::turn ? s.turn_step : TurnStep::none;
   o.speed_reference_mps = v_out;
-  o.pitch_rate_ff_rad_s = ff.x();
-  o.yaw_rate_ff_rad_s = ff.y();
+  o.pitch_rate_ff_rad_s = cmd.ff.x();
+  o.yaw_rate_ff_rad_s = cmd.ff.y();
   s.t_prev_s = in.t_s;
   s.v_ref_prev_mps = v_out;
   return out;

@@ -206,6 +206,256 @@ void update_tension(const RescueParams& p, RescueState& s, const RescueInput& in
   }
 }
 
+// What one step has found before the state's transition: the reactive conditions, the prediction
+// and whether wheel 1 landed this step (a balanced lift).
+struct Observations {
+  Findings reactive;
+  Prediction prediction;
+  bool landed_now = false;
+};
+
+void initialize(RescueState& s, const RescueInput& in) {
+  s.initialized = true;
+  s.t_prev_s = in.t_s;
+  s.beta_baseline_rad = in.arm_angle_rad;
+  s.state_since_s = in.t_s;
+}
+
+// Balancing: the landing of wheel 1 once its string is released (any state but retract/pass): its
+// string slack and its arm below the raised stop for landing_hold_s. Returns true on the step the
+// balancing ends.
+bool update_landing(const RescueParams& p, RescueState& s, const RescueInput& in, RescueOutput& o) {
+  if (!s.balancing || s.kind == RescueStateKind::retract || s.kind == RescueStateKind::pass) return false;
+  const double t = in.t_s;
+  const bool slack = in.string_tension_N[0] < p.landing_tension_N &&
+                     in.arm_angle_rad[0] < p.arm.beta_max_rad - p.lift_detect_rad;
+  if (!slack) {
+    s.landed_since_s = kNaN;
+  } else if (std::isnan(s.landed_since_s)) {
+    s.landed_since_s = t;
+  }
+  if (slack && t - s.landed_since_s >= p.landing_hold_s - kTimeEps_s) {
+    s.balancing = false;
+    s.landed_since_s = kNaN;
+    o.balance_ended = true;
+    return true;
+  }
+  return false;
+}
+
+// idle -> detect on any reactive condition or predicted obstacle; otherwise the arms' baseline
+// follows slow changes (only while nothing is detected).
+void step_idle(const RescueParams& p, RescueState& s, const RescueInput& in, const Observations& ob, double dt_s) {
+  const double t = in.t_s;
+  if (ob.reactive.trigger != RescueTrigger::none || any_of(ob.prediction.candidate)) {
+    enter(s, RescueStateKind::detect, t);
+    s.detect_since_s = ob.reactive.trigger != RescueTrigger::none ? t : kNaN;
+  } else {
+    const double a = std::min(1.0, dt_s / p.arm_baseline_time_constant_s);
+    for (int i = 0; i < 3; ++i) s.beta_baseline_rad[i] += a * (in.arm_angle_rad[i] - s.beta_baseline_rad[i]);
+  }
+}
+
+// detect: a predicted obstacle within its trigger distance activates at once; a reactive condition
+// once it has held detect_confirm_s; with neither left, back to idle.
+void step_detect(const RescueParams& p, RescueState& s, const RescueInput& in, const Observations& ob,
+                 RescueOutput& o) {
+  const double t = in.t_s;
+  const Prediction& pr = ob.prediction;
+  const bool reactive_now = ob.reactive.trigger != RescueTrigger::none;
+  if (!reactive_now) {
+    s.detect_since_s = kNaN;
+  } else if (std::isnan(s.detect_since_s)) {
+    s.detect_since_s = t;
+  }
+  if (any_of(pr.within)) {
+    activate(p, s, in, RescueTrigger::predicted, pr.within, pr, o);
+  } else if (reactive_now && t - s.detect_since_s >= p.detect_confirm_s - kTimeEps_s) {
+    activate(p, s, in, ob.reactive.trigger, ob.reactive.arms, pr, o);
+  } else if (!reactive_now && !any_of(pr.candidate)) {
+    enter(s, RescueStateKind::idle, t);
+  }
+}
+
+// An affected arm retracted longer than its budget: extend now, fail when the extension ends.
+void abort_retraction(RescueState& s, double t_s) {
+  enter(s, RescueStateKind::extend, t_s);
+  s.failure_pending = true;
+}
+
+// retract -> pass once every affected arm is within its tolerance of its target.
+void step_retract(const RescueParams& p, RescueState& s, const RescueInput& in, const Observations& ob,
+                  RescueOutput& o) {
+  const double t = in.t_s;
+  grow_arms(p, s, in, ob.prediction);
+  bool at_target = true;
+  for (int i = 0; i < 3; ++i) {
+    const double tolerance_rad = balanced_lift(p, i) ? p.lift_tolerance_rad : p.retract_tolerance_rad;
+    if (s.arms[i] && in.arm_angle_rad[i] > s.beta_target_rad[i] + tolerance_rad) at_target = false;
+  }
+  if (over_budget(p, s, t)) {
+    abort_retraction(s, t);
+  } else if (at_target) {
+    enter(s, RescueStateKind::pass, t);
+  } else if (t - s.state_since_s >= p.retract_timeout_s - kTimeEps_s) {
+    fail(p, s, in, FailureKind::obstacle, o);
+  }
+}
+
+// pass -> extend once past s_pass_end with no affected wheel over the obstacle; a stall fails.
+void step_pass(const RescueParams& p, RescueState& s, const RescueInput& in, const Observations& ob,
+               RescueOutput& o) {
+  const double t = in.t_s;
+  grow_arms(p, s, in, ob.prediction);
+  bool over_obstacle = false;
+  for (int i = 0; i < 3; ++i) {
+    const WheelClearance& c = in.clearance[i];
+    if (s.arms[i] && c.obstacle_ahead && c.distance_m <= 0.0) over_obstacle = true;
+  }
+  if (in.v_est_mps < p.pass_stall_speed_fraction * p.pass_speed_mps) {
+    if (std::isnan(s.slow_since_s)) s.slow_since_s = t;
+  } else {
+    s.slow_since_s = kNaN;
+  }
+  if (over_budget(p, s, t)) {
+    abort_retraction(s, t);
+  } else if (in.s_est_m >= s.s_pass_end_m && !over_obstacle) {
+    enter(s, RescueStateKind::extend, t);
+  } else if (!std::isnan(s.slow_since_s) && t - s.slow_since_s >= p.pass_stall_s - kTimeEps_s) {
+    fail(p, s, in, FailureKind::obstacle, o);
+  }
+}
+
+// extend -> recover (or the pending failure) once the arms are back at their baselines, or on the
+// timeout. A balanced lift ends on the landing instead: the tilted body may hold arm 1 off its
+// baseline, and nothing ends while the robot still balances.
+void step_extend(const RescueParams& p, RescueState& s, const RescueInput& in, const Observations& ob,
+                 RescueOutput& o) {
+  const double t = in.t_s;
+  bool back = true;
+  for (int i = 0; i < 3; ++i) {
+    if (s.arms[i] && std::abs(in.arm_angle_rad[i] - s.beta_baseline_rad[i]) > p.extend_tolerance_rad) back = false;
+  }
+  if (ob.landed_now) back = true;
+  if (s.balancing) back = false;
+  if (back || t - s.state_since_s >= p.extend_timeout_s - kTimeEps_s) {
+    if (s.failure_pending) {
+      fail(p, s, in, FailureKind::obstacle, o);
+    } else {
+      enter(s, RescueStateKind::recover, t);
+    }
+  }
+}
+
+// recover -> idle (recovered) once the attitude has been settled for recover_hold_s; the timeout
+// is an attitude failure.
+void step_recover(const RescueParams& p, RescueState& s, const RescueInput& in, RescueOutput& o) {
+  const double t = in.t_s;
+  const double dp = in.pitch_rad - in.pitch_ref_rad, dy = in.yaw_rad - in.yaw_ref_rad;
+  const bool settled = std::max(std::abs(dp), std::abs(dy)) <= p.recover_angle_rad &&
+                       std::max(std::abs(in.pitch_rate_rad_s), std::abs(in.yaw_rate_rad_s)) <= p.recover_rate_rad_s;
+  if (!settled) {
+    s.settled_since_s = kNaN;
+  } else if (std::isnan(s.settled_since_s)) {
+    s.settled_since_s = t;
+  }
+  if (settled && !s.balancing && t - s.settled_since_s >= p.recover_hold_s - kTimeEps_s) {
+    enter(s, RescueStateKind::idle, t);
+    s.failed_attempts = 0;
+    s.arms = {};
+    s.detect_since_s = kNaN;
+    o.outcome = RescueOutcome::recovered;
+  } else if (t - s.state_since_s >= p.recover_timeout_s - kTimeEps_s) {
+    fail(p, s, in, FailureKind::attitude, o);
+  }
+}
+
+// backup -> retract once backup_distance_m behind the failure (or on the timeout).
+void step_backup(const RescueParams& p, RescueState& s, const RescueInput& in, RescueOutput& o) {
+  const double t = in.t_s;
+  if (in.s_est_m <= s.s_failure_m - p.backup_distance_m || t - s.state_since_s >= p.backup_timeout_s - kTimeEps_s) {
+    start_retract(s, in, o, !s.pre_lift_backup);  // the activation was logged when it began
+    s.pre_lift_backup = false;
+  }
+}
+
+// At most one transition, by the state in force.
+void transition(const RescueParams& p, RescueState& s, const RescueInput& in, const Observations& ob, double dt_s,
+                RescueOutput& o) {
+  switch (s.kind) {
+    case RescueStateKind::idle: step_idle(p, s, in, ob, dt_s); break;
+    case RescueStateKind::detect: step_detect(p, s, in, ob, o); break;
+    case RescueStateKind::retract: step_retract(p, s, in, ob, o); break;
+    case RescueStateKind::pass: step_pass(p, s, in, ob, o); break;
+    case RescueStateKind::extend: step_extend(p, s, in, ob, o); break;
+    case RescueStateKind::recover: step_recover(p, s, in, o); break;
+    case RescueStateKind::backup: step_backup(p, s, in, o); break;
+    case RescueStateKind::stuck: o.outcome = RescueOutcome::stuck; break;
+  }
+}
+
+// Balancing: the lift-off of wheel 1 while its arm is being folded (its angle lift_detect_rad below
+// the baseline: the wall no longer sets it).
+void update_lift_off(const RescueParams& p, RescueState& s, const RescueInput& in, RescueOutput& o) {
+  if (p.two_wheel_balance && !s.balancing && s.arms[0] &&
+      (s.kind == RescueStateKind::retract || s.kind == RescueStateKind::pass) &&
+      in.arm_angle_rad[0] < s.beta_baseline_rad[0] - p.lift_detect_rad) {
+    s.balancing = true;
+    s.landed_since_s = kNaN;
+    o.balance_started = true;
+  }
+}
+
+// Predictive retract: the planned speed, braking so as to stand still predict_standoff_m before
+// the nearest affected wheel's obstacle if the arm is late.
+double predictive_retract_speed_mps(const RescueParams& p, const RescueState& s, const RescueInput& in) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    if (s.arms[i] && in.clearance[i].obstacle_ahead) nearest = std::min(nearest, in.clearance[i].distance_m);
+  }
+  const double room_m = nearest - p.predict_standoff_m;
+  return room_m > 0.0 ? std::min(s.v_plan_mps, std::sqrt(2.0 * p.predict_brake_mps2 * room_m)) : 0.0;
+}
+
+// The arm commands and the speed override of the state now in force (see the header).
+void write_commands(const RescueParams& p, const RescueState& s, const RescueInput& in, const Prediction& pr,
+                    RescueOutput& o) {
+  switch (s.kind) {
+    case RescueStateKind::retract:
+    case RescueStateKind::pass:
+      for (int i = 0; i < 3; ++i) {
+        if (!s.arms[i]) continue;
+        o.arm_target_rad[i] = s.tension_relaxed[i]
+                                  ? std::min(p.arm.beta_max_rad, in.arm_angle_rad[i] + p.tension_relax_rad)
+                                  : s.beta_target_rad[i];
+      }
+      if (s.kind == RescueStateKind::pass) {
+        o.speed_override_mps = p.pass_speed_mps;
+      } else if (s.trigger == RescueTrigger::predicted) {
+        o.speed_override_mps = predictive_retract_speed_mps(p, s, in);
+      } else {
+        o.speed_override_mps = 0.0;
+      }
+      break;
+    case RescueStateKind::extend:
+    case RescueStateKind::recover:
+    case RescueStateKind::stuck:
+      o.speed_override_mps = 0.0;
+      break;
+    case RescueStateKind::backup:
+      o.speed_override_mps = -p.backup_speed_mps;
+      break;
+    case RescueStateKind::detect:
+      // A balanced lift is made at pass speed, the balancer's design speed (a faster one can lean
+      // the robot past the monitor's limit, docs/physics-findings.md section 9): slow down while it
+      // is approached (never faster than the plan).
+      if (p.two_wheel_balance && pr.candidate[0])
+        o.speed_override_mps = std::min(p.pass_speed_mps, std::max(0.0, in.speed_reference_mps));
+      break;
+    case RescueStateKind::idle:
+      break;
+  }
+}
 }  // namespace
 
 const char* to_string(RescueStateKind k) {
@@ -320,214 +570,28 @@ RescueStep rescue_step(const RescueParams& p, const RescueState& state, const Re
   RescueStep out{state, {}};
   RescueState& s = out.state;
   RescueOutput& o = out.output;
-  if (!s.initialized) {
-    s.initialized = true;
-    s.t_prev_s = in.t_s;
-    s.beta_baseline_rad = in.arm_angle_rad;
-    s.state_since_s = in.t_s;
-  }
+  if (!s.initialized) initialize(s, in);
   const double dt_s = in.t_s - s.t_prev_s;
   check(dt_s >= 0.0, "rescue machine: time went backwards");
-  const double t = in.t_s;
 
   if (p.mode == RescueMode::off) {
     s.kind = RescueStateKind::idle;
   } else {
-    const Findings reactive = reactive_findings(p, s, in);
-    const Prediction pr = predict(p, s, in);
+    Observations ob;
+    ob.reactive = reactive_findings(p, s, in);
+    ob.prediction = predict(p, s, in);
     if (s.kind == RescueStateKind::retract || s.kind == RescueStateKind::pass) update_tension(p, s, in);
-    // Balancing: the landing of wheel 1 once its string is released (any state but retract/pass).
-    bool landed_now = false;
-    if (s.balancing && s.kind != RescueStateKind::retract && s.kind != RescueStateKind::pass) {
-      const bool slack = in.string_tension_N[0] < p.landing_tension_N &&
-                         in.arm_angle_rad[0] < p.arm.beta_max_rad - p.lift_detect_rad;
-      if (!slack) {
-        s.landed_since_s = kNaN;
-      } else if (std::isnan(s.landed_since_s)) {
-        s.landed_since_s = t;
-      }
-      if (slack && t - s.landed_since_s >= p.landing_hold_s - kTimeEps_s) {
-        s.balancing = false;
-        s.landed_since_s = kNaN;
-        o.balance_ended = true;
-        landed_now = true;
-      }
-    }
-
-    switch (s.kind) {
-      case RescueStateKind::idle: {
-        if (reactive.trigger != RescueTrigger::none || any_of(pr.candidate)) {
-          enter(s, RescueStateKind::detect, t);
-          s.detect_since_s = reactive.trigger != RescueTrigger::none ? t : kNaN;
-        } else {
-          // The baseline follows slow changes only while nothing is detected.
-          const double a = std::min(1.0, dt_s / p.arm_baseline_time_constant_s);
-          for (int i = 0; i < 3; ++i) s.beta_baseline_rad[i] += a * (in.arm_angle_rad[i] - s.beta_baseline_rad[i]);
-        }
-        break;
-      }
-      case RescueStateKind::detect: {
-        const bool reactive_now = reactive.trigger != RescueTrigger::none;
-        if (!reactive_now) {
-          s.detect_since_s = kNaN;
-        } else if (std::isnan(s.detect_since_s)) {
-          s.detect_since_s = t;
-        }
-        if (any_of(pr.within)) {
-          activate(p, s, in, RescueTrigger::predicted, pr.within, pr, o);
-        } else if (reactive_now && t - s.detect_since_s >= p.detect_confirm_s - kTimeEps_s) {
-          activate(p, s, in, reactive.trigger, reactive.arms, pr, o);
-        } else if (!reactive_now && !any_of(pr.candidate)) {
-          enter(s, RescueStateKind::idle, t);
-        }
-        break;
-      }
-      case RescueStateKind::retract: {
-        grow_arms(p, s, in, pr);
-        bool at_target = true;
-        for (int i = 0; i < 3; ++i) {
-          const double tolerance_rad = balanced_lift(p, i) ? p.lift_tolerance_rad : p.retract_tolerance_rad;
-          if (s.arms[i] && in.arm_angle_rad[i] > s.beta_target_rad[i] + tolerance_rad) at_target = false;
-        }
-        if (over_budget(p, s, t)) {
-          enter(s, RescueStateKind::extend, t);
-          s.failure_pending = true;
-        } else if (at_target) {
-          enter(s, RescueStateKind::pass, t);
-        } else if (t - s.state_since_s >= p.retract_timeout_s - kTimeEps_s) {
-          fail(p, s, in, FailureKind::obstacle, o);
-        }
-        break;
-      }
-      case RescueStateKind::pass: {
-        grow_arms(p, s, in, pr);
-        bool over_obstacle = false;
-        for (int i = 0; i < 3; ++i) {
-          const WheelClearance& c = in.clearance[i];
-          if (s.arms[i] && c.obstacle_ahead && c.distance_m <= 0.0) over_obstacle = true;
-        }
-        if (in.v_est_mps < p.pass_stall_speed_fraction * p.pass_speed_mps) {
-          if (std::isnan(s.slow_since_s)) s.slow_since_s = t;
-        } else {
-          s.slow_since_s = kNaN;
-        }
-        if (over_budget(p, s, t)) {
-          enter(s, RescueStateKind::extend, t);
-          s.failure_pending = true;
-        } else if (in.s_est_m >= s.s_pass_end_m && !over_obstacle) {
-          enter(s, RescueStateKind::extend, t);
-        } else if (!std::isnan(s.slow_since_s) && t - s.slow_since_s >= p.pass_stall_s - kTimeEps_s) {
-          fail(p, s, in, FailureKind::obstacle, o);
-        }
-        break;
-      }
-      case RescueStateKind::extend: {
-        bool back = true;
-        for (int i = 0; i < 3; ++i) {
-          if (s.arms[i] && std::abs(in.arm_angle_rad[i] - s.beta_baseline_rad[i]) > p.extend_tolerance_rad) back = false;
-        }
-        // A balanced lift ends on the landing: the tilted body may hold arm 1 off its baseline.
-        if (landed_now) back = true;
-        if (s.balancing) back = false;
-        if (back || t - s.state_since_s >= p.extend_timeout_s - kTimeEps_s) {
-          if (s.failure_pending) {
-            fail(p, s, in, FailureKind::obstacle, o);
-          } else {
-            enter(s, RescueStateKind::recover, t);
-          }
-        }
-        break;
-      }
-      case RescueStateKind::recover: {
-        const double dp = in.pitch_rad - in.pitch_ref_rad, dy = in.yaw_rad - in.yaw_ref_rad;
-        const bool settled = std::max(std::abs(dp), std::abs(dy)) <= p.recover_angle_rad &&
-                             std::max(std::abs(in.pitch_rate_rad_s), std::abs(in.yaw_rate_rad_s)) <= p.recover_rate_rad_s;
-        if (!settled) {
-          s.settled_since_s = kNaN;
-        } else if (std::isnan(s.settled_since_s)) {
-          s.settled_since_s = t;
-        }
-        if (settled && !s.balancing && t - s.settled_since_s >= p.recover_hold_s - kTimeEps_s) {
-          enter(s, RescueStateKind::idle, t);
-          s.failed_attempts = 0;
-          s.arms = {};
-          s.detect_since_s = kNaN;
-          o.outcome = RescueOutcome::recovered;
-        } else if (t - s.state_since_s >= p.recover_timeout_s - kTimeEps_s) {
-          fail(p, s, in, FailureKind::attitude, o);
-        }
-        break;
-      }
-      case RescueStateKind::backup: {
-        if (in.s_est_m <= s.s_failure_m - p.backup_distance_m || t - s.state_since_s >= p.backup_timeout_s - kTimeEps_s) {
-          start_retract(s, in, o, !s.pre_lift_backup);  // the activation was logged when it began
-          s.pre_lift_backup = false;
-        }
-        break;
-      }
-      case RescueStateKind::stuck:
-        o.outcome = RescueOutcome::stuck;
-        break;
-    }
-
-    // Balancing: the lift-off of wheel 1 while its arm is being folded.
-    if (p.two_wheel_balance && !s.balancing && s.arms[0] &&
-        (s.kind == RescueStateKind::retract || s.kind == RescueStateKind::pass) &&
-        in.arm_angle_rad[0] < s.beta_baseline_rad[0] - p.lift_detect_rad) {
-      s.balancing = true;
-      s.landed_since_s = kNaN;
-      o.balance_started = true;
-    }
-
-    // ---- outputs of the state now in force ----
-    switch (s.kind) {
-      case RescueStateKind::retract:
-      case RescueStateKind::pass:
-        for (int i = 0; i < 3; ++i) {
-          if (!s.arms[i]) continue;
-          o.arm_target_rad[i] = s.tension_relaxed[i]
-                                    ? std::min(p.arm.beta_max_rad, in.arm_angle_rad[i] + p.tension_relax_rad)
-                                    : s.beta_target_rad[i];
-        }
-        if (s.kind == RescueStateKind::pass) {
-          o.speed_override_mps = p.pass_speed_mps;
-        } else if (s.trigger == RescueTrigger::predicted) {
-          double nearest = std::numeric_limits<double>::infinity();
-          for (int i = 0; i < 3; ++i) {
-            if (s.arms[i] && in.clearance[i].obstacle_ahead) nearest = std::min(nearest, in.clearance[i].distance_m);
-          }
-          const double room_m = nearest - p.predict_standoff_m;
-          o.speed_override_mps =
-              room_m > 0.0 ? std::min(s.v_plan_mps, std::sqrt(2.0 * p.predict_brake_mps2 * room_m)) : 0.0;
-        } else {
-          o.speed_override_mps = 0.0;
-        }
-        break;
-      case RescueStateKind::extend:
-      case RescueStateKind::recover:
-      case RescueStateKind::stuck:
-        o.speed_override_mps = 0.0;
-        break;
-      case RescueStateKind::backup:
-        o.speed_override_mps = -p.backup_speed_mps;
-        break;
-      case RescueStateKind::detect:
-        // A balanced lift is made at pass speed (the balancer's design speed; at 0.2 m/s against a
-        // 0.2 m/s flow its trim leans the robot forward 41 deg, past the monitor's 30): slow down
-        // while it is approached (never faster than the plan).
-        if (p.two_wheel_balance && pr.candidate[0])
-          o.speed_override_mps = std::min(p.pass_speed_mps, std::max(0.0, in.speed_reference_mps));
-        break;
-      case RescueStateKind::idle:
-        break;
-    }
+    ob.landed_now = update_landing(p, s, in, o);
+    transition(p, s, in, ob, dt_s, o);
+    update_lift_off(p, s, in, o);
+    write_commands(p, s, in, ob.prediction, o);
   }
 
   o.state = s.kind;
   o.active = is_active(s.kind);
   o.balance_two_wheels = s.balancing;
   o.activations = s.activations;
-  s.t_prev_s = t;
+  s.t_prev_s = in.t_s;
   return out;
 }
 
