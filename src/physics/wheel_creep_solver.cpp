@@ -30,47 +30,53 @@ btScalar WheelCreepSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodi
   return r;
 }
 
-void WheelCreepSolver::apply_creep(const btContactSolverInfo& info) {
+void WheelCreepSolver::check_solver_info(const btContactSolverInfo& info) const {
   if (!body_) throw std::logic_error("WheelCreepSolver: no multibody attached");
   if (!(info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) || (info.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION))
     throw std::logic_error("WheelCreepSolver needs two friction directions solved as a cone");
   if (info.m_solverMode & SOLVER_USE_ARTICULATED_WARMSTARTING)
     throw std::logic_error("WheelCreepSolver assumes friction rows start from zero impulse");
   if (info.m_sor != 1.0) throw std::logic_error("WheelCreepSolver assumes m_sor = 1");
-  auto& rows = m_multiBodyFrictionContactConstraints;
-  if (rows.size() % 2 != 0) throw std::logic_error("WheelCreepSolver: friction rows are not in pairs");
+  if (m_multiBodyFrictionContactConstraints.size() % 2 != 0)
+    throw std::logic_error("WheelCreepSolver: friction rows are not in pairs");
+}
 
-  const auto wheel_of = [&](const btMultiBodySolverConstraint& c, bool& on_a) -> int {
-    for (int w = 0; w < 3; ++w) {
-      if (c.m_multiBodyA == body_ && c.m_linkA == wheel_links_[w] && !c.m_multiBodyB) {
-        on_a = true;
-        return w;
-      }
-      if (c.m_multiBodyB == body_ && c.m_linkB == wheel_links_[w] && !c.m_multiBodyA) {
-        on_a = false;
-        return w;
-      }
+int WheelCreepSolver::wheel_of(const btMultiBodySolverConstraint& c, bool& on_a) const {
+  for (int w = 0; w < 3; ++w) {
+    if (c.m_multiBodyA == body_ && c.m_linkA == wheel_links_[w] && !c.m_multiBodyB) {
+      on_a = true;
+      return w;
     }
-    return -1;
-  };
-  const auto other_is_static = [&](const btMultiBodySolverConstraint& c, bool on_a) {
-    const int id = on_a ? c.m_solverBodyIdB : c.m_solverBodyIdA;
-    return id >= 0 && id < m_tmpSolverBodyPool.size() && m_tmpSolverBodyPool[id].m_originalBody == nullptr;
-  };
+    if (c.m_multiBodyB == body_ && c.m_linkB == wheel_links_[w] && !c.m_multiBodyA) {
+      on_a = false;
+      return w;
+    }
+  }
+  return -1;
+}
 
-  // The rolling direction of a wheel contact (axle x normal), or nothing when the normal is too
-  // close to the axle.
-  const auto rolling_direction = [&](const btMultiBodySolverConstraint& c, int w, btVector3& roll) {
-    const btManifoldPoint& cp = *static_cast<const btManifoldPoint*>(c.m_originalContactPoint);
-    const btVector3 axle = body_->getLink(wheel_links_[w]).m_cachedWorldTransform.getBasis().getColumn(2);
-    roll = axle.cross(cp.m_normalWorldOnB);
-    if (roll.length() < kMinSinAxleNormal) return false;
-    roll.normalize();
-    return true;
-  };
+bool WheelCreepSolver::other_is_static(const btMultiBodySolverConstraint& c, bool on_a) const {
+  const int id = on_a ? c.m_solverBodyIdB : c.m_solverBodyIdA;
+  return id >= 0 && id < m_tmpSolverBodyPool.size() && m_tmpSolverBodyPool[id].m_originalBody == nullptr;
+}
 
-  // Contact points per wheel that get the creep row this step (the damping is the wheel's, shared
-  // by its points).
+bool WheelCreepSolver::rolling_direction(const btMultiBodySolverConstraint& c, int w, btVector3& roll) const {
+  const btManifoldPoint& cp = *static_cast<const btManifoldPoint*>(c.m_originalContactPoint);
+  const btVector3 axle = body_->getLink(wheel_links_[w]).m_cachedWorldTransform.getBasis().getColumn(2);
+  roll = axle.cross(cp.m_normalWorldOnB);
+  if (roll.length() < kMinSinAxleNormal) return false;
+  roll.normalize();
+  return true;
+}
+
+int WheelCreepSolver::creep_wheel(const btMultiBodySolverConstraint& c, bool& on_a, btVector3& roll) const {
+  const int w = wheel_of(c, on_a);
+  if (w < 0 || !other_is_static(c, on_a) || !rolling_direction(c, w, roll)) return -1;
+  return w;
+}
+
+std::array<int, 3> WheelCreepSolver::creep_points_per_wheel() const {
+  const auto& rows = m_multiBodyFrictionContactConstraints;
   std::array<int, 3> points{};
   for (int j = 0; j + 1 < rows.size(); j += 2) {
     if (rows[j].m_frictionIndex != rows[j + 1].m_frictionIndex ||
@@ -78,9 +84,55 @@ void WheelCreepSolver::apply_creep(const btContactSolverInfo& info) {
       throw std::logic_error("WheelCreepSolver: friction rows of one contact are not adjacent");
     bool on_a = true;
     btVector3 roll;
-    const int w = wheel_of(rows[j], on_a);
-    if (w >= 0 && other_is_static(rows[j], on_a) && rolling_direction(rows[j], w, roll)) ++points[w];
+    const int w = creep_wheel(rows[j], on_a, roll);
+    if (w >= 0) ++points[w];
   }
+  return points;
+}
+
+void WheelCreepSolver::rotate_pair(btMultiBodySolverConstraint& ra, btMultiBodySolverConstraint& rb, double c,
+                                   double s, int ja, int jb, int ndof) {
+  // a' = c a + s b (rolling), b' = -s a + c b (lateral).
+  const auto rotate_vec = [&](btVector3& a, btVector3& b) {
+    const btVector3 a0 = a, b0 = b;
+    a = c * a0 + s * b0;
+    b = -s * a0 + c * b0;
+  };
+  const auto rotate_arr = [&](btAlignedObjectArray<btScalar>& arr) {
+    for (int i = 0; i < ndof; ++i) {
+      const btScalar a0 = arr[ja + i], b0 = arr[jb + i];
+      arr[ja + i] = c * a0 + s * b0;
+      arr[jb + i] = -s * a0 + c * b0;
+    }
+  };
+  rotate_vec(ra.m_contactNormal1, rb.m_contactNormal1);
+  rotate_vec(ra.m_contactNormal2, rb.m_contactNormal2);
+  rotate_vec(ra.m_relpos1CrossNormal, rb.m_relpos1CrossNormal);
+  rotate_vec(ra.m_relpos2CrossNormal, rb.m_relpos2CrossNormal);
+  rotate_vec(ra.m_angularComponentA, rb.m_angularComponentA);
+  rotate_vec(ra.m_angularComponentB, rb.m_angularComponentB);
+  rotate_arr(m_data.m_jacobians);
+  rotate_arr(m_data.m_deltaVelocitiesUnitImpulse);
+}
+
+double WheelCreepSolver::row_inverse_mass(int jac, int ndof) const {
+  double sum = 0.0;
+  for (int i = 0; i < ndof; ++i) sum += m_data.m_jacobians[jac + i] * m_data.m_deltaVelocitiesUnitImpulse[jac + i];
+  return sum;
+}
+
+double WheelCreepSolver::row_velocity(int jac, int ndof) const {
+  const btScalar* v = body_->getVelocityVector();
+  double sum = 0.0;
+  for (int i = 0; i < ndof; ++i) sum += v[i] * m_data.m_jacobians[jac + i];
+  return sum;
+}
+
+void WheelCreepSolver::apply_creep(const btContactSolverInfo& info) {
+  check_solver_info(info);
+  // Contact points per wheel that get the creep row this step (the damping is the wheel's, shared
+  // by its points).
+  const std::array<int, 3> points = creep_points_per_wheel();
   if (points[0] + points[1] + points[2] == 0) return;
 
   // Wheel centre velocities (the wheel link's frame origin is its centre of mass, the axle centre).
@@ -91,62 +143,29 @@ void WheelCreepSolver::apply_creep(const btContactSolverInfo& info) {
   body_->compTreeLinkVelocities(&omega[0], &vel[0]);
 
   const int ndof = body_->getNumDofs() + 6;
-  const btScalar* v = body_->getVelocityVector();
   const double dt = info.m_timeStep;
   const double cfm_raw = info.m_frictionCFM / dt;
 
+  auto& rows = m_multiBodyFrictionContactConstraints;
   for (int j = 0; j + 1 < rows.size(); j += 2) {
     btMultiBodySolverConstraint& ra = rows[j];
     btMultiBodySolverConstraint& rb = rows[j + 1];
     bool on_a = true;
-    const int w = wheel_of(ra, on_a);
-    if (w < 0 || !other_is_static(ra, on_a)) continue;
     btVector3 roll;
-    if (!rolling_direction(ra, w, roll)) continue;
+    const int w = creep_wheel(ra, on_a, roll);
+    if (w < 0) continue;
     btManifoldPoint& cp = *static_cast<btManifoldPoint*>(ra.m_originalContactPoint);
     const int link = wheel_links_[w];
     const double c = roll.dot(ra.m_contactNormal1), s = roll.dot(rb.m_contactNormal1);
-
-    // Rotate the pair: a' = c a + s b (rolling), b' = -s a + c b (lateral).
-    const auto rotate_vec = [&](btVector3& a, btVector3& b) {
-      const btVector3 a0 = a, b0 = b;
-      a = c * a0 + s * b0;
-      b = -s * a0 + c * b0;
-    };
-    const auto rotate_arr = [&](btAlignedObjectArray<btScalar>& arr, int ia, int ib) {
-      for (int i = 0; i < ndof; ++i) {
-        const btScalar a0 = arr[ia + i], b0 = arr[ib + i];
-        arr[ia + i] = c * a0 + s * b0;
-        arr[ib + i] = -s * a0 + c * b0;
-      }
-    };
-    rotate_vec(ra.m_contactNormal1, rb.m_contactNormal1);
-    rotate_vec(ra.m_contactNormal2, rb.m_contactNormal2);
-    rotate_vec(ra.m_relpos1CrossNormal, rb.m_relpos1CrossNormal);
-    rotate_vec(ra.m_relpos2CrossNormal, rb.m_relpos2CrossNormal);
-    rotate_vec(ra.m_angularComponentA, rb.m_angularComponentA);
-    rotate_vec(ra.m_angularComponentB, rb.m_angularComponentB);
     const int ja = on_a ? ra.m_jacAindex : ra.m_jacBindex;
     const int jb = on_a ? rb.m_jacAindex : rb.m_jacBindex;
-    rotate_arr(m_data.m_jacobians, ja, jb);
-    rotate_arr(m_data.m_deltaVelocitiesUnitImpulse, ja, jb);
+    rotate_pair(ra, rb, c, s, ja, jb, ndof);
 
-    // Effective inverse mass and pre-solve relative velocity of each rotated row.
-    const auto inv_mass = [&](int jac) {
-      double sum = 0.0;
-      for (int i = 0; i < ndof; ++i) sum += m_data.m_jacobians[jac + i] * m_data.m_deltaVelocitiesUnitImpulse[jac + i];
-      return sum;
-    };
-    const auto rel_vel = [&](int jac) {
-      double sum = 0.0;
-      for (int i = 0; i < ndof; ++i) sum += v[i] * m_data.m_jacobians[jac + i];
-      return sum;
-    };
     // Rolling row: Bullet's rigid friction row for the new direction.
     {
-      const double d = inv_mass(ja) + cfm_raw;
+      const double d = row_inverse_mass(ja, ndof) + cfm_raw;
       ra.m_jacDiagABInv = d > SIMD_EPSILON ? 1.0 / d : 0.0;
-      ra.m_rhs = -rel_vel(ja) * ra.m_jacDiagABInv;
+      ra.m_rhs = -row_velocity(ja, ndof) * ra.m_jacDiagABInv;
       ra.m_rhsPenetration = 0.0;
       ra.m_cfm = cfm_raw * ra.m_jacDiagABInv;
     }
@@ -154,7 +173,7 @@ void WheelCreepSolver::apply_creep(const btContactSolverInfo& info) {
     {
       const btVector3 vc = body_->localDirToWorld(link, vel[link + 1]);
       const double damping = creep_damping_N_s_per_m(model_, vc.dot(roll)) / points[w];
-      const SoftRow soft = damper_row(inv_mass(jb) + cfm_raw, rel_vel(jb), damping, dt);
+      const SoftRow soft = damper_row(row_inverse_mass(jb, ndof) + cfm_raw, row_velocity(jb, ndof), damping, dt);
       rb.m_jacDiagABInv = soft.jac_diag_inv;
       rb.m_rhs = soft.rhs;
       rb.m_rhsPenetration = 0.0;

@@ -44,7 +44,31 @@ class WheelCreepSolver : public btMultiBodyConstraintSolver {
                                         const btContactSolverInfo& infoGlobal, btIDebugDraw* debugDrawer) override;
 
  private:
+  // Rewrites the wheel contacts' friction rows (steps 1-3 above); called once the base class has
+  // set the rows up.
   void apply_creep(const btContactSolverInfo& info);
+  // Throws std::logic_error unless the solver settings are the ones the rewrite assumes.
+  void check_solver_info(const btContactSolverInfo& info) const;
+  // The wheel (0..2) a friction row belongs to, with on_a = the wheel is its body A; -1 for none.
+  int wheel_of(const btMultiBodySolverConstraint& c, bool& on_a) const;
+  // Whether the row's other body is static (the wall, an obstacle).
+  bool other_is_static(const btMultiBodySolverConstraint& c, bool on_a) const;
+  // The unit rolling direction (axle x normal) of wheel w's contact; false when the normal is too
+  // close to the axle.
+  bool rolling_direction(const btMultiBodySolverConstraint& c, int w, btVector3& roll) const;
+  // The wheel whose row pair gets the creep law (a wheel against a static object with a rolling
+  // direction), with on_a and roll; -1 for a row left as Bullet made it.
+  int creep_wheel(const btMultiBodySolverConstraint& c, bool& on_a, btVector3& roll) const;
+  // How many contact points of each wheel get the creep law this step.
+  std::array<int, 3> creep_points_per_wheel() const;
+  // Rotates a friction row pair by (c, s) in the tangent plane: directions, lever arms, angular
+  // components, and the Jacobians and unit-impulse responses at offsets ja, jb (ndof entries).
+  void rotate_pair(btMultiBodySolverConstraint& ra, btMultiBodySolverConstraint& rb, double c, double s, int ja,
+                   int jb, int ndof);
+  // J M^-1 J^T and J v of the multibody row with its Jacobian at offset jac.
+  double row_inverse_mass(int jac, int ndof) const;
+  double row_velocity(int jac, int ndof) const;
+
   WheelLateralModel model_;
   btMultiBody* body_ = nullptr;
   std::array<int, 3> wheel_links_{};

@@ -41,11 +41,10 @@ bool adjust_internal_edge_contacts(btManifoldPoint& cp, const btCollisionObjectW
   return true;
 }
 
-// A wheel sphere inside the faceted wall has, besides the touching point, up to three cached
-// manifold points on neighbouring triangles 0.2-1.6 mm away that carry no impulse but cost solver
-// rows. Only points closer than this reach the solver: measured 1-2 points per wheel instead of 4,
-// about 40% fewer instructions per tick, and the same trajectory to within the solver's tolerance
-// (docs/performance.md).
+// A wheel sphere inside the faceted wall keeps, besides the touching point, cached manifold points
+// on neighbouring triangles that carry no impulse but cost solver rows. Only points closer than
+// this reach the solver (what that saves and that the trajectory is unchanged: docs/performance.md,
+// "What a tick costs, and why", and docs/physics-findings.md section 5).
 constexpr double kContactProcessingThreshold_m = 2.0e-4;
 
 }  // namespace
@@ -103,6 +102,17 @@ struct PhysicsWorld::Impl {
   std::array<std::unique_ptr<btMultiBodyLinkCollider>, 3> wheel_colliders;
   std::array<std::unique_ptr<btMultiBodyJointLimitConstraint>, 3> limits;
 
+  // The construction steps, in the order the constructor calls them (Bullet's results depend on
+  // the order objects are added in).
+  void create_world(const StepSpec& step);
+  void add_wall(std::shared_ptr<const Wall> shared_wall);
+  void build_body(const MultibodySpec& r);
+  void set_initial_state(const InitialState& init);
+  void add_colliders(const MultibodySpec& r);
+  void add_body_to_world();
+  void add_joint_limits(const MultibodySpec& r);
+  void update_transforms();
+
   ~Impl() {
     for (auto& l : limits)
       if (l) world->removeMultiBodyConstraint(l.get());
@@ -114,42 +124,42 @@ struct PhysicsWorld::Impl {
   }
 };
 
-PhysicsWorld::PhysicsWorld(const MultibodySpec& r, std::shared_ptr<const Wall> wall, const StepSpec& step,
-                           const InitialState& init)
-    : impl_(std::make_unique<Impl>()), step_(step) {
-  Impl& m = *impl_;
+void PhysicsWorld::Impl::create_world(const StepSpec& step) {
   if (step.wheel_lateral.kind == WheelLateral::creep)
-    m.solver = std::make_unique<WheelCreepSolver>(step.wheel_lateral);
+    solver = std::make_unique<WheelCreepSolver>(step.wheel_lateral);
   else
-    m.solver = std::make_unique<btMultiBodyConstraintSolver>();
-  m.world = std::make_unique<btMultiBodyDynamicsWorld>(&m.dispatcher, &m.broadphase, m.solver.get(),
-                                                       &m.collision_config);
-  m.world->setGravity(bt(step.gravity_W));
-  m.world->getSolverInfo().m_numIterations = step.solver_iterations;
-  // Two friction directions per contact, solved together as a friction cone, stated explicitly.
-  // (Measured: Bullet 3.24's multibody solver gives the same trajectory without the flag.)
-  m.world->getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+    solver = std::make_unique<btMultiBodyConstraintSolver>();
+  world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, solver.get(), &collision_config);
+  world->setGravity(bt(step.gravity_W));
+  world->getSolverInfo().m_numIterations = step.solver_iterations;
+  // Two friction directions per contact, solved together as a friction cone, stated explicitly
+  // (docs/physics-findings.md section 5).
+  world->getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
   gContactAddedCallback = adjust_internal_edge_contacts;
+}
 
-  // Wall: the shared chunks, each as a static collision object of this world. Bullet's collision
-  // objects take a non-const shape pointer but only read it during collision detection.
-  m.wall = std::move(wall);
-  for (const WallChunk& c : m.wall->impl().chunks) {
+// The shared chunks, each as a static collision object of this world. Bullet's collision objects
+// take a non-const shape pointer but only read it during collision detection.
+void PhysicsWorld::Impl::add_wall(std::shared_ptr<const Wall> shared_wall) {
+  wall = std::move(shared_wall);
+  for (const WallChunk& c : wall->impl().chunks) {
     auto object = std::make_unique<btCollisionObject>();
     object->setCollisionShape(const_cast<btBvhTriangleMeshShape*>(c.shape.get()));
-    object->setFriction(m.wall->friction());
+    object->setFriction(wall->friction());
     object->setRollingFriction(0.0);
     object->setSpinningFriction(0.0);
     object->setCollisionFlags(object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT |
                               btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
-    m.world->addCollisionObject(object.get(), btBroadphaseProxy::StaticFilter,
-                                btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
-    m.wall_objects.push_back(std::move(object));
+    world->addCollisionObject(object.get(), btBroadphaseProxy::StaticFilter,
+                              btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    wall_objects.push_back(std::move(object));
   }
+}
 
-  // Robot multibody: base + 3 arms + 3 wheels. No sleeping.
-  m.body = std::make_unique<btMultiBody>(6, r.base_mass_kg, bt(r.base_inertia_kgm2), r.fixed_base, false);
-  btMultiBody* mb = m.body.get();
+// Robot multibody: base + 3 arms + 3 wheels. No sleeping.
+void PhysicsWorld::Impl::build_body(const MultibodySpec& r) {
+  body = std::make_unique<btMultiBody>(6, r.base_mass_kg, bt(r.base_inertia_kgm2), r.fixed_base, false);
+  btMultiBody* mb = body.get();
   for (int i = 0; i < 3; ++i) {
     const ArmSpec& arm = r.arms[i];
     // Arm frame axes in the body frame: (x, u_i, w_i) with u_i radial at mu_i, w_i = x cross u_i,
@@ -173,8 +183,10 @@ PhysicsWorld::PhysicsWorld(const MultibodySpec& r, std::shared_ptr<const Wall> w
   mb->setCanSleep(false);
   mb->setHasSelfCollision(false);
   mb->setUseGyroTerm(true);
+}
 
-  // Initial state.
+void PhysicsWorld::Impl::set_initial_state(const InitialState& init) {
+  btMultiBody* mb = body.get();
   const Eigen::Quaterniond q_WB(init.X_WB.rotation());
   mb->setBasePos(bt(init.X_WB.translation()));
   mb->setWorldToBaseRot(btQuaternion(q_WB.x(), q_WB.y(), q_WB.z(), q_WB.w()).inverse());
@@ -186,43 +198,69 @@ PhysicsWorld::PhysicsWorld(const MultibodySpec& r, std::shared_ptr<const Wall> w
     mb->setJointPos(3 + i, 0.0);
     mb->setJointVel(3 + i, 0.0);
   }
+}
 
-  // Colliders: capsule hull, sphere wheels (NOTES: spheres roll smoothly on meshes). Arms have none.
+// Colliders: capsule hull, sphere wheels (NOTES: spheres roll smoothly on meshes). Arms have none.
+void PhysicsWorld::Impl::add_colliders(const MultibodySpec& r) {
+  btMultiBody* mb = body.get();
   const double cyl = std::max(0.0, r.body_length_m - 2.0 * r.body_radius_m);
-  m.body_shape = std::make_unique<btCapsuleShapeX>(r.body_radius_m, cyl);
-  m.base_collider = std::make_unique<btMultiBodyLinkCollider>(mb, -1);
-  m.base_collider->setCollisionShape(m.body_shape.get());
-  m.base_collider->setFriction(r.body_friction);
-  m.base_collider->setContactProcessingThreshold(kContactProcessingThreshold_m);
-  m.base_collider->setActivationState(DISABLE_DEACTIVATION);
-  m.world->addCollisionObject(m.base_collider.get(), btBroadphaseProxy::DefaultFilter,
-                              btBroadphaseProxy::StaticFilter);
-  mb->setBaseCollider(m.base_collider.get());
-  m.wheel_shape = std::make_unique<btSphereShape>(r.wheel_radius_m);
+  body_shape = std::make_unique<btCapsuleShapeX>(r.body_radius_m, cyl);
+  base_collider = std::make_unique<btMultiBodyLinkCollider>(mb, -1);
+  base_collider->setCollisionShape(body_shape.get());
+  base_collider->setFriction(r.body_friction);
+  base_collider->setContactProcessingThreshold(kContactProcessingThreshold_m);
+  base_collider->setActivationState(DISABLE_DEACTIVATION);
+  world->addCollisionObject(base_collider.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::StaticFilter);
+  mb->setBaseCollider(base_collider.get());
+  wheel_shape = std::make_unique<btSphereShape>(r.wheel_radius_m);
   for (int i = 0; i < 3; ++i) {
-    auto& col = m.wheel_colliders[i];
+    auto& col = wheel_colliders[i];
     col = std::make_unique<btMultiBodyLinkCollider>(mb, 3 + i);
-    col->setCollisionShape(m.wheel_shape.get());
+    col->setCollisionShape(wheel_shape.get());
     col->setFriction(r.wheel_friction);
     col->setRollingFriction(0.0);
     col->setSpinningFriction(0.0);
     col->setContactProcessingThreshold(kContactProcessingThreshold_m);
     col->setActivationState(DISABLE_DEACTIVATION);
-    m.world->addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter,
-                                btBroadphaseProxy::StaticFilter);
+    world->addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::StaticFilter);
     mb->getLink(3 + i).m_collider = col.get();
   }
-  m.world->addMultiBody(mb);
-  if (auto* creep = dynamic_cast<WheelCreepSolver*>(m.solver.get())) creep->attach(mb, {3, 4, 5});
+}
+
+// The multibody joins the world; the creep solver learns which links are its wheels.
+void PhysicsWorld::Impl::add_body_to_world() {
+  btMultiBody* mb = body.get();
+  world->addMultiBody(mb);
+  if (auto* creep = dynamic_cast<WheelCreepSolver*>(solver.get())) creep->attach(mb, {3, 4, 5});
+}
+
+void PhysicsWorld::Impl::add_joint_limits(const MultibodySpec& r) {
   for (int i = 0; i < 3; ++i) {
-    m.limits[i] = std::make_unique<btMultiBodyJointLimitConstraint>(mb, i, r.beta_min_rad,
-                                                                   r.beta_max_rad);
-    m.world->addMultiBodyConstraint(m.limits[i].get());
+    limits[i] = std::make_unique<btMultiBodyJointLimitConstraint>(body.get(), i, r.beta_min_rad, r.beta_max_rad);
+    world->addMultiBodyConstraint(limits[i].get());
   }
+}
+
+// Colliders start at the origin unless the link transforms are computed once (NOTES).
+void PhysicsWorld::Impl::update_transforms() {
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_v;
-  mb->forwardKinematics(scratch_q, scratch_v);
-  mb->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
+  body->forwardKinematics(scratch_q, scratch_v);
+  body->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
+}
+
+PhysicsWorld::PhysicsWorld(const MultibodySpec& r, std::shared_ptr<const Wall> wall, const StepSpec& step,
+                           const InitialState& init)
+    : impl_(std::make_unique<Impl>()), step_(step) {
+  Impl& m = *impl_;
+  m.create_world(step);
+  m.add_wall(std::move(wall));
+  m.build_body(r);
+  m.set_initial_state(init);
+  m.add_colliders(r);
+  m.add_body_to_world();
+  m.add_joint_limits(r);
+  m.update_transforms();
 }
 
 PhysicsWorld::~PhysicsWorld() = default;
