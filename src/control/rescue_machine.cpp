@@ -417,7 +417,8 @@ double predictive_retract_speed_mps(const RescueParams& p, const RescueState& s,
   return room_m > 0.0 ? std::min(s.v_plan_mps, std::sqrt(2.0 * p.predict_brake_mps2 * room_m)) : 0.0;
 }
 
-// The arm commands and the speed override of the state now in force (see the header).
+// The arm commands and the speed override of the state now in force (docs/controllers.md section 5,
+// "Outputs per state").
 void write_commands(const RescueParams& p, const RescueState& s, const RescueInput& in, const Prediction& pr,
                     RescueOutput& o) {
   switch (s.kind) {

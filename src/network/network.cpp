@@ -23,14 +23,10 @@ constexpr double kMaxNetworkLength_m = 10.0 * kMaxLength_m;
 constexpr double kMinBranchAngle_rad = M_PI / 4.0;
 constexpr double kMaxBranchAngle_rad = M_PI / 2.0;
 // An equal tee's intersection curve touches itself (the two cylinders are tangent at the run's
-// sides), which the column-strip mesher cannot always triangulate: at a ratio of 1 it fails on a
-// 60 deg 18 in and a 90 deg 9 in tee, and on a 16-around 90 deg 14 in tee a facet faces away from
-// the axis.
-// Up to 0.97 every mesh property test holds (measured over ratios 0.90/0.95/0.97 x branch angles
-// 45/60/75/90 deg x 16/32/64 around x 10/14/22 in runs); at 0.98 a 16-around 45 deg tee of 22 in
-// has a facet 47 deg off the axis. 0.97 admits the near-equal tees whose branch the robot's arm
-// modules fit (14 in module: 0.957 and up, docs/physics-findings.md section 8); an equal tee is
-// modelled as 0.97.
+// sides), which the column-strip mesher cannot always triangulate; up to 0.97 every mesh property
+// test holds, beyond it facets turn off the axis (docs/physics-findings.md section 8, the mesher's
+// branch-to-run limit). 0.97 admits the near-equal tees whose branch the robot's arm modules fit
+// (docs/physics-findings.md section 8); an equal tee is modelled as 0.97.
 constexpr double kMaxBranchToRunDiameter = 0.97;
 // Beyond where the branch's end ring just clears the run's wall, this much more stub (in branch
 // radii) so that the stub's shortest generator is not a sliver.

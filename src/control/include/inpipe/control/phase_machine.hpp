@@ -1,86 +1,12 @@
 #pragma once
 // The multi-phase motion controller's decisions (the group's multi-phase control, paper Sec. I and
-// refs. [9], [14]; NOTES "related papers": it stops stabilized at junctions, tracks velocity on
-// straights and commands rotation about two axes to turn in bends and tees). This decides WHAT to
-// do: a phase, a speed reference and an attitude-rate feed-forward. The stabilizer (stabilizer.hpp)
-// does the rest. No physics, no map access: the map's view of the junction ahead is an input.
-//
-// Arc lengths: s_est, the junction's s_begin/s_end and the goal are arc lengths along the route of
-// the robot's reference point, the axis point in the wheels' contact plane (what odometry.hpp
-// measures).
-//
-// Frames and signs (core/euler.hpp, rigid_body_model.hpp): body x forward, y toward arm 1, z = x cross y;
-// pitch phi about body y, yaw psi about body z. A junction turns toward d = d_y y_P + d_z z_P
-// (network_spec.hpp: turn 0 = up, pi/2 = right, -pi/2 = left). A bend of centreline radius R_b
-// rotates the pipe frame about x cross d at v / R_b, so the body must turn at
-//   omega = (v / R_b) (x cross d) = (v / R_b) (0, -d_z, d_y)  ->  pitch rate = -(v/R_b) d_z,
-//                                                              yaw rate   = +(v/R_b) d_y
-// (turning up is a positive yaw rate in this convention, turning left a positive pitch rate). When the
-// body has rolled by roll_rad about x, d is first rotated into the body frame: d_B = Rx(roll)^T d_P.
-//
-// Phases and transitions (one transition per step; the output is that of the phase after it):
-//   straight --(nearest stop point within approach_distance_m)--------------------------> approach
-//   approach --(stop point farther than approach_distance_m + approach_hysteresis_m)-----> straight
-//   approach --(stopped: |v| <= stopped_speed, |pitch|,|yaw| <= stable_angle,
-//               distance to stop <= stop_tolerance, all held stopped_hold_s; a speed above
-//               stopped_release_speed or a violated angle/distance restarts the hold)
-//                  target = goal ----------------------------------------------------> done
-//                  target = bend / reducer / tee_run ---------------> turn (drive_through)
-//                  target = tee_branch ---------------------------------> turn (rotate)
-//   turn/drive_through --(s_est >= s_end)------------------------------------------------> straight
-//   turn/rotate        --(time spent rotating >= angle / branch_rotation_rate)-----> turn/settle
-//   turn/settle        --(stopped, as above, held stopped_hold_s)---------------------> turn/exit
-//   turn/exit          --(s_est >= s_end + branch_exit_distance_m)-------------------> straight
-//   approach --(stopped as above, target = a junction whose bore_after_m < min_bore_radius_m)-->
-//                  blocked (absorbing: the robot stays stopped before a junction it cannot enter;
-//                  the caller ends the run)
-//   any but done/blocked --(rescue_active)-------------> rescue (the phase it left is remembered)
-//   rescue             --(!rescue_active)------------> the remembered phase (hold timers restart,
-//                                                        the speed ramp restarts from 0)
-//   done: absorbing.
-// A junction whose s_end is at or before the last completed junction's s_end is ignored (the map may
-// keep reporting the junction just passed). The junction is latched when a turn starts.
-//
-// Stop points: bend, reducer, tee_run and any junction too narrow to enter (blocked):
-// s_begin - stop_before_junction_m. tee_branch: the tee centre,
-// which the map reports as s_end (contract: for tee_branch, s_begin = the tee's start, s_end = where
-// the branch axis meets the run axis, i.e. where the route's arc length leaves the run). Goal: goal_s_m.
-//
-// Speed reference: straight: cruise. approach: the braking curve of approach_speed_mps() toward the
-// stop point. turn/drive_through and turn/exit: turn_speed (bends: no faster than
-// max_turn_rate * R_b). rotate/settle/rescue/blocked/done: 0 (in rescue the rescue machine's override
-// applies). Increases are limited to acceleration_mps2 in time; decreases are immediate (the braking
-// curve is itself a constant-deceleration profile).
-//
-// Feed-forward: turn/drive_through in a bend while s_begin <= s_est < s_end: v_est / R_b split as
-// above, clamped to max_turn_rate (v_est, not the reference: the body must turn with the distance it
-// actually covers). turn/rotate: branch_rotation_rate about x cross d. Else 0.
-//
-// During and after a tee rotation the caller must measure pitch/yaw relative to the commanded
-// attitude (the run frame rotated by turn_angle_done_rad about x cross d), both for the stabilizer
-// and for this machine's settle check; output.turn_angle_done_rad says how far that is.
-//
-// Measured since (docs/physics-findings.md section 8): no reducing tee's branch of the catalog can
-// be entered by this robot at all (each arm module spans about 1.2 in of bore), so the machine
-// stops blocked before such a junction (min_bore_radius_m). A near-equal tee whose branch the
-// module fits (14 x 13.5 in, 18 x 17.46 in) opens 149-152 deg of the run's wall: the robot is lost
-// over the opening at every roll before it reaches the tee's centre. So the rotation below is never
-// reached in a physics run; it is kept, untested in physics, for a robot that could get there.
-// Crossing a tee's run works only with the opening between two wheels (a roll window), which the
-// machine cannot command: roll is unactuated; or, with the opening across wheel 1's track, with the
-// predictive rescue's balanced lift at low flow (rescue_machine.hpp, WheelClearance::wall_gap).
-// Doubts, not resolved here (the logic does what the brief specifies):
-//  - Rotating in place at a tee tilts the wheels' contact ring: a wheel at angle 90 deg from the
-//    rotation axis sits at r_c cos(alpha) from the pipe axis after a rotation alpha, so it needs a
-//    reach of about R / cos(alpha). The arms' stroke (reach 0.170-0.212 m for the 14 in module, pipe
-//    radius about 0.178 m) keeps contact only to about alpha = 33 deg; beyond that the body is held
-//    by fewer than three wheels unless its nose is already in the branch. And at the tee centre the
-//    wheel facing the branch is over the branch opening (up to 0.9 D wide), off the wall.
-//  - Crossing a tee run, the wheel whose track passes the branch opening loses the wall for about the
-//    branch diameter: two wheels for three quantities, the condition that tips the free robot when
-//    the upper arm is retracted (docs/physics-findings.md section 1).
-//  - The stabilizer (unchanged) has no feed-forward input: the caller must use the rates here, e.g.
-//    by feeding it (measured rate - feed-forward) with deviations measured from the local pipe frame.
+// refs. [9], [14]: it stops stabilized at junctions, tracks velocity on straights and turns in bends
+// and tees). This decides WHAT to do: a phase, a speed reference and an attitude-rate feed-forward;
+// the stabilizer (stabilizer.hpp) does the rest. No physics, no map access: the map's view of the
+// junction ahead is an input. Arc lengths are along the route of the robot's reference point (what
+// odometry.hpp measures); frames and signs as rigid_body_model.hpp (pitch about body y, yaw about z).
+// Phases and transitions, stop points, the speed profile, the feed-forward and the parameters'
+// provenance in short: docs/controllers.md section 4.
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
@@ -132,7 +58,7 @@ struct PhaseParams {
   // the hold restarts only above stopped_release_speed (hysteresis against noise at the threshold).
   double stopped_speed_mps = 0.005;
   double stopped_release_speed_mps = 0.01;
-  // Assumed: three times the stabilizer's half-decay time (0.065 s, docs/physics-findings.md section 5).
+  // Assumed: about three times the stabilizer's half-decay time (docs/physics-findings.md section 5).
   double stopped_hold_s = 0.2;
   // Inferred: the group's robot settled within +-2 deg (NOTES, related papers); also the stabilizer's
   // Bryson angle tolerance.
@@ -164,7 +90,7 @@ struct PhaseInput {
   JunctionAhead junction;
   double goal_s_m = std::numeric_limits<double>::infinity();  // arc length of the goal on the route
   bool rescue_active = false;
-  double pitch_rad = 0.0;  // deviations (see the header note for tees)
+  double pitch_rad = 0.0;  // deviations; at tees from the commanded attitude (docs/controllers.md section 4)
   double yaw_rad = 0.0;
   double roll_rad = 0.0;   // to carry the turn direction into the body frame; 0 if unknown
 };
@@ -211,7 +137,8 @@ Eigen::Vector2d turn_rate_split(double rate_rad_s, const Eigen::Vector2d& toward
 // creep, and a final constant-deceleration stop. Continuous and non-decreasing in d.
 double approach_speed_mps(const PhaseParams& p, double distance_to_stop_m);
 
-// Where the machine means to stop for a junction (see the header note); +inf for none.
+// Where the machine means to stop for a junction (docs/controllers.md section 4, "Stop points"); +inf
+// for none.
 double junction_stop_point_m(const PhaseParams& p, const JunctionAhead& j);
 
 // Whether the junction leads into a bore narrower than the robot fits in (bore_after_m <

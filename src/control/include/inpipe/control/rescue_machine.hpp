@@ -1,101 +1,11 @@
 #pragma once
 // The self-rescue state machine (paper Sec. III and V: three auxiliary gear motors retract the arms
-// through strings; "the feedback for the controller is provided by the current sensors of the main
-// motors"; the mechanism handles large deviations of the stabilizing states that the LQR cannot).
-// It decides WHAT the rescue motors do: which arm to retract, to which angle, for how long, and how
-// fast the robot drives meanwhile. No physics: the winch (robot/winch.hpp) turns a target arm angle
-// into string length, the stabilizer keeps the attitude.
-//
-// Modes: off (never activates), reactive (the paper's: a strike is detected from wheel currents,
-// arm angles or the attitude), predictive (a clearance query reports an obstacle ahead of a wheel;
-// the arm is retracted before the strike; the reactive triggers stay on, because a prediction can
-// miss).
-//
-// States and transitions (one per step):
-//   idle    --(a reactive condition holds, or predictive: an obstacle of height >= min_height
-//              reported ahead of a wheel)------------------------------------------------> detect
-//   detect  --(reactive condition held detect_confirm_s / predicted obstacle within its trigger
-//              distance): ACTIVATION (counted, event logged) ------------------------> retract
-//              (two_wheel_balance, a reactive activation of arm 1 with backup_distance_m > 0:
-//              -> backup first, then retract without a second event; see below)
-//   detect  --(no condition left)--------------------------------------------------------> idle
-//   retract --(every affected arm within retract_tolerance of its target)--------------> pass
-//   retract --(retract_timeout_s)------------------------------------------------> FAILURE(obstacle)
-//   pass    --(s >= s_pass_end and no affected wheel reports the obstacle under it)----> extend
-//   pass    --(speed below pass_stall_speed_fraction * pass speed for pass_stall_s)-> FAILURE(obstacle)
-//   retract/pass --(an affected arm retracted longer than its max_retracted_time_s)--> extend,
-//              then FAILURE(obstacle) when the extension ends
-//   extend  --(every affected arm back within extend_tolerance of its pre-activation angle, or
-//              extend_timeout_s: the arm is released either way)----------------------> recover
-//   recover --(|pitch|,|yaw| <= recover_angle and |rates| <= recover_rate, held recover_hold_s)-> idle
-//   recover --(recover_timeout_s)--------------------------------------------------> FAILURE(attitude)
-//   FAILURE: failed_attempts += 1; failed_attempts > max_retries -> stuck;
-//            else obstacle failures with backup_distance_m > 0 -> backup, otherwise -> retract
-//            (a retry: logged as an event with its attempt number, not counted as an activation)
-//   backup  --(s <= s at failure - backup_distance_m, or backup_timeout_s)------------> retract
-//   stuck: absorbing (outcome stuck; speed 0, arms released).
-// Active (the phase machine hands over) in retract, pass, extend, recover, backup and stuck.
-//
-// Outputs per state: arm commands (target beta, or none = string released) and speed override:
-//   retract: targets; speed 0 (reactive: the wheel is at the obstacle), or predictive:
-//            min(v_plan, sqrt(2 predict_brake (d - predict_standoff))) with d the nearest affected
-//            wheel's obstacle distance and v_plan = max(pass_speed, v_est at activation): the speed
-//            the trigger distance was computed for, braking to a stop short of the obstacle if the
-//            arm is late
-//   pass:    targets held, pass_speed;  extend: released, 0;  recover: released, 0;
-//   backup:  released, -backup_speed;   stuck: released, 0;  idle: none, no override;
-//   detect:  none, no override, except with two_wheel_balance while an obstacle is reported ahead
-//            of wheel 1: min(pass_speed, the plan's speed).
-// Tension limit: while an affected arm's string tension is >= its limit the command is relaxed to
-// (measured beta + tension_relax_rad), i.e. the winch pays out instead of pulling; it pulls again
-// once the tension falls below tension_release_fraction * limit (hysteresis).
-//
-// Which arm (geometry; mu_i = 0, 120, 240 deg about body x from body y, eq. (20)):
-//  - current: the wheel(s) whose current exceeds the threshold: the blocked wheel draws the current.
-//  - arm angle: the arm(s) folded beyond arm_push_limit below their running baseline.
-//  - predicted: the wheel(s) whose clearance query reports the obstacle, or, for wheel 1 with
-//    two_wheel_balance, a gap in the wall across its track (WheelClearance::wall_gap).
-//  - deviation: the arm toward which the nose tilted. Reason: a wheel held back by an obstacle at
-//    direction u_i = (0, cos mu_i, sin mu_i) loses traction F while the other two keep pushing; the
-//    moment of that missing traction, -F x at r_c u_i, is F r_c (x cross u_i), which turns the nose
-//    x toward u_i. (An inward push on a contact behind the centre of mass turns it the same way.)
-//    For small pitch and yaw the pipe axis seen from the body is R_PB^T x = (1, -yaw, pitch) whatever
-//    the roll (Euler 1-2-3 takes pitch and yaw in the rolled frame), so the nose tilts toward
-//    n = (yaw, -pitch) in the body's (y, z), the plane the wheel directions u_i live in. The arm
-//    with the largest u_i . n is taken, except that the upper arm (arm 1) is taken only when n is
-//    within upper_arm_sector_rad of it: otherwise the nearer lower arm. That biases the choice to the
-//    lower arms, where a floor obstacle (sediment settles on the floor) meets the robot, and away from
-//    the upper arm, whose retraction tips a free robot (below).
-// Height to angle: wheel_reach_m(beta) = r_pivot + L_arm sin(beta) + r_wheel (radial reach of the
-// wheel's outer point from the robot's axis, trailing arm of spring.hpp, wall parallel to the axis).
-// The target solves r(beta) = r_wall - dh - margin, clamped to the joint stops [beta_min, beta_max]
-// (a clamp is reported as a shortfall). r_wall for arm i is its reach at its baseline angle (the
-// wheel is on the wall when idle), so the body's offset from the pipe axis needs no separate model.
-//
-// Measured constraints this logic has to live with (docs/physics-findings.md section 1):
-//  - Retracting the upper arm of a free robot lifts its wheel off the wall and leaves two wheels for
-//    three quantities: the body tips within 0.2 s. Hence max_retracted_time_s is per arm, with the
-//    upper arm's budget below that (0.15 s) and retractions ended as soon as the obstacle is passed
-//    (pass ends at s_pass_end, not on a timer). With the defaults an upper-arm retraction cannot
-//    last long enough to pass anything at pass speed: an obstacle on the crown ends in retries and
-//    `stuck` unless the budget is raised (e.g. once a test shows the stabilizer holds with a partly
-//    retracted upper arm that still touches the wall).
-//    With two_wheel_balance on (opt-in), an upper-arm lift is a balanced pass instead: arm 1 is
-//    folded to its fold stop whatever the height (the balancer is designed at that angle), within
-//    lift_tolerance_rad; from the step its angle is lift_detect_rad below the baseline (the wheel is off
-//    the wall) the output asks the loop to drive the lower wheels with control/two_wheel_balance.hpp
-//    instead of the stabilizer; the budget is balanced_max_retracted_time_s and the pass lasts
-//    balanced_pass_distance_m; after the release, balancing ends once string 1 has been slack (below
-//    landing_tension_N, the arm below its raised stop) for landing_hold_s: the wheel is on the wall
-//    again. Extend then ends on that landing (or its timeout), and balancing outlasts any state
-//    until the wheel has landed, because stopping it with the wheel up tips the robot
-//    (docs/physics-findings.md section 9). The run (sim/run.cpp) turns two_wheel_balance off before
-//    the first step when the balancer's trim lean at the pass speed lies beyond
-//    monitor.unstable_angle: such a lift can only end unstable (against the fitted flow, -54.6 deg).
-//  - In the V stance the lower arms already rest on their fold stop (beta_min), so their retraction
-//    gains nothing: the target is clamped and the event records the shortfall. Clearing a floor
-//    obstacle under a lower wheel then needs the body to rise, i.e. the upper arm to yield, which
-//    this machine does not command (it would tip the robot, above).
+// through strings). It decides WHAT the rescue motors do: which arm to retract, to which angle, for
+// how long, and how fast the robot drives meanwhile, from the wheel currents, the arm angles, the
+// attitude and, in predictive mode, look-ahead clearances. No physics: the winch (robot/winch.hpp)
+// turns a target arm angle into string length, the stabilizer keeps the attitude.
+// Modes, states and transitions, outputs per state, which arm, height to angle, the balanced lift
+// of wheel 1 and the parameters' provenance in short: docs/controllers.md section 5.
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
@@ -149,8 +59,8 @@ struct RescueParams {
   // robot file's assumed constants: 0.6 / (100 * 0.7 * 0.0136) + 0.05 = 0.680 A. Fig. 6's largest
   // normal load, 0.4 N m, draws 0.47 A, so normal driving stays below.
   double current_threshold_A = 0.680;
-  // Assumed: "while speed drops" = below half the reference; the stabilizer tracks within 2% on
-  // straights (docs/physics-findings.md section 3).
+  // Assumed: "while speed drops" = below half the reference; the stabilizer tracks the reference
+  // closely on straights (docs/physics-findings.md section 3).
   double current_speed_drop_fraction = 0.5;
   // Assumed: below this reference the robot is holding station, where high currents are normal.
   double current_min_speed_reference_mps = 0.02;
@@ -195,10 +105,11 @@ struct RescueParams {
   double tension_relax_rad = 1.0 * M_PI / 180.0;  // assumed: pay out one degree's worth of string
   double tension_release_fraction = 0.8;           // assumed: hysteresis on the tension limit
   // Per arm (arm 1 = upper), from the start of the retraction to the start of the extension.
-  // Upper: inferred from the measured tip of a free robot 0.2 s after the upper arm is retracted, with
-  // 25% margin. Lower: assumed, a full-range retraction (2.2 s) plus a predictive approach and a pass
-  // at 0.05 m/s over a short obstacle; a long deposit (a sediment bed) exceeds it on purpose and ends
-  // in retries, since nobody has measured how the robot drives with a lower arm held in.
+  // Upper: inferred, 25% under the time in which a free robot tips once its upper arm is retracted
+  // (docs/physics-findings.md section 1). Lower: assumed, a full-range retraction (2.2 s) plus a
+  // predictive approach and a pass at 0.05 m/s over a short obstacle; a long deposit (a sediment bed)
+  // exceeds it on purpose and ends in retries, since nobody has measured how the robot drives with a
+  // lower arm held in.
   std::array<double, 3> max_retracted_time_s{0.15, 10.0, 10.0};
 
   // --- pass ---
@@ -228,13 +139,12 @@ struct RescueParams {
   // Assumed: the upper arm is blamed for a deviation only when the tilt is within 30 deg of it.
   double upper_arm_sector_rad = 30.0 * M_PI / 180.0;
 
-  // --- lifting the upper wheel and balancing on the lower two (opt-in; see the header note) ---
+  // --- lifting the upper wheel and balancing on the lower two (opt-in; docs/controllers.md section 5) ---
   bool two_wheel_balance = false;
   // Arm 1's lift target is its fold stop; the retraction is complete within this tolerance of it.
   // Inferred: the string stretches under the spring's load (4.4 N / 5000 N/m = 0.88 mm over the
-  // string's 37.4 mm moment arm at the fold stop, robot::string_moment_arm_m: 1.35 deg; measured
-  // 1.3-1.4 deg in the rescue_demo runs), plus
-  // retract_tolerance_rad's 1 deg of settling.
+  // string's 37.4 mm moment arm at the fold stop, robot::string_moment_arm_m: 1.35 deg; as measured,
+  // docs/physics-findings.md section 9), plus retract_tolerance_rad's 1 deg of settling.
   double lift_tolerance_rad = 2.5 * M_PI / 180.0;
   // Assumed: while the upper wheel is on the wall the wall sets its arm's angle (the lower arms rest
   // on their fold stops, so the body cannot move toward the crown); once the arm has folded this far
@@ -350,8 +260,8 @@ struct RescueStep {
 // One control step: (params, state, input) -> (state, output). Pure. Time must not go backwards.
 RescueStep rescue_step(const RescueParams& p, const RescueState& state, const RescueInput& in);
 
-// The arm blamed for an attitude deviation (0-based), see the header note. Returns -1 when there is
-// no tilt.
+// The arm blamed for an attitude deviation (0-based), docs/controllers.md section 5 ("Which arm").
+// Returns -1 when there is no tilt.
 int arm_for_deviation(const RescueParams& p, double pitch_rad, double yaw_rad);
 
 // two_wheel_balance: arm 1's target in a balanced lift, its fold stop beta_min.

@@ -4,6 +4,7 @@
 // by their differential traction. The three-wheel stabilizer (stabilizer.hpp) does not hold this
 // state: with wheel 1 off the wall the body tips about the lower contacts (docs/physics-findings.md
 // section 9); this controller is designed on the model of that state. Gains computed, never typed.
+// How the rescue machine and the loop use it: docs/controllers.md section 6.
 //
 // Model (planar, in the pipe's vertical plane through the axis; the lower arms rest on their fold
 // stops, so body, arms and wheels are one rigid body except for the wheels' spin):
@@ -62,9 +63,8 @@ struct TwoWheelBalanceTuning {
   double max_torque_Nm = StabilizerTuning{}.max_torque_Nm;
   // integral of psi weighted as max_tilt * this
   double heading_integral_time_s = StabilizerTuning{}.angle_integral_time_s;
-  // engage(): the tilt reference moves to the trim at this rate. Assumed: the rate tolerance (20 deg/s).
-  // Measured on rescue_demo (seeds 1-2): both rescue modes pass at 20 and 60 deg/s; at 20 the lower
-  // wheels stay within -2.1 rad/s at the engagement (no slip back).
+  // engage(): the tilt reference moves to the trim at this rate. Assumed: the rate tolerance (20 deg/s);
+  // how rescue_demo runs with it and with a faster rate: docs/physics-findings.md section 9.
   double engage_rate_rad_s = StabilizerTuning{}.max_rate_rad_s;
 };
 
@@ -97,8 +97,9 @@ class TwoWheelBalancer {
   void reset_integrals() { speed_integral_m_ = heading_integral_rad_s_ = 0.0; }
   // Taking over a robot at tilt_now_rad: the integrals start at 0 and the tilt the controller
   // regulates to starts at tilt_now and moves to the trim at engage_rate_rad_s, so that the
-  // controller does not answer the whole difference at once (at the lift-off the robot can be
-  // 26 deg from the trim; answered at once, the command saturates and both wheels slip).
+  // controller does not answer the whole difference at once (at the lift-off the robot can be far
+  // from the trim; answered at once, the command saturates and both wheels slip:
+  // docs/physics-findings.md section 9).
   void engage(double tilt_now_rad);
   // A new speed reference: the trim (tilt and torque) is recomputed for it, the gains stay those of
   // the design speed (the speed enters the linearization only through the drag, c |v - v_flow|).

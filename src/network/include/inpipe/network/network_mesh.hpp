@@ -22,8 +22,8 @@
 //    normal facing the run's axis first, its smallest angle second; areas checked, so a failure is a
 //    std::logic_error, never a folded mesh). No run triangle spans more than one column, so the whole
 //    run wall lies within the grid's chord sag R (1 - cos(pi / N)) of its cylinder (an earlier
-//    rectangle-plus-annulus triangulation had facets 8.6 mm inside a 14 x 12 in tee's bore, a ridge
-//    the wheels struck; docs/physics-findings.md section 8). The intersection curve's vertices are
+//    rectangle-plus-annulus triangulation left a ridge inside the bore that the wheels struck;
+//    docs/physics-findings.md section 8). The intersection curve's vertices are
 //    the points where the branch's generators at angles 2 pi j / N (from the branch frame's y_P
 //    toward z_P) meet the run cylinder (the positive root of a quadratic) and the points where the
 //    run's column lines cross the opening's boundary (a quadratic along each line), less generator
@@ -32,7 +32,7 @@
 //    the curve's vertices, then a band zipped to the branch's N generators, then plain rings to the
 //    branch's end ring, the branch chain's start.
 //  - Chunks: each chain's wall is split along its centreline into pieces of about chunk_length_m
-//    at ring boundaries; a tee's window (run rectangle + annulus + branch stub) is one chunk of its
+//    at ring boundaries; a tee's window (its run wall and the branch stub) is one chunk of its
 //    own. Neighbouring chunks both hold their common ring, bitwise identical.
 //  - Open ends: the network's first ring and the last ring of each chain (the run's end or, for a
 //    branch chain, its last ring: the stub's end ring when the chain is empty).
