@@ -118,10 +118,8 @@ robot::ArmModule choose_module(const config::Scenario& s, double pipe_radius_m) 
   return *best;
 }
 
-// build_assets, its errors naming keys as the checks name them (canonically, in SI).
-Assets assemble(const config::Scenario& s) {
-  const robot::RobotParams& r = s.robot;
-  // The network, compiled, and the route through it.
+// The network, compiled, and the route through it; the goal and the start must fit on the route.
+Assets routed(const config::Scenario& s) {
   const network::NetworkSpec spec = network_spec(s);
   const auto [net_file, net_key] = network_where(s);
   network::validate(spec, net_file, net_key);
@@ -141,25 +139,12 @@ Assets assemble(const config::Scenario& s) {
   // start on one straight.
   require_on_straight(route, s.start.axial_position_m - config::kRobotRoom_m, s.start.axial_position_m + config::kRobotRoom_m,
                       s.source_file, "start.axial_position_m", "the robot's start (its centre +- 0.3 m)");
+  return a;
+}
 
-  // The wheels meet the meshed wall, whose flat facets lie inside the true circle by up to the
-  // chord sag; the stance and the initial pose use the facets' inscribed radius, so that no wheel
-  // starts inside the wall (a start-up penetration makes a large first-tick impulse).
-  const double R_start = route.radius_at(s.start.axial_position_m);
-  const double R = R_start - network::chord_sag_m(R_start, s.pipe.segments_around);
-
-  // Wall mesh of the whole network, chunked; obstacle meshes and sediment surfaces join it as
-  // further chunks. Compiled once into shared collision geometry.
-  network::MeshOptions mesh;
-  mesh.segments_around = s.pipe.segments_around;
-  mesh.ring_spacing_m = s.pipe.ring_spacing_m;
-  mesh.bend_ring_spacing_m = s.pipe.bend_ring_spacing_m;
-  mesh.chunk_length_m = s.pipe.chunk_length_m;
-  network::validate(mesh, *net, s.source_file, "pipe");
-  physics::WallSpec wall;
-  for (auto& chunk : network::mesh_network(*net, mesh))
-    wall.chunks.push_back(physics::Mesh{std::move(chunk.vertices_W), std::move(chunk.triangles)});
-
+// The discrete obstacles where the scenario puts them; their meshes join the wall as chunks.
+void place_obstacles(const config::Scenario& s, Assets& a, physics::WallSpec& wall) {
+  const network::Route& route = a.route;
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const config::ObstaclePlacement& p = s.obstacles[i];
     const std::string key = "obstacles[" + std::to_string(i) + "]";
@@ -175,6 +160,12 @@ Assets assemble(const config::Scenario& s) {
     wall.chunks.push_back(physics::Mesh{o.mesh_W.vertices_W, o.mesh_W.triangles});
     a.obstacles.push_back(std::move(o));
   }
+}
+
+// The sediment deposits where the scenario puts them (octrees loaded or generated); their collision
+// surfaces join the wall as chunks.
+void place_sediment(const config::Scenario& s, Assets& a, physics::WallSpec& wall) {
+  const network::Route& route = a.route;
   for (std::size_t i = 0; i < s.sediment.size(); ++i) {
     const config::SedimentPlacement& p = s.sediment[i];
     const std::string key = "sediment[" + std::to_string(i) + "]";
@@ -208,18 +199,30 @@ Assets assemble(const config::Scenario& s) {
     wall.chunks.push_back(physics::Mesh{surface.vertices_W, surface.triangles});
     a.sediment.push_back(std::move(d));
   }
+}
+
+// Wall mesh of the whole network, chunked; obstacle meshes and sediment surfaces join it as
+// further chunks. Compiled once into shared collision geometry.
+void build_wall(const config::Scenario& s, Assets& a) {
+  network::MeshOptions mesh;
+  mesh.segments_around = s.pipe.segments_around;
+  mesh.ring_spacing_m = s.pipe.ring_spacing_m;
+  mesh.bend_ring_spacing_m = s.pipe.bend_ring_spacing_m;
+  mesh.chunk_length_m = s.pipe.chunk_length_m;
+  network::validate(mesh, *a.network, s.source_file, "pipe");
+  physics::WallSpec wall;
+  for (auto& chunk : network::mesh_network(*a.network, mesh))
+    wall.chunks.push_back(physics::Mesh{std::move(chunk.vertices_W), std::move(chunk.triangles)});
+  place_obstacles(s, a, wall);
+  place_sediment(s, a, wall);
   wall.friction = s.pipe.wall_friction;
   a.wall = std::make_shared<const physics::Wall>(wall);
+}
 
-  // Arm module and settled stance.
-  a.arm_module = choose_module(s, R);
-  a.stance_geometry = stance_geometry(r, a.arm_module, R);
-  a.stance = v_stance(a.stance_geometry);
-  check(a.stance.feasible, "chosen module has a stance");
-
-  a.spring = {r.spring_stiffness_N_per_m, r.spring_t_m, r.spring_a_m};
-
-  // Multibody. Base = central processor: cylinder + two hemispherical ends (eq. 14).
+// The central processor's mass components: a cylinder and two hemispherical ends (eq. 14), of
+// uniform density.
+std::vector<robot::MassComponent> hull_components(const config::Scenario& s) {
+  const robot::RobotParams& r = s.robot;
   const double cyl_len = r.body_length_m - 2.0 * r.body_radius_m;
   if (cyl_len < 0.0)
     throw InputError(s.robot_file, "body.length", "must be at least twice body.radius");
@@ -238,9 +241,14 @@ Assets assemble(const config::Scenario& s) {
                                                    Eigen::Vector3d(0.5 * cyl_len, 0, 0)));
   hull.push_back(robot::solid_hemisphere_component(rho * hemi_vol, r.body_radius_m, flip,
                                                    Eigen::Vector3d(-0.5 * cyl_len, 0, 0)));
-  const robot::MassProperties body = robot::combine(hull);
+  return hull;
+}
 
-  physics::MultibodySpec& mb = a.multibody;
+// The multibody: the hull as its base, three arms at mu = 0, 120, 240 deg with their wheels.
+physics::MultibodySpec multibody_spec(const config::Scenario& s, const robot::MassProperties& body,
+                                      const StanceGeometry& g) {
+  const robot::RobotParams& r = s.robot;
+  physics::MultibodySpec mb;
   mb.fixed_base = s.start.clamped;
   mb.base_mass_kg = body.mass_kg;
   mb.base_inertia_kgm2 = body.inertia_about_com_kgm2.diagonal();  // symmetric: principal = body axes
@@ -249,7 +257,7 @@ Assets assemble(const config::Scenario& s) {
   mb.body_friction = r.body_friction;
   for (int i = 0; i < 3; ++i) {
     mb.arms[i].mu_rad = 2.0 * M_PI / 3.0 * i;
-    mb.arms[i].pivot_B = pivot_B(a.stance_geometry, i);
+    mb.arms[i].pivot_B = pivot_B(g, i);
   }
   mb.arm_length_m = r.arm_length_m;
   mb.arm_mass_kg = r.arm_mass_kg;
@@ -258,28 +266,32 @@ Assets assemble(const config::Scenario& s) {
   // tensor positive definite.
   const double rod = r.arm_mass_kg * r.arm_length_m * r.arm_length_m / 12.0;
   mb.arm_inertia_kgm2 = Eigen::Vector3d(1e-3 * rod, rod, rod);
-  mb.beta_min_rad = a.stance_geometry.beta_min_rad;
-  mb.beta_max_rad = a.stance_geometry.beta_max_rad;
+  mb.beta_min_rad = g.beta_min_rad;
+  mb.beta_max_rad = g.beta_max_rad;
   mb.wheel_radius_m = r.wheel_radius_m;
   mb.wheel_mass_kg = r.wheel_mass_kg;
   const double disc = r.wheel_mass_kg * r.wheel_radius_m * r.wheel_radius_m;
   mb.wheel_inertia_kgm2 = Eigen::Vector3d(0.25 * disc, 0.25 * disc, 0.5 * disc);  // axle = z
   mb.wheel_friction = r.wheel_friction;
+  return mb;
+}
 
-  // Motors.
-  const auto motor = [](const robot::GearMotor& m) {
-    robot::GearMotorParams p;
-    p.gear_ratio = m.gear_ratio;
-    p.gearbox_efficiency = m.gearbox_efficiency;
-    p.torque_constant_Nm_per_A = m.torque_constant_Nm_per_A;
-    p.no_load_current_A = m.no_load_current_A;
-    p.stall_torque_Nm = m.stall_torque_Nm;
-    p.no_load_speed_rad_s = m.no_load_speed_rad_s;
-    p.max_continuous_torque_Nm = m.max_continuous_torque_Nm;
-    return p;
-  };
-  a.wheel_motor = motor(r.wheel_motor);
-  a.winch.motor = motor(r.rescue_motor);
+robot::GearMotorParams motor_params(const robot::GearMotor& m) {
+  robot::GearMotorParams p;
+  p.gear_ratio = m.gear_ratio;
+  p.gearbox_efficiency = m.gearbox_efficiency;
+  p.torque_constant_Nm_per_A = m.torque_constant_Nm_per_A;
+  p.no_load_current_A = m.no_load_current_A;
+  p.stall_torque_Nm = m.stall_torque_Nm;
+  p.no_load_speed_rad_s = m.no_load_speed_rad_s;
+  p.max_continuous_torque_Nm = m.max_continuous_torque_Nm;
+  return p;
+}
+
+// The wheel motors, and the rescue winch: its motor, string geometry and string.
+void actuators(const robot::RobotParams& r, Assets& a) {
+  a.wheel_motor = motor_params(r.wheel_motor);
+  a.winch.motor = motor_params(r.rescue_motor);
   a.winch.geometry.anchor_from_pivot_m = r.anchor_from_pivot_m;
   a.winch.geometry.anchor_dorsal_offset_m = r.anchor_dorsal_offset_m;
   a.winch.geometry.spool_u_m = r.spool_axial_from_pivot_m;
@@ -287,21 +299,30 @@ Assets assemble(const config::Scenario& s) {
   a.winch.geometry.spool_radius_m = r.spool_radius_m;
   a.winch.string_stiffness_N_per_m = r.string_stiffness_N_per_m;
   a.winch.string_damping_N_s_per_m = r.string_damping_N_s_per_m;
+}
 
-  // Flow and gravity.
+// The drag law fitted through the robot's two points, the flow (its fitted speed unless the
+// scenario gives one; the resolved scenario records the speed used), and gravity.
+void flow_and_gravity(Assets& a) {
+  const config::Scenario& s = a.scenario;
+  const robot::RobotParams& r = s.robot;
   a.drag = robot::fit_drag_through_two_points(r.drag_speed1_mps, r.drag_force1_N, r.drag_speed2_mps,
                                               r.drag_force2_N);
   const double flow_speed = s.flow.speed_fitted ? a.drag.flow_speed_mps : s.flow.speed_mps;
   a.flow_velocity_mps = s.flow.direction == config::FlowDirection::against ? -flow_speed : flow_speed;
   a.scenario.flow.speed_mps = flow_speed;
-  // The controller's model is the paper's for a straight pipe; it is built for the start, with the
-  // inclination of the route's axis there.
-  const Eigen::Vector3d axis0_W = route.frame_at(s.start.axial_position_m).linear().col(0);
-  const double alpha = std::asin(std::clamp(axis0_W.y(), -1.0, 1.0));
   a.gravity_W = Eigen::Vector3d(0.0, -kGravity_mps2, 0.0);
+}
 
-  // The paper's rigid-body model at the settled stance: whole-robot mass and inertia (eq. 14),
-  // contact ring, normal forces (eq. 4 for the upper arm, eq. 5 for the lower ones).
+// The paper's rigid-body model at the settled stance: whole-robot mass and inertia (eq. 14),
+// contact ring, normal forces (eq. 4 for the upper arm, eq. 5 for the lower ones). The model is the
+// paper's for a straight pipe; it is built for the start, with the inclination of the route's axis
+// there.
+control::RigidBodyModelParams rigid_body_model(const Assets& a, const std::vector<robot::MassComponent>& hull) {
+  const robot::RobotParams& r = a.scenario.robot;
+  const physics::MultibodySpec& mb = a.multibody;
+  const Eigen::Vector3d axis0_W = a.route.frame_at(a.scenario.start.axial_position_m).linear().col(0);
+  const double alpha = std::asin(std::clamp(axis0_W.y(), -1.0, 1.0));
   std::vector<robot::MassComponent> parts = hull;
   double contact_radius_sum = 0.0, contact_x_sum = 0.0;
   for (int i = 0; i < 3; ++i) {
@@ -326,7 +347,7 @@ Assets assemble(const config::Scenario& s) {
     contact_x_sum += wc.x();
   }
   const robot::MassProperties whole = robot::combine(parts);
-  control::RigidBodyModelParams& m = a.model;
+  control::RigidBodyModelParams m;
   m.mass_kg = whole.mass_kg;
   m.inertia_G_kgm2 = whole.inertia_about_com_kgm2;
   m.wheel_radius_m = r.wheel_radius_m;
@@ -339,16 +360,24 @@ Assets assemble(const config::Scenario& s) {
   m.gravity_P_mps2 = Eigen::Vector3d(-kGravity_mps2 * std::sin(alpha), -kGravity_mps2 * std::cos(alpha), 0.0);
   m.drag_coeff_N_s2_per_m2 = a.drag.coeff_N_s2_per_m2;
   m.flow_velocity_mps = a.flow_velocity_mps;
+  return m;
+}
 
+// The stabilizer's Bryson tolerances and its hard torque limit (the wheel motor's stall torque).
+void stabilizer_tuning(const config::Scenario& s, Assets& a) {
   a.tuning.max_angle_rad = s.controller.max_angle_rad;
   a.tuning.max_rate_rad_s = s.controller.max_rate_rad_s;
   a.tuning.max_speed_error_mps = s.controller.max_speed_error_mps;
   a.tuning.max_speed_error_integral_m = s.controller.max_speed_error_integral_m;
   a.tuning.max_torque_Nm = s.controller.max_torque_Nm;
-  a.torque_limit_Nm = r.wheel_motor.stall_torque_Nm;
+  a.torque_limit_Nm = s.robot.wheel_motor.stall_torque_Nm;
+}
 
-  // Self-rescue. Every parameter is the machine's default except the mode and the reach model,
-  // which is this robot's geometry (the defaults are the 14 in module's same numbers).
+// Self-rescue. Every parameter is the machine's default except the mode and the reach model, which
+// is this robot's geometry (the defaults are the 14 in module's same numbers); the string tension
+// the winch holds; the clearance scene of the deposits and obstacles in the world frame.
+void self_rescue_assets(const config::Scenario& s, Assets& a) {
+  const robot::RobotParams& r = s.robot;
   a.rescue.mode = s.rescue.mode;
   a.rescue.arm.pivot_radius_m = a.arm_module.pivot_radius_m;
   a.rescue.arm.arm_length_m = r.arm_length_m;
@@ -363,6 +392,31 @@ Assets assemble(const config::Scenario& s) {
   for (const PlacedSediment& d : a.sediment) scene.deposits.push_back({d.octree, d.X_WD});
   for (const PlacedObstacle& o : a.obstacles) scene.obstacle_meshes_W.push_back(o.mesh_W);
   a.clearance = std::make_shared<const clearance::ClearanceScene>(scene);
+}
+
+// build_assets, its errors naming keys as the checks name them (canonically, in SI).
+Assets assemble(const config::Scenario& s) {
+  Assets a = routed(s);
+  // The wheels meet the meshed wall, whose flat facets lie inside the true circle by up to the
+  // chord sag; the stance and the initial pose use the facets' inscribed radius, so that no wheel
+  // starts inside the wall (a start-up penetration makes a large first-tick impulse).
+  const double R_start = a.route.radius_at(s.start.axial_position_m);
+  const double R = R_start - network::chord_sag_m(R_start, s.pipe.segments_around);
+  build_wall(s, a);
+  // Arm module and settled stance.
+  a.arm_module = choose_module(s, R);
+  a.stance_geometry = stance_geometry(s.robot, a.arm_module, R);
+  a.stance = v_stance(a.stance_geometry);
+  check(a.stance.feasible, "chosen module has a stance");
+  a.spring = {s.robot.spring_stiffness_N_per_m, s.robot.spring_t_m, s.robot.spring_a_m};
+  const std::vector<robot::MassComponent> hull = hull_components(s);
+  a.multibody = multibody_spec(s, robot::combine(hull), a.stance_geometry);
+  actuators(s.robot, a);
+  flow_and_gravity(a);
+  a.model = rigid_body_model(a, hull);
+  stabilizer_tuning(s, a);
+  self_rescue_assets(s, a);
+  a.spec = derive_run_spec(a);
   return a;
 }
 

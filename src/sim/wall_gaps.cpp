@@ -34,7 +34,7 @@ std::array<control::WheelClearance, 3> wall_gaps_ahead(const Assets& a, double s
   const std::optional<network::Junction> n = a.route.next_junction(s_est_m);
   if (!n || n->kind != network::SegmentKind::tee || !n->choice || *n->choice != network::TeeChoice::run) return gaps;
   const double opening_angle = std::atan2(n->opening_toward_P.z(), n->opening_toward_P.y());
-  const double r_w = a.scenario.robot.wheel_radius_m;
+  const double r_w = a.multibody.wheel_radius_m;
   const double u_wheel = s_est_m - 0.5 * (n->s_begin_m + n->s_end_m);  // from the tee's centre
   const double rc = n->radius_begin_m - r_w;                           // circle of the wheel centres
   const Eigen::Vector2d& o = body_offset_P;
@@ -48,7 +48,7 @@ std::array<control::WheelClearance, 3> wall_gaps_ahead(const Assets& a, double s
         n->radius_begin_m, n->branch_radius_m, n->angle_rad, std::atan2(p.y(), p.x()) - opening_angle);
     if (!gap || gap->end_m - gap->begin_m < 2.0 * r_w) continue;
     const double distance = gap->begin_m - u_wheel;
-    if (distance > a.scenario.rescue.horizon_m || u_wheel > gap->end_m + r_w) continue;
+    if (distance > a.spec.rescue.horizon_m || u_wheel > gap->end_m + r_w) continue;
     gaps[i].obstacle_ahead = true;
     gaps[i].wall_gap = true;
     gaps[i].distance_m = distance;

@@ -296,6 +296,7 @@ TEST(TeeRunDrive, RollWindowOfTheFourteenInchTee) {
     sc.start.roll_rad = roll_deg * M_PI / 180.0;
     sc.start.axial_position_m = 1.5;
     sc.goal.distance_m = tee->s_end_m + 0.4 - sc.start.axial_position_m;
+    a.spec = sim::derive_run_spec(a);  // the run reads the scenario's run settings from its spec
     const sim::RunResult r = sim::run(a);
     const bool inside = roll_deg < -10.0 && roll_deg > -35.0;
     if (inside) {
@@ -393,6 +394,7 @@ TEST_P(NearEqualTeeDrive, LostAtTheOpeningAtEveryRoll) {
     sc.start.roll_rad = roll_deg * M_PI / 180.0;
     sc.start.axial_position_m = 1.5;
     sc.goal.distance_m = centre + 0.8 - sc.start.axial_position_m;
+    a.spec = sim::derive_run_spec(a);
     const sim::RunResult r = sim::run(a);
     EXPECT_EQ(r.outcome, sim::Outcome::unstable) << r.outcome_detail;
     const double s_end = sc.start.axial_position_m + r.distance_m;

@@ -21,6 +21,7 @@
 #include "inpipe/robot/gear_motor.hpp"
 #include "inpipe/robot/spring.hpp"
 #include "inpipe/robot/winch.hpp"
+#include "inpipe/sim/run_spec.hpp"
 #include "inpipe/sim/stance.hpp"
 
 namespace inpipe::sim {
@@ -46,7 +47,7 @@ struct Assets {
   Assets(config::Scenario s, std::shared_ptr<const network::CompiledNetwork> n, network::Route r)
       : scenario(std::move(s)), network(std::move(n)), route(std::move(r)) {}
 
-  config::Scenario scenario;
+  config::Scenario scenario;  // as resolved (flow.speed_mps filled from the drag fit); the loop reads spec
   std::shared_ptr<const network::CompiledNetwork> network;  // the whole network, every branch
   network::Route route;                                     // the way the robot goes (arc length s)
   std::vector<PlacedSediment> sediment;
@@ -73,7 +74,10 @@ struct Assets {
   control::RescueParams rescue;
   double string_tension_limit_N = 0.0;
   std::shared_ptr<const clearance::ClearanceScene> clearance;
-  double dt_s = 0.0;
+  double dt_s = 0.0;  // one tick [s], 1 / sim.tick_hz
+  // Every number and switch of the scenario the loop needs, derived from the members above
+  // (derive_run_spec, run_spec.hpp).
+  RunSpec spec;
 };
 
 // Throws InputError (file = scenario source, key path named) when the scenario is physically

@@ -1,8 +1,9 @@
 #pragma once
 // One run: build a Bullet world from shared assets, then the fixed-step loop
-//   sense -> control (every control_every_ticks) -> actuate (every tick) -> one physics step
-//   -> record (every record_every_ticks) -> monitor.
-// Time is an integer tick; t = tick * dt. Same assets and seed give the same result bit for bit.
+//   sense -> estimate and decide (every control_every_ticks) -> actuate (every tick)
+//   -> one physics step -> record (a sample every record_every_ticks) -> monitors.
+// Time is an integer tick; t = tick * dt. The loop reads the scenario only through assets.spec
+// (run_spec.hpp). Same assets and seed give the same result bit for bit.
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -109,9 +110,10 @@ struct RunHooks {
   std::function<void(std::int64_t tick, const physics::PhysicsWorld&)> after_step;
 };
 
-// The pose the run starts from (the settled stance plus the scenario's initial deviation).
+// The pose the run starts from (the settled stance plus the initial deviation of assets.spec.start).
 // Throws InputError if the deviation cannot be placed in the pipe.
 physics::InitialState initial_state(const Assets& assets);
+// One physics step as the run makes it (assets.spec.step).
 physics::StepSpec step_spec(const Assets& assets);
 
 RunResult run(const Assets& assets, const RunHooks& hooks = {});

@@ -1,0 +1,109 @@
+#include "inpipe/sim/run_spec.hpp"
+
+#include <cmath>
+
+#include "inpipe/core/euler.hpp"
+#include "inpipe/sim/assets.hpp"
+
+namespace inpipe::sim {
+
+namespace {
+
+RunClock clock_of(const config::Scenario& sc, double dt_s) {
+  const int tick_hz = sc.sim.tick_hz;
+  RunClock c;
+  c.settle_ticks = std::llround(sc.start.settle_s * tick_hz);
+  c.transient_ticks = std::llround(sc.monitor.transient_s * tick_hz);
+  c.timeout_ticks = std::llround(sc.goal.timeout_s * tick_hz);
+  c.control_every_ticks = sc.sim.control_every_ticks;
+  c.record_every_ticks = sc.sim.record_every_ticks;
+  c.control_period_s = dt_s * sc.sim.control_every_ticks;
+  return c;
+}
+
+// The multi-phase controller (controller.phase_machine): its speed plan replaces the ramp. The
+// stabilizer measures its attitude against the route's frame at the robot's arc length, so in a
+// bend "hold zero" already follows the centreline; the machine's rate feed-forward is not used.
+RunPlan plan_of(const Assets& a) {
+  const config::Scenario& sc = a.scenario;
+  RunPlan p;
+  p.goal_distance_m = sc.goal.distance_m;
+  p.speed_mps = sc.goal.speed_mps;
+  p.acceleration_mps2 = sc.goal.acceleration_mps2;
+  p.speed_step_mps = sc.goal.acceleration_mps2 * a.dt_s * sc.sim.control_every_ticks;
+  p.phase_machine = sc.controller.phase_machine;
+  p.phase.cruise_speed_mps = sc.goal.speed_mps;
+  p.phase.acceleration_mps2 = sc.goal.acceleration_mps2;
+  // The smallest bore the wheels fit in: every arm on its fold stop, the body centred (the machine
+  // stops before a junction into a narrower bore; docs/physics-findings.md section 8 has the
+  // modules' folded reach against the catalog's branch bores).
+  p.phase.min_bore_radius_m = control::wheel_reach_m(a.rescue.arm, a.rescue.arm.beta_min_rad);
+  return p;
+}
+
+// Localization from the known start: odometry over this robot's wheel and contact-ring radii.
+RunSensing sensing_of(const Assets& a) {
+  const config::SensorConfig& s = a.scenario.sensors;
+  RunSensing out;
+  out.imu_angle_noise_rad = s.imu_angle_noise_rad;
+  out.imu_rate_noise_rad_s = s.imu_rate_noise_rad_s;
+  out.speed_noise_mps = s.speed_noise_mps;
+  out.odometry = s.localization == config::Localization::odometry;
+  out.odometry_params.wheel_radius_m = a.scenario.robot.wheel_radius_m;
+  out.odometry_params.contact_radius_m = a.model.contact_radius_m;
+  out.encoder.wheel_radius_m = a.scenario.robot.wheel_radius_m;
+  out.encoder.contact_radius_m = a.model.contact_radius_m;
+  out.encoder.noise_stddev_rad = s.encoder_noise_rad;
+  out.encoder.counts_per_rev = s.encoder_counts_per_rev;
+  return out;
+}
+
+RunRescue rescue_of(const config::RescueConfig& r) {
+  RunRescue out;
+  out.on = r.mode != config::RescueMode::off;
+  out.predictive = r.mode == config::RescueMode::predictive;
+  out.clearance_every_ticks = r.clearance_every_ticks;
+  out.clearance_min_travel_m = r.clearance_min_travel_m;
+  out.clearance_max_every_ticks = r.clearance_max_every_ticks;
+  out.horizon_m = r.horizon_m;
+  out.track_half_width_m = r.track_half_width_m;
+  return out;
+}
+
+RunMonitor monitor_of(const config::MonitorConfig& m, int tick_hz) {
+  RunMonitor out;
+  out.unstable_angle_rad = m.unstable_angle_rad;
+  out.unstable_angle_deg = rad2deg(m.unstable_angle_rad);
+  out.lost_contact_ticks = std::llround(m.lost_contact_s * tick_hz);
+  out.stuck_window_ticks = std::llround(m.stuck_window_s * tick_hz);
+  out.stuck_min_progress_m = m.stuck_min_progress_m;
+  out.max_speed_mps = m.max_speed_mps;
+  return out;
+}
+
+}  // namespace
+
+RunSpec derive_run_spec(const Assets& a) {
+  const config::Scenario& sc = a.scenario;
+  RunSpec spec;
+  spec.source_file = sc.source_file;
+  spec.seed = sc.sim.seed;
+  spec.step.dt_s = a.dt_s;
+  spec.step.solver_iterations = sc.sim.solver_iterations;
+  spec.step.gravity_W = a.gravity_W;
+  spec.step.wheel_lateral = sc.pipe.wheel_lateral;
+  spec.clock = clock_of(sc, a.dt_s);
+  spec.start.s_m = sc.start.axial_position_m;
+  spec.start.roll_rad = sc.start.roll_rad;
+  spec.start.pitch_rad = sc.start.pitch_rad;
+  spec.start.yaw_rad = sc.start.yaw_rad;
+  spec.plan = plan_of(a);
+  spec.sensing = sensing_of(a);
+  spec.rescue = rescue_of(sc.rescue);
+  spec.actuation.arm_damping_Nm_s_per_rad = sc.robot.arm_damping_Nm_s_per_rad;
+  spec.actuation.contact_friction = sc.robot.wheel_friction * sc.pipe.wall_friction;
+  spec.monitor = monitor_of(sc.monitor, sc.sim.tick_hz);
+  return spec;
+}
+
+}  // namespace inpipe::sim

@@ -1,0 +1,111 @@
+#pragma once
+// RunState: everything that changes during one run (the mjData half of the mjModel / mjData split),
+// grouped by the phase that writes it. The phases (phases.hpp) are free functions over
+// (const Assets&, RunState&); the monitors (monitors.hpp) only read it. One per run, never shared.
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "inpipe/control/odometry.hpp"
+#include "inpipe/control/phase_machine.hpp"
+#include "inpipe/control/rescue_machine.hpp"
+#include "inpipe/control/stabilizer.hpp"
+#include "inpipe/control/two_wheel_balance.hpp"
+#include "inpipe/core/euler.hpp"
+#include "inpipe/core/rng.hpp"
+#include "inpipe/physics/world.hpp"
+#include "inpipe/robot/winch.hpp"
+#include "inpipe/sim/run.hpp"
+
+namespace inpipe::sim {
+
+// The robot relative to the route's frame at arc length s_m (the truth, or where the controllers
+// believe the robot is).
+struct Sensed {
+  double s_m = 0.0;                  // body centre's arc length
+  double speed_mps = 0.0;            // along the route's axis at s_m
+  Euler123 euler;                    // R_PB, Euler 1-2-3 [rad]
+  Eigen::Vector3d euler_rates = Eigen::Vector3d::Zero();  // d/dt of (roll, pitch, yaw) [rad/s]
+  Eigen::Vector3d offset_P = Eigen::Vector3d::Zero();     // body centre in the route's frame [m]
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity(); // the route's frame at s_m
+};
+
+// The predictive rescue's look-ahead between queries: the last answers per wheel and where they
+// were taken; between queries their distances are dead-reckoned by the distance driven since.
+struct LookAhead {
+  double query_s_m = 0.0;                                  // true arc length of the last query
+  std::int64_t next_query_tick = 0, last_query_tick = -1;  // -1: no query yet
+  std::array<clearance::TrackClearance, 3> last_look{};    // each wheel's last answer (next hint)
+  std::array<control::WheelClearance, 3> last_gap{};       // each wheel's last wall gap (the map's)
+  Eigen::Vector2d body_offset_P = Eigen::Vector2d::Zero(); // body axis off the pipe's (wall_gaps.hpp) [m]
+  std::array<control::WheelClearance, 3> now{};            // the answer in use this control step
+};
+
+// Sums and extremes behind RunResult's statistics; "steady" ticks are those after the start-up
+// transient while driving.
+struct RunTally {
+  std::array<std::int64_t, 3> no_contact_run{};  // ticks each wheel has been out of contact
+  std::array<std::int64_t, 3> contact_ticks{};   // ticks each wheel was in contact
+  std::int64_t steady_ticks = 0;
+  double speed_sum_mps = 0.0;
+  std::array<double, 3> torque_sum_Nm{}, current_sum_A{}, friction_use_sum{};
+  std::deque<std::pair<std::int64_t, double>> progress;  // (tick, true s [m]) every 100 ticks driving
+};
+
+struct RunState {
+  // The run at tick 0: the Bullet world at the initial pose, the controllers designed, the strings
+  // just slack, the result's header filled (start.cpp). Throws InputError for an impossible start.
+  explicit RunState(const Assets& a);
+
+  physics::PhysicsWorld world;
+  std::int64_t tick = 0;
+
+  // sense (every tick): the Bullet state at the start of the tick and the truth relative to the
+  // route; the drive begins at clock.settle_ticks.
+  physics::RobotState x;
+  Sensed truth;
+  double s_hint_m = 0.0;        // the last true arc length: the next search starts there
+  bool driving = false;
+  double s_drive_start_m = 0.0; // true arc length where the drive began
+
+  // estimate (control ticks): where the controllers believe the robot is, and what they measure.
+  Rng imu_noise, encoder_noise;
+  control::OdometryState odometry;
+  double s_estimate_m = 0.0;    // odometry's arc length (the start's until the first estimate)
+  Sensed believed;
+  control::StabilizerObservation obs;  // attitude, rates and speed with the IMU's noise
+
+  // decide (control ticks): the plan, the self-rescue and the wheel torques.
+  control::Stabilizer stabilizer;
+  std::optional<control::TwoWheelBalancer> balancer;  // rescue.two_wheel_balance, unless refused
+  control::RescueParams rescue_params;  // Assets::rescue, without the lift when it was refused
+  double planned_mps = 0.0;     // the plan's speed this control step (ramp or phase machine)
+  bool off_plan = false;        // the reference left the plan (a rescue override) and returns to it
+  control::PhaseState phase_state;
+  std::string phase_label = "drive";
+  bool phase_blocked = false;   // the phase machine stopped before a bore the wheels cannot enter
+  control::RescueState rescue_state;
+  control::RescueOutput rescue_out;  // the machine's last step (read by the next tick's phases)
+  bool rescue_gave_up = false;
+  LookAhead look;
+  Eigen::Vector3d tau_cmd = Eigen::Vector3d::Zero();  // commanded wheel torques [N m]
+  RunControls controls;         // winch targets and overrides; RunHooks::before_actuation edits them
+
+  // actuate (every tick): what was applied.
+  std::vector<robot::RescueWinch> winches;
+  std::array<bool, 3> winch_engaged{};  // the winch held its string last tick
+  double payout_length_m = 0.0;         // a released string's free length
+  std::array<double, 3> wheel_torque_Nm{}, wheel_current_A{}, string_tension_N{};  // this tick's
+  double drag_N = 0.0;
+  Actuation applied;
+
+  // record (every tick, after the step): contacts, statistics, the trajectory.
+  std::array<physics::WheelContact, 3> contacts{};
+  RunTally tally;
+  RunResult result;
+};
+
+}  // namespace inpipe::sim
