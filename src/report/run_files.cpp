@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -59,7 +60,7 @@ std::string summary_json(const sim::Assets& a, const sim::RunResult& r) {
   j["rescue_mode"] = config::to_string(a.scenario.rescue.mode);
   j["rescue_two_wheel_balance"] = a.scenario.rescue.two_wheel_balance;
   // The balancer's trim lean at the pass speed (null without a balancer) and whether the lift was
-  // refused for it (sim/run.cpp: beyond monitor.unstable_angle).
+  // refused for it (sim/start.cpp: beyond monitor.unstable_angle).
   if (std::isfinite(r.balance_trim_tilt_deg))
     j["rescue_balance_trim_tilt_deg"] = r.balance_trim_tilt_deg;
   else
@@ -103,52 +104,144 @@ std::string summary_json(const sim::Assets& a, const sim::RunResult& r) {
   return j.dump(2) + "\n";
 }
 
+namespace {
+
+// One cell of trajectory.csv: a number (%.9g, or `if_nan` for NaN when given), an integer, or text.
+struct Cell {
+  enum Kind { real, integer, text } kind = real;
+  double real_value = 0.0;
+  std::int64_t int_value = 0;
+  const std::string* text_value = nullptr;
+  const char* if_nan = nullptr;
+};
+Cell real(double v, const char* if_nan = nullptr) { return {Cell::real, v, 0, nullptr, if_nan}; }
+Cell integer(std::int64_t v) { return {Cell::integer, 0.0, v, nullptr, nullptr}; }
+Cell text(const std::string& v) { return {Cell::text, 0.0, 0, &v, nullptr}; }
+
+void put(std::ostringstream& o, const Cell& c) {
+  switch (c.kind) {
+    case Cell::real:
+      if (c.if_nan && std::isnan(c.real_value)) o << c.if_nan;
+      else o << num(c.real_value);
+      break;
+    case Cell::integer: o << c.int_value; break;
+    case Cell::text: o << *c.text_value; break;
+  }
+}
+
+// A column: its name in the header ("{i}": the wheel's number 1-3 in a per-wheel group), its unit,
+// what it holds, and how it is read from a sample (wheel: 0-2 in a per-wheel group).
+struct Column {
+  const char* name;
+  const char* unit;
+  const char* meaning;
+  Cell (*read)(const sim::Sample& s, int wheel);
+};
+// Columns written once per row, or (per_wheel) once for each wheel in turn, the group's columns
+// together for wheel 1, then wheel 2, then wheel 3.
+struct ColumnGroup {
+  bool per_wheel;
+  std::vector<Column> columns;
+};
+
+// Every column of trajectory.csv, in file order; adding a column is one line here (and, for a new
+// signal, its sim::Sample field). Samples are in SI; the file gives angles in degrees and small
+// lengths in mm, as the names say.
+std::vector<ColumnGroup> column_groups() {
+  using S = const sim::Sample&;
+  return {
+      {false,
+       {{"tick", "tick", "integer time, t = tick * dt", [](S s, int) { return integer(s.tick); }},
+        {"t_s", "s", "sim time", [](S s, int) { return real(s.t_s); }},
+        {"phase", "", "settle, or the phase machine's phase (drive without it)", [](S s, int) { return text(s.phase); }},
+        {"s_m", "m", "body centre's true arc length along the route", [](S s, int) { return real(s.s_m); }},
+        {"speed_mps", "m/s", "speed along the route's axis", [](S s, int) { return real(s.speed_mps); }},
+        {"speed_ref_mps", "m/s", "the stabilizer's speed reference", [](S s, int) { return real(s.speed_ref_mps); }},
+        {"roll_deg", "deg", "Euler 1-2-3 of R_PB, true", [](S s, int) { return real(rad2deg(s.roll_rad)); }},
+        {"pitch_deg", "deg", "Euler 1-2-3 of R_PB, true", [](S s, int) { return real(rad2deg(s.pitch_rad)); }},
+        {"yaw_deg", "deg", "Euler 1-2-3 of R_PB, true", [](S s, int) { return real(rad2deg(s.yaw_rad)); }},
+        {"pitch_rate_deg_s", "deg/s", "Euler rate", [](S s, int) { return real(rad2deg(s.pitch_rate_rad_s)); }},
+        {"yaw_rate_deg_s", "deg/s", "Euler rate", [](S s, int) { return real(rad2deg(s.yaw_rate_rad_s)); }},
+        {"offset_y_mm", "mm", "body centre off the route's axis, y_P", [](S s, int) { return real(s.offset_y_m * 1e3); }},
+        {"offset_z_mm", "mm", "body centre off the route's axis, z_P", [](S s, int) { return real(s.offset_z_m * 1e3); }}}},
+      {true,
+       {{"beta{i}_deg", "deg", "arm angle", [](S s, int i) { return real(rad2deg(s.beta_rad[i])); }},
+        {"wheel{i}_rate_rad_s", "rad/s", "wheel spin rate", [](S s, int i) { return real(s.wheel_rate_rad_s[i]); }},
+        {"wheel{i}_torque_Nm", "N m", "wheel motor torque applied", [](S s, int i) { return real(s.wheel_torque_Nm[i]); }},
+        {"wheel{i}_current_A", "A", "wheel motor winding current", [](S s, int i) { return real(s.wheel_current_A[i]); }},
+        {"wheel{i}_normal_N", "N", "wall's normal force on the wheel", [](S s, int i) { return real(s.normal_force_N[i]); }},
+        {"wheel{i}_friction_N", "N", "wall's friction force on the wheel", [](S s, int i) { return real(s.friction_force_N[i]); }},
+        {"wheel{i}_contact", "0/1", "1: the wheel touches the wall", [](S s, int i) { return integer(s.contact[i]); }},
+        {"string{i}_tension_N", "N", "rescue string tension", [](S s, int i) { return real(s.string_tension_N[i]); }}}},
+      {false,
+       {{"wheel_force_x_N", "N", "sum of the wall's forces on the wheels, x_P", [](S s, int) { return real(s.wheel_force_P_N.x()); }},
+        {"wheel_force_y_N", "N", "... y_P", [](S s, int) { return real(s.wheel_force_P_N.y()); }},
+        {"wheel_force_z_N", "N", "... z_P", [](S s, int) { return real(s.wheel_force_P_N.z()); }},
+        {"drag_N", "N", "the water's drag along the route's axis", [](S s, int) { return real(s.drag_N); }},
+        {"hull_contact", "0/1", "1: the hull touches the wall", [](S s, int) { return integer(s.hull_contact); }},
+        // Self-rescue columns (appended; every field numeric, as the viewer reads them).
+        {"rescue_state", "code", "0 idle, 1 detect, 2 retract, 3 pass, 4 extend, 5 recover, 6 backup, 7 stuck",
+         [](S s, int) { return integer(static_cast<int>(s.rescue_state)); }},
+        {"rescue_activations", "count", "activations so far", [](S s, int) { return integer(s.rescue_activations); }},
+        {"rescue_trigger", "code", "of the activation in force: 0 none, 1 deviation, 2 current, 3 arm_angle, 4 predicted",
+         [](S s, int) { return integer(static_cast<int>(s.rescue_trigger)); }}}},
+      {true,
+       {{"rescue_target{i}_deg", "deg", "the winch's target arm angle, 0 = string released",
+         [](S s, int i) { return real(rad2deg(s.rescue_target_beta_rad[i]), "0"); }}}},
+      {true,
+       {{"clearance{i}_distance_m", "m", "predictive mode's answer in use: distance to the obstacle's leading edge, -1 = nothing reported",
+         [](S s, int i) { return real(s.clearance_distance_m[i], "-1"); }},
+        {"clearance{i}_height_mm", "mm", "... the obstacle's height from the wall",
+         [](S s, int i) { return real(s.clearance_height_m[i] * 1e3); }}}},
+      {false,
+       {{"s_est_m", "m", "where the controllers believe the body is (sensors.localization; = s_m with ground truth)",
+         [](S s, int) { return real(s.s_est_m); }},
+        {"rescue_balancing", "0/1", "1: wheel 1 lifted, the two-wheel balancer drives (rescue.two_wheel_balance)",
+         [](S s, int) { return integer(s.rescue_balancing); }}}},
+  };
+}
+
+std::string column_name(const Column& c, int wheel) {
+  std::string n = c.name;
+  const std::size_t at = n.find("{i}");
+  if (at != std::string::npos) n.replace(at, 3, std::to_string(wheel + 1));
+  return n;
+}
+
+// Calls f(column, wheel) for every column of the file, in order.
+template <class F>
+void for_each_column(const std::vector<ColumnGroup>& groups, F f) {
+  for (const ColumnGroup& g : groups)
+    for (int wheel = 0; wheel < (g.per_wheel ? 3 : 1); ++wheel)
+      for (const Column& c : g.columns) f(c, wheel);
+}
+
+}  // namespace
+
+std::vector<TrajectoryColumn> trajectory_columns() {
+  std::vector<TrajectoryColumn> out;
+  for_each_column(column_groups(), [&](const Column& c, int wheel) {
+    out.push_back({column_name(c, wheel), c.unit, c.meaning});
+  });
+  return out;
+}
+
 std::string trajectory_csv(const sim::RunResult& r) {
+  const std::vector<ColumnGroup> groups = column_groups();
   std::ostringstream o;
-  o << "tick,t_s,phase,s_m,speed_mps,speed_ref_mps,roll_deg,pitch_deg,yaw_deg,pitch_rate_deg_s,"
-       "yaw_rate_deg_s,offset_y_mm,offset_z_mm";
-  for (int i = 1; i <= 3; ++i)
-    o << ",beta" << i << "_deg,wheel" << i << "_rate_rad_s,wheel" << i << "_torque_Nm,wheel" << i
-      << "_current_A,wheel" << i << "_normal_N,wheel" << i << "_friction_N,wheel" << i << "_contact,string" << i
-      << "_tension_N";
-  o << ",wheel_force_x_N,wheel_force_y_N,wheel_force_z_N,drag_N,hull_contact";
-  // Self-rescue columns (appended; every field numeric, as the viewer reads them):
-  //   rescue_state: 0 idle, 1 detect, 2 retract, 3 pass, 4 extend, 5 recover, 6 backup, 7 stuck
-  //   rescue_activations: activations so far; rescue_trigger of the activation in force:
-  //   0 none, 1 deviation, 2 current, 3 arm_angle, 4 predicted
-  //   rescue_target<i>_deg: the winch's target arm angle, 0 = string released
-  //   clearance<i>_distance_m / _height_mm: predictive mode's answer in use for wheel i
-  //   (distance to the obstacle's leading edge, -1 = nothing reported; height from the wall)
-  o << ",rescue_state,rescue_activations,rescue_trigger";
-  for (int i = 1; i <= 3; ++i) o << ",rescue_target" << i << "_deg";
-  for (int i = 1; i <= 3; ++i) o << ",clearance" << i << "_distance_m,clearance" << i << "_height_mm";
-  // s_est_m: where the controllers believe the body is (sensors.localization; = s_m with ground truth).
-  o << ",s_est_m";
-  // rescue_balancing: 1 while wheel 1 is lifted and the two-wheel balancer drives (rescue.two_wheel_balance).
-  o << ",rescue_balancing";
+  bool first = true;
+  for_each_column(groups, [&](const Column& c, int wheel) {
+    o << (first ? "" : ",") << column_name(c, wheel);
+    first = false;
+  });
   o << "\n";
-  for (const auto& s : r.trajectory) {
-    o << s.tick << ',' << num(s.t_s) << ',' << s.phase << ',' << num(s.s_m) << ',' << num(s.speed_mps)
-      << ',' << num(s.speed_ref_mps) << ',' << num(rad2deg(s.roll_rad)) << ','
-      << num(rad2deg(s.pitch_rad)) << ',' << num(rad2deg(s.yaw_rad)) << ','
-      << num(rad2deg(s.pitch_rate_rad_s)) << ',' << num(rad2deg(s.yaw_rate_rad_s)) << ','
-      << num(s.offset_y_m * 1e3) << ',' << num(s.offset_z_m * 1e3);
-    for (int i = 0; i < 3; ++i)
-      o << ',' << num(rad2deg(s.beta_rad[i])) << ',' << num(s.wheel_rate_rad_s[i]) << ','
-        << num(s.wheel_torque_Nm[i]) << ',' << num(s.wheel_current_A[i]) << ','
-        << num(s.normal_force_N[i]) << ',' << num(s.friction_force_N[i]) << ',' << s.contact[i] << ','
-        << num(s.string_tension_N[i]);
-    o << ',' << num(s.wheel_force_P_N.x()) << ',' << num(s.wheel_force_P_N.y()) << ',' << num(s.wheel_force_P_N.z())
-      << ',' << num(s.drag_N) << ',' << s.hull_contact;
-    o << ',' << static_cast<int>(s.rescue_state) << ',' << s.rescue_activations << ','
-      << static_cast<int>(s.rescue_trigger);
-    for (int i = 0; i < 3; ++i)
-      o << ',' << (std::isnan(s.rescue_target_beta_rad[i]) ? std::string("0") : num(rad2deg(s.rescue_target_beta_rad[i])));
-    for (int i = 0; i < 3; ++i)
-      o << ',' << (std::isnan(s.clearance_distance_m[i]) ? std::string("-1") : num(s.clearance_distance_m[i])) << ','
-        << num(s.clearance_height_m[i] * 1e3);
-    o << ',' << num(s.s_est_m);
-    o << ',' << s.rescue_balancing;
+  for (const sim::Sample& s : r.trajectory) {
+    first = true;
+    for_each_column(groups, [&](const Column& c, int wheel) {
+      if (!first) o << ',';
+      put(o, c.read(s, wheel));
+      first = false;
+    });
     o << '\n';
   }
   return o.str();
