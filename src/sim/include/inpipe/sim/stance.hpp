@@ -4,7 +4,7 @@
 // The printed spring geometry (eq. 3-4) makes the wall-press force GROW as an arm rises
 // (robot::press_force_slope_N_per_m > 0 over the whole range), so the centred pose is an unstable
 // equilibrium: a three-arm body with such arms has negative centring stiffness (docs/physics-
-// findings.md). The stable rest state under any inward load is the "V stance": the two lower arms
+// findings.md section 1). The stable rest state under any inward load is the "V stance": the two lower arms
 // (mu = 120, 240 deg) folded onto their fold stop, the upper arm (mu = 0) pressing down with its
 // spring. The robot starts there; a pipe in which that stance does not exist is refused.
 #include <array>

@@ -13,8 +13,8 @@ namespace inpipe::sim {
 // and with every wheel on the wall of a round pipe the three centres lie on one circle about the
 // pipe's axis. o is that circle's centre seen from the body (two linear equations; the pipe's
 // radius cancels). Assumes the body's axis parallel to the pipe's and all three wheels on the wall;
-// valid in the settled stance, not while a wheel is lifted. The V stance sags 13.8 mm in 14 in, so
-// the lower wheels sit about 5.5 deg farther from the crown than mu_i + roll.
+// valid in the settled stance, not while a wheel is lifted. The V stance's sag puts the lower wheels
+// farther from the crown than mu_i + roll (docs/physics-findings.md section 8 has by how much).
 Eigen::Vector2d body_offset_from_arms(const Assets& a, const std::array<double, 3>& beta_rad, double roll_rad);
 
 // Gaps in the wall from the pipe map, for the predictive rescue: where each wheel's track line crosses
@@ -22,10 +22,8 @@ Eigen::Vector2d body_offset_from_arms(const Assets& a, const std::array<double, 
 // a WheelClearance with wall_gap set: distance from the wheel's contact to the gap's near end (<= 0
 // over it) while that end is within the look-ahead horizon, until the contact is one wheel radius
 // past the far end (assumed: the landing wheel, a sphere of radius r_w, then clears the far rim).
-// Gaps shorter than a wheel diameter are not reported (assumed: the tyre bridges them; in the
-// 14 x 12 in tee, at the edge of its measured roll window, -34 deg, wheel 1's track crosses 77 mm
-// of the opening and the robot passes; at -40 deg, 137 mm, it is lost, docs/physics-findings.md
-// section 8).
+// Gaps shorter than a wheel diameter are not reported (assumed: the tyre bridges them; the 14 x 12 in
+// tee's roll window brackets it, docs/physics-findings.md section 8).
 // Like the phase machine, this works from where the robot believes it is: arc length s_est (the
 // wheels' contact plane), roll, and the body's offset from the pipe's axis (body_offset_from_arms).
 // Wheel i's track line is where the ray from the body's axis along u_i meets the circle of the
