@@ -72,9 +72,9 @@ std::optional<Verdict> timeout(const Assets& a, const RunState& st) {
 }
 
 // Less than monitor.stuck_min_progress_m over the window (record keeps it), looked at whenever
-// record adds a point, once the window spans monitor.stuck_window_s.
+// record adds a point (every kProgressEvery_ticks), once the window spans monitor.stuck_window_s.
 std::optional<Verdict> stuck(const Assets& a, const RunState& st) {
-  if (!st.driving || (st.tick - a.spec.clock.settle_ticks) % 100 != 0) return std::nullopt;
+  if (!st.driving || (st.tick - a.spec.clock.settle_ticks) % kProgressEvery_ticks != 0) return std::nullopt;
   const auto& progress = st.tally.progress;
   if (progress.empty()) return std::nullopt;
   if (!(progress.front().first <= st.tick - a.spec.monitor.stuck_window_ticks &&

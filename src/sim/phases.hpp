@@ -7,6 +7,10 @@
 
 namespace inpipe::sim {
 
+// Arc lengths are searched near the last one (the body moves far less than this window in one
+// tick; the window keeps the cost independent of the route's length).
+constexpr double kSearchWindow_m = 1.0;
+
 // sense.cpp: the Bullet state at the start of the tick and the truth relative to the route; the
 // drive begins at clock.settle_ticks.
 void sense(const Assets& a, RunState& st);

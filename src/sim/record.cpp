@@ -54,13 +54,13 @@ void accumulate(const Assets& a, RunState& st) {
   for (int i = 0; i < 3; ++i) res.max_wheel_current_A = std::max(res.max_wheel_current_A, std::abs(st.wheel_current_A[i]));
 }
 
-// The stuck monitor's window: (tick, true s) every 100 ticks while driving, back to
+// The stuck monitor's window: (tick, true s) every kProgressEvery_ticks while driving, back to
 // monitor.stuck_window_s. While the rescue is in charge (retract .. backup) its own failure logic
 // decides; the window restarts when it hands back.
 void keep_progress_window(const Assets& a, RunState& st) {
   auto& progress = st.tally.progress;
   if (st.rescue_out.active) progress.clear();
-  if (!st.driving || (st.tick - a.spec.clock.settle_ticks) % 100 != 0) return;
+  if (!st.driving || (st.tick - a.spec.clock.settle_ticks) % kProgressEvery_ticks != 0) return;
   progress.emplace_back(st.tick, st.truth.s_m);
   while (progress.size() > 1 && progress[1].first <= st.tick - a.spec.monitor.stuck_window_ticks) progress.pop_front();
 }

@@ -44,6 +44,10 @@ struct LookAhead {
   std::array<control::WheelClearance, 3> now{};            // the answer in use this control step
 };
 
+// The stuck monitor's window takes a point every this many ticks after the drive began (a fixed
+// tick count, not a scenario key).
+constexpr std::int64_t kProgressEvery_ticks = 100;
+
 // Sums and extremes behind RunResult's statistics; "steady" ticks are those after the start-up
 // transient while driving.
 struct RunTally {
@@ -52,7 +56,7 @@ struct RunTally {
   std::int64_t steady_ticks = 0;
   double speed_sum_mps = 0.0;
   std::array<double, 3> torque_sum_Nm{}, current_sum_A{}, friction_use_sum{};
-  std::deque<std::pair<std::int64_t, double>> progress;  // (tick, true s [m]) every 100 ticks driving
+  std::deque<std::pair<std::int64_t, double>> progress;  // (tick, true s [m]), kProgressEvery_ticks apart
 };
 
 struct RunState {

@@ -14,9 +14,6 @@ namespace inpipe::sim {
 
 namespace {
 
-// Like sense.cpp's: the body moves far less than this in one tick.
-constexpr double kSearchWindow_m = 1.0;
-
 // The clearance query of wheel i: the track line from the wheel's wall point (radially outward
 // from the wheel centre in the route's cross-section through it) along the route's axis there.
 clearance::TrackProbe wheel_probe(const Assets& a, const physics::RobotState& x, int i, double s_hint_m) {

@@ -5,12 +5,6 @@
 
 namespace inpipe::sim {
 
-namespace {
-// Ground truth relative to the route, near the previous arc length (the body moves far less than
-// the search window in one tick; the window keeps the cost independent of the route's length).
-constexpr double kSearchWindow_m = 1.0;
-}  // namespace
-
 Sensed sense_at(const Assets& a, const physics::RobotState& x, double s_m) {
   Sensed out;
   const Eigen::Vector3d p = x.X_WB.translation();
@@ -26,6 +20,7 @@ Sensed sense_at(const Assets& a, const physics::RobotState& x, double s_m) {
   return out;
 }
 
+// Ground truth relative to the route, near the previous arc length.
 void sense(const Assets& a, RunState& st) {
   st.x = st.world.read_state();
   st.truth = sense_at(a, st.x, a.route.nearest_s(st.x.X_WB.translation(), st.s_hint_m, kSearchWindow_m));
