@@ -235,18 +235,4 @@ YAML::Node document_with_base(const std::string& path, const std::string& contex
   return overlay(base, rest);
 }
 
-void flow_speed(const Map& m, const std::string& base, FlowConfig& f) {
-  const std::string key = base + "_mps";
-  const YAML::Node* n = m.find(key);
-  if (!n) return;
-  const Range range = closed(0, 3, si_unit("m/s"));
-  f.speed_fitted = n->IsScalar() && n->Scalar() == "fitted";
-  if (f.speed_fitted) {
-    f.speed_mps = 0.0;
-    return;
-  }
-  if (!is_number(*n)) m.at(key).fail("expected a number " + range.describe(si_unit("m/s")) + " or \"fitted\"");
-  quantity(m, base, kSpeed, range, f.speed_mps);
-}
-
 }  // namespace inpipe::config::detail

@@ -88,9 +88,6 @@ std::string read_file(const std::string& path, const std::string& what, const st
 // `over` laid on a copy of `base` (robot files' and studies' `base:`): a map in both that is not a
 // {value, unit, source, note} parameter is merged key by key; anything else replaces the base's node.
 YAML::Node overlay(const YAML::Node& base, const YAML::Node& over);
-// The flow speed at `base`_mps (a scenario's flow.speed_mps, a study's flow_speed_mps): "fitted"
-// (the drag fit's speed, filled in later) or a number in [0, 3] m/s; absent leaves f as it is.
-void flow_speed(const Map& m, const std::string& base, FlowConfig& f);
 // How a file names the file it starts from: the key (`base`, `base_study`) and, for the error when
 // the chain is too deep, what such files are called ("robot files") and what their bases are
 // ("base files").
@@ -117,9 +114,9 @@ std::string resolve(const std::string& base_dir, const std::string& path);
 network::NetworkSpec parse_network(const YAML::Node& doc, const Where& where);
 // A sediment recipe map (the `sediment` map of an obstacles/*.yaml file, or an inline recipe).
 obstacles::SedimentRecipe parse_sediment_recipe(const YAML::Node& node, const Where& where);
-// One discrete obstacle map; `extra` names further keys the caller reads itself (e.g. at_s_m).
+// One discrete obstacle map, whose allowed keys are the caller's: the obstacle's own
+// (allowed_keys(obstacle_fields(), ...)) and any the caller reads itself (at_s_m).
 obstacles::ObstacleSpec parse_obstacle(const Map& m);
-extern const std::vector<std::string> kObstacleKeys;
 
 // The robot document `doc` (load_robot.cpp); `where.path` prefixes its key paths ("robot.inline").
 robot::RobotParams parse_robot(const YAML::Node& doc, const Where& where);

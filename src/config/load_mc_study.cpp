@@ -7,11 +7,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <sstream>
 
 #include "inpipe/config/load.hpp"
 #include "load_detail.hpp"
+#include "scenario_schema.hpp"
 #include "inpipe/config/mc_study.hpp"
 #include "inpipe/config/write.hpp"
 #include "inpipe/core/error.hpp"
@@ -55,6 +57,103 @@ bool is_obstacle_field(McField f) {
   return f == McField::obstacle_height || f == McField::obstacle_at_s || f == McField::obstacle_angle;
 }
 
+// A study value in `unit` to SI. These are the study's own conversions, older than the schema:
+// they differ from the scenario loader's decimal-exact factors (units.hpp) in the last bit for
+// some values (14 in gives 0.35559999999999997 m here, 0.3556 m there); kept as they are so that
+// a study's trials do not change.
+double study_value_to_si(const std::string& unit, double v) {
+  const double deg = M_PI / 180.0;
+  if (unit == "in") return v * 0.0254;
+  if (unit == "mm") return v / 1000.0;
+  if (unit == "deg" || unit == "deg/s") return v * deg;
+  return v;
+}
+
+// One perturbable field: its name in study files, its unit, its support, and where a drawn value
+// goes (`apply`: into the trial's scenario; the obstacle fields into obstacle p.obstacle).
+struct McSpec {
+  McField field;
+  std::string name;
+  std::string unit;
+  double lo, hi;
+  bool lo_open;
+  std::function<void(Scenario&, const McParameter&, double)> apply;
+};
+
+// The spelling of `f` whose unit is `unit` (a study names a field in one of the scenario's units).
+const UnitKey& spelling(const std::vector<UnitKey>& units, const std::string& unit) {
+  const auto it = std::find_if(units.begin(), units.end(), [&](const UnitKey& u) {
+    return (u.unit.name.empty() ? "1" : u.unit.name) == unit;
+  });
+  check(it != units.end(), "a Monte Carlo field's unit is one of its scenario key's");
+  return *it;
+}
+
+// A scenario quantity (the row that stores `at`), named section.key_unit as a scenario spells it.
+template <typename F>
+McSpec scenario_quantity(McField id, F at, const std::string& unit, double lo, double hi, bool lo_open) {
+  const ScenarioField f = scenario_field(at);
+  const Field<Scenario>* row = f.field;
+  return {id, f.section->key + "." + row->key + spelling(*row->units, unit).suffix, unit, lo, hi, lo_open,
+          [row, unit](Scenario& s, const McParameter&, double v) { row->number.ref(s) = study_value_to_si(unit, v); }};
+}
+
+// A quantity of one of the base scenario's discrete obstacles (or of its placement), named
+// obstacle.key_unit.
+template <typename T, typename F>
+McSpec obstacle_quantity(McField id, const std::vector<Field<T>>& fields, F at, const std::string& unit, double lo,
+                         double hi, bool lo_open, T& (*of)(ObstaclePlacement&)) {
+  const Field<T>* row = &field_of(fields, at);
+  return {id, "obstacle." + row->key + spelling(*row->units, unit).suffix, unit, lo, hi, lo_open,
+          [row, unit, of](Scenario& s, const McParameter& p, double v) {
+            row->number.ref(of(s.obstacles.at(p.obstacle))) = study_value_to_si(unit, v);
+          }};
+}
+
+// Supports: the scenario loader's and robot schema's ranges where they have one (friction (0, 2],
+// flow [0, 3] m/s, diameter [9, 22] in); elsewhere wide bounds (assumed) that only catch
+// mistakes: each trial's scenario is checked by the scenario loader anyway.
+const std::vector<McSpec>& mc_specs() {
+  using M = McField;
+  const auto spec = [](ObstaclePlacement& p) -> obstacles::ObstacleSpec& { return p.spec; };
+  const auto placement = [](ObstaclePlacement& p) -> ObstaclePlacement& { return p; };
+  const auto none = [](Scenario&, const McParameter&, double) {};  // applied after the others
+  static const std::vector<McSpec> specs{
+      {M::wheel_friction, "robot.wheel_friction", "1", 0.0, 2.0, true,
+       [](Scenario& s, const McParameter&, double v) { s.robot.wheel_friction = v; }},
+      {M::body_mass, "robot.body_mass_kg", "kg", 0.0, 100.0, true,
+       [](Scenario& s, const McParameter&, double v) { s.robot.body_mass_kg = v; }},
+      {M::spring_stiffness_factor, "robot.spring_stiffness_factor", "1", 0.0, 10.0, true,
+       [](Scenario& s, const McParameter&, double v) { s.robot.spring_stiffness_N_per_m *= v; }},
+      {M::flow_speed, scenario_field(INPIPE_MEMBER(flow.speed_mps)).si_path(), "m/s", 0.0, 3.0, false,
+       [](Scenario& s, const McParameter&, double v) {
+         s.flow.speed_fitted = false;
+         s.flow.speed_mps = v;
+       }},
+      scenario_quantity(M::pipe_diameter, INPIPE_MEMBER(pipe.inner_diameter_m), "in", 9.0, 22.0, false),
+      obstacle_quantity<obstacles::ObstacleSpec>(M::obstacle_height, obstacle_fields(), INPIPE_MEMBER(height_m), "mm",
+                                                 0.0, 1000.0, true, spec),
+      obstacle_quantity<ObstaclePlacement>(M::obstacle_at_s, obstacle_placement_fields(), INPIPE_MEMBER(at_s_m), "m",
+                                           0.0, 10000.0, true, placement),
+      obstacle_quantity<obstacles::ObstacleSpec>(M::obstacle_angle, obstacle_fields(), INPIPE_MEMBER(angle_rad), "deg",
+                                                 -360.0, 360.0, false, spec),
+      scenario_quantity(M::start_roll, INPIPE_MEMBER(start.roll_rad), "deg", -180.0, 180.0, false),
+      {M::sensor_noise_factor, "sensors.noise_factor", "1", 0.0, 100.0, false, none},
+      scenario_quantity(M::imu_angle_noise, INPIPE_MEMBER(sensors.imu_angle_noise_rad), "deg", 0.0, 90.0, false),
+      scenario_quantity(M::imu_rate_noise, INPIPE_MEMBER(sensors.imu_rate_noise_rad_s), "deg/s", 0.0, 1000.0, false),
+      scenario_quantity(M::speed_noise, INPIPE_MEMBER(sensors.speed_noise_mps), "m/s", 0.0, 10.0, false),
+      scenario_quantity(M::encoder_noise, INPIPE_MEMBER(sensors.encoder_noise_rad), "deg", 0.0, 360.0, false),
+  };
+  return specs;
+}
+
+const McSpec& mc_spec(McField f) {
+  for (const McSpec& s : mc_specs())
+    if (s.field == f) return s;
+  check(false, "every McField has a spec");
+  return mc_specs().front();
+}
+
 std::string support_text(const McFieldInfo& f) {
   return std::string(f.lo_open ? "(" : "[") + exact_number(f.lo) + ", " + exact_number(f.hi) + "] " + f.unit;
 }
@@ -90,7 +189,7 @@ McParameter read_parameter(const YAML::Node& node, const Where& where, const Sce
     if (p.obstacle > 0) p.name = "obstacles[" + std::to_string(p.obstacle) + "]." + std::string(info->name).substr(9);
   }
   if (p.field == McField::pipe_diameter && base.network)
-    m.at("field").fail("pipe.inner_diameter_in perturbs the straight pipe; the base scenario has a network");
+    m.at("field").fail(p.name + " perturbs the straight pipe; the base scenario has a network");
 
   const std::string dist = choice(m, "distribution", {"uniform", "normal", "choice"});
   const std::vector<std::string> range_keys{"low", "high"}, normal_keys{"mean", "stddev"};
@@ -146,10 +245,11 @@ Scenario read_base(const Map& root, const std::string& file, const std::string& 
     const YAML::Node& doc = m.need("inline", "required: a scenario document");
     if (!doc.IsMap()) m.at("inline").fail("expected a scenario map");
     YAML::Node copy = YAML::Clone(doc);
-    if (!copy["robot"]) {
+    const std::string& robot = scenario_section(SectionKind::robot).key;
+    if (!copy[robot]) {
       // The embedded robot, as its resolved (inline) robot section.
       const YAML::Node def = YAML::Load(write_resolved_yaml(default_scenario()));
-      copy["robot"] = def["robot"];
+      copy[robot] = def[robot];
     }
     YAML::Emitter e;
     e << copy;
@@ -193,25 +293,11 @@ McStudy parse(const std::string& text, const std::string& file, const std::strin
 }  // namespace
 
 const std::vector<McFieldInfo>& mc_fields() {
-  // Supports: the scenario loader's and robot schema's ranges where they have one (friction (0, 2],
-  // flow [0, 3] m/s, diameter [9, 22] in); elsewhere wide bounds (assumed) that only catch
-  // mistakes: each trial's scenario is checked by the scenario loader anyway.
-  static const std::vector<McFieldInfo> fields{
-      {McField::wheel_friction, "robot.wheel_friction", "1", 0.0, 2.0, true},
-      {McField::body_mass, "robot.body_mass_kg", "kg", 0.0, 100.0, true},
-      {McField::spring_stiffness_factor, "robot.spring_stiffness_factor", "1", 0.0, 10.0, true},
-      {McField::flow_speed, "flow.speed_mps", "m/s", 0.0, 3.0, false},
-      {McField::pipe_diameter, "pipe.inner_diameter_in", "in", 9.0, 22.0, false},
-      {McField::obstacle_height, "obstacle.height_mm", "mm", 0.0, 1000.0, true},
-      {McField::obstacle_at_s, "obstacle.at_s_m", "m", 0.0, 10000.0, true},
-      {McField::obstacle_angle, "obstacle.angle_deg", "deg", -360.0, 360.0, false},
-      {McField::start_roll, "start.roll_deg", "deg", -180.0, 180.0, false},
-      {McField::sensor_noise_factor, "sensors.noise_factor", "1", 0.0, 100.0, false},
-      {McField::imu_angle_noise, "sensors.imu_angle_noise_deg", "deg", 0.0, 90.0, false},
-      {McField::imu_rate_noise, "sensors.imu_rate_noise_deg_s", "deg/s", 0.0, 1000.0, false},
-      {McField::speed_noise, "sensors.speed_noise_mps", "m/s", 0.0, 10.0, false},
-      {McField::encoder_noise, "sensors.encoder_noise_deg", "deg", 0.0, 360.0, false},
-  };
+  static const std::vector<McFieldInfo> fields = [] {
+    std::vector<McFieldInfo> out;
+    for (const McSpec& s : mc_specs()) out.push_back({s.field, s.name.c_str(), s.unit.c_str(), s.lo, s.hi, s.lo_open});
+    return out;
+  }();
   return fields;
 }
 
@@ -273,30 +359,11 @@ Scenario mc_trial_scenario(const McStudy& study, std::size_t index, const std::v
   Scenario s = study.base;
   s.name = study.name + "_" + std::to_string(index);
   s.sim.seed = mc_trial_seed(study, index);
-  const double deg = M_PI / 180.0;
   double noise_factor = 1.0;
   for (std::size_t k = 0; k < values.size(); ++k) {
     const McParameter& p = study.parameters[k];
-    const double v = values[k];
-    switch (p.field) {
-      case McField::wheel_friction: s.robot.wheel_friction = v; break;
-      case McField::body_mass: s.robot.body_mass_kg = v; break;
-      case McField::spring_stiffness_factor: s.robot.spring_stiffness_N_per_m = study.base.robot.spring_stiffness_N_per_m * v; break;
-      case McField::flow_speed:
-        s.flow.speed_fitted = false;
-        s.flow.speed_mps = v;
-        break;
-      case McField::pipe_diameter: s.pipe.inner_diameter_m = v * 0.0254; break;
-      case McField::obstacle_height: s.obstacles.at(p.obstacle).spec.height_m = v / 1000.0; break;
-      case McField::obstacle_at_s: s.obstacles.at(p.obstacle).at_s_m = v; break;
-      case McField::obstacle_angle: s.obstacles.at(p.obstacle).spec.angle_rad = v * deg; break;
-      case McField::start_roll: s.start.roll_rad = v * deg; break;
-      case McField::sensor_noise_factor: noise_factor = v; break;
-      case McField::imu_angle_noise: s.sensors.imu_angle_noise_rad = v * deg; break;
-      case McField::imu_rate_noise: s.sensors.imu_rate_noise_rad_s = v * deg; break;
-      case McField::speed_noise: s.sensors.speed_noise_mps = v; break;
-      case McField::encoder_noise: s.sensors.encoder_noise_rad = v * deg; break;
-    }
+    mc_spec(p.field).apply(s, p, values[k]);
+    if (p.field == McField::sensor_noise_factor) noise_factor = values[k];
   }
   s.sensors.imu_angle_noise_rad *= noise_factor;
   s.sensors.imu_rate_noise_rad_s *= noise_factor;

@@ -11,6 +11,7 @@
 
 #include "inpipe/config/load.hpp"
 #include "load_detail.hpp"
+#include "scenario_schema.hpp"
 #include "inpipe/config/study.hpp"
 #include "units.hpp"
 #include "inpipe/core/error.hpp"
@@ -65,15 +66,31 @@ YAML::Node plain_number(double v) {
 }
 
 // The obstacle or sediment map of an entry, without a height (the study sweeps it): a copy of the
-// map with a placeholder height, so that the scenario parsers check every other key.
+// map with a placeholder height under `height_key`, so that the scenario parsers check every other key.
 YAML::Node without_height(const YAML::Node& node, const Where& where, const std::vector<std::string>& refused,
-                          const std::string& why) {
+                          const std::string& why, const std::string& height_key) {
   if (!node.IsMap()) where.fail("expected a map");
   for (const std::string& k : refused)
     if (node[k]) where.key(k).fail(why);
   YAML::Node copy = YAML::Clone(node);
-  copy["height_m"] = plain_number(0.001);  // placeholder, replaced per trial
+  copy[height_key] = plain_number(0.001);  // placeholder, replaced per trial
   return copy;
+}
+
+// The base scenario's start roll, as a study obstacle's roll is read.
+const Field<Scenario>& roll_field() { return *scenario_field(INPIPE_MEMBER(start.roll_rad)).field; }
+
+// The base scenario's values a study replaces in every trial, each under the study's key: the
+// section's key and the field's (flow_speed_mps, goal_speed_mps), or the field's alone.
+struct Override {
+  ScenarioField at;
+  std::string prefix;
+};
+std::vector<Override> overrides() {
+  const auto prefixed = [](ScenarioField f) { return Override{f, f.section->key + "_"}; };
+  return {prefixed(scenario_field(INPIPE_MEMBER(flow.speed_mps))),
+          prefixed(scenario_field(INPIPE_MEMBER(goal.speed_mps))),
+          {scenario_field(INPIPE_MEMBER(rescue.two_wheel_balance)), ""}};
 }
 
 double base_inner_radius_m(const Scenario& base) {
@@ -81,7 +98,9 @@ double base_inner_radius_m(const Scenario& base) {
 }
 
 StudyObstacle read_obstacle(const YAML::Node& node, const Where& where, const Scenario& base) {
-  const Map m(node, where, {"name", "obstacle", "sediment", "heights_mm", "quick_heights_mm", "roll_deg", "roll_rad"});
+  std::vector<std::string> keys{"name", "obstacle", "sediment", "heights_mm", "quick_heights_mm"};
+  for (const std::string& k : roll_field().keys()) keys.push_back(k);
+  const Map m(node, where, keys);
   StudyObstacle o;
   o.name = to_text(m.need("name", "required: the obstacle's name in sweep.csv ([a-z0-9_]+)"), m.at("name"));
   if (!is_name(o.name)) m.at("name").fail("\"" + o.name + "\": use lower-case letters, digits and _ only");
@@ -95,24 +114,29 @@ StudyObstacle read_obstacle(const YAML::Node& node, const Where& where, const Sc
   // they may name is the study's own placeholder; the heights are the entry's heights_mm.
   KeySpellings spellings;
   if (what == "obstacle") {
-    const YAML::Node copy = without_height(*m.find("obstacle"), m.at("obstacle"), {"height_m", "height_mm"},
-                                           "the height is swept: give it in heights_mm, not here");
+    const Field<obstacles::ObstacleSpec>& height = field_of(obstacle_fields(), INPIPE_MEMBER(height_m));
+    const YAML::Node copy = without_height(*m.find("obstacle"), m.at("obstacle"), height.keys(),
+                                           "the height is swept: give it in heights_mm, not here", height.si_key());
     Where ow = m.at("obstacle");
     ow.spellings = &spellings;
-    o.obstacle = parse_obstacle(Map(copy, ow, kObstacleKeys));
+    o.obstacle = parse_obstacle(Map(copy, ow, allowed_keys(obstacle_fields(), obstacles::ObstacleSpec{})));
   } else {
     o.is_sediment = true;
     Where sw = m.at("sediment");
     sw.spellings = &spellings;
-    YAML::Node copy = without_height(*m.find("sediment"), sw,
-                                     {"height_m", "height_mm", "pipe_inner_diameter_m", "pipe_inner_diameter_in"},
-                                     "is set by the study (height: heights_mm; diameter: the base scenario's pipe)");
-    copy["pipe_inner_diameter_m"] = plain_number(2.0 * R);
+    const Field<obstacles::SedimentRecipe>& height = field_of(sediment_fields(), INPIPE_MEMBER(height_m));
+    const Field<obstacles::SedimentRecipe>& bore = field_of(sediment_fields(), INPIPE_MEMBER(pipe_inner_diameter_m));
+    std::vector<std::string> refused = height.keys();
+    for (const std::string& k : bore.keys()) refused.push_back(k);
+    YAML::Node copy = without_height(*m.find("sediment"), sw, refused,
+                                     "is set by the study (height: heights_mm; diameter: the base scenario's pipe)",
+                                     height.si_key());
+    copy[bore.si_key()] = plain_number(2.0 * R);
     o.sediment = parse_sediment_recipe(copy, sw);
   }
   o.heights_m = read_heights(m, "heights_mm");
   o.quick_heights_m = read_heights(m, "quick_heights_mm");
-  quantity(m, "roll", kAngle, closed(-60, 60, kDeg), o.roll_rad);
+  read_number_as(m, roll_field(), o.roll_rad);
 
   // Every height against the bore and the kind's rules, named by its place in the list.
   for (const char* key : {"heights_mm", "quick_heights_mm"}) {
@@ -138,10 +162,12 @@ StudyObstacle read_obstacle(const YAML::Node& node, const Where& where, const Sc
 }
 
 Study parse_study(const YAML::Node& doc, const std::string& file, const std::string& base_dir) {
-  const Map root(doc, Where{file, ""},
-                 {"name", "base_scenario", "seed", "seeds", "quick_seeds", "rescue", "obstacle_at_s_m",
-                  "goal_past_obstacle_m", "timeout_margin_s", "flow_speed_mps", "goal_speed_mps", "two_wheel_balance",
-                  "obstacles"});
+  std::vector<std::string> keys{"name", "base_scenario", "seed", "seeds", "quick_seeds", "rescue", "obstacle_at_s_m",
+                                "goal_past_obstacle_m", "timeout_margin_s"};
+  for (const Override& o : overrides())
+    for (const std::string& k : o.at.field->keys(o.prefix)) keys.push_back(k);
+  keys.push_back("obstacles");
+  const Map root(doc, Where{file, ""}, keys);
   Study st;
   st.source_file = file;
   if (const YAML::Node* n = root.find("name")) {
@@ -162,10 +188,7 @@ Study parse_study(const YAML::Node& doc, const std::string& file, const std::str
   }
   // Overrides of the base scenario's flow speed and speed reference, so that one base serves studies
   // in still water and against the fitted flow (the resolved trial files carry the values used).
-  flow_speed(root, "flow_speed", st.base.flow);
-  quantity(root, "goal_speed", kSpeed, open_closed(0, 1.56, si_unit("m/s")), st.base.goal.speed_mps);
-  if (root.find("two_wheel_balance"))
-    st.base.rescue.two_wheel_balance = choice(root, "two_wheel_balance", {"true", "false"}) == "true";
+  for (const Override& o : overrides()) read_field(root, *o.at.field, st.base, o.prefix);
   if (!st.base.obstacles.empty() || !st.base.sediment.empty())
     root.at("base_scenario").fail("the base scenario must have no obstacles and no sediment: the study adds them");
   if (const YAML::Node* n = root.find("seed")) st.seed = to_uint64(*n, root.at("seed"));

@@ -24,6 +24,7 @@ Range make(double lo, bool lo_open, double hi, bool hi_open, const Unit& u) {
   r.hi = u.to_si(hi);
   r.lo_open = lo_open;
   r.hi_open = hi_open;
+  r.stated = u;
   return r;
 }
 

@@ -23,6 +23,7 @@ struct Range {
   static constexpr double kInf = std::numeric_limits<double>::infinity();
   double lo = -kInf, hi = kInf;
   bool lo_open = false, hi_open = false;
+  Unit stated;  // the unit the limits were stated in (the reference shows them in it)
   bool contains(double si) const;
   // e.g. "in [9, 22] in (= [0.2286, 0.5588] m)", "> 0 kg"; limits shown in `shown`.
   std::string describe(const Unit& shown) const;

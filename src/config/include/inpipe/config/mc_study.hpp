@@ -17,22 +17,24 @@
 
 namespace inpipe::config {
 
-// The scenario fields a study may perturb. Values are in the unit the field's name carries.
+// The scenario fields a study may perturb. Their names in study files (mc_fields()) are the
+// scenario's keys in the unit the study gives the value in (the schema's, src/config), prefixed by
+// the section; values are in that unit.
 enum class McField {
-  wheel_friction,            // robot.wheel_friction [1]: robot::RobotParams::wheel_friction
-  body_mass,                 // robot.body_mass_kg [kg]: RobotParams::body_mass_kg (central processor)
-  spring_stiffness_factor,   // robot.spring_stiffness_factor [1]: multiplies RobotParams::spring_stiffness_N_per_m (tolerance)
-  flow_speed,                // flow.speed_mps [m/s]: FlowConfig::speed_mps (no longer "fitted")
-  pipe_diameter,             // pipe.inner_diameter_in [in]: PipeConfig::inner_diameter_m (straight pipe only)
-  obstacle_height,           // obstacle.height_mm [mm]: base obstacle `obstacle` (index), spec.height_m
-  obstacle_at_s,             // obstacle.at_s_m [m]: its at_s_m
-  obstacle_angle,            // obstacle.angle_deg [deg]: its spec.angle_rad (around the wall, 0 = floor)
-  start_roll,                // start.roll_deg [deg]: StartConfig::roll_rad (which wheel meets a floor obstacle)
-  sensor_noise_factor,       // sensors.noise_factor [1]: multiplies the four noise stds below
-  imu_angle_noise,           // sensors.imu_angle_noise_deg [deg]
-  imu_rate_noise,            // sensors.imu_rate_noise_deg_s [deg/s]
-  speed_noise,               // sensors.speed_noise_mps [m/s]
-  encoder_noise,             // sensors.encoder_noise_deg [deg]
+  wheel_friction,            // robot: RobotParams::wheel_friction [1]
+  body_mass,                 // robot: RobotParams::body_mass_kg [kg] (central processor)
+  spring_stiffness_factor,   // robot: multiplies RobotParams::spring_stiffness_N_per_m [1] (tolerance)
+  flow_speed,                // FlowConfig::speed_mps [m/s] (no longer "fitted")
+  pipe_diameter,             // PipeConfig::inner_diameter_m, given in inches (straight pipe only)
+  obstacle_height,           // base obstacle `obstacle` (index): spec.height_m, given in mm
+  obstacle_at_s,             // its at_s_m [m]
+  obstacle_angle,            // its spec.angle_rad (around the wall, 0 = floor), given in degrees
+  start_roll,                // StartConfig::roll_rad, given in degrees (which wheel meets a floor obstacle)
+  sensor_noise_factor,       // sensors: multiplies the four noise stds below [1]
+  imu_angle_noise,           // SensorConfig::imu_angle_noise_rad, given in degrees
+  imu_rate_noise,            // SensorConfig::imu_rate_noise_rad_s, given in deg/s
+  speed_noise,               // SensorConfig::speed_noise_mps [m/s]
+  encoder_noise,             // SensorConfig::encoder_noise_rad, given in degrees
 };
 
 struct McFieldInfo {

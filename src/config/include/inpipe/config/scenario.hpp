@@ -3,6 +3,8 @@
 // Loaded strictly from YAML by config/load.hpp; written back out resolved by config/write.hpp,
 // and that resolved file alone replays the run bit for bit.
 // Units are in the names; angles are stored in radians even when the file says degrees.
+// Each member's file key, units, range, meaning and the provenance of its default are the
+// schema's rows (src/config/scenario_schema.cpp), listed in docs/scenario-reference.md.
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -74,10 +76,10 @@ struct SimConfig {
   std::uint64_t seed = 1;
   int solver_iterations = 30;  // kCreepSolverIterations when the file chooses creep and gives none
 };
-// Inferred (docs/physics-findings.md section 3.1): with pipe.wheel_lateral: creep the V stance's
-// wedge mode converges by a few per cent per Gauss-Seidel iteration; at 30 the rest state is not
-// converged, at 300 it is (the statics oracle's wall forces within 1.0 %). A scenario file that
-// chooses creep without giving sim.solver_iterations gets this many; one that gives a number gets it.
+// Inferred (docs/physics-findings.md section 3.1): with the creep wheel contact the V stance's
+// wedge mode converges slowly per Gauss-Seidel iteration; at 30 the rest state is not converged,
+// at 300 it is. A scenario file that chooses creep without giving the solver's iterations gets this
+// many; one that gives a number gets it.
 constexpr int kCreepSolverIterations = 300;
 
 enum class Localization { ground_truth, odometry };
@@ -136,31 +138,15 @@ struct ObstaclePlacement {
 // knobs are scenario keys; every other rescue parameter is the machine's documented default.
 struct RescueConfig {
   RescueMode mode = RescueMode::off;
-  // Predictive mode: a look-ahead per wheel every this many ticks. Assumed: 10 ticks (10 ms at
-  // 1 kHz) is 2 mm of travel at 0.2 m/s, under the query's 5 mm station; between queries the last
-  // answer's distance is dead-reckoned by the distance driven.
-  int clearance_every_ticks = 10;
-  // ... but only once the robot has moved this far along the route since the last query, or after
-  // clearance_max_every_ticks. Assumed: 1 mm, a fifth of the query's 5 mm station, so that at the
-  // 0.2 m/s cruise (2 mm per 10 ticks) the schedule is every 10 ticks, while a robot standing or
-  // creeping at an obstacle (the pass speed 0.05 m/s: 0.5 mm per 10 ticks) is asked less often.
-  // Measured: the look-ahead's share of a run standing at a full-ring step seen by all three wheels
-  // falls from 6.4 % to 4.1 % (docs/performance.md).
-  double clearance_min_travel_m = 0.001;
-  // Assumed: 0.1 s, the upper bound between queries whatever the travel.
-  int clearance_max_every_ticks = 100;
-  // How far ahead of each wheel the query looks. Assumed: clearance::TrackProbe's default 0.5 m,
-  // several times the machine's predictive trigger distance (0.03 m + 0.2 m/s x 0.9 rad / 0.4 rad/s
-  // = 0.48 m at most for a full-range fold at 0.2 m/s).
-  double horizon_m = 0.5;
-  // Half the width of the column searched across each wheel's track. Assumed: TrackProbe's default
-  // 15 mm (half a narrow tyre); the wheel's sphere collider is wider (docs/physics-findings.md §8).
-  double track_half_width_m = 0.015;
+  int clearance_every_ticks = 10;         // predictive: a look-ahead per wheel every this many ticks,
+  double clearance_min_travel_m = 0.001;  // once the robot has moved this far since the last one,
+  int clearance_max_every_ticks = 100;    // or after this many ticks whatever the travel
+  double horizon_m = 0.5;                 // how far ahead of each wheel the query looks
+  double track_half_width_m = 0.015;      // half the width searched across each wheel's track
   // Lift the upper wheel and balance on the lower two for an obstacle on the crown
-  // (control::RescueParams::two_wheel_balance; control/two_wheel_balance.hpp). Off by default: the
-  // paper's robot has no such controller, and without it an upper-arm lift tips the robot within
-  // 0.2 s (docs/physics-findings.md section 9). A run refuses the lift (and runs the paper's machine)
-  // when the balancer's trim lean at the pass speed lies beyond monitor.unstable_angle (sim/run.cpp).
+  // (control::RescueParams::two_wheel_balance; control/two_wheel_balance.hpp). A run refuses the
+  // lift (and runs the paper's machine) when the balancer's trim lean at the pass speed lies beyond
+  // the monitor's unstable angle (sim/run.cpp).
   bool two_wheel_balance = false;
 };
 
