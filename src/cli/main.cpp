@@ -3,6 +3,7 @@
 //   inpipe view RUN_DIR [--out FILE.html] [--png FILE.png [--at SECONDS]] [--status]
 //   inpipe statics [--stiffness K_N_per_mm] [--json] [--plot DIR]
 //   inpipe torques [--json] [--plot DIR] [--quick]
+//   inpipe schema [--markdown]
 // Exit codes: 0 done (for run: the simulation ran, whatever its outcome), 2 bad input, 1 internal error.
 #include <unistd.h>
 
@@ -23,6 +24,7 @@
 #include "inpipe/analysis/plot.hpp"
 #include "inpipe/analysis/statics.hpp"
 #include "inpipe/config/load.hpp"
+#include "inpipe/config/reference.hpp"
 #include "inpipe/config/write.hpp"
 #include "inpipe/core/error.hpp"
 #include "inpipe/report/run_files.hpp"
@@ -58,7 +60,10 @@ const char* kUsage =
     "  and whether friction can carry the traction. --quick: a 2 x 2 grid instead of 4 x 4.\n"
     "usage: inpipe sediment build RECIPE.yaml... | inpipe sediment check RECIPE.yaml...\n"
     "  build: generates each sediment recipe's octree and writes it to the .bt file the recipe\n"
-    "  names (obstacles/*.yaml); check: loads each stored octree and checks it against its recipe.\n";
+    "  names (obstacles/*.yaml); check: loads each stored octree and checks it against its recipe.\n"
+    "usage: inpipe schema [--markdown]\n"
+    "  Prints the scenario file reference as Markdown: every section and key with its units, range,\n"
+    "  default and meaning, made from the loader's own tables (docs/scenario-reference.md is it).\n";
 
 std::uint64_t parse_seed(const std::string& text) {
   if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 20)
@@ -338,6 +343,14 @@ int cmd_statics(const std::vector<std::string>& args) {
   return 0;
 }
 
+// The reference is generated from the loader's tables, so it says exactly what the loader accepts.
+int cmd_schema(const std::vector<std::string>& args) {
+  for (const std::string& a : args)
+    if (a != "--markdown") bad_argument(a);
+  std::cout << inpipe::config::scenario_reference_markdown();
+  return 0;
+}
+
 int cmd_torques(const std::vector<std::string>& args) {
   inpipe::analysis::TorqueOptions options;
   bool json = false;
@@ -381,6 +394,7 @@ int main(int argc, char** argv) {
     if (cmd == "torques") return cmd_torques(args);
     if (cmd == "view") return cmd_view(args);
     if (cmd == "sediment") return cmd_sediment(args);
+    if (cmd == "schema") return cmd_schema(args);
     throw inpipe::InputError("<command line>", cmd, std::string("unknown command\n") + kUsage);
   } catch (const inpipe::InputError& e) {
     std::cerr << "inpipe: error: " << e.what() << "\n";

@@ -24,6 +24,7 @@ add_library(inpipe_config STATIC
   load_network.cpp
   robot_schema.cpp
   scenario_schema.cpp
+  reference.cpp
   units.cpp
   write.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_default.cpp)
