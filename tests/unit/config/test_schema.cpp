@@ -6,10 +6,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "inpipe/config/load.hpp"
 #include "inpipe/config/mc_study.hpp"
@@ -38,35 +40,91 @@ TEST(ScenarioReference, CommittedFileIsCurrent) {
          "build/inpipe schema --markdown > docs/scenario-reference.md";
 }
 
-// Every key the catalog's scenario files use (benches/scenarios/*.yaml, written by hand over the
-// project's history) is in the reference, in its section's table.
-TEST(ScenarioReference, DocumentsEveryKeyTheCatalogUses) {
+// The reference's text from the heading `heading` to the next heading of its level or above.
+std::string doc_part(const std::string& doc, const std::string& heading) {
+  const std::size_t at = doc.find(heading + "\n");
+  EXPECT_NE(at, std::string::npos) << heading;
+  if (at == std::string::npos) return "";
+  return doc.substr(at, doc.find("\n## ", at + 1) - at);
+}
+
+std::vector<std::string> yaml_files(const std::string& dir) {
+  std::vector<std::string> out;
+  for (const auto& entry : std::filesystem::directory_iterator(kSource + "/" + dir))
+    if (entry.path().extension() == ".yaml") out.push_back(entry.path().string());
+  EXPECT_FALSE(out.empty()) << dir;
+  return out;
+}
+
+// Every map key under `node` (in maps and in lists of maps) that holds a value rather than a
+// section map, with its dotted path. Maps for which `stop_at` holds are values, not entered (a
+// robot parameter's {value, unit, source, note}).
+void collect_keys(const YAML::Node& node, const std::string& path, std::vector<std::pair<std::string, std::string>>& out,
+                  const std::function<bool(const YAML::Node&)>& stop_at = nullptr) {
+  if (node.IsSequence())
+    for (const auto& item : node) collect_keys(item, path, out, stop_at);
+  if (!node.IsMap() || (stop_at && stop_at(node))) return;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.Scalar();
+    const std::string full = path.empty() ? key : path + "." + key;
+    const bool section = kv.second.IsMap() && !(stop_at && stop_at(kv.second));
+    if (!section) out.emplace_back(key, full);
+    collect_keys(kv.second, full, out, stop_at);
+  }
+}
+
+// Every key the repository's hand-written files use (the catalog's scenarios, the pipe networks,
+// the obstacle and recipe files, the robots) is in the reference, in the part that documents it.
+TEST(ScenarioReference, DocumentsEveryKeyTheRepositorysFilesUse) {
   const std::string doc = scenario_reference_markdown();
-  // The reference's text from "## `SECTION`" to the next "## ".
-  const auto section_text = [&](const std::string& key) {
-    const std::size_t at = doc.find("## `" + key + "`");
-    EXPECT_NE(at, std::string::npos) << key;
-    if (at == std::string::npos) return std::string();
-    return doc.substr(at, doc.find("\n## ", at + 1) - at);
+  std::size_t checked = 0;
+  const auto expect_in = [&](const std::string& part, const std::string& key, const std::string& where) {
+    ++checked;
+    EXPECT_NE(part.find("`" + key + "`"), std::string::npos) << where << ": " << key;
   };
-  int files = 0, keys = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(kSource + "/benches/scenarios")) {
-    if (entry.path().extension() != ".yaml") continue;
-    ++files;
-    const YAML::Node root = YAML::LoadFile(entry.path().string());
+  const std::string obstacles = doc_part(doc, "## Discrete obstacles");
+  const std::string recipes = doc_part(doc, "## Sediment recipes");
+  for (const std::string& file : yaml_files("benches/scenarios")) {
+    const YAML::Node root = YAML::LoadFile(file);
     for (const auto& kv : root) {
       const std::string section = kv.first.Scalar();
-      const std::string text = section_text(section);
-      if (!kv.second.IsMap() || section == "route") continue;
-      for (const auto& inner : kv.second) {
-        ++keys;
-        EXPECT_NE(text.find("`" + inner.first.Scalar() + "`"), std::string::npos)
-            << entry.path().filename() << ": " << section << "." << inner.first.Scalar();
-      }
+      const std::string text = doc_part(doc, "## `" + section + "`");
+      if (section == "route" || section == "robot" || section == "network") continue;  // ids, documents
+      if (kv.second.IsMap())
+        for (const auto& inner : kv.second) expect_in(text, inner.first.Scalar(), file + ": " + section);
+      if (kv.second.IsSequence())  // placements: their own keys, an obstacle's, an inline recipe's
+        for (const auto& entry : kv.second)
+          for (const auto& inner : entry) {
+            const std::string key = inner.first.Scalar();
+            if (key == "inline")
+              for (const auto& r : inner.second) expect_in(recipes, r.first.Scalar(), file + ": inline recipe");
+            expect_in(text + obstacles, key, file + ": " + section + " entry");
+          }
     }
   }
-  EXPECT_GT(files, 10);
-  EXPECT_GT(keys, 50);
+  const std::string networks = doc_part(doc, "## Pipe networks");
+  for (const std::string& file : yaml_files("pipes")) {
+    std::vector<std::pair<std::string, std::string>> keys;
+    collect_keys(YAML::LoadFile(file), "", keys);
+    for (const auto& [key, full] : keys) expect_in(networks, key, file + ": " + full);
+  }
+  for (const std::string& file : yaml_files("obstacles")) {
+    const YAML::Node root = YAML::LoadFile(file);
+    for (const char* part : {"obstacle", "sediment"})
+      if (root[part])
+        for (const auto& kv : root[part]) expect_in(part == std::string("obstacle") ? obstacles : recipes,
+                                                    kv.first.Scalar(), file);
+  }
+  const std::string robots = doc_part(doc, "## Robot files");
+  for (const std::string& file : yaml_files("robots")) {
+    std::vector<std::pair<std::string, std::string>> keys;
+    collect_keys(YAML::LoadFile(file), "", keys, [](const YAML::Node& n) { return bool(n["value"]); });
+    for (const auto& [key, full] : keys) {
+      if (key == "base" || full.rfind("arm.modules.", 0) == 0) continue;  // the base file; a module's own keys
+      expect_in(robots, full, file);
+    }
+  }
+  EXPECT_GT(checked, 300u);
 }
 
 // The reference states each quantity's range in the unit the loader states it in (SI beside a
