@@ -4,7 +4,7 @@
 // tick is timed here (the default scenario's run, per tick) and the rate is the scenario default's
 // rescue.clearance_every_ticks. Also a wheel approaching and crossing the mound: unhinted queries
 // ("full"), each hinted by the previous one ("hinted"), and hinted without the first-cell height
-// ("loop": what src/sim/run.cpp asks).
+// ("loop": what the run loop asks, src/sim/self_rescue.cpp).
 // Prints figures only; no assertions on time.
 #include <octomap/OcTree.h>
 

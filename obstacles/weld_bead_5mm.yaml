@@ -1,2 +1,2 @@
-# An internal girth-weld bead: 5 mm high (NOTES: 3-6 mm allowed by common standards), 10 mm wide.
+# An internal girth-weld bead: 5 mm high (docs/background.md, pipes and obstacles: 3-6 mm allowed by common standards), 10 mm wide.
 obstacle: {kind: weld_bead, height_mm: 5, length_mm: 10}

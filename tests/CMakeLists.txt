@@ -15,3 +15,14 @@ add_test(NAME install.ConsumerProject
                  -DSCENARIO=${PROJECT_SOURCE_DIR}/benches/scenarios/default.yaml
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_install.cmake)
 set_tests_properties(install.ConsumerProject PROPERTIES LABELS install)
+# The structure a newcomer reads: no function in src/ longer than 120 lines (issue 17).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME structure.FunctionLengths
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/function-lengths.py --max 120 ${PROJECT_SOURCE_DIR}/src)
+  # The check can fail: with a 5-line limit src/core has longer functions.
+  add_test(NAME structure.FunctionLengthsFailsOverTheLimit
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/function-lengths.py --max 5 ${PROJECT_SOURCE_DIR}/src/core)
+  set_tests_properties(structure.FunctionLengths structure.FunctionLengthsFailsOverTheLimit PROPERTIES LABELS structure)
+  set_tests_properties(structure.FunctionLengthsFailsOverTheLimit PROPERTIES WILL_FAIL TRUE)
+endif()

@@ -14,7 +14,7 @@ base_scenario: default
 seed: 1
 
 # Trials per (obstacle, height, rescue mode). Assumed: 8 is the smallest n at which all-pass
-# bounds the rate above ~0.68 (Wilson 95 %, /work/shared/NOTES.md); --quick uses quick_seeds.
+# bounds the rate above ~0.68 (Wilson 95 %, docs/background.md); --quick uses quick_seeds.
 seeds: 8
 quick_seeds: 2
 
@@ -33,7 +33,7 @@ goal_past_obstacle_m: 1.0
 timeout_margin_s: 10
 
 obstacles:
-  # A girth-weld bead, 10 mm wide, rounded (obstacles/weld_bead_5mm.yaml's width). Heights: NOTES
+  # A girth-weld bead, 10 mm wide, rounded (obstacles/weld_bead_5mm.yaml's width). Heights: docs/background.md, pipes and obstacles
   # quote 3-6 mm as the beads standards allow; §8 passed 1-3 mm and lost 5 mm (rescue off).
   - name: weld_bead
     obstacle: {kind: weld_bead, length_mm: 10}

@@ -1,7 +1,7 @@
 # The default Monte Carlo study of benches/monte_carlo: ~10 s trials (1 s settle, 1 s ramp, 1.6 m
 # at 0.2 m/s) in a straight pipe past one partial joint offset, with the robot's physical
 # parameters, the flow, the obstacle, the sensor noise and the pipe size uncertain.
-#   build-mc/benches/monte_carlo benches/studies/monte_carlo.yaml --threads 2 --out out/mc
+#   build/benches/monte_carlo benches/studies/monte_carlo.yaml --threads 2 --out out/mc
 # Keys are checked strictly (src/config/mc_study.hpp); each parameter names the scenario field it
 # perturbs, its unit in the name, and says where its distribution comes from.
 name: monte_carlo_14in

@@ -35,7 +35,7 @@ goal_past_obstacle_m: 1.0
 timeout_margin_s: 10
 
 obstacles:
-  # A girth-weld bead, 10 mm wide, rounded (obstacles/weld_bead_5mm.yaml's width). Heights: NOTES
+  # A girth-weld bead, 10 mm wide, rounded (obstacles/weld_bead_5mm.yaml's width). Heights: docs/background.md, pipes and obstacles
   # quote 3-6 mm as the beads standards allow; §8 passed 1-3 mm and lost 5 mm (rescue off).
   - name: weld_bead
     obstacle: {kind: weld_bead, length_mm: 10}

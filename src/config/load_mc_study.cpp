@@ -17,6 +17,7 @@
 #include "inpipe/config/mc_study.hpp"
 #include "inpipe/config/write.hpp"
 #include "inpipe/core/error.hpp"
+#include "inpipe/core/text.hpp"
 #include "inpipe/core/rng.hpp"
 
 namespace inpipe::config {
@@ -38,17 +39,6 @@ bool is_name(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
     return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
   });
-}
-
-std::string fnv1a_hex(const std::string& text) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char buf[20];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
 }
 
 double normal_cdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
@@ -286,7 +276,7 @@ McStudy parse(const std::string& text, const std::string& file, const std::strin
       if (q.name == p.name) root.at("parameters").index(i).key("field").fail("\"" + p.name + "\" is perturbed twice");
     st.parameters.push_back(std::move(p));
   }
-  st.hash = fnv1a_hex("inpipe-monte-carlo-study-v1\n" + text + "\n--- base ---\n" + write_resolved_yaml(st.base));
+  st.hash = fnv1a64_hex("inpipe-monte-carlo-study-v1\n" + text + "\n--- base ---\n" + write_resolved_yaml(st.base));
   return st;
 }
 

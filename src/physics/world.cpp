@@ -24,7 +24,7 @@ btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); 
 Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
 
 // Contacts against the wall mesh get their normals corrected at internal edges, so that a wheel
-// rolling across a triangle edge does not see the edge as a bump (NOTES: internal edges).
+// rolling across a triangle edge does not see the edge as a bump (docs/background.md, Bullet: internal edges).
 // Bullet only offers a global callback; it is stateless, so sharing it between worlds is safe.
 bool adjust_internal_edge_contacts(btManifoldPoint& cp, const btCollisionObjectWrapper* w0,
                                    int part0, int index0, const btCollisionObjectWrapper* w1,
@@ -176,7 +176,7 @@ void PhysicsWorld::Impl::build_body(const MultibodySpec& r) {
                       btVector3(0, 0, 0), true);
   }
   mb->finalizeMultiDof();
-  // Bullet's biasing defaults, overridden (NOTES): hidden damping, speed clamp, sleeping.
+  // Bullet's biasing defaults, overridden (docs/background.md, Bullet): hidden damping, speed clamp, sleeping.
   mb->setLinearDamping(0.0);
   mb->setAngularDamping(0.0);
   mb->setMaxCoordinateVelocity(1.0e6);
@@ -200,7 +200,7 @@ void PhysicsWorld::Impl::set_initial_state(const InitialState& init) {
   }
 }
 
-// Colliders: capsule hull, sphere wheels (NOTES: spheres roll smoothly on meshes). Arms have none.
+// Colliders: capsule hull, sphere wheels (docs/background.md, Bullet: spheres roll smoothly on meshes). Arms have none.
 void PhysicsWorld::Impl::add_colliders(const MultibodySpec& r) {
   btMultiBody* mb = body.get();
   const double cyl = std::max(0.0, r.body_length_m - 2.0 * r.body_radius_m);
@@ -241,7 +241,7 @@ void PhysicsWorld::Impl::add_joint_limits(const MultibodySpec& r) {
   }
 }
 
-// Colliders start at the origin unless the link transforms are computed once (NOTES).
+// Colliders start at the origin unless the link transforms are computed once (docs/background.md, Bullet).
 void PhysicsWorld::Impl::update_transforms() {
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_v;

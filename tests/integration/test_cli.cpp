@@ -353,7 +353,7 @@ TEST_F(Cli, PipeNoArmModuleSpans) {
 }
 
 TEST_F(Cli, InitialDeviationThatCannotBePlaced) {
-  // sim/run.cpp refuses a start pose (key "start") in which the hull, a capsule of body.radius and
+  // sim/start.cpp refuses a start pose (key "start") in which the hull, a capsule of body.radius and
   // body.length along the body axis, would start inside the pipe wall. The repository's 240 mm body
   // fits at any allowed tilt, so this uses a 600 mm body pitched 60 deg in a 14 in pipe.
   const fs::path scenario = hull_in_the_wall_scenario();

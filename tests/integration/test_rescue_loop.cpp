@@ -880,7 +880,7 @@ TEST_P(CrownTee, OnlyThePredictiveBalancedLiftCrossesTheOpening) {
 
 // Against the drag fit's 0.43 m/s flow the balanced lift cannot end in a pass: the balancer's trim
 // at the pass speed leans the robot beyond monitor.unstable_angle (physics-findings section 9). The
-// run refuses the lift before it starts (sim/run.cpp) and the machine runs as the paper's: it acts
+// run refuses the lift before it starts (sim/start.cpp) and the machine runs as the paper's: it acts
 // only once wheel 1 has dropped into the opening, backs off and retries, and gives up (stuck)
 // instead of losing the robot before the opening (without the refusal: unstable, s = 2.42 m in
 // 14 in). The refusal follows the scenario's own angle: with monitor.unstable_angle raised past the

@@ -16,7 +16,7 @@ class OcTree;
 
 namespace inpipe::clearance::testing {
 
-// 14 in pipe (NOTES: the project's reference size): inner diameter 0.3556 m.
+// 14 in pipe (docs/background.md, related papers: the group tested in a 14 in pipe): inner diameter 0.3556 m.
 constexpr double kR14_m = 0.1778;
 constexpr double kPi = 3.14159265358979323846;
 

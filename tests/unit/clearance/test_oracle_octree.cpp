@@ -128,7 +128,7 @@ void check_deposit(const std::shared_ptr<octomap::OcTree>& tree, double deposit_
 }
 
 // A wheel rolling toward, over and past a deposit with every query hinted by the one before (as the
-// loop queries: src/sim/run.cpp), each checked against the oracle under the same agreement as the
+// loop queries: src/sim/self_rescue.cpp), each checked against the oracle under the same agreement as the
 // unhinted queries. Steps of 2.02 mm (an even count of 10 um, so every x stays odd: off the voxel
 // and cell grids, as above), forward and, for the last third, backing up. Also: the hinted queries
 // answer with at least a third fewer FCL calls once the obstacle is in view (measured: 3.0x fewer

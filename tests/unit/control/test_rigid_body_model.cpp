@@ -167,7 +167,7 @@ TEST(RigidBodyModel, DragGravityAndStringTensionByHand) {
 }
 
 TEST(RigidBodyModel, TrimTorquesReproduceFig6) {
-  // NOTES: tau = (F_D + m g sin a) r_w / 3 with r_w = 0.052 m, m = 0.64 kg and F_D = 6.3 N at rest,
+  // docs/background.md, the paper's numbers: tau = (F_D + m g sin a) r_w / 3 with r_w = 0.052 m, m = 0.64 kg and F_D = 6.3 N at rest,
   // 18 N at 0.3 m/s (those two drag values are inferred from Fig. 6, not stated in the paper).
   // The drag law c (v - v_flow)^2 with c = 33.36, v_flow = -0.4346 gives 6.301 N and 18.002 N.
   struct Case { double speed_mps, incline_deg, drag_N, paper_Nm, paper_half_digit_Nm; };

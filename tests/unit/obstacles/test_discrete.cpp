@@ -32,7 +32,7 @@ ObstacleSpec step(double span_rad, double angle_rad = 0.0) {
 ObstacleSpec weld_bead() {
   ObstacleSpec s;
   s.kind = ObstacleKind::weld_bead;
-  s.height_m = 0.005;  // 3-6 mm beads are allowed by common standards (NOTES)
+  s.height_m = 0.005;  // 3-6 mm beads are allowed by common standards (docs/background.md, pipes and obstacles)
   s.length_m = 0.012;
   return s;
 }

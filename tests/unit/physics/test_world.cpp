@@ -459,7 +459,7 @@ TEST(PhysicsStep, ThrowsWhenBulletRunsNoStep) {
 
 // ------------------------------------------------------------------------------------------------
 // (e) Press force of the upper wheel in the default 14 in pipe mesh, base clamped at the settled
-// stance, springs (and the arm damping) applied each tick as sim/run.cpp does, the same constant
+// stance, springs (and the arm damping) applied each tick as the run loop does (sim/actuate.cpp), the same constant
 // wheel torque tau on all three wheels (the wheels stick: |tau| / r_w is well below mu N).
 //
 // Static moment balance of the upper arm + wheel about its pivot (arm 0, mu = 0, plane x-y, the

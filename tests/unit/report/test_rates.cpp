@@ -11,7 +11,7 @@ namespace {
 
 constexpr double z2 = kZ95 * kZ95;  // 3.841459
 
-// NOTES ("Statistics for negotiation rates"): 900/1000 -> [0.880, 0.917].
+// docs/background.md, statistics: 900/1000 -> [0.880, 0.917].
 // By hand: p = 0.9, z^2/n = 0.0038415, centre = 0.9019207 / 1.0038415 = 0.898469,
 // half = 1.959964 / 1.0038415 * sqrt(0.00009 + 0.00000096) = 0.018621.
 TEST(Wilson, NotesExample900Of1000) {
@@ -33,7 +33,7 @@ TEST(Wilson, NoSuccesses) {
   EXPECT_NEAR(wilson_interval(0, 1).high, 0.79345, 1e-5);
 }
 
-// n of n: the mirror image, low = n / (n + z^2), high = 1 exactly. NOTES: eight seeds that all pass
+// n of n: the mirror image, low = n / (n + z^2), high = 1 exactly. docs/background.md, statistics: eight seeds that all pass
 // only show a rate above ~0.68.
 TEST(Wilson, AllSuccesses) {
   const RateInterval r = wilson_interval(10, 10);

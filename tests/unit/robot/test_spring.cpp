@@ -171,7 +171,7 @@ TEST(Spring, PressForceSlopeMatchesFiniteDifferenceAndIsPositive) {
 }
 
 TEST(Spring, PressForceFallsAsTheArmFolds) {
-  // NOTES: "3-10 N per wheel over theta 20..66 deg, falling as the arm folds".
+  // docs/background.md, the robot's mechanics: "3-10 N per wheel over theta 20..66 deg, falling as the arm folds".
   const SpringGeometry g = paper_spring();
   double prev = 1e9;
   for (double th_deg = 20.0; th_deg <= 66.0; th_deg += 1.0) {  // increasing theta = folding

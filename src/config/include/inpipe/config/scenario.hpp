@@ -35,8 +35,9 @@ struct PipeConfig {
   int segments_around = 64;
   double ring_spacing_m = 0.25;       // a straight tube is exact along its axis; longer triangles
                                       // mean fewer collision tests per tick (docs/performance.md)
-  double bend_ring_spacing_m = 0.05;  // bends and reducers, along the centreline (assumed: a 1.5D bend
-                                      // of a 14 in pipe then has a 2.2 deg kink between rings)
+  double bend_ring_spacing_m = 0.05;  // bends and reducers, along the centreline (assumed: a 90 deg 1.5D
+                                      // bend of a 14 in pipe, 0.838 m of centreline, then has 17 ring
+                                      // intervals, 5.3 deg apart)
   double chunk_length_m = 1.0;        // mesh chunking (cost per tick independent of length)
   double wall_friction = 1.0;         // Bullet coefficient; contact friction = wheel_friction * this
   // The wheel-wall contact's sideways (axle-direction) law, physics/wheel_lateral.hpp: coulomb
@@ -146,7 +147,7 @@ struct RescueConfig {
   // Lift the upper wheel and balance on the lower two for an obstacle on the crown
   // (control::RescueParams::two_wheel_balance; control/two_wheel_balance.hpp). A run refuses the
   // lift (and runs the paper's machine) when the balancer's trim lean at the pass speed lies beyond
-  // the monitor's unstable angle (sim/run.cpp).
+  // the monitor's unstable angle (sim/start.cpp).
   bool two_wheel_balance = false;
 };
 

@@ -3,7 +3,7 @@
 // motion into encoder readings (noise, quantization and a per-wheel slip hook) for tests and for a
 // simulation that does not read encoder joints. No physics: kinematics only.
 //
-// Kinematics (NOTES, "The robot's mechanics"): rolling without slip, wheel i at
+// Kinematics (docs/background.md, the robot's mechanics): rolling without slip, wheel i at
 // mu_i = 2 pi/3 (i - 1) about the body x axis (arm 1 at mu = 0, toward body y) obeys
 //   r_w omega_i = v + r_c (omega_y sin mu_i - omega_z cos mu_i),
 // v = forward speed of the axis point in the wheels' contact plane, omega_y / omega_z = body pitch /

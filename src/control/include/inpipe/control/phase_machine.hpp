@@ -32,7 +32,7 @@ const char* to_string(Phase p);
 const char* to_string(TurnStep t);
 
 struct PhaseParams {
-  // Assumed: the middle of the 0.1-0.3 m/s the group's robot tracked (NOTES, related papers); the
+  // Assumed: the middle of the 0.1-0.3 m/s the group's robot tracked (docs/background.md, related papers); the
   // testbed's 30 deg climb fails at 0.2 m/s (docs/physics-findings.md section 3), so slopes want less.
   double cruise_speed_mps = 0.2;
   // Inferred: the testbed's goal.acceleration_mps2 default, chosen because a step to 0.3 m/s saturated
@@ -60,13 +60,14 @@ struct PhaseParams {
   double stopped_release_speed_mps = 0.01;
   // Assumed: about three times the stabilizer's half-decay time (docs/physics-findings.md section 5).
   double stopped_hold_s = 0.2;
-  // Inferred: the group's robot settled within +-2 deg (NOTES, related papers); also the stabilizer's
+  // Inferred: the group's robot settled within +-2 deg (docs/background.md, related papers); also the stabilizer's
   // Bryson angle tolerance.
   double stable_angle_rad = 2.0 * M_PI / 180.0;
   // Assumed: bends, reducers and tees are crossed at the creep speed.
   double turn_speed_mps = 0.05;
   // Assumed: half the stabilizer's Bryson rate tolerance (20 deg/s), so the commanded rotation stays
-  // well inside what the LQR was weighted for. A 1D bend of a 14 in pipe at 0.05 m/s needs 7.7 deg/s.
+  // well inside what the LQR was weighted for. A 1D bend of a 14 in pipe (centreline radius 0.3556 m)
+  // at 0.05 m/s turns at 0.05 / 0.3556 rad/s = 8.1 deg/s.
   double max_turn_rate_rad_s = 10.0 * M_PI / 180.0;
   // Assumed: same limit for the in-place rotation at a tee; 90 deg then takes 9 s.
   double branch_rotation_rate_rad_s = 10.0 * M_PI / 180.0;

@@ -53,7 +53,7 @@ struct RescueParams {
 
   // --- reactive detection ---
   // Assumed: 5x the stabilizer's 2 deg tolerance (outside its noise band) and well inside the
-  // +-25 deg from which the group's LQR converged (NOTES, related papers). The paper gives none.
+  // +-25 deg from which the group's LQR converged (docs/background.md, related papers). The paper gives none.
   double deviation_threshold_rad = 10.0 * M_PI / 180.0;
   // Inferred: the wheel motor's current at the gearhead's max continuous torque 0.6 N m with the
   // robot file's assumed constants: 0.6 / (100 * 0.7 * 0.0136) + 0.05 = 0.680 A. Fig. 6's largest
@@ -64,7 +64,7 @@ struct RescueParams {
   double current_speed_drop_fraction = 0.5;
   // Assumed: below this reference the robot is holding station, where high currents are normal.
   double current_min_speed_reference_mps = 0.02;
-  // Inferred: a 6 mm weld bead (the largest the common standards allow, NOTES) folds the upper arm at
+  // Inferred: a 6 mm weld bead (the largest the common standards allow, docs/background.md, pipes and obstacles) folds the upper arm at
   // beta = 46.4 deg by 0.006 / (0.082 cos 46.4 deg) = 6.1 deg and is passed by the suspension; the
   // trigger sits above that.
   double arm_push_limit_rad = 8.0 * M_PI / 180.0;
@@ -246,7 +246,7 @@ struct RescueOutput {
   std::optional<RescueEvent> event;  // set on each activation and retry
   RescueOutcome outcome = RescueOutcome::none;  // recovered on the step back to idle; stuck
   // two_wheel_balance: drive the lower wheels with the two-wheel balancer this step (the loop holds
-  // wheel 1's rim at the robot's speed, sim/run.cpp); balance_started / balance_ended mark the steps
+  // wheel 1's rim at the robot's speed, sim/decide.cpp); balance_started / balance_ended mark the steps
   // it begins and ends (integrators reset).
   bool balance_two_wheels = false;
   bool balance_started = false, balance_ended = false;

@@ -18,7 +18,7 @@
 //  - Kinetic energy: whole-robot translation of G and rotation (I_zz about G), corrected for the
 //    spins: +I_a (x_A_dot / r_w)^2 - I_a (t_z tilt_dot)^2 per lower wheel, and -I_a tilt_dot^2 for the
 //    lifted wheel 1, whose axle is body z and whose motor is commanded 0 (it does not turn with the body).
-//    (In the rescue loop, sim/run.cpp, a speed loop holds wheel 1's rim at the robot's speed instead;
+//    (In the rescue loop, sim/decide.cpp, a speed loop holds wheel 1's rim at the robot's speed instead;
 //    its reaction on the body, I_a times its spin acceleration, 4e-5 kg m^2 here, is left out.)
 //  - Generalized forces by virtual work: wheel torques tau_2 + tau_3 = tau_sum give Q_x = tau_sum / r_w
 //    and Q_tilt = -t_z tau_sum = tau_sum / 2; gravity m g at G (horizontal pipe); drag -c|v|v along

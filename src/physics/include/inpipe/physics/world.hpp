@@ -72,7 +72,7 @@ struct MultibodySpec {
   Eigen::Vector3d arm_inertia_kgm2 = Eigen::Vector3d::Zero();   // principal, arm frame (along, radial, axis)
   double beta_min_rad = 0.0;         // fold stop
   double beta_max_rad = 0.0;         // raised stop
-  double wheel_radius_m = 0.0;       // sphere collider (NOTES: smooth on meshes)
+  double wheel_radius_m = 0.0;       // sphere collider (docs/background.md, Bullet: smooth on meshes)
   double wheel_mass_kg = 0.0;
   Eigen::Vector3d wheel_inertia_kgm2 = Eigen::Vector3d::Zero(); // principal, wheel frame (.., .., axle)
   double wheel_friction = 0.0;
