@@ -5,9 +5,9 @@
 #   scripts/byte-identity.sh run BUILD_DIR OUT_DIR    write the outputs of BUILD_DIR's binaries
 #   scripts/byte-identity.sh compare REF_DIR NEW_DIR  compare two such output folders (exit 1 on any
 #                                                     difference, listing the files)
-#   scripts/byte-identity.sh check REV [BUILD_DIR]    build REV (a commit) in a temporary worktree,
-#                                                     run both it and BUILD_DIR (default: build),
-#                                                     and compare
+#   scripts/byte-identity.sh check REV [BUILD_DIR]    build REV (a commit) in a worktree kept in
+#                                                     ${TMPDIR:-/tmp}/inpipe-ref-REV, run both it
+#                                                     and BUILD_DIR (default: build), and compare
 #
 # Both builds read the same input files (this checkout's benches/, pipes/, obstacles/, robots/),
 # and write into folders of the same relative layout. Before comparing, what depends on the clock
@@ -58,13 +58,14 @@ run_outputs() {
   local rel
   rel=$(realpath --relative-to="$out" "$bin")
   find "$out" -name rows.csv -delete
-  # Inputs are named by absolute path in resolved.yaml comments, report.md and shard.meta: the
-  # checkout's path becomes <root>, so that two checkouts compare.
-  grep -rlF "$root" "$out" | xargs -r sed -i "s#$root#<root>#g"
   find "$out" -name summary.json -exec sed -i '/"wall_time_s"/d' {} +
   find "$out" \( -name report.md -o -name trials.csv \) -exec sed -i -E \
     -e "s#$rel run #<inpipe> run #g" \
     -e 's/ in [0-9.]+ s\././' -e 's/[0-9.]+ s wall, [0-9.]+ trials\/s/<wall time>/' {} +
+  # Inputs are named by absolute path in resolved.yaml comments, report.md and shard.meta: the
+  # checkout's path becomes <root>, so that two checkouts compare (after the binary's path above,
+  # which may contain it).
+  grep -rlF "$root" "$out" | xargs -r sed -i "s#$root#<root>#g"
 }
 
 compare_outputs() {
@@ -85,13 +86,18 @@ case "${1:-}" in
   compare) [ $# -eq 3 ] || usage; compare_outputs "$2" "$3" ;;
   check)
     [ $# -ge 2 ] || usage
-    rev=$2 build=${3:-$root/build}
+    rev=$(git -C "$root" rev-parse --short "$2") build=${3:-$root/build}
+    # The reference build is kept (and reused) in ${TMPDIR:-/tmp}/inpipe-ref-REV.
+    ref=${TMPDIR:-/tmp}/inpipe-ref-$rev
     tmp=$(mktemp -d)
-    trap 'git -C "$root" worktree remove --force "$tmp/src" >/dev/null 2>&1 || true; rm -rf "$tmp"' EXIT
-    git -C "$root" worktree add --detach "$tmp/src" "$rev" >/dev/null
-    cmake -S "$tmp/src" -B "$tmp/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-    cmake --build "$tmp/build" -j2 --target inpipe obstacle_sweep monte_carlo >/dev/null
-    run_outputs "$tmp/build" "$tmp/ref"
+    trap 'rm -rf "$tmp"' EXIT
+    if [ ! -x "$ref/build/benches/monte_carlo" ]; then
+      git -C "$root" worktree remove --force "$ref/src" >/dev/null 2>&1 || true
+      git -C "$root" worktree add --detach "$ref/src" "$rev" >/dev/null
+      cmake -S "$ref/src" -B "$ref/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+      cmake --build "$ref/build" -j2 --target inpipe obstacle_sweep monte_carlo >/dev/null
+    fi
+    run_outputs "$ref/build" "$tmp/ref"
     run_outputs "$build" "$tmp/new"
     compare_outputs "$tmp/ref" "$tmp/new"
     ;;
