@@ -1,4 +1,4 @@
-# control: stabilizer design, the paper's rigid-body model, odometry and the phase/rescue decision logic. Eigen only: no Bullet, YAML or physics.
+# control: stabilizer design, the paper's rigid-body model, odometry, slip detection, localization and the phase/rescue decision logic. Eigen only: no Bullet, YAML or physics.
 add_library(inpipe_control STATIC
   rigid_body_model.cpp
   linearize.cpp
@@ -7,6 +7,8 @@ add_library(inpipe_control STATIC
   odometry.cpp
   phase_machine.cpp
   rescue_machine.cpp
-  two_wheel_balance.cpp)
+  two_wheel_balance.cpp
+  slip_detector.cpp
+  localization.cpp)
 inpipe_module(control)
 target_link_libraries(inpipe_control PUBLIC inpipe::core)
