@@ -200,11 +200,13 @@ SlipStep slip_step(const SlipParams& p, const SlipState& state, const SlipInput&
   s.stalled = stall;
   s.events += static_cast<int>(o.events.size());
 
-  // Trust for odometry: no gross excess, no slip, and within the creep gate of the body speed.
-  const double gate_trust = p.trust_speed_mps + p.trust_relative * std::abs(s.v_body_slow_mps);
-  for (int i = 0; i < 3; ++i) {
-    const bool creep = std::abs(s.w_slow_mps[i] - s.v_body_slow_mps) > gate_trust;
-    o.trusted[i] = !in.off_wall[i] && !gross[i] && !s.slipping[i] && !creep;
+  // Trust for odometry: no gross excess, no slip, and within the creep gate of the reference wheel
+  // (which is trusted itself; without a reference no wheel is).
+  if (o.reference_wheel >= 0) {
+    const double w_ref = s.w_slow_mps[o.reference_wheel];
+    const double gate_trust = p.trust_speed_mps + p.trust_relative * std::abs(w_ref);
+    for (int i = 0; i < 3; ++i)
+      o.trusted[i] = candidate[i] && std::abs(s.w_slow_mps[i] - w_ref) <= gate_trust;
   }
   o.wheel_speed_mps = s.w_fast_mps;
   o.body_speed_mps = s.v_body_mps;

@@ -23,6 +23,14 @@
 
 namespace inpipe::control::testing {
 
+// The localizer's defaults with the map update on (the open-loop drives here set the attitude from
+// the true s, the case the update is for).
+inline LocalizationParams with_map_update() {
+  LocalizationParams p;
+  p.map_update = true;
+  return p;
+}
+
 struct DriveSpec {
   double dt_s = 0.001;
   double s0_m = 0.5;
@@ -53,7 +61,7 @@ struct DriveSpec {
   double accel_bias_mps2 = 0.0;
   double contact_radius_m = 0.17;
   std::uint64_t seed = 1;
-  LocalizationParams loc;
+  LocalizationParams loc = with_map_update();
   SlipParams slip;
   double sigma_s0_m = 0.005;
 };

@@ -45,7 +45,7 @@ TEST(Localization, AttitudePosteriorOnAnArcIsTheProductOfTwoGaussians) {
   const double Rb = 0.5;
   AnalyticRoute route;
   route.arc(Rb, deg(170.0), testing::kTurnLeft);  // 1.48 m of arc
-  LocalizationParams p;
+  LocalizationParams p = testing::with_map_update();
   p.grid_points = 801;  // the analytic comparison wants a fine grid
   const double sL = p.attitude_deviation_sigma_rad * Rb;
   for (const double s_u : {0.55, 0.70, 0.80}) {
@@ -307,6 +307,20 @@ TEST(Localization, AttitudeThatFollowsTheEstimateCarriesNoInformation) {
     std::printf("[figures] closed loop, slip %+.0f %%: entry shift %+.1f mm, exit error %+.1f mm (without the map %+.1f mm)\n",
                 100 * slip, 1e3 * entry_shift, 1e3 * err, 1e3 * err_nomap);
   }
+}
+
+TEST(Localization, DefaultsLeaveTheMapUpdateOff) {
+  // The default is the closed-loop-safe one: the same bend drive as above gives no correction.
+  const double Rb = 1.5 * inches(14);
+  AnalyticRoute route;
+  route.straight(2.5).arc(Rb, M_PI / 2.0, testing::kTurnUp).straight(2.5);
+  DriveSpec d;
+  d.loc = LocalizationParams{};
+  d.s_end_m = 2.5 + Rb * M_PI / 2.0 + 0.3;
+  d.slip_ratio = {0.03, 0.03, 0.03};
+  const DriveResult r = testing::drive(route, d);
+  EXPECT_TRUE(r.corrections.empty());
+  EXPECT_EQ(r.samples.back().s_est_m, r.samples.back().s_nomap_m);
 }
 
 TEST(Localization, SameInputsGiveTheSameEstimateBitForBit) {

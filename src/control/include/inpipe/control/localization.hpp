@@ -16,7 +16,8 @@
 //        low-passed speed (so the readings' jitter at rest adds no variance);
 //   no wheel trusted (every wheel slipping, a stall): s += v_b dt with the slip detector's IMU speed
 //        v_b, F = I, Q = diag(imu_speed_walk_m2_per_s dt, 0): the IMU carries the robot through.
-// Map update, after every map_update_spacing_m of net travel (ds summed, so that standing in a bend
+// Map update (LocalizationParams::map_update, off by default: see "closed loop" below), after every
+// map_update_spacing_m of net travel (ds summed, so that standing in a bend
 // does not repeat one attitude as new measurements) when the window
 // s +- window_sigmas sigma_s overlaps a feature that changes the route's direction:
 //   The measured body axis u = R_WB e_x (IMU attitude) against the route's tangent t(s) = R_WP(s)
@@ -46,10 +47,12 @@
 //  - In closed loop, when the controller holds the body's attitude to R_WP at this very estimate,
 //    the attitude reports the estimate back, not the route: with a single ring of wheels nothing in
 //    the pipe resists a tilt, so the body turns where the estimate turns. The map update then
-//    carries no information about the true s, and a controller lag biases it. Use the map update
-//    only where the body's attitude is set by the pipe (or by a reference independent of s_est);
-//    with map_update = false this is odometry with slip exclusion, the IMU's fallback and an
-//    honest uncertainty.
+//    carries no information about the true s: while the estimate is on the straight before a bend
+//    its own straight attitude rules the bend out, so the update holds the estimate back at every
+//    entry whether it ran ahead or lagged, and a controller lag biases it further. Use the map
+//    update only where the body's attitude is set by the pipe (or by a reference independent of
+//    s_est); with map_update = false (the default) this is odometry with slip exclusion, the IMU's
+//    fallback and an honest uncertainty.
 //  - Slip that every wheel shares and the slip detector cannot see (slip_detector.hpp) enters k,
 //    which only map updates can learn.
 //  - A route whose direction repeats within the window (an S of two equal bends seen with a sigma_s
@@ -114,8 +117,11 @@ struct LocalizationParams {
   int grid_points = 161;
   // Assumed: the speed output's low-pass, as SlipParams::wheel_speed_fast_s.
   double speed_time_constant_s = 0.05;
-  // Whether the map update runs at all (see "closed loop" above).
-  bool map_update = true;
+  // Whether the map update runs at all. Off by default: in closed loop with this robot (a single
+  // ring of wheels, the stabilizer holding the attitude to the frame at the estimate) the attitude
+  // follows the estimate and the update carries no information (see "closed loop" above); it is for
+  // a robot, controller or replay whose attitude is set by the pipe.
+  bool map_update = false;
 };
 
 // Throws std::logic_error (check) on non-positive radii, spacings, sigmas or grid sizes, or negative

@@ -25,8 +25,11 @@
 //
 // Per wheel, every step (excess e_i = w_i - v_b, each with the low-pass of its own speed):
 //   gross  |e_fast_i| > slip_speed_mps + slip_relative * |v_b|
-//   creep  |e_slow_i| > trust_speed_mps + trust_relative * |v_b|
-//   trusted (for odometry) = on the wall, not gross, not creep, not slipping
+//   creep  |w_slow_i - w_slow_ref| > trust_speed_mps + trust_relative * |w_slow_ref| (against the
+//          reference wheel, not v_b, so that an error of the IMU's speed cannot make a rolling wheel
+//          look like a creeping one)
+//   trusted (for odometry) = on the wall, not gross, not creep, not slipping; with no reference
+//          (every wheel gross or slipping) no wheel is trusted
 //   slipping: gross held slip_hold_s -> a SlipEvent; cleared after release_hold_s without gross
 //             (the wheel's slow low-pass then restarts from its fast one, which has forgotten the slip).
 // Stall ("wheels that spin without progress"): it begins when every wheel on the wall is slipping
@@ -78,9 +81,9 @@ struct SlipParams {
   // quarter of the speed (a wheel turning 25 % faster than the body is not rolling).
   double slip_speed_mps = 0.05;
   double slip_relative = 0.25;
-  // Creep gate (a wheel left out of odometry without an event). Assumed: 4 mm/s is about six times
-  // the slow low-pass's count noise; 5 % of the speed leaves the rate term's error from the contact
-  // radius (arm angles change r_c by a few per cent) inside the gate.
+  // Creep gate against the reference wheel (a wheel left out of odometry without an event). Assumed:
+  // 4 mm/s is about six times the slow low-pass's count noise; 5 % of the speed leaves the rate
+  // term's error from the contact radius (arm angles change r_c by a few per cent) inside the gate.
   double trust_speed_mps = 0.004;
   double trust_relative = 0.05;
   // Assumed: 0.1 s of gross excess makes a slip (noise never holds that long); 0.2 s without it ends
