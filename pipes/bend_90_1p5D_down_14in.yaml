@@ -1,0 +1,9 @@
+# A 90 deg bend of centreline radius 1.5D (long-radius elbow) in a level 14 in main, turning
+# down, into a vertical drop, with 2.5 m straights either side (issue 15's bends in every plane). The bend's
+# centreline is 0.838 m long.
+name: bend_90_1p5D_down_14in
+inner_diameter_in: 14
+segments:
+  - {kind: straight, length_m: 2.5}
+  - {kind: bend, id: bend, angle_deg: 90, radius_D: 1.5, turn: down}
+  - {kind: straight, length_m: 2.5, expect_inclination_deg: -90}
