@@ -1,4 +1,4 @@
-# Through a 90 deg 1.5D bend turning up in a 18 in main (pipes/bend_90_1p5D_up_18in.yaml), ending 1 m past
+# Through a 90 deg 1.5D bend turning up in an 18 in main (pipes/bend_90_1p5D_up_18in.yaml), ending 1 m past
 # the bend's exit; issue 15's study of bends in every plane.
 name: bend_90_1p5D_up_18in
 

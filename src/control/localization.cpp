@@ -6,17 +6,11 @@
 #include <limits>
 
 #include "inpipe/core/error.hpp"
+#include "wheel_contacts.hpp"
 
 namespace inpipe::control {
 
 namespace {
-
-constexpr double kWheelAngle_rad[3] = {0.0, 2.0 * M_PI / 3.0, 4.0 * M_PI / 3.0};  // mu_i, as odometry.cpp
-
-double rate_term_mps(double contact_radius_m, int wheel, const Eigen::Vector3d& w_B) {
-  const double mu = kWheelAngle_rad[wheel];
-  return contact_radius_m * (w_B.y() * std::sin(mu) - w_B.z() * std::cos(mu));
-}
 
 // Whether [lo, hi] overlaps a feature that changes the route's direction.
 bool window_meets_turn(const RouteMap& route, double lo_m, double hi_m) {
@@ -151,7 +145,7 @@ LocalizationStep localization_step(const LocalizationParams& p, const Localizati
     o.wheels_used[i] = in.wheel_trusted[i];
     if (!in.wheel_trusted[i]) continue;
     ds_w += p.wheel_radius_m * (in.encoder_angle_rad[i] - st.theta_prev_rad[i]) -
-            rate_term_mps(p.contact_radius_m, i, in.w_B_rad_s) * dt;
+            detail::contact_rate_term_mps(detail::contact_yz_m(in.contact_yz_m, p.contact_radius_m, i), in.w_B_rad_s) * dt;
     ++used;
   }
   st.t_prev_s = in.t_s;

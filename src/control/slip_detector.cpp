@@ -4,18 +4,11 @@
 #include <cmath>
 
 #include "inpipe/core/error.hpp"
+#include "wheel_contacts.hpp"
 
 namespace inpipe::control {
 
 namespace {
-
-constexpr double kWheelAngle_rad[3] = {0.0, 2.0 * M_PI / 3.0, 4.0 * M_PI / 3.0};  // mu_i, as odometry.cpp
-
-// How much faster than the axis wheel i's contact moves (odometry.hpp's rate term).
-double rate_term_mps(double contact_radius_m, int wheel, const Eigen::Vector3d& w_B) {
-  const double mu = kWheelAngle_rad[wheel];
-  return contact_radius_m * (w_B.y() * std::sin(mu) - w_B.z() * std::cos(mu));
-}
 
 // First-order low-pass, backward Euler: exact for a constant input, stable for any dt.
 double lowpass(double prev, double x, double dt_s, double tau_s) { return prev + (x - prev) * dt_s / (tau_s + dt_s); }
@@ -96,7 +89,7 @@ SlipStep slip_step(const SlipParams& p, const SlipState& state, const SlipInput&
   // Rim speeds, rate-corrected, and their two low-passes.
   for (int i = 0; i < 3; ++i) {
     const double u = p.wheel_radius_m * (in.encoder_angle_rad[i] - s.theta_prev_rad[i]) / dt -
-                     rate_term_mps(p.contact_radius_m, i, in.w_B_rad_s);
+                     detail::contact_rate_term_mps(detail::contact_yz_m(in.contact_yz_m, p.contact_radius_m, i), in.w_B_rad_s);
     s.w_fast_mps[i] = lowpass(s.w_fast_mps[i], u, dt, p.wheel_speed_fast_s);
     s.w_slow_mps[i] = lowpass(s.w_slow_mps[i], u, dt, p.wheel_speed_slow_s);
   }

@@ -7,12 +7,14 @@
 //             closed_loop: R_WP at the localizer's previous estimate instead of the true s;
 //   gyro      the body rate that moves R_WB from one step to the next, plus white noise;
 //   accel     f_B = R_WB^T (a_W - g_W), a_W = dv/dt t_W + v^2 kappa n_W, plus noise and a bias on x;
-//   encoders  the rolling kinematics (odometry.hpp) with a slip ratio per wheel, plus a spin rate
+//   encoders  the rolling kinematics (a contact p moves along body x at the centreline's speed plus
+//             (w x p)_x; odometry.hpp) with a slip ratio per wheel, plus a spin rate
 //             added to the wheels during a stall, read by control::encoder_readings (noise, counts).
 // Every step runs the slip detector, the localizer (and the same localizer without map updates)
 // and plain odometry on the same readings, and records what the tests check.
 #include <array>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "analytic_route.hpp"
@@ -60,6 +62,10 @@ struct DriveSpec {
   double accel_noise_mps2 = 0.02;
   double accel_bias_mps2 = 0.0;
   double contact_radius_m = 0.17;
+  // The wheels' true contacts in the body's y-z plane from the centreline (none: contact_radius_m
+  // at mu_i); give_contacts passes them to the modules.
+  std::optional<std::array<Eigen::Vector2d, 3>> contacts;
+  bool give_contacts = false;
   std::uint64_t seed = 1;
   LocalizationParams loc = with_map_update();
   SlipParams slip;
@@ -166,7 +172,9 @@ inline DriveResult drive(const AnalyticRoute& route, const DriveSpec& d) {
     std::array<double, 3> slip = d.slip_at ? d.slip_at(t) : d.slip_ratio;
     if (k > 0) {
       for (int i = 0; i < 3; ++i) {
-        const double rate = d.contact_radius_m * (w_B.y() * std::sin(kMu[i]) - w_B.z() * std::cos(kMu[i]));
+        const Eigen::Vector2d p = d.contacts ? (*d.contacts)[i]
+                                             : Eigen::Vector2d(d.contact_radius_m * std::cos(kMu[i]), d.contact_radius_m * std::sin(kMu[i]));
+        const double rate = w_B.y() * p.y() - w_B.z() * p.x();  // (w x p)_x
         const double roll_rad = (ds + rate * d.dt_s) / enc.wheel_radius_m * (1.0 + slip[i]);
         const double extra = stalled ? std::max(0.0, spin - v / enc.wheel_radius_m) * d.dt_s : 0.0;
         wheels.true_angle_rad[i] += roll_rad + extra;
@@ -197,6 +205,7 @@ inline DriveResult drive(const AnalyticRoute& route, const DriveSpec& d) {
     sin.f_B_mps2 = f_B;
     sin.R_WB = R_meas;
     sin.wheel_torque_Nm = {0.1, 0.1, 0.1};  // driving
+    if (d.give_contacts) sin.contact_yz_m = d.contacts;
     const SlipStep ss = slip_step(d.slip, slip_state, sin);
     slip_state = ss.state;
     for (const SlipEvent& e : ss.output.events) res.slip_events.push_back(e);
@@ -207,6 +216,7 @@ inline DriveResult drive(const AnalyticRoute& route, const DriveSpec& d) {
     lin.R_WB = R_meas;
     lin.wheel_trusted = ss.output.trusted;
     lin.body_speed_mps = ss.output.body_speed_mps;
+    if (d.give_contacts) lin.contact_yz_m = d.contacts;
     const LocalizationStep ls = localization_step(d.loc, loc, lin, route);
     loc = ls.state;
     if (ls.output.correction) res.corrections.push_back(*ls.output.correction);

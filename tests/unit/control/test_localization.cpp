@@ -223,6 +223,37 @@ TEST(Localization, RiserEnteredThroughABendIsFoundAndThenDeadReckoned) {
   EXPECT_NEAR(r.final_state.x(1), 0.03, 0.015);
 }
 
+// The V stance: the body sags below the pipe's axis, so seen from the centreline the upper contact
+// is at 0 deg and the lower ones at +-125.5 deg (not 120), at the bore radius R. Through a bend turning
+// down (toward d = -y_P) each contact moves along body x at the centreline's speed less
+// theta_dot (p_i . d), so the three wheels' mean runs behind by (pi/2) mean_i(p_i . d) =
+// (pi/2) (R/3)(2 cos 54.5 deg - 1) over the 90 deg, whatever the rate term with an evenly spread
+// r_c does (its mean is zero). With the contacts given, the centreline's travel is exact.
+TEST(Localization, VStanceContactsMustBeGivenForBendsTurningUpOrDown) {
+  const double R = inches(14) / 2.0, Rb = 1.5 * inches(14), arc = Rb * M_PI / 2.0;
+  AnalyticRoute route;
+  route.straight(2.5).arc(Rb, M_PI / 2.0, testing::kTurnDown).straight(2.5);
+  const double phi = deg(125.5);
+  const std::array<Eigen::Vector2d, 3> contacts{Eigen::Vector2d(R, 0.0), Eigen::Vector2d(R * std::cos(phi), R * std::sin(phi)),
+                                                Eigen::Vector2d(R * std::cos(phi), -R * std::sin(phi))};
+  const double expected_m = -M_PI / 2.0 * (R / 3.0) * (2.0 * std::cos(M_PI - phi) - 1.0);  // -15.0 mm
+  for (const bool give : {false, true}) {
+    DriveSpec d;
+    d.loc = LocalizationParams{};  // odometry and slip only
+    d.s_end_m = 2.5 + arc + 0.3;
+    d.contacts = contacts;
+    d.give_contacts = give;
+    const DriveResult r = testing::drive(route, d);
+    const DriveSample& in = r.at_s(2.5), &out = r.at_s(2.5 + arc + 0.05);
+    const double bend_error = (out.s_est_m - out.s_m) - (in.s_est_m - in.s_m);
+    if (give) {
+      EXPECT_NEAR(bend_error, 0.0, 0.001);
+    } else {
+      EXPECT_NEAR(bend_error, expected_m, 0.1 * std::abs(expected_m));
+    }
+  }
+}
+
 // ---- Slip ------------------------------------------------------------------------------------------
 
 // Issue 15's weld bead: the body stops at t = 6 s and the wheels spin up to 23 rad/s for 6 s.

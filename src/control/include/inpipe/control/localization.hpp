@@ -9,8 +9,17 @@
 // by the caller (the simulation's sensors, or a test's analytic motion).
 //
 // Prediction, every step (dt = t - t_prev):
-//   wheels: ds_i = r_w dtheta_i - r_c (w_y sin mu_i - w_z cos mu_i) dt (odometry.hpp's rate term,
-//           with the gyro's rates), ds_w = mean of ds_i over the wheels the slip detector trusts;
+//   wheels: ds_i = r_w dtheta_i - (w_y z_i - w_z y_i) dt, the rim's travel less the rate term of its
+//           contact p_i = (y_i, z_i) in the body's y-z plane measured from the route's centreline,
+//           with the gyro's rates (odometry.hpp's r_c (w_y sin mu_i - w_z cos mu_i) when the contacts
+//           are not given); ds_w = mean of ds_i over the wheels the slip detector trusts.
+//           A contact's speed along body x is that of the centreline point carried by the body plus
+//           (w x p_i)_x, so measuring p_i from the centreline makes ds_i the centreline's travel even
+//           when the body sits off the pipe's axis. This matters: in the V stance the body sags
+//           below the axis and the contacts are not spread evenly around it (the lower ones are
+//           farther than 120 deg from the upper one), so in a bend turning up or down the three
+//           wheels' mean of r_w dtheta runs ahead or behind the centreline by the contacts'
+//           centroid offset over R_b; no mean of the three removes it without p_i;
 //   s += ds_w / (1 + k),  P = F P F^T + Q,  F = [[1, -ds_w / (1 + k)^2], [0, 1]],
 //        Q = diag(odometry_walk_m2_per_m, slip_fraction_walk_per_m) |v| dt, ds = ds_w / (1 + k), v the
 //        low-passed speed (so the readings' jitter at rest adds no variance);
@@ -89,7 +98,8 @@ class RouteMap {
 };
 
 struct LocalizationParams {
-  // Inferred and assumed, as OdometryParams (r_w from Fig. 6, r_c of a 14 in pipe).
+  // Inferred and assumed, as OdometryParams (r_w from Fig. 6; r_c of a 14 in pipe, used only when
+  // the input gives no contacts).
   double wheel_radius_m = 0.052;
   double contact_radius_m = 0.17;
   // Assumed: 1 cm per square-root metre of slip that varies from metre to metre (wheel loads change
@@ -153,6 +163,10 @@ struct LocalizationInput {
   // body speed for when none is.
   std::array<bool, 3> wheel_trusted{true, true, true};
   double body_speed_mps = 0.0;
+  // Each wheel's contact in the body's y-z plane, measured from the route's centreline (the arm
+  // encoders and arm geometry give it with the body's offset from the pipe's axis); none: r_c at
+  // mu_i about the body's axis, right only for a body centred in the pipe.
+  std::optional<std::array<Eigen::Vector2d, 3>> contact_yz_m;
 };
 
 // One map update that changed the estimate.

@@ -3,8 +3,9 @@
 // specific force, attitude) and the sign of each wheel's motor torque. No physics, no map.
 //
 // What it estimates
-//   w_i   each wheel's rim speed, rate-corrected as in odometry.hpp (the body's pitch and yaw rates
-//         make wheels roll at different speeds in a bend), smoothed twice: a fast low-pass for gross
+//   w_i   each wheel's rim speed less the rate term (w x p_i)_x of its contact p_i (odometry.hpp;
+//         localization.hpp on where p_i is measured from), so the speed of the centreline under a
+//         turning body, smoothed twice: a fast low-pass for gross
 //         slip (wheel_speed_fast_s) and a slow one for creep (wheel_speed_slow_s);
 //   v_b   the body's forward speed: the IMU's forward acceleration a = f_x + (R_WB^T g_W)_x
 //         (specific force f = R_BW (a_W - g_W) on body x, gravity put back with the measured
@@ -52,6 +53,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace inpipe::control {
@@ -62,7 +64,8 @@ inline constexpr double kSlipNoTime_s = std::numeric_limits<double>::quiet_NaN()
 struct SlipParams {
   // Inferred (robots/smartcrawler.yaml: r_w = 3 tau / F_D from Fig. 6), as OdometryParams.
   double wheel_radius_m = 0.052;
-  // Assumed, as OdometryParams: the contact ring radius of a 14 in pipe; only the rate term uses it.
+  // Assumed, as OdometryParams: the contact ring radius of a 14 in pipe; only the rate term uses it,
+  // and only when the input gives no contacts.
   double contact_radius_m = 0.17;
   // Assumed: 50 ms averages a 1000-count encoder's 6.3 mrad count (0.33 mm of rim) to a few mm/s and
   // is shorter than the stabilizer's 0.065 s half-decay time, so a spin-up is seen as it happens.
@@ -123,6 +126,9 @@ struct SlipInput {
   Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();   // measured attitude (body to world)
   std::array<double, 3> wheel_torque_Nm{};    // commanded or measured (current); only the sign is read
   std::array<bool, 3> off_wall{};             // wheels held off the wall (rescue lift): ignored
+  // Each wheel's contact in the body's y-z plane, measured from the route's centreline (from the arm
+  // encoders and the arm geometry); none: r_c at mu_i. See LocalizationInput::contact_yz_m.
+  std::optional<std::array<Eigen::Vector2d, 3>> contact_yz_m;
 };
 
 struct SlipState {
