@@ -12,6 +12,8 @@ namespace inpipe::control {
 
 namespace {
 
+constexpr double kMaxSlipFraction = 0.5;
+
 // Whether [lo, hi] overlaps a feature that changes the route's direction.
 bool window_meets_turn(const RouteMap& route, double lo_m, double hi_m) {
   for (const RouteFeature& f : route.features())
@@ -154,7 +156,6 @@ LocalizationStep localization_step(const LocalizationParams& p, const Localizati
   if (used > 0) {
     ds_w /= used;
     const double scale = 1.0 + st.x(1);
-    check(scale > 0.0, "localization: slip fraction must stay above -1");
     ds = ds_w / scale;
     Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
     F(0, 1) = -ds_w / (scale * scale);
@@ -198,7 +199,8 @@ LocalizationStep localization_step(const LocalizationParams& p, const Localizati
         c.t_s = in.t_s;
         c.s_before_m = s;
         c.sigma_before_m = sigma;
-        st.x(1) += beta * (post->mean_m - s);
+        // Slip fractions beyond +-0.5 are gross slip, the slip detector's business: k stays within.
+        st.x(1) = std::clamp(st.x(1) + beta * (post->mean_m - s), -kMaxSlipFraction, kMaxSlipFraction);
         st.P(1, 1) -= beta * beta * (st.P(0, 0) - post->var_m2);
         st.P(1, 0) = st.P(0, 1) = beta * post->var_m2;
         st.P(0, 0) = post->var_m2;

@@ -4,7 +4,8 @@
 // taken into its branch). An extended Kalman filter over x = (s, k):
 //   s  arc length of the robot's reference point (odometry.hpp's axis point), m;
 //   k  the odometry's slip fraction: the wheels used turn (1 + k) times farther than they roll
-//      (creep under traction, a wrong rolling radius); it is learnt where the map corrects s.
+//      (creep under traction, a wrong rolling radius); it is learnt where the map corrects s and
+//      kept within +-0.5 (beyond, slip is gross and the slip detector leaves the wheel out).
 // No physics, no network module: the route comes through RouteMap below, observations are made up
 // by the caller (the simulation's sensors, or a test's analytic motion).
 //
@@ -122,7 +123,9 @@ struct LocalizationParams {
   // Assumed: an attitude more than 10 deg from every tangent in the window is an upset (a third of
   // the monitor's 30 deg unstable angle), not a measurement.
   double attitude_gate_rad = 10.0 * M_PI / 180.0;
-  // Numerics of the grid update (assumed): +-4 sigma of the prior in 161 points (20 per sigma).
+  // Numerics of the grid update (assumed): +-4 sigma of the prior in 161 points (20 per sigma). The
+  // grid resolves the likelihood while sigma_s / 20 is small against sigma_dev R_b: sigma_s up to
+  // about half a metre for a 1.5D bend of a 14 in pipe.
   double window_sigmas = 4.0;
   int grid_points = 161;
   // Assumed: the speed output's low-pass, as SlipParams::wheel_speed_fast_s.
