@@ -55,6 +55,7 @@ void validate(const SlipParams& p) {
   check(p.wheel_speed_fast_s > 0.0 && p.wheel_speed_slow_s > 0.0 && p.body_speed_anchor_s > 0.0 &&
             p.accel_bias_time_s > 0.0,
         "slip detector: time constants must be > 0");
+  check(p.anchor_gate_mps > 0.0, "slip detector: the anchor gate must be > 0");
   check(p.slip_speed_mps > 0.0 && p.slip_relative >= 0.0 && p.trust_speed_mps > 0.0 && p.trust_relative >= 0.0,
         "slip detector: gates must be > 0 (relative parts >= 0)");
   check(p.slip_hold_s >= 0.0 && p.release_hold_s >= 0.0 && p.stall_body_speed_mps >= 0.0,
@@ -74,24 +75,28 @@ SlipStep slip_step(const SlipParams& p, const SlipState& state, const SlipInput&
     s.initialized = true;
     s.t_prev_s = in.t_s;
     s.theta_prev_rad = in.encoder_angle_rad;
-    s.v_body_fast_mps = s.v_body_slow_mps = s.v_body_mps;
+    s.v_body_fast_mps = s.v_body_slow1_mps = s.v_body_slow_mps = s.v_body_mps;
     s.w_fast_mps.fill(s.v_body_mps);
+    s.w_slow1_mps.fill(s.v_body_mps);
     s.w_slow_mps.fill(s.v_body_mps);
     o.body_speed_mps = s.v_body_mps;
     o.wheel_speed_mps = s.w_fast_mps;
-    for (int i = 0; i < 3; ++i) o.trusted[i] = !in.off_wall[i];
+    for (int i = 0; i < 3; ++i) s.trusted_next[i] = o.trusted[i] = !in.off_wall[i];
     return out;
   }
   const double dt = in.t_s - s.t_prev_s;
   check(dt > 0.0, "slip detector: time must increase between steps");
   const double t = in.t_s;
+  // This step's readings are used as decided on the speeds up to the last step (see the header).
+  for (int i = 0; i < 3; ++i) o.trusted[i] = s.trusted_next[i] && !in.off_wall[i];
 
   // Rim speeds, rate-corrected, and their two low-passes.
   for (int i = 0; i < 3; ++i) {
     const double u = p.wheel_radius_m * (in.encoder_angle_rad[i] - s.theta_prev_rad[i]) / dt -
                      detail::contact_rate_term_mps(detail::contact_yz_m(in.contact_yz_m, p.contact_radius_m, i), in.w_B_rad_s);
     s.w_fast_mps[i] = lowpass(s.w_fast_mps[i], u, dt, p.wheel_speed_fast_s);
-    s.w_slow_mps[i] = lowpass(s.w_slow_mps[i], u, dt, p.wheel_speed_slow_s);
+    s.w_slow1_mps[i] = lowpass(s.w_slow1_mps[i], u, dt, 0.5 * p.wheel_speed_slow_s);
+    s.w_slow_mps[i] = lowpass(s.w_slow_mps[i], s.w_slow1_mps[i], dt, 0.5 * p.wheel_speed_slow_s);
   }
   s.t_prev_s = t;
   s.theta_prev_rad = in.encoder_angle_rad;
@@ -99,7 +104,8 @@ SlipStep slip_step(const SlipParams& p, const SlipState& state, const SlipInput&
   // The IMU's prediction of the body speed, with the same two low-passes as the wheels.
   s.v_body_mps += (forward_acceleration_mps2(in.f_B_mps2, in.R_WB, p.gravity_W) - s.accel_bias_mps2) * dt;
   s.v_body_fast_mps = lowpass(s.v_body_fast_mps, s.v_body_mps, dt, p.wheel_speed_fast_s);
-  s.v_body_slow_mps = lowpass(s.v_body_slow_mps, s.v_body_mps, dt, p.wheel_speed_slow_s);
+  s.v_body_slow1_mps = lowpass(s.v_body_slow1_mps, s.v_body_mps, dt, 0.5 * p.wheel_speed_slow_s);
+  s.v_body_slow_mps = lowpass(s.v_body_slow_mps, s.v_body_slow1_mps, dt, 0.5 * p.wheel_speed_slow_s);
 
   // Gross excess per wheel, and the slipping state machine.
   const double speed = std::abs(s.v_body_fast_mps);
@@ -130,7 +136,8 @@ SlipStep slip_step(const SlipParams& p, const SlipState& state, const SlipInput&
       if (t - s.clear_since_s[i] >= p.release_hold_s) {
         s.slipping[i] = false;
         s.slip_started_s[i] = s.clear_since_s[i] = kSlipNoTime_s;
-        s.w_slow_mps[i] = s.w_fast_mps[i];  // the slow low-pass still remembers the slip
+        s.w_slow1_mps[i] = s.w_slow_mps[i] = s.w_fast_mps[i];  // the slow low-pass still remembers the slip
+        s.creeping[i] = false;
       }
     } else {
       s.clear_since_s[i] = kSlipNoTime_s;
@@ -142,11 +149,16 @@ SlipStep slip_step(const SlipParams& p, const SlipState& state, const SlipInput&
   for (int i = 0; i < 3; ++i) candidate[i] = !in.off_wall[i] && !gross[i] && !s.slipping[i];
   o.reference_wheel = reference_wheel(candidate, s.w_slow_mps, in.wheel_torque_Nm);
   if (o.reference_wheel >= 0) {
-    const double c = (s.w_slow_mps[o.reference_wheel] - s.v_body_slow_mps) * dt / p.body_speed_anchor_s;
+    // Anchored through the fast low-passes (the slow ones' lag would leave the loop no phase
+    // margin), with a bounded pull (Huber): beyond anchor_gate_mps the wheel is more likely starting
+    // to slip than the IMU wrong, and the bias is learnt only from agreeing speeds.
+    const double e = s.w_fast_mps[o.reference_wheel] - s.v_body_fast_mps;
+    const double c = std::clamp(e, -p.anchor_gate_mps, p.anchor_gate_mps) * dt / p.body_speed_anchor_s;
     s.v_body_mps += c;
     s.v_body_fast_mps += c;
+    s.v_body_slow1_mps += c;
     s.v_body_slow_mps += c;
-    s.accel_bias_mps2 -= c / p.accel_bias_time_s;
+    if (std::abs(e) <= p.anchor_gate_mps) s.accel_bias_mps2 -= c / p.accel_bias_time_s;
   }
 
   // Lock-in release: every wheel on the wall nearly stopped while some slip is still flagged.
@@ -165,11 +177,12 @@ SlipStep slip_step(const SlipParams& p, const SlipState& state, const SlipInput&
     if (std::isnan(s.stopped_since_s)) s.stopped_since_s = t;
     if (t - s.stopped_since_s >= p.release_hold_s) {
       const double v = stopped_sum / on_wall;
-      s.v_body_mps = s.v_body_fast_mps = s.v_body_slow_mps = v;
+      s.v_body_mps = s.v_body_fast_mps = s.v_body_slow1_mps = s.v_body_slow_mps = v;
       for (int i = 0; i < 3; ++i) {
         s.slipping[i] = false;
         s.over_since_s[i] = s.clear_since_s[i] = s.slip_started_s[i] = kSlipNoTime_s;
-        s.w_slow_mps[i] = s.w_fast_mps[i];
+        s.w_slow1_mps[i] = s.w_slow_mps[i] = s.w_fast_mps[i];
+        s.creeping[i] = false;
       }
       slipping = 0;
       s.stopped_since_s = kSlipNoTime_s;
@@ -193,13 +206,19 @@ SlipStep slip_step(const SlipParams& p, const SlipState& state, const SlipInput&
   s.stalled = stall;
   s.events += static_cast<int>(o.events.size());
 
-  // Trust for odometry: no gross excess, no slip, and within the creep gate of the reference wheel
-  // (which is trusted itself; without a reference no wheel is).
+  // Trust for the next step's readings: no gross excess, no slip, and not creeping against the
+  // reference wheel (which is trusted itself; without a reference no wheel is). Creep has a
+  // hysteresis: in beyond the gate, out below half of it.
+  s.trusted_next.fill(false);
   if (o.reference_wheel >= 0) {
     const double w_ref = s.w_slow_mps[o.reference_wheel];
     const double gate_trust = p.trust_speed_mps + p.trust_relative * std::abs(w_ref);
-    for (int i = 0; i < 3; ++i)
-      o.trusted[i] = candidate[i] && std::abs(s.w_slow_mps[i] - w_ref) <= gate_trust;
+    for (int i = 0; i < 3; ++i) {
+      const double d = std::abs(s.w_slow_mps[i] - w_ref);
+      if (d > gate_trust) s.creeping[i] = true;
+      if (d < 0.5 * gate_trust) s.creeping[i] = false;
+      s.trusted_next[i] = candidate[i] && !s.creeping[i];
+    }
   }
   o.wheel_speed_mps = s.w_fast_mps;
   o.body_speed_mps = s.v_body_mps;

@@ -226,9 +226,11 @@ TEST(Localization, RiserEnteredThroughABendIsFoundAndThenDeadReckoned) {
 // The V stance: the body sags below the pipe's axis, so seen from the centreline the upper contact
 // is at 0 deg and the lower ones at +-125.5 deg (not 120), at the bore radius R. Through a bend turning
 // down (toward d = -y_P) each contact moves along body x at the centreline's speed less
-// theta_dot (p_i . d), so the three wheels' mean runs behind by (pi/2) mean_i(p_i . d) =
-// (pi/2) (R/3)(2 cos 54.5 deg - 1) over the 90 deg, whatever the rate term with an evenly spread
-// r_c does (its mean is zero). With the contacts given, the centreline's travel is exact.
+// theta_dot (p_i . d), so the three wheels' mean (plain odometry) runs behind by
+// (pi/2) mean_i(p_i . d) = (pi/2) (R/3)(2 cos 54.5 deg - 1) over the 90 deg, whatever the rate term
+// with an evenly spread r_c does (its mean is zero). With the contacts given the localizer's
+// travel is the centreline's; without them its wheels disagree by more than the creep gate and the
+// error is of the same size.
 TEST(Localization, VStanceContactsMustBeGivenForBendsTurningUpOrDown) {
   const double R = inches(14) / 2.0, Rb = 1.5 * inches(14), arc = Rb * M_PI / 2.0;
   AnalyticRoute route;
@@ -246,10 +248,12 @@ TEST(Localization, VStanceContactsMustBeGivenForBendsTurningUpOrDown) {
     const DriveResult r = testing::drive(route, d);
     const DriveSample& in = r.at_s(2.5), &out = r.at_s(2.5 + arc + 0.05);
     const double bend_error = (out.s_est_m - out.s_m) - (in.s_est_m - in.s_m);
+    const double odometry_error = (out.s_odometry_m - out.s_m) - (in.s_odometry_m - in.s_m);
+    EXPECT_NEAR(odometry_error, expected_m, 0.1 * std::abs(expected_m));
     if (give) {
       EXPECT_NEAR(bend_error, 0.0, 0.001);
     } else {
-      EXPECT_NEAR(bend_error, expected_m, 0.1 * std::abs(expected_m));
+      EXPECT_GT(std::abs(bend_error), 0.5 * std::abs(expected_m));
     }
   }
 }

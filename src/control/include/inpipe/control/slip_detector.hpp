@@ -5,15 +5,17 @@
 // What it estimates
 //   w_i   each wheel's rim speed less the rate term (w x p_i)_x of its contact p_i (odometry.hpp;
 //         localization.hpp on where p_i is measured from), so the speed of the centreline under a
-//         turning body, smoothed twice: a fast low-pass for gross
-//         slip (wheel_speed_fast_s) and a slow one for creep (wheel_speed_slow_s);
+//         turning body, smoothed twice: a first-order low-pass for gross slip (wheel_speed_fast_s)
+//         and a second-order one for creep (two stages of wheel_speed_slow_s / 2: a first-order
+//         low-pass keeps a sawtooth of a count's size over its time constant, about a millimetre
+//         per second at 0.25 s, which would make a wheel at the creep gate flicker in and out);
 //   v_b   the body's forward speed: the IMU's forward acceleration a = f_x + (R_WB^T g_W)_x
 //         (specific force f = R_BW (a_W - g_W) on body x, gravity put back with the measured
 //         attitude) less an estimated bias b, integrated, and pulled toward the reference wheel's
 //         speed while that wheel is not slipping grossly: a complementary filter with a
-//         proportional-integral anchor, e = w_ref - v_b (both slow-low-passed),
-//           v_b += (a - b) dt + e dt / body_speed_anchor_s,  b -= e dt / (body_speed_anchor_s
-//           accel_bias_time_s),
+//         proportional-integral anchor, e = w_ref - v_b (both through the fast low-pass),
+//           v_b += (a - b) dt + clamp(e, +-anchor_gate) dt / body_speed_anchor_s,
+//           b -= e dt / (body_speed_anchor_s accel_bias_time_s) while |e| <= anchor_gate,
 //         so the IMU carries the short term, the wheels the long term, and a constant accelerometer
 //         bias (or a constant error of the attitude's gravity removal on a slope) is learnt while
 //         the wheels are trusted and stays removed while they are not (a stall).
@@ -28,9 +30,12 @@
 //   gross  |e_fast_i| > slip_speed_mps + slip_relative * |v_b|
 //   creep  |w_slow_i - w_slow_ref| > trust_speed_mps + trust_relative * |w_slow_ref| (against the
 //          reference wheel, not v_b, so that an error of the IMU's speed cannot make a rolling wheel
-//          look like a creeping one)
+//          look like a creeping one); it ends below half of that
 //   trusted (for odometry) = on the wall, not gross, not creep, not slipping; with no reference
-//          (every wheel gross or slipping) no wheel is trusted
+//          (every wheel gross or slipping) no wheel is trusted. Decided on the speeds up to the
+//          previous step and applied to this step's readings: a reading must not decide whether it
+//          is counted (a count raises the wheel's speed; trusting on it would drop counts at the
+//          gate's edge and bias the odometry low by a count per crossing)
 //   slipping: gross held slip_hold_s -> a SlipEvent; cleared after release_hold_s without gross
 //             (the wheel's slow low-pass then restarts from its fast one, which has forgotten the slip).
 // Stall ("wheels that spin without progress"): it begins when every wheel on the wall is slipping
@@ -70,25 +75,31 @@ struct SlipParams {
   // Assumed: 50 ms averages a 1000-count encoder's 6.3 mrad count (0.33 mm of rim) to a few mm/s and
   // is shorter than the stabilizer's 0.065 s half-decay time, so a spin-up is seen as it happens.
   double wheel_speed_fast_s = 0.05;
-  // Assumed: 0.25 s brings the count noise below 1 mm/s, fine enough for creep of a few per cent at
-  // the 0.05 m/s crossing speed of the phase machine.
-  double wheel_speed_slow_s = 0.25;
+  // Assumed: creep is slow; over 1 s (two stages of 0.5 s) a 1000-count encoder's count ripple is far
+  // below the creep gate at every speed the robot drives.
+  double wheel_speed_slow_s = 1.0;
   // Assumed: the IMU is trusted for half a second: an accelerometer bias of 0.01 m/s^2 then moves v_b
   // by 5 mm/s at most while the wheels anchor it.
   double body_speed_anchor_s = 0.5;
-  // Assumed: the bias integrator's time; with the anchor and the slow low-pass the loop keeps about
-  // 50 deg of phase margin, and a bias is learnt within a few seconds of driving or standing.
+  // Assumed: the bias integrator's time; with the anchor and the fast low-pass the loop keeps about
+  // 70 deg of phase margin, and a bias is learnt within a few seconds of driving or standing.
   double accel_bias_time_s = 2.0;
+  // Assumed: 2 cm/s, about three times the fast low-pass's count ripple at 1000 counts per turn; a
+  // wheel that starts to spin pulls v_b at most this much per anchor time constant.
+  double anchor_gate_mps = 0.02;
   // Gross slip gate. Assumed: half of the 0.1 m/s rim-speed excess that the testbed's monitor calls
   // slip (docs/physics-findings.md section 3), as OdometryParams::slip_speed_tolerance_mps, plus a
   // quarter of the speed (a wheel turning 25 % faster than the body is not rolling).
   double slip_speed_mps = 0.05;
   double slip_relative = 0.25;
   // Creep gate against the reference wheel (a wheel left out of odometry without an event). Assumed:
-  // 4 mm/s is about six times the slow low-pass's count noise; 5 % of the speed leaves the rate
-  // term's error from the contact radius (arm angles change r_c by a few per cent) inside the gate.
-  double trust_speed_mps = 0.004;
-  double trust_relative = 0.05;
+  // the V stance's lower wheels run near their friction limit while the upper one carries little
+  // traction (docs/physics-findings.md section 3), so they creep by a fraction of a per cent to a
+  // per cent more than it; a gate of 0.5 mm/s plus 0.25 % of the speed leaves them out and keeps
+  // wheels that roll alike. It needs the contacts (SlipInput::contact_yz_m) in bends: without them
+  // the rate term's error is larger than the gate and wheels drop out for it.
+  double trust_speed_mps = 0.0005;
+  double trust_relative = 0.0025;
   // Assumed: 0.1 s of gross excess makes a slip (noise never holds that long); 0.2 s without it ends
   // one. Together with the fast low-pass a spin-up is reported well within the 0.5 s issue 15 asks.
   double slip_hold_s = 0.1;
@@ -135,9 +146,9 @@ struct SlipState {
   bool initialized = false;
   double t_prev_s = 0.0;
   std::array<double, 3> theta_prev_rad{};
-  std::array<double, 3> w_fast_mps{}, w_slow_mps{};
+  std::array<double, 3> w_fast_mps{}, w_slow1_mps{}, w_slow_mps{};  // slow: two stages
   double v_body_mps = 0.0;  // v_b, starts at the caller's value (0: the robot starts at rest)
-  double v_body_fast_mps = 0.0, v_body_slow_mps = 0.0;
+  double v_body_fast_mps = 0.0, v_body_slow1_mps = 0.0, v_body_slow_mps = 0.0;
   double accel_bias_mps2 = 0.0;  // b
   std::array<bool, 3> slipping{};
   // Gross excess started (NaN = not over); a slipping wheel's excess ended; the lock-in release timer.
@@ -146,6 +157,8 @@ struct SlipState {
   std::array<double, 3> slip_started_s{kSlipNoTime_s, kSlipNoTime_s, kSlipNoTime_s};  // of the current slip
   double stopped_since_s = kSlipNoTime_s;
   bool stalled = false;
+  std::array<bool, 3> trusted_next{};  // the trust decided last step, for this step's readings
+  std::array<bool, 3> creeping{};
   int events = 0;  // how many SlipEvents so far
 };
 
