@@ -112,11 +112,42 @@ inline Eigen::Matrix3d small_rotation(const Eigen::Vector3d& v) {
   return a > 0.0 ? Eigen::AngleAxisd(a, v / a).toRotationMatrix() : Eigen::Matrix3d::Identity();
 }
 
+// The body's attitude at time t with the route frame taken at s_att: the deviation (and the lag
+// inside bends) of the header.
+inline Eigen::Matrix3d body_attitude(const AnalyticRoute& route, const DriveSpec& d, double t, double s_att) {
+  Eigen::Matrix3d R_dev = (Eigen::AngleAxisd(d.deviation_rad * std::sin(2.0 * M_PI * t / 3.0), Eigen::Vector3d::UnitY()) *
+                           Eigen::AngleAxisd(d.deviation_rad * std::sin(2.0 * M_PI * t / 4.1 + 1.0), Eigen::Vector3d::UnitZ()))
+                              .toRotationMatrix();
+  if (d.lag_rad != 0.0 && inside_turn(route, s_att))
+    R_dev = Eigen::AngleAxisd(-d.lag_rad, route.turn_axis_P(s_att)).toRotationMatrix() * R_dev;
+  return route.R_WP(s_att) * R_dev;
+}
+
+struct Imu {
+  Eigen::Vector3d f_B, gyro;
+  Eigen::Matrix3d R_WB;
+};
+
+// What the IMU reads for the true attitude R_WB, body rate w_B and the motion (s, v, dv/dt) along
+// the route: specific force, gyro, attitude, each with its noise (and the accelerometer's bias on x).
+inline Imu imu_readings(const AnalyticRoute& route, const DriveSpec& d, Rng& rng, const Eigen::Matrix3d& R_WB,
+                        const Eigen::Vector3d& w_B, double s, double v, double vdot) {
+  const Eigen::Vector3d a_W = vdot * route.R_WP(s).col(0) + v * v * route.curvature_per_m(s) * route.toward_centre_W(s);
+  Imu m;
+  m.f_B = R_WB.transpose() * (a_W - d.slip.gravity_W);
+  m.f_B += Eigen::Vector3d(rng.normal(0.0, d.accel_noise_mps2) + d.accel_bias_mps2, rng.normal(0.0, d.accel_noise_mps2),
+                           rng.normal(0.0, d.accel_noise_mps2));
+  m.gyro = w_B + Eigen::Vector3d(rng.normal(0.0, d.gyro_noise_rad_s), rng.normal(0.0, d.gyro_noise_rad_s),
+                                 rng.normal(0.0, d.gyro_noise_rad_s));
+  m.R_WB = R_WB * small_rotation(Eigen::Vector3d(rng.normal(0.0, d.attitude_noise_rad), rng.normal(0.0, d.attitude_noise_rad),
+                                                 rng.normal(0.0, d.attitude_noise_rad)));
+  return m;
+}
+
 inline DriveResult drive(const AnalyticRoute& route, const DriveSpec& d) {
   DriveResult res;
   Rng rng(d.seed);
   Rng enc_rng(d.seed + 1000);
-  const Eigen::Vector3d g_W = d.slip.gravity_W;
   EncoderModelParams enc;
   enc.wheel_radius_m = d.loc.wheel_radius_m;
   enc.contact_radius_m = d.contact_radius_m;
@@ -154,13 +185,7 @@ inline DriveResult drive(const AnalyticRoute& route, const DriveSpec& d) {
     if (stalled) spin = std::min(d.stall_spin_rad_s, spin + d.stall_spin_accel_rad_s2 * d.dt_s);
 
     // Attitude: the route frame (at the truth, or at the estimate) with the deviation.
-    const double s_att = d.closed_loop ? s_est_prev : s;
-    Eigen::Matrix3d R_dev = (Eigen::AngleAxisd(d.deviation_rad * std::sin(2.0 * M_PI * t / 3.0), Eigen::Vector3d::UnitY()) *
-                             Eigen::AngleAxisd(d.deviation_rad * std::sin(2.0 * M_PI * t / 4.1 + 1.0), Eigen::Vector3d::UnitZ()))
-                                .toRotationMatrix();
-    if (d.lag_rad != 0.0 && inside_turn(route, s_att))
-      R_dev = Eigen::AngleAxisd(-d.lag_rad, route.turn_axis_P(s_att)).toRotationMatrix() * R_dev;
-    const Eigen::Matrix3d R_WB = route.R_WP(s_att) * R_dev;
+    const Eigen::Matrix3d R_WB = body_attitude(route, d, t, d.closed_loop ? s_est_prev : s);
     Eigen::Vector3d w_B = Eigen::Vector3d::Zero();
     if (k > 0) {
       const Eigen::AngleAxisd rel(R_prev.transpose() * R_WB);
@@ -185,17 +210,9 @@ inline DriveResult drive(const AnalyticRoute& route, const DriveSpec& d) {
     // IMU.
     const double vdot = k > 0 ? (v - v_prev) / d.dt_s : 0.0;
     v_prev = v;
-    const Eigen::Vector3d a_W =
-        vdot * route.R_WP(s).col(0) + v * v * route.curvature_per_m(s) * route.toward_centre_W(s);
-    Eigen::Vector3d f_B = R_WB.transpose() * (a_W - g_W);
-    f_B += Eigen::Vector3d(rng.normal(0.0, d.accel_noise_mps2) + d.accel_bias_mps2, rng.normal(0.0, d.accel_noise_mps2),
-                           rng.normal(0.0, d.accel_noise_mps2));
-    const Eigen::Vector3d gyro =
-        w_B + Eigen::Vector3d(rng.normal(0.0, d.gyro_noise_rad_s), rng.normal(0.0, d.gyro_noise_rad_s),
-                              rng.normal(0.0, d.gyro_noise_rad_s));
-    const Eigen::Matrix3d R_meas =
-        R_WB * small_rotation(Eigen::Vector3d(rng.normal(0.0, d.attitude_noise_rad), rng.normal(0.0, d.attitude_noise_rad),
-                                              rng.normal(0.0, d.attitude_noise_rad)));
+    const Imu imu = imu_readings(route, d, rng, R_WB, w_B, s, v, vdot);
+    const Eigen::Vector3d &f_B = imu.f_B, &gyro = imu.gyro;
+    const Eigen::Matrix3d& R_meas = imu.R_WB;
 
     // The modules under test.
     SlipInput sin;
