@@ -51,6 +51,8 @@ InputError KeySpellings::as_given(const InputError& e) const {
 }
 
 std::string to_string(FlowDirection d) { return d == FlowDirection::against ? "against" : "with"; }
+std::string to_string(WallModel w) { return w == WallModel::analytic ? "analytic" : "mesh"; }
+std::string to_string(ContactSolver c) { return c == ContactSolver::direct ? "direct" : "bullet"; }
 
 std::string to_string(RescueMode m) {
   switch (m) {

@@ -25,6 +25,11 @@ bool straight_pipe(const S& s) { return !s.network; }
 std::string physics_lateral_name(physics::WheelLateral k) { return k == physics::WheelLateral::creep ? "creep" : "coulomb"; }
 const char* const kWheelLateral = "wheel_lateral";
 
+// The contact's opt-in keys are written only when they leave today's path (mesh wall, Bullet's
+// solver), so that a resolved file of today's path is as before.
+bool analytic_wall(const S& s) { return s.pipe.wall_model == WallModel::analytic; }
+bool direct_solver(const S& s) { return s.sim.contact_solver == ContactSolver::direct; }
+
 std::vector<Field<S>> pipe_fields() {
   const auto not_creep = [](const S&) {
     return std::string("is a parameter of the creep wheel contact; it is only allowed with ") + kWheelLateral + ": creep";
@@ -60,6 +65,12 @@ std::vector<Field<S>> pipe_fields() {
                       "Bullet friction coefficient of the wall; a contact's coefficient is the robot's "
                       "wheel.friction times this. Assumed: 1, so that the robot file's wheel friction is the "
                       "contact's"),
+      enum_field<S, WallModel>("wall_model", 2, to_string, INPIPE_MEMBER(pipe.wall_model),
+                               "What the wheels collide with: mesh, the chunked triangle mesh of the wall (the "
+                               "default), or analytic, the wall as the network describes it (cylinder, torus, cone, "
+                               "a tee's run with its opening; sim/analytic_wall.hpp), with the start stance on the "
+                               "true bore. The hull, obstacles and sediment stay meshes. Written only when analytic")
+          .written_if(analytic_wall),
       enum_field<S, physics::WheelLateral>(
           kWheelLateral, 2, physics_lateral_name, INPIPE_MEMBER(pipe.wheel_lateral.kind),
           "The wheel-wall contact's sideways law (physics/wheel_lateral.hpp): coulomb, Bullet's rigid friction "
@@ -81,7 +92,7 @@ std::vector<Field<S>> pipe_fields() {
   // without a condition, and the creep law's.
   std::string keys;
   for (const Field<S>& f : fields)
-    if (!f.applies && !f.written) keys += (keys.empty() ? "" : ", ") + f.si_key();
+    if (!f.applies && f.key != kWheelLateral) keys += (keys.empty() ? "" : ", ") + f.si_key();
   const std::string why =
       "is given by the network; with a network, pipe: only sets " + keys + " and the " + kWheelLateral + " keys";
   for (Field<S>& f : fields)
@@ -152,11 +163,22 @@ std::vector<Field<S>> sim_fields() {
                        "A trajectory.csv row every this many ticks. Assumed"),
       seed_field<S>("seed", INPIPE_MEMBER(sim.seed),
                     "Seed of the run's random streams (the sensor noise). inpipe run --seed overrides it"),
+      enum_field<S, ContactSolver>("contact_solver", 2, to_string, INPIPE_MEMBER(sim.contact_solver),
+                                   "What resolves a step's contacts and joint stops: bullet, Bullet's sequential "
+                                   "impulses over sim.solver_iterations sweeps (the default), or direct, the robot's "
+                                   "rows as one dense problem per step solved to 1e-11 N s (physics/world.hpp; "
+                                   "docs/physics-findings.md section 3.1). Written only when direct")
+          .written_if(direct_solver),
       integer_field<S>("solver_iterations", 1, 1000, INPIPE_MEMBER(sim.solver_iterations),
                        "Bullet's constraint-solver iterations per step. Default assumed; with the creep law and "
                        "no number given, " + std::to_string(kCreepSolverIterations) +
                            " (inferred: the creep V stance's rest state converges only then, "
                            "docs/physics-findings.md section 3.1)")
+          .only_if([](const S& s) { return !direct_solver(s); }, "contact_solver: bullet only",
+                   [](const S&) {
+                     return std::string("is the iteration count of Bullet's solver; with contact_solver: direct "
+                                        "each step is solved to its tolerance");
+                   })
           .when_absent([](S& s) {
             if (creep(s)) s.sim.solver_iterations = kCreepSolverIterations;
           }),

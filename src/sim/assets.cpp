@@ -8,6 +8,7 @@
 #include "inpipe/core/error.hpp"
 #include "inpipe/core/text.hpp"
 #include "inpipe/robot/mass_properties.hpp"
+#include "inpipe/sim/analytic_wall.hpp"
 
 namespace inpipe::sim {
 
@@ -157,7 +158,7 @@ void place_obstacles(const config::Scenario& s, Assets& a, physics::WallSpec& wa
     o.spec = p.spec;
     o.X_WD = route.frame_at(p.at_s_m);
     o.mesh_W = network::transformed(obstacles::obstacle_mesh(p.spec, Rp, s.pipe.segments_around), o.X_WD);
-    wall.chunks.push_back(physics::Mesh{o.mesh_W.vertices_W, o.mesh_W.triangles});
+    wall.chunks.push_back(physics::Mesh{o.mesh_W.vertices_W, o.mesh_W.triangles, physics::Surface::obstacle});
     a.obstacles.push_back(std::move(o));
   }
 }
@@ -196,13 +197,16 @@ void place_sediment(const config::Scenario& s, Assets& a, physics::WallSpec& wal
     d.X_WD = route.frame_at(p.at_s_m);
     const network::TriangleMesh surface = network::transformed(obstacles::sediment_surface_mesh(*d.octree, Rp), d.X_WD);
     d.surface_triangles = surface.triangles.size();
-    wall.chunks.push_back(physics::Mesh{surface.vertices_W, surface.triangles});
+    wall.chunks.push_back(physics::Mesh{surface.vertices_W, surface.triangles, physics::Surface::obstacle});
     a.sediment.push_back(std::move(d));
   }
 }
 
-// Wall mesh of the whole network, chunked; obstacle meshes and sediment surfaces join it as
-// further chunks. Compiled once into shared collision geometry.
+// Wall mesh of the whole network, chunked (Surface::pipe_wall); obstacle meshes and sediment
+// surfaces join it as further chunks (Surface::obstacle: rigid Coulomb rows for the direct solver,
+// and met by the wheels whichever wall model). With pipe.wall_model: analytic the wheels meet the
+// network's analytic wall instead of the pipe-wall chunks, which the hull keeps. Compiled once into
+// shared collision geometry.
 void build_wall(const config::Scenario& s, Assets& a) {
   network::MeshOptions mesh;
   mesh.segments_around = s.pipe.segments_around;
@@ -216,6 +220,7 @@ void build_wall(const config::Scenario& s, Assets& a) {
   place_obstacles(s, a, wall);
   place_sediment(s, a, wall);
   wall.friction = s.pipe.wall_friction;
+  if (s.pipe.wall_model == config::WallModel::analytic) wall.analytic = analytic_wall(*a.network);
   a.wall = std::make_shared<const physics::Wall>(wall);
 }
 
@@ -397,11 +402,15 @@ void self_rescue_assets(const config::Scenario& s, Assets& a) {
 // build_assets, its errors naming keys as the checks name them (canonically, in SI).
 Assets assemble(const config::Scenario& s) {
   Assets a = routed(s);
-  // The wheels meet the meshed wall, whose flat facets lie inside the true circle by up to the
+  // On the meshed wall the wheels meet flat facets that lie inside the true circle by up to the
   // chord sag; the stance and the initial pose use the facets' inscribed radius, so that no wheel
-  // starts inside the wall (a start-up penetration makes a large first-tick impulse).
+  // starts inside the wall (a start-up penetration makes a large first-tick impulse). On the
+  // analytic wall they meet the true circle, so the stance and the pose use the true radius (the
+  // hull, far from the wall, keeps the mesh).
   const double R_start = a.route.radius_at(s.start.axial_position_m);
-  const double R = R_start - network::chord_sag_m(R_start, s.pipe.segments_around);
+  const double R = s.pipe.wall_model == config::WallModel::analytic
+                       ? R_start
+                       : R_start - network::chord_sag_m(R_start, s.pipe.segments_around);
   build_wall(s, a);
   // Arm module and settled stance.
   a.arm_module = choose_module(s, R);

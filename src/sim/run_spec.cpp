@@ -92,6 +92,7 @@ RunSpec derive_run_spec(const Assets& a) {
   spec.step.solver_iterations = sc.sim.solver_iterations;
   spec.step.gravity_W = a.gravity_W;
   spec.step.wheel_lateral = sc.pipe.wheel_lateral;
+  if (sc.sim.contact_solver == config::ContactSolver::direct) spec.step.contact.kind = physics::ContactSolverKind::direct;
   spec.clock = clock_of(sc, a.dt_s);
   spec.start.s_m = sc.start.axial_position_m;
   spec.start.roll_rad = sc.start.roll_rad;

@@ -160,6 +160,13 @@ TEST(Errors, ValueOutOfRangeNamesTheRange) {
   expect_scenario_error("flow: {speed_mps: 3.5}\n", "flow.speed_mps", "must be in [0, 3] m/s");
 }
 
+TEST(Errors, ContactKeys) {
+  expect_scenario_error("pipe: {inner_diameter_in: 14, wall_model: facets}\n", "pipe.wall_model", "mesh, analytic");
+  expect_scenario_error("sim: {contact_solver: mlcp}\n", "sim.contact_solver", "bullet, direct");
+  expect_scenario_error("sim: {contact_solver: direct, solver_iterations: 30}\n", "sim.solver_iterations",
+                        "with contact_solver: direct each step is solved to its tolerance");
+}
+
 TEST(Errors, WheelLateralKeys) {
   expect_scenario_error("pipe: {inner_diameter_in: 14, wheel_lateral: brush}\n", "pipe.wheel_lateral", "coulomb, creep");
   expect_scenario_error("pipe: {inner_diameter_in: 14, wheel_cornering_stiffness_N_per_rad: 100}\n",

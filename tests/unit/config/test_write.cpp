@@ -30,6 +30,8 @@ void expect_bit_identical(const Scenario& a, const Scenario& b) {
   same(a.pipe.chunk_length_m, b.pipe.chunk_length_m, "pipe.chunk_length_m");
   same(a.pipe.wall_friction, b.pipe.wall_friction, "pipe.wall_friction");
   EXPECT_EQ(a.pipe.wheel_lateral.kind, b.pipe.wheel_lateral.kind);
+  EXPECT_EQ(a.pipe.wall_model, b.pipe.wall_model);
+  EXPECT_EQ(a.sim.contact_solver, b.sim.contact_solver);
   same(a.pipe.wheel_lateral.cornering_stiffness_N_per_rad, b.pipe.wheel_lateral.cornering_stiffness_N_per_rad,
        "pipe.wheel_cornering_stiffness_N_per_rad");
   same(a.pipe.wheel_lateral.min_speed_mps, b.pipe.wheel_lateral.min_speed_mps, "pipe.wheel_creep_min_speed_mps");
@@ -167,6 +169,33 @@ TEST(WriteResolved, WheelLateralCreepRoundTripsAndCoulombIsNotWritten) {
   for (const char* key : {"wheel_lateral", "wheel_cornering", "wheel_creep"})
     EXPECT_EQ(write_resolved_yaml(c).find(key), std::string::npos) << key;
   EXPECT_EQ(write_resolved_yaml(default_scenario()).find("wheel_lateral"), std::string::npos);
+}
+
+// The contact's opt-in keys: read, written only when they leave today's path (mesh, bullet), and
+// read back; stated at today's values they leave the resolved file as without them.
+TEST(WriteResolved, ContactKeysRoundTripAndTodaysPathIsNotWritten) {
+  const Scenario s = load_scenario_text(
+      "robot: {file: smartcrawler.yaml}\npipe: {inner_diameter_in: 14, wall_model: analytic, wheel_lateral: creep}\n"
+      "sim: {contact_solver: direct}\n",
+      "direct.yaml", kRobots);
+  EXPECT_EQ(s.pipe.wall_model, WallModel::analytic);
+  EXPECT_EQ(s.sim.contact_solver, ContactSolver::direct);
+  expect_round_trip(s);
+  const std::string text = write_resolved_yaml(s);
+  EXPECT_NE(text.find("  wall_model: analytic\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("  contact_solver: direct\n"), std::string::npos) << text;
+  EXPECT_EQ(text.find("solver_iterations"), std::string::npos) << text;  // not Bullet's solver
+  const Scenario today = load_scenario_text(
+      "robot: {file: smartcrawler.yaml}\npipe: {inner_diameter_in: 14, wall_model: mesh}\n"
+      "sim: {contact_solver: bullet, solver_iterations: 30}\n",
+      "today.yaml", kRobots);
+  EXPECT_EQ(today.pipe.wall_model, WallModel::mesh);
+  EXPECT_EQ(today.sim.contact_solver, ContactSolver::bullet);
+  const Scenario plain = load_scenario_text("robot: {file: smartcrawler.yaml}\npipe: {inner_diameter_in: 14}\n",
+                                            "plain.yaml", kRobots);
+  EXPECT_EQ(write_resolved_yaml(today), write_resolved_yaml(plain));
+  for (const char* key : {"wall_model", "contact_solver"})
+    EXPECT_EQ(write_resolved_yaml(default_scenario()).find(key), std::string::npos) << key;
 }
 
 TEST(WriteResolved, SpellsEverythingOutInSiKeysWithAReplayHeader) {

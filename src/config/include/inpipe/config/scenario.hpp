@@ -24,6 +24,14 @@
 namespace inpipe::config {
 
 enum class FlowDirection { against, with };  // relative to the robot's direction of travel
+// pipe.wall_model: what the wheels collide with. mesh: the chunked triangle mesh of the wall (the
+// default); analytic: the wall as the network describes it (sim/analytic_wall.hpp: cylinder, torus,
+// cone, a tee's run with its opening and branch). The hull, obstacles and sediment stay meshes.
+enum class WallModel { mesh, analytic };
+// sim.contact_solver: what resolves a step's contacts and joint stops. bullet: Bullet's sequential
+// impulses, sim.solver_iterations sweeps (the default); direct: one dense problem per step solved to
+// its tolerance (physics/world.hpp, ContactSolverKind::direct).
+enum class ContactSolver { bullet, direct };
 using RescueMode = control::RescueMode;  // control/rescue_mode.hpp
 
 // The `pipe` section: how the wall is meshed and its friction, for any network; and, when the
@@ -45,6 +53,7 @@ struct PipeConfig {
   // a slip-angle creep force F_lat = -C_alpha v_lat / max(|v_x|, v_min) sideways). The two creep
   // parameters are only read, and only written, with creep; their defaults are assumed (see there).
   physics::WheelLateralModel wheel_lateral;
+  WallModel wall_model = WallModel::mesh;
 };
 
 struct FlowConfig {
@@ -75,7 +84,9 @@ struct SimConfig {
   int control_every_ticks = 1;
   int record_every_ticks = 10;
   std::uint64_t seed = 1;
-  int solver_iterations = 30;  // kCreepSolverIterations when the file chooses creep and gives none
+  ContactSolver contact_solver = ContactSolver::bullet;
+  int solver_iterations = 30;  // kCreepSolverIterations when the file chooses creep and gives none;
+                               // Bullet's solver only (not read with ContactSolver::direct)
 };
 // Inferred (docs/physics-findings.md section 3.1): with the creep wheel contact the V stance's
 // wedge mode converges slowly per Gauss-Seidel iteration; at 30 the rest state is not converged,
@@ -211,6 +222,8 @@ struct Scenario {
 };
 
 std::string to_string(FlowDirection d);
+std::string to_string(WallModel w);
+std::string to_string(ContactSolver c);
 std::string to_string(Localization l);
 std::string to_string(RescueMode m);
 
