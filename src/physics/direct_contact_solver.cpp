@@ -364,6 +364,8 @@ void DirectContactSolver::solveMultiBodyGroup(btCollisionObject** /*bodies*/, in
   ++stats_.steps;
   stats_.contact_rows = 3 * static_cast<int>(points_.size());
   stats_.stop_rows = static_cast<int>(stops_.size());
+  stats_.max_rows = std::max(stats_.max_rows, stats_.contact_rows + stats_.stop_rows);
+  stats_.total_rows += stats_.contact_rows + stats_.stop_rows;
   if (points_.empty() && stops_.empty()) {
     write_back();
     stats_.iterations = stats_.gauss_seidel_sweeps = 0;
@@ -381,7 +383,12 @@ void DirectContactSolver::solveMultiBodyGroup(btCollisionObject** /*bodies*/, in
   stats_.residual_Ns = r.residual_Ns;
   stats_.converged = r.converged;
   stats_.total_iterations += r.iterations;
-  stats_.max_residual_Ns = std::max(stats_.max_residual_Ns, r.residual_Ns);
+  stats_.max_iterations = std::max(stats_.max_iterations, r.iterations);
+  // A non-finite residual (or impulse) is counted apart: std::max would drop a NaN.
+  if (std::isfinite(r.residual_Ns) && lambda_.allFinite())
+    stats_.max_residual_Ns = std::max(stats_.max_residual_Ns, r.residual_Ns);
+  else
+    ++stats_.steps_non_finite;
   if (!r.converged) ++stats_.steps_not_converged;
   // The velocity change, applied where Bullet's solver applies its own (processed after the solve).
   velocity_change();

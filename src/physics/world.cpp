@@ -456,6 +456,9 @@ bool PhysicsWorld::state_is_finite() const {
             std::isfinite(mb->getBaseOmega().length2());
   for (int i = 0; i < mb->getNumLinks(); ++i)
     ok = ok && std::isfinite(mb->getJointPos(i)) && std::isfinite(mb->getJointVel(i));
+  // The direct solve's own figures: a non-finite solve is a fault even before the state shows it.
+  if (const auto* direct = dynamic_cast<const DirectContactSolver*>(impl_->solver.get()))
+    ok = ok && direct->stats().steps_non_finite == 0;
   return ok;
 }
 

@@ -101,6 +101,20 @@ std::string summary_json(const sim::Assets& a, const sim::RunResult& r) {
   j["sediment_deposits"] = a.sediment.size();
   j["flow_velocity_mps"] = a.flow_velocity_mps;
   j["tick_hz"] = a.scenario.sim.tick_hz;
+  // Only with sim.contact_solver: direct, so that a summary of Bullet's solver is as before. Worst
+  // residual in N s; rows are three per contact point plus one per joint stop reached.
+  if (r.contact_solve) {
+    const physics::ContactSolveStats& c = *r.contact_solve;
+    const double steps = c.steps > 0 ? static_cast<double>(c.steps) : 1.0;
+    j["contact_solve"] = {{"steps", c.steps},
+                          {"steps_not_converged", c.steps_not_converged},
+                          {"steps_non_finite", c.steps_non_finite},
+                          {"mean_rows", static_cast<double>(c.total_rows) / steps},
+                          {"max_rows", c.max_rows},
+                          {"mean_iterations", static_cast<double>(c.total_iterations) / steps},
+                          {"max_iterations", c.max_iterations},
+                          {"max_residual_Ns", c.max_residual_Ns}};
+  }
   return j.dump(2) + "\n";
 }
 

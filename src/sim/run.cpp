@@ -50,6 +50,7 @@ RunResult finish(const Assets& a, RunState& st, Verdict verdict) {
     res.speed_error_fraction = std::abs(res.mean_speed_mps - a.spec.plan.speed_mps) / a.spec.plan.speed_mps;
   }
   res.gains = st.stabilizer.gains();
+  if (a.spec.step.contact.kind == physics::ContactSolverKind::direct) res.contact_solve = st.world.read_contact_solve();
   return res;
 }
 

@@ -58,9 +58,29 @@ struct Statics {
 };
 
 // Mean normal forces over the last 0.5 s against the frictionless-lateral cross-section statics.
-Statics rest_statics(physics::WheelLateral kind, int solver_iterations) {
-  const sim::Assets a = sim::build_assets(at_rest(kind, solver_iterations));
+// analytic_direct: the scenario keys pipe.wall_model: analytic and sim.contact_solver: direct (the
+// wall is then the true circle: every normal is radial, through the wheel centre).
+Statics rest_statics(physics::WheelLateral kind, int solver_iterations, bool analytic_direct = false) {
+  config::Scenario sc = at_rest(kind, solver_iterations);
+  if (analytic_direct) {
+    sc.pipe.wall_model = config::WallModel::analytic;
+    sc.sim.contact_solver = config::ContactSolver::direct;
+  }
+  const sim::Assets a = sim::build_assets(sc);
   const sim::RunResult r = sim::run(a);
+  if (analytic_direct) {
+    EXPECT_TRUE(a.wall->has_analytic());
+    EXPECT_TRUE(r.contact_solve.has_value());
+    if (r.contact_solve) {
+      EXPECT_EQ(r.contact_solve->steps, r.ticks);
+      EXPECT_EQ(r.contact_solve->steps_not_converged, 0);
+      EXPECT_EQ(r.contact_solve->steps_non_finite, 0);
+    }
+    EXPECT_NE(report::summary_json(a, r).find("\"contact_solve\""), std::string::npos);
+  } else {
+    EXPECT_FALSE(r.contact_solve.has_value());
+    EXPECT_EQ(report::summary_json(a, r).find("contact_solve"), std::string::npos);
+  }
   Statics out;
   int n = 0;
   for (const sim::Sample& s : r.trajectory) {
@@ -92,7 +112,7 @@ Statics rest_statics(physics::WheelLateral kind, int solver_iterations) {
   const double upper_N = robot::spring_moment_Nm(a.spring, beta) / lever -
                          g * (m.arm_mass_kg * m.arm_com_from_pivot_m / m.arm_length_m + m.wheel_mass_kg) +
                          tau0 * (m.arm_length_m * std::sin(beta) + m.wheel_radius_m) / (m.wheel_radius_m * lever);
-  out.oracle_N[0] = upper_N / std::cos(M_PI / N_around(a));
+  out.oracle_N[0] = analytic_direct ? upper_N : upper_N / std::cos(M_PI / N_around(a));
 
   // Lower wheels: the force balance in the cross-section (y, z), each wall force along the normal
   // of the facet under the wheel centre, no lateral friction:
@@ -104,7 +124,8 @@ Statics rest_statics(physics::WheelLateral kind, int solver_iterations) {
     double phi = std::atan2(c.z(), c.y());
     if (phi < 0.0) phi += 2.0 * M_PI;
     const double mid = (std::floor(phi / dphi) + 0.5) * dphi;  // the facet under the wheel centre
-    A.col(k) = -Eigen::Vector2d(std::cos(mid), std::sin(mid));  // its normal, into the pipe
+    const double n_angle = analytic_direct ? phi : mid;         // the circle's normal, or the facet's
+    A.col(k) = -Eigen::Vector2d(std::cos(n_angle), std::sin(n_angle));  // into the pipe
   }
   double mass = m.base_mass_kg + 3.0 * (m.arm_mass_kg + m.wheel_mass_kg);
   const Vector3d w = mass * (X_PW.linear() * a.gravity_W);
@@ -114,9 +135,11 @@ Statics rest_statics(physics::WheelLateral kind, int solver_iterations) {
   for (int i = 0; i < 3; ++i)
     out.worst_relative_error = std::max(out.worst_relative_error, std::abs(out.measured_N[i] / out.oracle_N[i] - 1.0));
   const Eigen::Vector3d normals(out.oracle_N[0], out.oracle_N[1], out.oracle_N[2]);
-  std::printf("[figures] at rest, %s, %d iterations: normal forces %.3f / %.3f / %.3f N, frictionless-lateral "
+  std::printf("[figures] at rest, %s, %s: normal forces %.3f / %.3f / %.3f N, frictionless-lateral "
               "statics %.3f / %.3f / %.3f N (worst %.1f%%), weight %.3f N\n",
-              kind == physics::WheelLateral::creep ? "creep" : "coulomb", solver_iterations, out.measured_N[0],
+              kind == physics::WheelLateral::creep ? "creep" : "coulomb",
+              analytic_direct ? "analytic wall, direct solve" : (std::to_string(solver_iterations) + " iterations").c_str(),
+              out.measured_N[0],
               out.measured_N[1], out.measured_N[2], normals[0], normals[1], normals[2],
               100 * out.worst_relative_error, w.norm());
   return out;
@@ -129,6 +152,14 @@ Statics rest_statics(physics::WheelLateral kind, int solver_iterations) {
 TEST(WheelCreep, AtRestTheNormalForcesAreTheFrictionlessLateralStatics) {
   const Statics s = rest_statics(physics::WheelLateral::creep, 300);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(s.measured_N[i], s.oracle_N[i], 0.03 * s.oracle_N[i]) << "wheel " << i + 1;
+}
+
+// The same on the path the scenario keys select (pipe.wall_model: analytic, sim.contact_solver:
+// direct, creep): every step converged, and the normals within 2% of the statics (issue 16's
+// target; the upper wheel now rests on the circle, not on a vertex ridge).
+TEST(WheelCreep, AtRestOnTheAnalyticWallWithTheDirectSolveTheNormalsAreTheStatics) {
+  const Statics s = rest_statics(physics::WheelLateral::creep, 30, true);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(s.measured_N[i], s.oracle_N[i], 0.02 * s.oracle_N[i]) << "wheel " << i + 1;
 }
 
 // Today's rigid Coulomb contact does not reach that solution, at 30 iterations or at 300: a lower

@@ -116,8 +116,12 @@ struct ContactSolveStats {
   int gauss_seidel_sweeps = 0;
   double residual_Ns = 0.0;
   bool converged = true;
-  // Since the world was built.
-  std::int64_t steps = 0, steps_not_converged = 0, total_iterations = 0;
+  // Since the world was built. A step whose residual or impulses are not finite counts in
+  // steps_non_finite (and steps_not_converged), not in max_residual_Ns; state_is_finite() is then
+  // false, which the run's monitor reports as a physics fault.
+  std::int64_t steps = 0, steps_not_converged = 0, steps_non_finite = 0, total_iterations = 0, total_rows = 0;
+  int max_iterations = 0;  // Newton iterations of the step that took most
+  int max_rows = 0;        // contact and stop rows of the largest step
   double max_residual_Ns = 0.0;
 };
 
@@ -198,6 +202,7 @@ class PhysicsWorld {
   std::array<double, 3> read_arm_limit_impulses() const;
   // The direct contact solve's figures (StepSpec::contact).
   ContactSolveStats read_contact_solve() const;
+  // The base and joint states are finite, and (direct solve) no step's solve was non-finite.
   bool state_is_finite() const;
   // The first point where the segment from_W -> to_W meets any collision geometry in this world
   // (the wall chunks, obstacle and sediment meshes, and the robot's colliders), or nothing.

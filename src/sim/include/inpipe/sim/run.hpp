@@ -6,6 +6,7 @@
 // (run_spec.hpp). Same assets and seed give the same result bit for bit.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -83,6 +84,9 @@ struct RunResult {
   std::array<double, 3> settled_beta_deg{};
   double settled_sag_mm = 0.0;
   Eigen::Matrix<double, 3, control::Stabilizer::kStates> gains = Eigen::Matrix<double, 3, control::Stabilizer::kStates>::Zero();
+  // sim.contact_solver: direct: what the direct contact solve did over the run (rows, iterations,
+  // worst residual, steps not converged); empty with Bullet's solver.
+  std::optional<physics::ContactSolveStats> contact_solve;
 };
 
 // Hooks let a caller command actuators directly (for example the rescue winches on a test stand).
