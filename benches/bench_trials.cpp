@@ -1,10 +1,14 @@
-// bench_trials: trials per minute on 1 and 2 threads, for the issue's target (a 1000-trial study
-// of 10-second trials in under 10 minutes on this 2-core machine). A trial is the default scenario
-// shortened to about 10 s of simulated time (1 s settle + 1.8 m at 0.2 m/s), each with its own
-// seed; the assets are built once and shared read-only by the workers (DESIGN habit 7). Prints the
-// figures and the projected time of 1000 trials; asserts nothing about time.
+// bench_trials: trials per minute on 1 and 2 threads, for the issue's targets (a 1000-trial study
+// of 10-second trials in under 10 minutes on this 2-core machine, issue 16's 1.5 minutes on 2
+// threads with the converged contact). A trial is the default scenario shortened to about 10 s of
+// simulated time (1 s settle + 1.8 m at 0.2 m/s), each with its own seed; the assets are built once
+// and shared read-only by the workers (DESIGN habit 7). Prints the figures and the projected time
+// of 1000 trials; asserts nothing about time.
+//   --path today: the default scenario's contact (meshed wall, Bullet's solver, Coulomb; the default)
+//   --path new:   pipe.wall_model analytic, sim.contact_solver direct, pipe.wheel_lateral creep
+//   --threads T:  only T threads (default: 1, then 2)
 //
-// usage: bench_trials [--trials N]
+// usage: bench_trials [--trials N] [--threads T] [--path today|new]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -44,13 +48,22 @@ std::pair<double, double> run_trials(const inpipe::config::Scenario& base, int n
 
 int main(int argc, char** argv) {
   int trials = 12;
+  std::vector<int> thread_counts{1, 2};
+  bool new_path = false;
+  const char* usage = "usage: bench_trials [--trials N] [--threads T] [--path today|new]";
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
       if (a == "--trials" && i + 1 < argc) {
         trials = static_cast<int>(inpipe::study::parse_integer(a, argv[++i], 2, 10000));
+      } else if (a == "--threads" && i + 1 < argc) {
+        thread_counts = {static_cast<int>(inpipe::study::parse_integer(a, argv[++i], 1, 64))};
+      } else if (a == "--path" && i + 1 < argc) {
+        const std::string p = argv[++i];
+        if (p != "today" && p != "new") throw inpipe::InputError("<command line>", a, "must be today or new, got " + p);
+        new_path = p == "new";
       } else {
-        throw inpipe::InputError("<command line>", a, "usage: bench_trials [--trials N]");
+        throw inpipe::InputError("<command line>", a, usage);
       }
     }
   } catch (const inpipe::InputError& e) {
@@ -59,7 +72,13 @@ int main(int argc, char** argv) {
   }
   inpipe::config::Scenario base = inpipe::config::default_scenario();
   base.goal.distance_m = 1.8;  // with the 1 s settle and the ramp: about 10 s of simulated time
-  for (const int threads : {1, 2}) {
+  if (new_path) {
+    base.pipe.wall_model = inpipe::config::WallModel::analytic;
+    base.sim.contact_solver = inpipe::config::ContactSolver::direct;
+    base.pipe.wheel_lateral.kind = inpipe::physics::WheelLateral::creep;
+  }
+  std::printf("bench_trials: %s contact path\n", new_path ? "the new (analytic, direct, creep)" : "today's");
+  for (const int threads : thread_counts) {
     const auto [wall, sim] = run_trials(base, trials, threads);
     const double per_min = trials / wall * 60.0;
     std::printf("%d thread%s: %d trials (%.1f s simulated each) in %.1f s: %.1f trials/min; 1000 such trials: %.1f min\n",
