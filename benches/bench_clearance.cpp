@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "inpipe/clearance/clearance.hpp"
@@ -147,7 +148,16 @@ void approach(const ClearanceScene& scene, double step_m) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  // --help: the usage on stdout, exit 0 (a request, not a mistake).
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::printf("%s\n", "usage: bench_clearance (no arguments)");
+    return 0;
+  }
+  if (argc > 1) {
+    std::fprintf(stderr, "bench_clearance: error: unexpected argument '%s'; usage: bench_clearance (no arguments)\n", argv[1]);
+    return 2;
+  }
   {  // The tick: the default scenario's run (3 m at 0.2 m/s), timed whole, per tick; median of 3.
     const inpipe::config::Scenario sc = inpipe::config::default_scenario();
     g_ticks_per_query = sc.rescue.clearance_every_ticks;

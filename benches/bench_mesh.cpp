@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "inpipe/network/network.hpp"
@@ -68,7 +69,16 @@ net::NetworkSpec hundred_metres() {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  // --help: the usage on stdout, exit 0 (a request, not a mistake).
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::printf("%s\n", "usage: bench_mesh (no arguments)");
+    return 0;
+  }
+  if (argc > 1) {
+    std::fprintf(stderr, "bench_mesh: error: unexpected argument '%s'; usage: bench_mesh (no arguments)\n", argv[1]);
+    return 2;
+  }
   const net::NetworkSpec spec = hundred_metres();
   net::validate(spec, "<bench>", "network");
   const net::CompiledNetwork network(spec);

@@ -27,6 +27,11 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // --help: the usage on stdout, exit 0 (a request, not a mistake).
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::printf("%s\n", "usage: bench_network_tick [--repeats N] [--only 10|100]");
+    return 0;
+  }
   int repeats = 7;
   int only = -1;  // index into lengths_m, or -1 for both
   try {

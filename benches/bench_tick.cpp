@@ -31,6 +31,11 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // --help: the usage on stdout, exit 0 (a request, not a mistake).
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::printf("%s\n", "usage: bench_tick [SCENARIO.yaml] [--repeats N]");
+    return 0;
+  }
   using namespace inpipe;
   try {
     std::string path;

@@ -43,6 +43,11 @@ std::pair<double, double> run_trials(const inpipe::config::Scenario& base, int n
 }  // namespace
 
 int main(int argc, char** argv) {
+  // --help: the usage on stdout, exit 0 (a request, not a mistake).
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::printf("%s\n", "usage: bench_trials [--trials N]");
+    return 0;
+  }
   int trials = 12;
   try {
     for (int i = 1; i < argc; ++i) {

@@ -22,6 +22,11 @@
 using namespace inpipe;
 
 int main(int argc, char** argv) {
+  // --help: the usage on stdout, exit 0 (a request, not a mistake).
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::printf("%s\n", "usage: contact_probe SCENARIO.yaml S_FROM S_TO [--every N]");
+    return 0;
+  }
   if (argc < 4) {
     std::cerr << "usage: contact_probe SCENARIO.yaml S_FROM S_TO [--every N]\n";
     return 2;

@@ -117,6 +117,11 @@ int merge(const Options& opt) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // --help: the usage on stdout, exit 0 (a request, not a mistake).
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::printf("%s\n", kUsage);
+    return 0;
+  }
   try {
     const Options opt = parse_args(argc, argv);
     return opt.merge ? merge(opt) : run(opt);
