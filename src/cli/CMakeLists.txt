@@ -1,5 +1,7 @@
 add_executable(inpipe main.cpp)
-target_link_libraries(inpipe PRIVATE inpipe::analysis inpipe::report inpipe::sim inpipe::config)
+target_link_libraries(inpipe PRIVATE inpipe::analysis inpipe::report inpipe::sim inpipe::config inpipe::export)
+# `inpipe --version` prints the project version of the top-level CMakeLists.txt.
+target_compile_definitions(inpipe PRIVATE INPIPE_VERSION="${PROJECT_VERSION}")
 # 'inpipe view' and 'run --view' exist only in a build with the viewer (INPIPE_WITH_VIEW).
 if(INPIPE_WITH_VIEW)
   target_link_libraries(inpipe PRIVATE inpipe::view)

@@ -125,8 +125,9 @@ std::string file_url(const std::string& path, double t_s) {
     if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') url += static_cast<char>(c);
     else { url += '%'; url += hex[c >> 4]; url += hex[c & 15]; }
   }
+  // Fixed notation: "%g" writes 1e+09, and the page's URLSearchParams reads '+' as a space.
   char q[64];
-  std::snprintf(q, sizeof q, "?t=%.6g", t_s);
+  std::snprintf(q, sizeof q, "?t=%.6f", t_s);
   return url + q;
 }
 
@@ -355,14 +356,16 @@ std::string build_html(const std::string& run_dir) {
   const config::Scenario sc = config::load_scenario_file(resolved.string());
   const sim::Assets a = sim::build_assets(sc);
   data["name"] = sc.name;
+  // summary.json is required like the other two files: a folder without it is not a finished run.
   const fs::path summary = dir / "summary.json";
-  if (fs::is_regular_file(summary, ec)) {
-    try {
-      const auto s = nlohmann::json::parse(read_file(summary, "summary.json"));
-      if (s.contains("outcome") && s["outcome"].is_string()) data["outcome"] = s["outcome"];
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(summary.string(), "", std::string("not valid JSON: ") + e.what());
-    }
+  const std::string summary_text = read_file(summary, "summary.json");
+  try {
+    const auto s = nlohmann::json::parse(summary_text);
+    if (!s.is_object() || !s.contains("outcome") || !s["outcome"].is_string())
+      throw InputError(summary.string(), "outcome", "expected a JSON object with a string 'outcome' (as inpipe run writes)");
+    data["outcome"] = s["outcome"];
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(summary.string(), "", std::string("not valid JSON: ") + e.what());
   }
   data["pipe"] = {{"inner_diameter_m", sc.pipe.inner_diameter_m},
                   {"length_m", sc.pipe.length_m},
