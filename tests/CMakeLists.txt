@@ -1,4 +1,11 @@
 include(GoogleTest)
+# MuJoCo 2.2.2 (Debian libmujoco-dev) for the export and cross-engine tests; they skip without it.
+find_library(INPIPE_MUJOCO_LIBRARY mujoco)
+find_path(INPIPE_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+if(NOT INPIPE_MUJOCO_INCLUDE_DIR)
+  unset(INPIPE_MUJOCO_LIBRARY CACHE)
+  set(INPIPE_MUJOCO_LIBRARY "")
+endif()
 # Unit tests mirror src/: tests/unit/<module>/ for every module that is built.
 foreach(m IN LISTS INPIPE_MODULES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${m}/CMakeLists.txt)

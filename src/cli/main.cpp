@@ -5,6 +5,8 @@
 //   inpipe torques [--json] [--plot DIR] [--quick]
 //   inpipe sediment build|check RECIPE.yaml...
 //   inpipe schema [--markdown]
+//   inpipe export mjcf|urdf ROBOT.yaml [SCENARIO.yaml] [--pipe-in D] --out DIR
+//   inpipe --version
 // Exit codes: 0 done (for run: the simulation ran, whatever its outcome), 2 bad input, 1 internal error.
 #include <unistd.h>
 
@@ -28,6 +30,7 @@
 #include "inpipe/config/reference.hpp"
 #include "inpipe/config/write.hpp"
 #include "inpipe/core/error.hpp"
+#include "inpipe/export/export.hpp"
 #include "inpipe/report/run_files.hpp"
 #include "inpipe/sim/assets.hpp"
 #include "inpipe/obstacles/sediment.hpp"
@@ -64,7 +67,13 @@ const char* kUsage =
     "  names (obstacles/*.yaml); check: loads each stored octree and checks it against its recipe.\n"
     "usage: inpipe schema [--markdown]\n"
     "  Prints the scenario file reference as Markdown: every section and key with its units, range,\n"
-    "  default and meaning, made from the loader's own tables (docs/scenario-reference.md is it).\n";
+    "  default and meaning, made from the loader's own tables (docs/scenario-reference.md is it).\n"
+    "usage: inpipe export mjcf|urdf ROBOT.yaml [SCENARIO.yaml] [--pipe-in D] --out DIR\n"
+    "  Writes the robot as MJCF (MuJoCo) or URDF into DIR (<robot name>.xml or .urdf), its arms at\n"
+    "  the V stance in the scenario's pipe (without SCENARIO: a straight pipe of D inches, by default\n"
+    "  14 or the smallest the robot spans); with SCENARIO also the pipe network, obstacles and\n"
+    "  sediment as meshes/*.stl, the robot at the run's start. What each format loses: docs/export.md.\n"
+    "usage: inpipe --version\n";
 
 std::uint64_t parse_seed(const std::string& text) {
   if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 20)
@@ -377,6 +386,48 @@ int cmd_torques(const std::vector<std::string>& args) {
   return 0;
 }
 
+// inpipe export mjcf|urdf ROBOT.yaml [SCENARIO.yaml] [--pipe-in D] --out DIR
+int cmd_export(const std::vector<std::string>& args) {
+  std::vector<std::string> positional;
+  std::string out_dir;
+  std::optional<double> pipe_in;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--out") {
+      out_dir = path_value(args, i, "a directory");
+    } else if (a == "--pipe-in") {
+      const std::string& v = option_value(args, i);
+      char* end = nullptr;
+      const double d = std::strtod(v.c_str(), &end);
+      if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(d))
+        throw inpipe::InputError("<command line>", "--pipe-in", "expected a number of inches in [9, 22], got '" + v + "'");
+      pipe_in = d;
+    } else if (!a.empty() && a[0] == '-') {
+      throw inpipe::InputError("<command line>", a, std::string("unknown option\n") + kUsage);
+    } else {
+      positional.push_back(a);
+    }
+  }
+  if (positional.size() < 2 || positional.size() > 3)
+    throw inpipe::InputError("<command line>", "export", std::string("expected FORMAT ROBOT.yaml [SCENARIO.yaml]\n") + kUsage);
+  if (out_dir.empty()) throw inpipe::InputError("<command line>", "--out", std::string("is required\n") + kUsage);
+  const inpipe::exporter::Format format = inpipe::exporter::parse_format(positional[0]);
+  const std::optional<std::string> scenario = positional.size() == 3 ? std::optional<std::string>(positional[2]) : std::nullopt;
+  const inpipe::config::Scenario sc = inpipe::exporter::export_scenario(positional[1], scenario, pipe_in);
+  OutputDir out(out_dir);
+  const inpipe::sim::Assets assets = inpipe::sim::build_assets(sc);
+  const std::string source = positional[1] + (scenario ? " in " + *scenario : "");
+  const inpipe::exporter::Exported e = inpipe::exporter::write_export(format, assets, scenario.has_value(), out_dir, source);
+  out.keep();
+  std::cout << "  model     " << e.model_file.string() << "  (arm module " << assets.arm_module.name << ", pipe "
+            << assets.route.radius_at(sc.start.axial_position_m) * 2.0 / 0.0254 << " in)\n";
+  if (!e.mesh_files.empty())
+    std::cout << "  meshes    " << e.mesh_files.size() << " STL files in " << (std::filesystem::path(out_dir) / "meshes").string()
+              << (format == inpipe::exporter::Format::mjcf ? ", " + std::to_string(e.collision_boxes) + " wall boxes" : std::string())
+              << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -390,6 +441,10 @@ int main(int argc, char** argv) {
       std::cout << kUsage;
       return 0;
     }
+    if (args[0] == "--version") {  // asked for: stdout, exit 0
+      std::cout << "inpipe " << INPIPE_VERSION << "\n";
+      return 0;
+    }
     const std::string cmd = args[0];
     args.erase(args.begin());
     if (cmd == "run") return cmd_run(args);
@@ -398,6 +453,7 @@ int main(int argc, char** argv) {
     if (cmd == "view") return cmd_view(args);
     if (cmd == "sediment") return cmd_sediment(args);
     if (cmd == "schema") return cmd_schema(args);
+    if (cmd == "export") return cmd_export(args);
     throw inpipe::InputError("<command line>", cmd, std::string("unknown command\n") + kUsage);
   } catch (const inpipe::InputError& e) {
     std::cerr << "inpipe: error: " << e.what() << "\n";
