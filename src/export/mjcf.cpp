@@ -9,6 +9,10 @@
 namespace inpipe::exporter {
 
 std::string mjcf_text(const RobotDescription& d, const std::string& source, const MjcfScene* scene) {
+  // Bullet's joint stops and wall contacts are rigid; MuJoCo's are soft (solref's time constant,
+  // 0.02 s by default, lets a stop or a wheel give by about a degree or a millimetre under this
+  // robot's loads). The stiffest MuJoCo advises is twice the time step.
+  const double stiff_timeconst_s = 2.0 * d.dt_s;
   std::ostringstream o;
   o << "<mujoco model=\"" << xml_escape(d.name) << "\">\n";
   o << "  <!-- Written by inpipe export from " << xml_comment(source) << " (arm module " << xml_comment(d.arm_module)
@@ -56,8 +60,8 @@ std::string mjcf_text(const RobotDescription& d, const std::string& source, cons
     << xml_vec(d.hull.inertia_kgm2.diagonal()) << "\"/>\n";
   const double half = 0.5 * d.body_length_m - d.body_radius_m;
   o << "      <geom name=\"hull\" type=\"capsule\" fromto=\"" << xml_num(-half) << " 0 0 " << xml_num(half)
-    << " 0 0\" size=\"" << xml_num(d.body_radius_m) << "\" contype=\"1\" conaffinity=\"0\" priority=\"1\" condim=\"3\" friction=\""
-    << xml_num(d.hull_wall_friction) << " 0 0\" rgba=\"0.88 0.63 0.19 1\"/>\n";
+    << " 0 0\" size=\"" << xml_num(d.body_radius_m) << "\" contype=\"1\" conaffinity=\"0\" priority=\"1\" condim=\"3\" solref=\""
+    << xml_num(stiff_timeconst_s) << " 1\" friction=\"" << xml_num(d.hull_wall_friction) << " 0 0\" rgba=\"0.88 0.63 0.19 1\"/>\n";
   static const char* kArmRgba[3] = {"0.31 0.76 0.97 1", "0.96 0.55 0.13 1", "0.51 0.78 0.52 1"};
   for (int i = 0; i < 3; ++i) {
     const ArmDescription& A = d.arms[i];
@@ -76,7 +80,8 @@ std::string mjcf_text(const RobotDescription& d, const std::string& source, cons
       << "\" mass=\"" << xml_num(arm.mass_kg) << "\" diaginertia=\"" << xml_vec(arm.principal_kgm2) << "\"/>\n";
     o << "        <joint name=\"arm" << n << "\" type=\"hinge\" pos=\"0 0 0\" axis=\"" << xml_vec(A.hinge_axis_B)
       << "\" ref=\"" << xml_num(beta) << "\" limited=\"true\" range=\"" << xml_num(d.beta_min_rad) << " "
-      << xml_num(d.beta_max_rad) << "\" damping=\"" << xml_num(d.arm_damping_Nm_s_per_rad) << "\"/>\n";
+      << xml_num(d.beta_max_rad) << "\" solreflimit=\"" << xml_num(stiff_timeconst_s) << " 1\" damping=\""
+      << xml_num(d.arm_damping_Nm_s_per_rad) << "\"/>\n";
     o << "        <geom name=\"arm" << n << "\" type=\"capsule\" fromto=\"0 0 0 " << xml_vec(tip)
       << "\" size=\"0.005\" contype=\"0\" conaffinity=\"0\" rgba=\"" << kArmRgba[i] << "\"/>\n";
     o << "        <site name=\"spring" << n << "_arm\" pos=\"" << xml_vec(tip) << "\" size=\"0.003\"/>\n";
@@ -87,8 +92,8 @@ std::string mjcf_text(const RobotDescription& d, const std::string& source, cons
       << xml_num(wheel.mass_kg) << "\" diaginertia=\"" << xml_vec(wheel.principal_kgm2) << "\"/>\n";
     o << "          <joint name=\"wheel" << n << "\" type=\"hinge\" pos=\"0 0 0\" axis=\"" << xml_vec(A.wheel_axis_B) << "\"/>\n";
     o << "          <geom name=\"wheel" << n << "\" type=\"sphere\" size=\"" << xml_num(d.wheel_radius_m)
-      << "\" contype=\"1\" conaffinity=\"0\" priority=\"1\" condim=\"3\" friction=\"" << xml_num(d.wheel_wall_friction)
-      << " 0 0\" rgba=\"0.2 0.2 0.2 1\"/>\n";
+      << "\" contype=\"1\" conaffinity=\"0\" priority=\"1\" condim=\"3\" solref=\"" << xml_num(stiff_timeconst_s)
+      << " 1\" friction=\"" << xml_num(d.wheel_wall_friction) << " 0 0\" rgba=\"0.2 0.2 0.2 1\"/>\n";
     o << "        </body>\n";
     o << "      </body>\n";
   }

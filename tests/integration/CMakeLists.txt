@@ -51,3 +51,13 @@ target_compile_definitions(test_monte_carlo PRIVATE INPIPE_MC_BINARY="$<TARGET_F
   INPIPE_CLI_BINARY="$<TARGET_FILE:inpipe>")
 add_dependencies(test_monte_carlo monte_carlo inpipe)
 gtest_discover_tests(test_monte_carlo PROPERTIES LABELS integration)
+# The cross-engine check: the exported MJCF in MuJoCo 2.2.2 against inpipe's Bullet model (Fig. 6
+# torques, arm angles, normal forces at rest); skipped without libmujoco-dev.
+add_executable(test_cross_engine test_cross_engine.cpp)
+target_link_libraries(test_cross_engine PRIVATE inpipe::export inpipe::analysis inpipe::sim inpipe::config GTest::gtest_main)
+if(INPIPE_MUJOCO_LIBRARY)
+  target_link_libraries(test_cross_engine PRIVATE ${INPIPE_MUJOCO_LIBRARY})
+  target_include_directories(test_cross_engine PRIVATE ${INPIPE_MUJOCO_INCLUDE_DIR})
+  target_compile_definitions(test_cross_engine PRIVATE INPIPE_TEST_HAVE_MUJOCO)
+endif()
+gtest_discover_tests(test_cross_engine PROPERTIES LABELS integration)
