@@ -31,6 +31,11 @@ foreach(m IN LISTS INPIPE_MODULES)
 endforeach()
 add_subdirectory(src/cli)
 add_subdirectory(benches)
+# The Python package (python/): built when pybind11 and the Python headers are found.
+option(INPIPE_WITH_PYTHON "build the Python bindings (needs pybind11-dev and python3-dev)" ON)
+if(INPIPE_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # One target that links every module, for projects that do not want to pick.
 add_library(inpipe_all INTERFACE)

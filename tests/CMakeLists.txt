@@ -13,6 +13,9 @@ foreach(m IN LISTS INPIPE_MODULES)
   endif()
 endforeach()
 add_subdirectory(integration)
+if(INPIPE_PYTHON_BUILT)
+  add_subdirectory(python)
+endif()
 add_subdirectory(negotiation)
 # The installed library as a downstream project uses it (tests/consumer): cmake --install, then
 # find_package(inpipe), build, run a scenario and compare with inpipe run.

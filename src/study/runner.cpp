@@ -66,8 +66,13 @@ std::string run_one(const TrialList& list, std::size_t i, const fs::path& out) {
 ParallelProgress progress_line(const RunOptions& opt, const std::string& program, std::size_t resumed,
                                std::size_t todo, std::chrono::steady_clock::time_point t0) {
   ParallelProgress p;
+  if (opt.on_progress && !opt.progress) {
+    p.report = [=](std::size_t d) { opt.on_progress(resumed + d, resumed + todo); };
+    return p;
+  }
   if (!opt.progress) return p;
   p.report = [=](std::size_t d) {
+    if (opt.on_progress) opt.on_progress(resumed + d, resumed + todo);
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double rate = el > 0 ? d / el : 0.0;
     std::fprintf(stderr, "\r%s: %zu/%zu trials, %.2f trials/s, %s left   ", program.c_str(), resumed + d,
@@ -118,6 +123,7 @@ RunSummary run_shard(const TrialList& list, const RunOptions& opt) {
   }
   std::fclose(journal);
   if (opt.progress) std::fprintf(stderr, "\n");
+  if (opt.on_progress) opt.on_progress(s.rows.size(), s.rows.size());
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   s.ran = todo.size();
   return s;

@@ -6,6 +6,7 @@
 // sharding, and across interruptions (store.hpp).
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "inpipe/config/scenario.hpp"
@@ -43,6 +44,9 @@ struct RunOptions {
   int threads = 1;       // workers, >= 1
   Shard shard;           // which trials this process runs
   bool progress = false; // a progress line on stderr (done/total, trials/s, time left)
+  // Called with (trials of this shard done, of this shard in all) on the calling thread about every
+  // 250 ms while the trials run, and once at the end (the Python bindings' progress callback).
+  std::function<void(std::size_t done, std::size_t total)> on_progress;
 };
 
 struct RunSummary {
