@@ -12,6 +12,9 @@ target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json GTest::gtest
 target_compile_definitions(test_cli PRIVATE INPIPE_CLI_BINARY="$<TARGET_FILE:inpipe>"
   INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" INPIPE_CLI_FIXTURES="${PROJECT_SOURCE_DIR}/tests/data/cli")
 add_dependencies(test_cli inpipe)
+# `inpipe --version` and every bench's --help (test_cli.cpp).
+target_compile_definitions(test_cli PRIVATE INPIPE_PROJECT_VERSION="${PROJECT_VERSION}" INPIPE_BENCH_DIR="${PROJECT_BINARY_DIR}/benches")
+add_dependencies(test_cli obstacle_sweep monte_carlo bench_tick bench_mesh bench_clearance bench_network_tick bench_trials contact_probe)
 gtest_discover_tests(test_cli PROPERTIES LABELS integration)
 if(INPIPE_WITH_VIEW)
   # `inpipe view` as a user runs it: the page, its screenshot in headless Chromium (skipped when

@@ -277,6 +277,29 @@ TEST_F(Cli, HelpPrintsUsageOnStdout) {
   }
 }
 
+TEST_F(Cli, VersionPrintsTheProjectVersionAndExitsZero) {
+  const CliResult v = run({"--version"});
+  EXPECT_EQ(v.exit_code, 0) << v;
+  EXPECT_EQ(v.out, std::string("inpipe ") + INPIPE_PROJECT_VERSION + "\n") << v;
+  EXPECT_EQ(v.err, "") << v;
+}
+
+// Every bench executable: --help prints its usage on stdout and exits 0 (without running anything).
+TEST_F(Cli, BenchesHelpExitsZero) {
+  const std::string benches = INPIPE_BENCH_DIR;
+  for (const char* bench : {"obstacle_sweep", "monte_carlo", "bench_tick", "bench_mesh", "bench_clearance",
+                            "bench_network_tick", "bench_trials", "contact_probe"}) {
+    const fs::path exe = fs::path(benches) / bench;
+    ASSERT_TRUE(fs::exists(exe)) << exe;
+    const std::string cmd = sh_quote(exe.string()) + " --help >" + sh_quote((dir_ / "help.out").string()) + " 2>" +
+                            sh_quote((dir_ / "help.err").string()) + " </dev/null";
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(status != -1 && WIFEXITED(status)) << cmd;
+    EXPECT_EQ(WEXITSTATUS(status), 0) << bench << "\n" << read_text(dir_ / "help.err");
+    EXPECT_EQ(read_text(dir_ / "help.out").rfind(std::string("usage: ") + bench, 0), 0u) << bench << ": " << read_text(dir_ / "help.out");
+  }
+}
+
 TEST_F(Cli, NoArgumentsPrintsUsageOnStderr) {
   // A mistake like any other bad command line: exit 2, stdout clean (it may be piped somewhere).
   const CliResult none = run({});

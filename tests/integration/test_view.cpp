@@ -19,6 +19,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #ifdef INPIPE_TEST_HAVE_PNG
 #include <png.h>
@@ -304,10 +305,127 @@ TEST_F(ViewTest, BadInputExitsTwoNamingTheFile) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("resolved.yaml"), std::string::npos) << r.err;
 
+  fs::copy(dir_ / "run", dir_ / "nosummary");
+  fs::remove(dir_ / "nosummary" / "summary.json");
+  fs::remove(dir_ / "nosummary" / "view.html");
+  r = run_cli(dir_, "view nosummary");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("summary.json"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "nosummary" / "view.html"));
+
   r = run_cli(dir_, "view run --at 1");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   r = run_cli(dir_, "view run --png x.png --at soon");
   EXPECT_EQ(r.exit_code, 2) << r.err;
+}
+
+// --at beyond the run's end shows the last frame (the page once read 1e+09 from its URL as NaN and
+// showed t = 0); within the run, the frame at or before the time asked for.
+TEST_F(ViewTest, AtBeyondTheEndShowsTheLastFrame) {
+  if (!have_chromium()) GTEST_SKIP() << "Chromium is not installed (Debian package chromium; scripts/install-deps.sh installs it)";
+  make_run();
+  Result r = run_cli(dir_, "view run --status --at 1e9");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  auto kv = page_status(r.out);
+  ASSERT_TRUE(kv.count("t") && kv.count("last_t")) << r.out;
+  EXPECT_EQ(kv.at("t"), kv.at("last_t")) << r.out;
+  EXPECT_GT(std::stod(kv.at("last_t")), 0.3) << r.out;
+  r = run_cli(dir_, "view run --status --at 0.3");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  kv = page_status(r.out);
+  EXPECT_NEAR(std::stod(kv.at("t")), 0.3, 0.0101) << r.out;  // records every 10 ms
+  EXPECT_EQ(kv.at("debug_line_shown"), "0") << "the self-check line must not be on the page: " << r.out;
+}
+
+// The strings where they pull and both lower wheels, seen in the screenshot: a predictive rescue at
+// a crown step pulls string 1 (arm 1, the upper arm); at the sample where its tension is largest the
+// page must report the string and all three wheels seen by the camera (rays to them hit them first),
+// wheels 2 and 3 apart on screen (not one behind the other), and the screenshot must hold red
+// pixels where the string is and the tyres' dark pixels around both lower wheels.
+TEST_F(ViewTest, StringsAndBothLowerWheelsAreDrawn) {
+  if (!have_chromium()) GTEST_SKIP() << "Chromium is not installed (Debian package chromium; scripts/install-deps.sh installs it)";
+  std::ofstream(dir_ / "rescue.yaml") << "name: view_strings\n"
+                                      << "robot: {file: " << kRepo << "/robots/smartcrawler.yaml}\n"
+                                      << "network: {file: " << kRepo << "/pipes/straight_14in.yaml}\n"
+                                      << "obstacles:\n  - {kind: step, at_s_m: 1.2, height_mm: 10, length_mm: 80, angle_deg: 180, span_deg: 75}\n"
+                                      << "goal: {distance_m: 1.5, timeout_s: 25}\n"
+                                      << "start: {settle_s: 0.2}\n"
+                                      << "rescue: {mode: predictive}\n";
+  make_run("rescue.yaml");
+  // The sample with the largest string 1 tension.
+  std::ifstream csv(dir_ / "run" / "trajectory.csv");
+  std::string line;
+  std::getline(csv, line);
+  std::vector<std::string> header;
+  {
+    std::stringstream h(line);
+    for (std::string c; std::getline(h, c, ',');) header.push_back(c);
+  }
+  const auto col = [&](const std::string& name) { return std::find(header.begin(), header.end(), name) - header.begin(); };
+  const std::size_t t_col = col("t_s"), s_col = col("string1_tension_N");
+  ASSERT_LT(s_col, header.size());
+  double best_t = -1, best = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream l(line);
+    for (std::string c; std::getline(l, c, ',');) f.push_back(c);
+    if (f.size() != header.size()) continue;
+    if (std::stod(f[s_col]) > best) best = std::stod(f[s_col]), best_t = std::stod(f[t_col]);
+  }
+  ASSERT_GT(best, 0.0) << "the rescue never pulled string 1";
+  char at[32];
+  std::snprintf(at, sizeof at, "%.3f", best_t);
+  const Result r = run_cli(dir_, std::string("view run --png shot.png --at ") + at + " --status");
+  ASSERT_EQ(r.exit_code, 0) << r.command << "\nstdout: " << r.out << "\nstderr: " << r.err;
+  const auto kv = page_status(r.out);
+  EXPECT_EQ(kv.count("status") ? kv.at("status") : "", "ok") << r.out;
+  EXPECT_GE(count_of(kv, "strings_pulling"), 1) << r.out;
+  EXPECT_EQ(count_of(kv, "strings_visible"), count_of(kv, "strings_pulling")) << r.out;
+  EXPECT_EQ(count_of(kv, "wheels_visible"), 3) << r.out;
+  std::vector<std::pair<int, int>> wheels, strings;
+  const auto points = [](const std::string& text) {
+    std::vector<std::pair<int, int>> p;
+    std::stringstream in(text);
+    for (std::string xy; std::getline(in, xy, ';');) {
+      int x = 0, y = 0;
+      if (std::sscanf(xy.c_str(), "%d,%d", &x, &y) == 2) p.emplace_back(x, y);
+    }
+    return p;
+  };
+  wheels = points(kv.count("wheel_px") ? kv.at("wheel_px") : "");
+  strings = points(kv.count("string_px") ? kv.at("string_px") : "");
+  ASSERT_EQ(wheels.size(), 3u) << r.out;
+  ASSERT_FALSE(strings.empty()) << r.out;
+  const int radius_px = count_of(kv, "wheel_radius_px");
+  ASSERT_GT(radius_px, 5) << r.out;
+  const double apart = std::hypot(wheels[1].first - wheels[2].first, wheels[1].second - wheels[2].second);
+  EXPECT_GT(apart, 2.0 * radius_px) << "wheels 2 and 3 overlap on screen: " << r.out;
+  std::error_code ec;
+  fs::copy_file(dir_ / "shot.png", fs::current_path() / "test_view_strings_shot.png", fs::copy_options::overwrite_existing, ec);
+#ifdef INPIPE_TEST_HAVE_PNG
+  const std::string png = read_text(dir_ / "shot.png");
+  png_image img{};
+  img.version = PNG_IMAGE_VERSION;
+  ASSERT_TRUE(png_image_begin_read_from_memory(&img, png.data(), png.size())) << img.message;
+  img.format = PNG_FORMAT_RGB;
+  std::string px(PNG_IMAGE_SIZE(img), '\0');
+  ASSERT_TRUE(png_image_finish_read(&img, nullptr, px.data(), 0, nullptr)) << img.message;
+  const auto count = [&](std::pair<int, int> c, int half, auto&& is) {
+    int n = 0;
+    for (int y = std::max(0, c.second - half); y <= std::min<int>(img.height - 1, c.second + half); ++y)
+      for (int x = std::max(0, c.first - half); x <= std::min<int>(img.width - 1, c.first + half); ++x) {
+        const auto* p = reinterpret_cast<const unsigned char*>(px.data()) + 3 * (y * img.width + x);
+        if (is(p[0], p[1], p[2])) ++n;
+      }
+    return n;
+  };
+  const auto red = [](int R, int G, int B) { return R > 160 && G < 90 && B < 90; };
+  const auto tyre = [](int R, int G, int B) { return R < 80 && G < 80 && B < 80 && std::abs(R - B) < 25; };
+  for (const auto& s : strings) EXPECT_GT(count(s, 3, red), 0) << "no red string pixel near " << s.first << "," << s.second;
+  for (int w : {1, 2})
+    EXPECT_GT(count(wheels[w], radius_px, tyre), radius_px) << "wheel " << w + 1 << ": too few tyre pixels around "
+                                                            << wheels[w].first << "," << wheels[w].second;
+#endif
 }
 
 TEST_F(ViewTest, MissingChromiumExitsTwoNamingThePackage) {
