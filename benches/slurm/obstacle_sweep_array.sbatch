@@ -4,6 +4,9 @@
 #   sbatch --array=0-9 --export=ALL,SHARDS=10,STUDY=benches/studies/default.yaml,OUT=out/sweep benches/slurm/obstacle_sweep_array.sbatch
 # QUICK=1 runs the study's quick heights and seeds (every shard and the merge then hold the quick
 # study). A task that is preempted or times out resumes where it stopped when resubmitted (rows.csv).
+# benches/slurm/submit.sh submits this and the merge with the logs under OUT/logs/; submitted by
+# hand, give --output=OUT/logs/slurm-%A_%a.out (the folder must exist) or the log lands in the
+# working directory.
 #SBATCH --job-name=inpipe-sweep
 #SBATCH --cpus-per-task=2
 #SBATCH --time=01:00:00

@@ -64,3 +64,8 @@ if(INPIPE_MUJOCO_LIBRARY)
   target_compile_definitions(test_cross_engine PRIVATE INPIPE_TEST_HAVE_MUJOCO)
 endif()
 gtest_discover_tests(test_cross_engine PROPERTIES LABELS integration)
+# benches/slurm without a cluster: submit.sh against a stand-in sbatch, the Monte Carlo array and
+# merge scripts as plain shell scripts (TRIALS given without editing the study).
+add_test(NAME slurm.Scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_scripts.sh ${PROJECT_SOURCE_DIR}
+                                    $<TARGET_FILE:monte_carlo> ${CMAKE_CURRENT_BINARY_DIR}/slurm_scripts)
+set_tests_properties(slurm.Scripts PROPERTIES LABELS integration)
