@@ -56,6 +56,7 @@ struct Measured {
   std::array<double, 3> torque_Nm{}, normal_N{}, beta_deg{};
   double mean_torque_Nm = 0.0, mean_speed_mps = 0.0;
   bool finished = false;  // ran to the end without losing the robot (|pitch|, |yaw| < 30 deg)
+  double lost_at_s = -1.0;  // when it was lost (sim time), if it was
   // The settled pose at the end, for the statics oracle.
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   std::array<Eigen::Vector3d, 3> wheel_centre_W;
@@ -85,6 +86,7 @@ Measured run_inpipe(const config::Scenario& sc) {
   const sim::RunResult r = sim::run(a);
   Measured m;
   m.finished = r.outcome == sim::Outcome::timeout;  // the Fig. 6 cases end at their timeout
+  if (!m.finished) m.lost_at_s = r.sim_time_s;
   int n = 0;
   for (const sim::Sample& s : r.trajectory) {
     if (s.t_s < r.sim_time_s - kHold_s) continue;
@@ -181,6 +183,7 @@ Measured run_mujoco(const config::Scenario& sc, const fs::path& dir) {
     const double speed = Eigen::Vector3d(vel_world[3], vel_world[4], vel_world[5]).dot(X_WP.linear().col(0));
     if (std::abs(eu.pitch_rad) > deg2rad(30.0) || std::abs(eu.yaw_rad) > deg2rad(30.0)) {
       out.finished = false;
+      out.lost_at_s = static_cast<double>(tick) * a.dt_s;
       break;
     }
     // Decide (sim's plan: a ramp at the goal's acceleration once the settle phase is over).
@@ -250,7 +253,8 @@ void print(const char* what, const Measured& m) {
   std::printf("[figures] %-34s torque %.4f (%.4f %.4f %.4f) N m, normal %.2f %.2f %.2f N, beta %.2f %.2f %.2f deg, "
               "speed %.4f m/s%s\n",
               what, m.mean_torque_Nm, m.torque_Nm[0], m.torque_Nm[1], m.torque_Nm[2], m.normal_N[0], m.normal_N[1],
-              m.normal_N[2], m.beta_deg[0], m.beta_deg[1], m.beta_deg[2], m.mean_speed_mps, m.finished ? "" : " (lost)");
+              m.normal_N[2], m.beta_deg[0], m.beta_deg[1], m.beta_deg[2], m.mean_speed_mps,
+              m.finished ? "" : format(" (lost at t = %.2f s)", m.lost_at_s).c_str());
 }
 
 TEST(CrossEngine, Fig6TorquesAndSettledArmAnglesAgreeWithMujoco) {
