@@ -12,6 +12,9 @@ target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json GTest::gtest
 target_compile_definitions(test_cli PRIVATE INPIPE_CLI_BINARY="$<TARGET_FILE:inpipe>"
   INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" INPIPE_CLI_FIXTURES="${PROJECT_SOURCE_DIR}/tests/data/cli")
 add_dependencies(test_cli inpipe)
+# `inpipe --version` and every bench's --help (test_cli.cpp).
+target_compile_definitions(test_cli PRIVATE INPIPE_PROJECT_VERSION="${PROJECT_VERSION}" INPIPE_BENCH_DIR="${PROJECT_BINARY_DIR}/benches")
+add_dependencies(test_cli obstacle_sweep monte_carlo bench_tick bench_mesh bench_clearance bench_network_tick bench_trials contact_probe)
 gtest_discover_tests(test_cli PROPERTIES LABELS integration)
 if(INPIPE_WITH_VIEW)
   # `inpipe view` as a user runs it: the page, its screenshot in headless Chromium (skipped when
@@ -51,3 +54,18 @@ target_compile_definitions(test_monte_carlo PRIVATE INPIPE_MC_BINARY="$<TARGET_F
   INPIPE_CLI_BINARY="$<TARGET_FILE:inpipe>")
 add_dependencies(test_monte_carlo monte_carlo inpipe)
 gtest_discover_tests(test_monte_carlo PROPERTIES LABELS integration)
+# The cross-engine check: the exported MJCF in MuJoCo 2.2.2 against inpipe's Bullet model (Fig. 6
+# torques, arm angles, normal forces at rest); skipped without libmujoco-dev.
+add_executable(test_cross_engine test_cross_engine.cpp)
+target_link_libraries(test_cross_engine PRIVATE inpipe::export inpipe::analysis inpipe::sim inpipe::config GTest::gtest_main)
+if(INPIPE_MUJOCO_LIBRARY)
+  target_link_libraries(test_cross_engine PRIVATE ${INPIPE_MUJOCO_LIBRARY})
+  target_include_directories(test_cross_engine PRIVATE ${INPIPE_MUJOCO_INCLUDE_DIR})
+  target_compile_definitions(test_cross_engine PRIVATE INPIPE_TEST_HAVE_MUJOCO)
+endif()
+gtest_discover_tests(test_cross_engine PROPERTIES LABELS integration)
+# benches/slurm without a cluster: submit.sh against a stand-in sbatch, the Monte Carlo array and
+# merge scripts as plain shell scripts (TRIALS given without editing the study).
+add_test(NAME slurm.Scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_scripts.sh ${PROJECT_SOURCE_DIR}
+                                    $<TARGET_FILE:monte_carlo> ${CMAKE_CURRENT_BINARY_DIR}/slurm_scripts)
+set_tests_properties(slurm.Scripts PROPERTIES LABELS integration)
