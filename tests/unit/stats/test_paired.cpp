@@ -1,6 +1,8 @@
 // Paired comparisons against hand-worked tables and samples.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "inpipe/stats/paired.hpp"
@@ -97,6 +99,39 @@ TEST(Paired, SignIntervalByHand) {
   const PairedMedianDifference few = paired_sign_interval({1, 2, 3, 4, 5}, {0, 0, 0, 0, 0});
   EXPECT_FALSE(few.bracketed);
   EXPECT_DOUBLE_EQ(few.median, 3.0);
+}
+
+// The interval's exact coverage, by enumerating every 2 x 2 table of n pairs with its multinomial
+// probability under cell probabilities (both, only A, only B, neither) and summing over the tables
+// whose interval holds the true difference P(only A) - P(only B). Newcombe reports method 10 close
+// to nominal; here it must be between 0.92 and 0.99 at four settings (figures in docs/statistics.md).
+double exact_coverage(int n, const double cell[4]) {
+  const double truth = cell[1] - cell[2];
+  double covered = 0.0;
+  for (int a = 0; a <= n; ++a)
+    for (int b = 0; a + b <= n; ++b)
+      for (int c = 0; a + b + c <= n; ++c) {
+        const int k[4] = {a, b, c, n - a - b - c};
+        double logp = std::lgamma(n + 1.0);
+        for (int q = 0; q < 4; ++q) logp += k[q] * std::log(cell[q]) - std::lgamma(k[q] + 1.0);
+        const PairedRateDifference r = paired_rate_difference({k[0], k[1], k[2], k[3]});
+        if (r.low <= truth && truth <= r.high) covered += std::exp(logp);
+      }
+  return covered;
+}
+
+TEST(Paired, NewcombeExactCoverageNearNominal) {
+  const struct {
+    int n;
+    double cell[4];
+  } cases[] = {{20, {0.4, 0.2, 0.1, 0.3}}, {30, {0.6, 0.1, 0.1, 0.2}}, {50, {0.7, 0.15, 0.05, 0.1}}, {20, {0.8, 0.1, 0.05, 0.05}}};
+  for (const auto& c : cases) {
+    const double cov = exact_coverage(c.n, c.cell);
+    std::printf("newcombe n %d cells %.2f %.2f %.2f %.2f: exact coverage %.4f\n", c.n, c.cell[0], c.cell[1], c.cell[2],
+                c.cell[3], cov);
+    EXPECT_GE(cov, 0.92);
+    EXPECT_LE(cov, 0.99);
+  }
 }
 
 }  // namespace
