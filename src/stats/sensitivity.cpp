@@ -12,6 +12,8 @@ namespace inpipe::stats {
 namespace {
 constexpr std::uint64_t kSobolStream = 0x50B0'1001;   // seed derivation streams of the two designs
 constexpr std::uint64_t kMorrisStream = 0x30'2215;
+constexpr std::uint64_t kSobolRunStream = 0x50B0'1002;  // the simulations' own seeds
+constexpr std::uint64_t kMorrisRunStream = 0x30'2216;
 
 struct MeanInterval {
   double mean, low, high;
@@ -65,6 +67,12 @@ std::vector<double> SobolDesign::unit_point(std::size_t i) const {
 }
 
 std::vector<double> SobolDesign::point(std::size_t i) const { return to_values(params_, unit_point(i)); }
+
+std::uint64_t SobolDesign::run_seed(std::size_t i) const {
+  const Where w = where(i);
+  const std::uint64_t r = derive_seed(derive_seed(seed_, kSobolRunStream), std::uint64_t(w.replicate));
+  return derive_seed(r, 2 * std::uint64_t(w.row) + (w.matrix == Matrix::B ? 1 : 0));
+}
 
 SobolIndices SobolDesign::analyse(const std::vector<double>& y, double confidence) const {
   if (y.size() != size()) throw std::invalid_argument("SobolDesign::analyse: one output per design point");
@@ -163,6 +171,11 @@ std::vector<double> MorrisDesign::unit_point(std::size_t i) const {
 }
 
 std::vector<double> MorrisDesign::point(std::size_t i) const { return to_values(params_, unit_point(i)); }
+
+std::uint64_t MorrisDesign::run_seed(std::size_t i) const {
+  if (i >= size()) throw std::out_of_range("MorrisDesign::run_seed: index past the design");
+  return derive_seed(derive_seed(seed_, kMorrisRunStream), std::uint64_t(i / (params_.size() + 1)));
+}
 
 MorrisIndices MorrisDesign::analyse(const std::vector<double>& y) const {
   if (y.size() != size()) throw std::invalid_argument("MorrisDesign::analyse: one output per design point");

@@ -78,6 +78,10 @@ TEST(Sobol, DesignIsEnumerableByIndex) {
     EXPECT_EQ(w.matrix, SobolDesign::Matrix::AB);
     EXPECT_EQ(w.parameter, p);
   }
+  // Run seeds: A and every AB^(p) of a row share one, B has its own, other rows differ.
+  for (int p = 0; p < 3; ++p) EXPECT_EQ(d.run_seed(row + 2 + p), d.run_seed(row));
+  EXPECT_NE(d.run_seed(row + 1), d.run_seed(row));
+  EXPECT_NE(d.run_seed(row + 5), d.run_seed(row));
   EXPECT_THROW(d.where(d.size()), std::out_of_range);
   EXPECT_THROW(SobolDesign(ishigami_params(), 1, 1, 1), std::invalid_argument);
 }
@@ -150,11 +154,13 @@ TEST(Morris, DesignIsAOneAtATimeGrid) {
       EXPECT_NEAR(x * 3.0, std::round(x * 3.0), 1e-15);  // a level of {0, 1/3, 2/3, 1}
     }
     const auto s = d.step(i);
+    EXPECT_EQ(d.run_seed(i), d.run_seed(i - s.step));  // one noise seed per trajectory
     if (s.step == 0) continue;
     const auto prev = d.unit_point(i - 1);
     for (int q = 0; q < 3; ++q)
       EXPECT_NEAR(u[q] - prev[q], q == s.parameter ? s.direction * 2.0 / 3.0 : 0.0, 1e-15);
   }
+  EXPECT_NE(d.run_seed(0), d.run_seed(4));
   // Each trajectory moves every parameter exactly once.
   for (int t = 0; t < 5; ++t) {
     int moved[3] = {0, 0, 0};

@@ -45,6 +45,11 @@ class SobolDesign {
   Where where(std::size_t i) const;
   std::vector<double> unit_point(std::size_t i) const;  // in (0, 1)^k
   std::vector<double> point(std::size_t i) const;       // parameter values
+  // The seed of the simulation's own random streams (sensor noise) for point i: one seed for A_j
+  // and all AB^(p)_j, another for B_j, so that the noise acts as one more input of the A set
+  // (unreported; its share is what the indices leave) instead of independent noise per point,
+  // which would inflate every total index.
+  std::uint64_t run_seed(std::size_t i) const;
   const std::vector<UncertainParameter>& parameters() const { return params_; }
   // outputs.size() == size(); std::invalid_argument otherwise, or when a replicate has zero variance.
   SobolIndices analyse(const std::vector<double>& outputs, double confidence = 0.95) const;
@@ -78,6 +83,9 @@ class MorrisDesign {
   double delta() const { return delta_; }
   std::vector<double> unit_point(std::size_t i) const;  // on the grid, in [0, 1]^k
   std::vector<double> point(std::size_t i) const;
+  // The seed of the simulation's own random streams for point i: the same along a trajectory, so an
+  // elementary effect compares two runs with the same noise (common random numbers).
+  std::uint64_t run_seed(std::size_t i) const;
   // The parameter moved between point i - 1 and point i of its trajectory, and the sign of the move;
   // parameter -1 for a trajectory's first point.
   struct Step {
