@@ -6,6 +6,7 @@
 
 #include "inpipe/core/rng.hpp"
 #include "inpipe/stats/distributions.hpp"
+#include "inpipe/stats/sobol_sequence.hpp"
 
 namespace inpipe::stats {
 
@@ -13,6 +14,7 @@ namespace {
 constexpr std::uint64_t kSobolStream = 0x50B0'1001;   // seed derivation streams of the two designs
 constexpr std::uint64_t kMorrisStream = 0x30'2215;
 constexpr std::uint64_t kSobolRunStream = 0x50B0'1002;  // the simulations' own seeds
+constexpr std::uint64_t kSobolShiftStream = 0x50B0'1003;  // the digital shifts of the Sobol' sequence
 constexpr std::uint64_t kMorrisRunStream = 0x30'2216;
 
 struct MeanInterval {
@@ -32,9 +34,12 @@ MeanInterval replicate_interval(const std::vector<double>& v, double confidence)
 }
 }  // namespace
 
-SobolDesign::SobolDesign(std::vector<UncertainParameter> params, int base_samples, int replicates, std::uint64_t seed)
-    : params_(std::move(params)), n_(base_samples), r_(replicates), seed_(seed) {
+SobolDesign::SobolDesign(std::vector<UncertainParameter> params, int base_samples, int replicates, std::uint64_t seed,
+                         Sampling sampling)
+    : params_(std::move(params)), n_(base_samples), r_(replicates), seed_(seed), sampling_(sampling) {
   if (params_.empty()) throw std::invalid_argument("SobolDesign: needs at least one parameter");
+  if (sampling_ == Sampling::sobol_sequence && 2 * params_.size() > std::size_t(kSobolMaxDimension))
+    throw std::invalid_argument("SobolDesign: the Sobol' sequence takes at most 12 parameters (2k <= 25 dimensions)");
   if (n_ < 2) throw std::invalid_argument("SobolDesign: base_samples must be >= 2");
   if (r_ < 1) throw std::invalid_argument("SobolDesign: replicates must be >= 1");
 }
@@ -59,8 +64,14 @@ std::vector<double> SobolDesign::unit_point(std::size_t i) const {
   const std::size_t k = params_.size();
   Rng rng(derive_seed(derive_seed(derive_seed(seed_, kSobolStream), std::uint64_t(w.replicate)), std::uint64_t(w.row)));
   std::vector<double> a(k), b(k);
-  for (auto& x : a) x = open_unit(rng.next_u64());
-  for (auto& x : b) x = open_unit(rng.next_u64());
+  if (sampling_ == Sampling::sobol_sequence) {
+    Rng shift(derive_seed(derive_seed(seed_, kSobolShiftStream), std::uint64_t(w.replicate)));
+    for (std::size_t q = 0; q < k; ++q) a[q] = sobol_unit(std::uint64_t(w.row), int(q) + 1, shift.next_u64() >> 12);
+    for (std::size_t q = 0; q < k; ++q) b[q] = sobol_unit(std::uint64_t(w.row), int(k + q) + 1, shift.next_u64() >> 12);
+  } else {
+    for (auto& x : a) x = open_unit(rng.next_u64());
+    for (auto& x : b) x = open_unit(rng.next_u64());
+  }
   if (w.matrix == Matrix::B) return b;
   if (w.matrix == Matrix::AB) a[w.parameter] = b[w.parameter];
   return a;

@@ -129,16 +129,56 @@ TEST(Sobol, IshigamiWithinTolerance) {
 TEST(Sobol, IshigamiReplicateIntervalsCover) {
   const Analytic a = ishigami_analytic();
   int covered = 0, total = 0;
+  double width = 0.0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const SobolDesign d(ishigami_params(), 500, 8, seed);
     const SobolIndices s = d.analyse(evaluate(d, ishigami));
     for (int p = 0; p < 3; ++p) {
       covered += s.first_low[p] <= a.s[p] && a.s[p] <= s.first_high[p];
       covered += s.total_low[p] <= a.st[p] && a.st[p] <= s.total_high[p];
+      width += (s.first_high[p] - s.first_low[p] + s.total_high[p] - s.total_low[p]) / 120.0;
       total += 2;
     }
   }
-  std::printf("ishigami replicate intervals: %d of %d cover\n", covered, total);
+  std::printf("ishigami replicate intervals: %d of %d cover, mean width %.4f\n", covered, total, width);
+  EXPECT_GE(covered, 0.85 * total);
+}
+
+// The same Ishigami check with the digitally shifted Sobol' sequence at N = 4096, R = 10: every index
+// within 0.002 of its analytic value (a tenth of the pseudo-random design's tolerance).
+TEST(Sobol, IshigamiWithTheSobolSequence) {
+  const SobolDesign d(ishigami_params(), 4096, 10, 2024, SobolDesign::Sampling::sobol_sequence);
+  const SobolIndices s = d.analyse(evaluate(d, ishigami));
+  const Analytic a = ishigami_analytic();
+  for (int p = 0; p < 3; ++p) {
+    std::printf("ishigami sobol-sequence x%d: S %.4f [%.4f, %.4f] (analytic %.4f)  ST %.4f [%.4f, %.4f] (analytic %.4f)\n",
+                p + 1, s.first[p], s.first_low[p], s.first_high[p], a.s[p], s.total[p], s.total_low[p],
+                s.total_high[p], a.st[p]);
+    EXPECT_NEAR(s.first[p], a.s[p], 0.002);
+    EXPECT_NEAR(s.total[p], a.st[p], 0.002);
+  }
+  EXPECT_THROW(SobolDesign(std::vector<UncertainParameter>(13, uniform_parameter("x", 0, 1)), 8, 1, 1,
+                           SobolDesign::Sampling::sobol_sequence),
+               std::invalid_argument);
+}
+
+// Replicates of the shifted sequence are independent designs: their intervals cover as those of
+// the pseudo-random design do (20 seeds, N = 512, R = 8, at least 85 % of 120).
+TEST(Sobol, SobolSequenceReplicateIntervalsCover) {
+  const Analytic a = ishigami_analytic();
+  int covered = 0, total = 0;
+  double width = 0.0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const SobolDesign d(ishigami_params(), 512, 8, seed, SobolDesign::Sampling::sobol_sequence);
+    const SobolIndices s = d.analyse(evaluate(d, ishigami));
+    for (int p = 0; p < 3; ++p) {
+      covered += s.first_low[p] <= a.s[p] && a.s[p] <= s.first_high[p];
+      covered += s.total_low[p] <= a.st[p] && a.st[p] <= s.total_high[p];
+      width += (s.first_high[p] - s.first_low[p] + s.total_high[p] - s.total_low[p]) / 120.0;
+      total += 2;
+    }
+  }
+  std::printf("ishigami sobol-sequence replicate intervals: %d of %d cover, mean width %.4f\n", covered, total, width);
   EXPECT_GE(covered, 0.85 * total);
 }
 

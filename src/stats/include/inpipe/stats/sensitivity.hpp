@@ -24,6 +24,10 @@ namespace inpipe::stats {
 //   total        ST_p = (1/2N) sum_j (f(A_j) - f(AB^(p)_j))^2 / V         (Jansen 1999)
 // The reported index is the mean over replicates; its interval is the Student t interval of that
 // mean over the R replicate estimates (independent by construction), so it needs R >= 2.
+// Sampling: pseudo-random rows, or the Sobol' sequence (sobol_sequence.hpp; row j of every
+// replicate is point j, A in dimensions 1..k, B in k+1..2k, so 2k <= 25) with a random digital
+// shift per replicate drawn from (seed, r): each replicate is then an independent, unbiased
+// randomized quasi-Monte Carlo design and the replicate t interval stays valid.
 struct SobolIndices {
   int replicates = 0, base_samples = 0;
   double variance = 0.0;               // mean over replicates of V
@@ -33,8 +37,11 @@ struct SobolIndices {
 
 class SobolDesign {
  public:
-  // base_samples N >= 2, replicates R >= 1, at least one parameter; std::invalid_argument otherwise.
-  SobolDesign(std::vector<UncertainParameter> params, int base_samples, int replicates, std::uint64_t seed);
+  enum class Sampling { pseudo_random, sobol_sequence };
+  // base_samples N >= 2, replicates R >= 1, at least one parameter (at most 12 with the Sobol'
+  // sequence); std::invalid_argument otherwise.
+  SobolDesign(std::vector<UncertainParameter> params, int base_samples, int replicates, std::uint64_t seed,
+              Sampling sampling = Sampling::pseudo_random);
   std::size_t size() const;  // R N (k + 2) points
   enum class Matrix { A, B, AB };
   struct Where {
@@ -58,6 +65,7 @@ class SobolDesign {
   std::vector<UncertainParameter> params_;
   int n_, r_;
   std::uint64_t seed_;
+  Sampling sampling_;
 };
 
 // ---- Morris elementary effects ----
