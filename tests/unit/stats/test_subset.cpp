@@ -133,6 +133,58 @@ TEST(SubsetSimulation, BatchesAreDeterministicAndIndependentOfOrder) {
   EXPECT_THROW(ss.result(), std::logic_error);
 }
 
+// Resume as docs/statistics.md section 7 describes: a first run stores (level, chain, step, u,
+// margin) per point and stops after 5 batches; a new estimator with the same options hands out the
+// same points, takes the stored margins back, and the run finishes with the estimate of an
+// uninterrupted run.
+TEST(SubsetSimulation, ResumesFromStoredRows) {
+  const Margin g = [](const std::vector<double>& x) { return 3.5 - x[0] - 0.5 * x[1]; };
+  SubsetOptions o;
+  o.seed = 5;
+  struct Row {
+    int level, chain, step;
+    std::vector<double> u;
+    double margin;
+  };
+  std::vector<std::vector<Row>> stored;
+  {
+    SubsetSimulation first(standard_normals(3), o);
+    for (int b = 0; b < 5 && !first.done(); ++b) {
+      std::vector<Row> rows;
+      std::vector<double> m;
+      for (const auto& p : first.batch()) {
+        m.push_back(g(p.x));
+        rows.push_back({p.level, p.chain, p.step, p.u, m.back()});
+      }
+      first.submit(m);
+      stored.push_back(rows);
+    }
+  }
+  SubsetSimulation resumed(standard_normals(3), o);
+  for (const auto& rows : stored) {
+    ASSERT_EQ(resumed.batch().size(), rows.size());
+    std::vector<double> m;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const SubsetPoint& p = resumed.batch()[k];
+      ASSERT_EQ(p.level, rows[k].level);
+      ASSERT_EQ(p.chain, rows[k].chain);
+      ASSERT_EQ(p.step, rows[k].step);
+      ASSERT_EQ(p.u, rows[k].u);
+      m.push_back(rows[k].margin);  // not re-evaluated
+    }
+    resumed.submit(m);
+  }
+  while (!resumed.done()) {
+    std::vector<double> m;
+    for (const auto& p : resumed.batch()) m.push_back(g(p.x));
+    resumed.submit(m);
+  }
+  const SubsetResult whole = run(standard_normals(3), g, o);
+  EXPECT_EQ(resumed.result().probability, whole.probability);
+  EXPECT_EQ(resumed.result().cov_upper, whole.cov_upper);
+  EXPECT_EQ(resumed.result().evaluations, whole.evaluations);
+}
+
 // Three levels of p0 cannot resolve 1e-9: the cap is reported and the estimate is an upper-bounded 0
 // or a small count, never a silent success.
 TEST(SubsetSimulation, LevelCapIsReported) {
