@@ -39,9 +39,11 @@ Crossing first_crossing_below(const std::vector<double>& heights_m, const std::v
 
 // The critical height of a rate curve (negotiated[i] of trials[i] at heights_m[i]) with the
 // heights where the Wilson band's edges cross the level. Because low <= rate <= high at every
-// height, the lower edge falls through the level first: `from_low_edge` is the lower end of the
-// interval and `from_high_edge` its upper end. The band is pointwise (each height's own 95 %
-// interval), so the interval is a pointwise-band inversion, not a simultaneous one.
+// height, the lower edge falls below the level at the same swept height or an earlier one:
+// `from_low_edge` is the lower end of the interval and `from_high_edge` its upper end (when two
+// crossings fall in the same height step, the interpolation can, rarely, reverse their order; they
+// are reported as computed). The band is pointwise (each height's own 95 % interval), so the
+// interval is a pointwise-band inversion, not a simultaneous one.
 struct CriticalHeightInterval {
   Crossing estimate;        // of the rate itself
   Crossing from_low_edge;   // of the Wilson lower edge: the interval's lower end
