@@ -22,7 +22,7 @@ include(cmake/inpipe_dependencies.cmake)
 
 # The modules, bottom layer first; each is a static library inpipe::<module> whose public headers
 # live under src/<module>/include/inpipe/<module>/ (docs/architecture.md has the map).
-set(INPIPE_MODULES core network obstacles clearance robot control physics config sim report analysis study)
+set(INPIPE_MODULES core stats network obstacles clearance robot control physics config sim report analysis study export)
 if(INPIPE_WITH_VIEW)
   list(APPEND INPIPE_MODULES view)
 endif()
@@ -31,6 +31,11 @@ foreach(m IN LISTS INPIPE_MODULES)
 endforeach()
 add_subdirectory(src/cli)
 add_subdirectory(benches)
+# The Python package (python/): built when pybind11 and the Python headers are found.
+option(INPIPE_WITH_PYTHON "build the Python bindings (needs pybind11-dev and python3-dev)" ON)
+if(INPIPE_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # One target that links every module, for projects that do not want to pick.
 add_library(inpipe_all INTERFACE)

@@ -162,10 +162,15 @@ void print_path(const char* name, const PathFigures& f, double dt_s) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const char* usage = "usage: bench_tick [SCENARIO.yaml] [--repeats N] [--peer BINARY]";
+  // --help: the usage on stdout, exit 0 (a request, not a mistake).
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::printf("%s\n", usage);
+    return 0;
+  }
   try {
     std::string path, peer;
     int repeats = 5;
-    const char* usage = "usage: bench_tick [SCENARIO.yaml] [--repeats N] [--peer BINARY]";
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
       if (a == "--repeats" && i + 1 < argc) {

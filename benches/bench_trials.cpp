@@ -47,6 +47,11 @@ std::pair<double, double> run_trials(const inpipe::config::Scenario& base, int n
 }  // namespace
 
 int main(int argc, char** argv) {
+  // --help: the usage on stdout, exit 0 (a request, not a mistake).
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::printf("%s\n", "usage: bench_trials [--trials N] [--threads T] [--path today|new]");
+    return 0;
+  }
   int trials = 12;
   std::vector<int> thread_counts{1, 2};
   bool new_path = false;
