@@ -19,13 +19,16 @@ physics::AnalyticWallSpec analytic_wall(const network::CompiledNetwork& network)
 // The wall of an assets' scenario as build_assets makes it (the network's mesh with the scenario's
 // pipe.* mesh options, Surface::pipe_wall; then each obstacle's mesh and each sediment deposit's
 // surface, Surface::obstacle) with the analytic pipe wall of the network added: for building a
-// PhysicsWorld with the analytic wheel contact (benches, tests) while run() does not offer it.
+// PhysicsWorld with the analytic wheel contact from assets built on the meshed wall (benches,
+// tests). A scenario with pipe.wall_model: analytic gets this wall in its assets (build_assets).
 physics::WallSpec analytic_wall_spec(const Assets& assets);
 
-// The V stance (sim/stance.hpp) at the scenario's start against the true wall radius: the assets'
-// stance and initial_state() are for the facets' inscribed radius, a chord sag (0.2 mm in the
-// default pipe) inside the analytic wall, so the wheels would start that far off it. The
-// scenario's initial deviation (start.roll/pitch/yaw) is not applied: zero deviation only.
+// The V stance (sim/stance.hpp) at the scenario's start against the true wall radius, for assets
+// built on the meshed wall: their stance and initial_state() are for the facets' inscribed radius,
+// a chord sag (0.2 mm in the default pipe) inside the analytic wall, so the wheels would start that
+// far off it. The scenario's initial deviation (start.roll/pitch/yaw) is not applied: zero
+// deviation only. (With pipe.wall_model: analytic the assets' stance and initial_state() are
+// already on the true radius, the deviation included.)
 physics::InitialState analytic_initial_state(const Assets& assets);
 
 }  // namespace inpipe::sim
