@@ -11,6 +11,8 @@
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include "analytic_wall_collision.hpp"
+#include "direct_contact_solver.hpp"
 #include "wheel_creep_solver.hpp"
 
 static_assert(sizeof(btScalar) == sizeof(double),
@@ -47,9 +49,14 @@ bool adjust_internal_edge_contacts(btManifoldPoint& cp, const btCollisionObjectW
 // "What a tick costs, and why", and docs/physics-findings.md section 5).
 constexpr double kContactProcessingThreshold_m = 2.0e-4;
 
+// Collision groups used only when the wall has analytic pieces: the wheels meet the analytic wall,
+// the hull the meshed pipe wall.
+constexpr int kAnalyticGroup = 64, kPipeMeshGroup = 128;
+
 }  // namespace
 
 struct WallChunk {
+  Surface surface = Surface::pipe_wall;
   std::vector<btScalar> vertices;
   std::vector<int> indices;
   std::unique_ptr<btTriangleIndexVertexArray> array;
@@ -59,6 +66,8 @@ struct WallChunk {
 
 struct Wall::Impl {
   std::vector<WallChunk> chunks;
+  std::unique_ptr<AnalyticWall> analytic;  // WallSpec::analytic, when it has pieces
+  std::unique_ptr<AnalyticWallShape> analytic_shape;
 };
 
 Wall::Wall(const WallSpec& spec) : impl_(std::make_unique<Impl>()), friction_(spec.friction) {
@@ -66,6 +75,7 @@ Wall::Wall(const WallSpec& spec) : impl_(std::make_unique<Impl>()), friction_(sp
   for (std::size_t c = 0; c < spec.chunks.size(); ++c) {
     const Mesh& mesh = spec.chunks[c];
     WallChunk& w = impl_->chunks[c];
+    w.surface = mesh.surface;
     w.vertices.reserve(mesh.vertices_W.size() * 3);
     for (const auto& v : mesh.vertices_W) {
       w.vertices.push_back(v.x());
@@ -82,18 +92,27 @@ Wall::Wall(const WallSpec& spec) : impl_(std::make_unique<Impl>()), friction_(sp
     btGenerateInternalEdgeInfo(w.shape.get(), w.edge_info.get());
     triangles_ += mesh.triangles.size();
   }
+  if (!spec.analytic.pieces.empty()) {
+    impl_->analytic = std::make_unique<AnalyticWall>(spec.analytic);
+    impl_->analytic_shape = std::make_unique<AnalyticWallShape>(*impl_->analytic);
+  }
 }
+
+bool Wall::has_analytic() const { return impl_->analytic != nullptr; }
 
 Wall::~Wall() = default;
 
 struct PhysicsWorld::Impl {
+  AnalyticWallSphereAlgorithm::CreateFunc analytic_create;  // registered when the wall has pieces
   btDefaultCollisionConfiguration collision_config;
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
-  std::unique_ptr<btMultiBodyConstraintSolver> solver;  // Bullet's, or WheelCreepSolver (step.wheel_lateral)
+  // Bullet's, WheelCreepSolver (step.wheel_lateral) or DirectContactSolver (step.contact)
+  std::unique_ptr<btMultiBodyConstraintSolver> solver;
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
 
   std::shared_ptr<const Wall> wall;
+  bool analytic = false;  // the wall has analytic pieces (set by add_wall)
   std::vector<std::unique_ptr<btCollisionObject>> wall_objects;
   std::unique_ptr<btMultiBody> body;
   std::unique_ptr<btCapsuleShapeX> body_shape;
@@ -125,7 +144,9 @@ struct PhysicsWorld::Impl {
 };
 
 void PhysicsWorld::Impl::create_world(const StepSpec& step) {
-  if (step.wheel_lateral.kind == WheelLateral::creep)
+  if (step.contact.kind == ContactSolverKind::direct)
+    solver = std::make_unique<DirectContactSolver>(step.wheel_lateral, step.contact.settings);
+  else if (step.wheel_lateral.kind == WheelLateral::creep)
     solver = std::make_unique<WheelCreepSolver>(step.wheel_lateral);
   else
     solver = std::make_unique<btMultiBodyConstraintSolver>();
@@ -139,19 +160,35 @@ void PhysicsWorld::Impl::create_world(const StepSpec& step) {
 }
 
 // The shared chunks, each as a static collision object of this world. Bullet's collision objects
-// take a non-const shape pointer but only read it during collision detection.
+// take a non-const shape pointer but only read it during collision detection. With the analytic
+// wall the wheels meet it instead of the meshed pipe wall, which the hull keeps (collision groups
+// kPipeMeshGroup, kAnalyticGroup; without it every group is as before).
 void PhysicsWorld::Impl::add_wall(std::shared_ptr<const Wall> shared_wall) {
   wall = std::move(shared_wall);
+  analytic = wall->has_analytic();
   for (const WallChunk& c : wall->impl().chunks) {
     auto object = std::make_unique<btCollisionObject>();
     object->setCollisionShape(const_cast<btBvhTriangleMeshShape*>(c.shape.get()));
     object->setFriction(wall->friction());
+    object->setUserIndex(c.surface == Surface::pipe_wall ? kSurfacePipeWall : kSurfaceObstacle);
     object->setRollingFriction(0.0);
     object->setSpinningFriction(0.0);
     object->setCollisionFlags(object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT |
                               btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
-    world->addCollisionObject(object.get(), btBroadphaseProxy::StaticFilter,
-                              btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    const int group = analytic && c.surface == Surface::pipe_wall ? kPipeMeshGroup : btBroadphaseProxy::StaticFilter;
+    world->addCollisionObject(object.get(), group, btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    wall_objects.push_back(std::move(object));
+  }
+  if (analytic) {
+    register_analytic_wall(dispatcher, analytic_create);
+    auto object = std::make_unique<btCollisionObject>();
+    object->setCollisionShape(const_cast<AnalyticWallShape*>(wall->impl().analytic_shape.get()));
+    object->setFriction(wall->friction());
+    object->setRollingFriction(0.0);
+    object->setSpinningFriction(0.0);
+    object->setUserIndex(kSurfacePipeWall);
+    object->setCollisionFlags(object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+    world->addCollisionObject(object.get(), kAnalyticGroup, btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
     wall_objects.push_back(std::move(object));
   }
 }
@@ -210,7 +247,8 @@ void PhysicsWorld::Impl::add_colliders(const MultibodySpec& r) {
   base_collider->setFriction(r.body_friction);
   base_collider->setContactProcessingThreshold(kContactProcessingThreshold_m);
   base_collider->setActivationState(DISABLE_DEACTIVATION);
-  world->addCollisionObject(base_collider.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::StaticFilter);
+  world->addCollisionObject(base_collider.get(), btBroadphaseProxy::DefaultFilter,
+                            btBroadphaseProxy::StaticFilter | (analytic ? kPipeMeshGroup : 0));
   mb->setBaseCollider(base_collider.get());
   wheel_shape = std::make_unique<btSphereShape>(r.wheel_radius_m);
   for (int i = 0; i < 3; ++i) {
@@ -222,16 +260,18 @@ void PhysicsWorld::Impl::add_colliders(const MultibodySpec& r) {
     col->setSpinningFriction(0.0);
     col->setContactProcessingThreshold(kContactProcessingThreshold_m);
     col->setActivationState(DISABLE_DEACTIVATION);
-    world->addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::StaticFilter);
+    world->addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter,
+                              btBroadphaseProxy::StaticFilter | (analytic ? kAnalyticGroup : 0));
     mb->getLink(3 + i).m_collider = col.get();
   }
 }
 
-// The multibody joins the world; the creep solver learns which links are its wheels.
+// The multibody joins the world; the creep or direct solver learns which links are its wheels.
 void PhysicsWorld::Impl::add_body_to_world() {
   btMultiBody* mb = body.get();
   world->addMultiBody(mb);
   if (auto* creep = dynamic_cast<WheelCreepSolver*>(solver.get())) creep->attach(mb, {3, 4, 5});
+  if (auto* direct = dynamic_cast<DirectContactSolver*>(solver.get())) direct->attach(mb, {3, 4, 5});
 }
 
 void PhysicsWorld::Impl::add_joint_limits(const MultibodySpec& r) {
@@ -397,6 +437,11 @@ std::array<double, 3> PhysicsWorld::read_arm_limit_impulses() const {
   return out;
 }
 
+ContactSolveStats PhysicsWorld::read_contact_solve() const {
+  if (const auto* direct = dynamic_cast<const DirectContactSolver*>(impl_->solver.get())) return direct->stats();
+  return ContactSolveStats{};
+}
+
 std::optional<Eigen::Vector3d> PhysicsWorld::ray_cast(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const {
   const btVector3 a(from_W.x(), from_W.y(), from_W.z()), b(to_W.x(), to_W.y(), to_W.z());
   btCollisionWorld::ClosestRayResultCallback hit(a, b);
@@ -411,6 +456,9 @@ bool PhysicsWorld::state_is_finite() const {
             std::isfinite(mb->getBaseOmega().length2());
   for (int i = 0; i < mb->getNumLinks(); ++i)
     ok = ok && std::isfinite(mb->getJointPos(i)) && std::isfinite(mb->getJointVel(i));
+  // The direct solve's own figures: a non-finite solve is a fault even before the state shows it.
+  if (const auto* direct = dynamic_cast<const DirectContactSolver*>(impl_->solver.get()))
+    ok = ok && direct->stats().steps_non_finite == 0;
   return ok;
 }
 
