@@ -22,12 +22,6 @@ Eigen::Matrix3d eig(const btMatrix3x3& m) {
   return out;
 }
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return s;
-}
-
 }  // namespace
 
 void ArticulatedBody::read(const btMultiBody& mb) {
