@@ -10,22 +10,37 @@ namespace inpipe::sim {
 
 namespace {
 
+// Where and when: the time of the tick the monitor judged and the true arc length sensed at it.
+std::string at_where(const Assets& a, const RunState& st) {
+  return format("at t = %.3f s, s = %.3f m", static_cast<double>(st.tick) * a.dt_s, st.truth.s_m);
+}
+
+// A limit as the scenario states it: the key, its value, its unit ("monitor.unstable_angle 30 deg").
+std::string limit(const char* key, double value, const char* unit) {
+  return std::string(key) + " " + message_number(value) + " " + unit;
+}
+
 // A non-finite state or a body faster than monitor.max_speed_mps (an explosion).
 std::optional<Verdict> physics_fault(const Assets& a, const RunState& st) {
   const bool finite = st.world.state_is_finite();
-  if (finite && !(st.world.read_state().v_WB_W.norm() > a.spec.monitor.max_speed_mps)) return std::nullopt;
-  return Verdict{Outcome::physics_fault, finite ? "body speed beyond monitor.max_speed_mps" : "non-finite state"};
+  if (!finite) return Verdict{Outcome::physics_fault, "non-finite state " + at_where(a, st)};
+  const double speed_mps = st.world.read_state().v_WB_W.norm();
+  if (!(speed_mps > a.spec.monitor.max_speed_mps)) return std::nullopt;
+  return Verdict{Outcome::physics_fault, format("body speed %.3f m/s beyond ", speed_mps) +
+                                             limit("monitor.max_speed", a.spec.monitor.max_speed_mps, "m/s") + " " +
+                                             at_where(a, st)};
 }
 
 // The rescue machine ran out of retries.
-std::optional<Verdict> rescue_gave_up(const Assets&, const RunState& st) {
+std::optional<Verdict> rescue_gave_up(const Assets& a, const RunState& st) {
   if (!st.rescue_gave_up) return std::nullopt;
   const std::vector<control::RescueEvent>& events = st.result.rescue_events;
   const control::RescueEvent* last = events.empty() ? nullptr : &events.back();
   return Verdict{Outcome::stuck,
                  "the self-rescue gave up: " + std::to_string(st.rescue_state.failed_attempts) +
                      " failed attempts (rescue machine max_retries " + std::to_string(st.rescue_params.max_retries) +
-                     ")" + (last ? " (the last attempt began at s = " + std::to_string(last->s_m) + " m)" : std::string())};
+                     ")" + (last ? format(" (the last attempt began at s = %.3f m)", last->s_m) : std::string()) + " " +
+                     at_where(a, st)};
 }
 
 // The phase machine stopped before a junction into a bore the folded wheels do not fit.
@@ -37,7 +52,7 @@ std::optional<Verdict> junction_blocked(const Assets& a, const RunState& st) {
                      " m: the bore it leads into (radius " + message_number(std::round(j.bore_after_m * 1e4) / 10.0) +
                      " mm) is narrower than the wheels fit in with every arm folded (" +
                      message_number(std::round(a.spec.plan.phase.min_bore_radius_m * 1e4) / 10.0) +
-                     " mm, arm module " + a.arm_module.name + ")"};
+                     " mm, arm module " + a.arm_module.name + ") " + at_where(a, st)};
 }
 
 // A stabilizing angle (true pitch or yaw) beyond monitor.unstable_angle.
@@ -46,29 +61,42 @@ std::optional<Verdict> unstable(const Assets& a, const RunState& st) {
   const double yaw_deg = std::abs(rad2deg(st.truth.euler.yaw_rad));
   if (!(pitch_deg > a.spec.monitor.unstable_angle_deg || yaw_deg > a.spec.monitor.unstable_angle_deg))
     return std::nullopt;
-  return Verdict{Outcome::unstable, "a stabilizing angle passed monitor.unstable_angle"};
+  // The larger of the two is named (pitch on a tie), with its sign.
+  const bool pitch = pitch_deg >= yaw_deg;
+  const double value_deg = rad2deg(pitch ? st.truth.euler.pitch_rad : st.truth.euler.yaw_rad);
+  return Verdict{Outcome::unstable, format("%s %.2f deg beyond ", pitch ? "pitch" : "yaw", value_deg) +
+                                        limit("monitor.unstable_angle", a.spec.monitor.unstable_angle_deg, "deg") + " " +
+                                        at_where(a, st)};
 }
 
 // A wheel out of contact longer than monitor.lost_contact_s (the last such wheel is named).
 std::optional<Verdict> lost_contact(const Assets& a, const RunState& st) {
   const std::array<std::int64_t, 3>& run = st.tally.no_contact_run;
-  const std::int64_t limit = a.spec.monitor.lost_contact_ticks;
-  if (!(std::max({run[0], run[1], run[2]}) > limit)) return std::nullopt;
+  const std::int64_t limit_ticks = a.spec.monitor.lost_contact_ticks;
+  if (!(std::max({run[0], run[1], run[2]}) > limit_ticks)) return std::nullopt;
   int w = 0;
   for (int i = 0; i < 3; ++i)
-    if (run[i] > limit) w = i + 1;
-  return Verdict{Outcome::lost_contact, "wheel " + std::to_string(w) + " out of contact longer than monitor.lost_contact_s"};
+    if (run[i] > limit_ticks) w = i + 1;
+  return Verdict{Outcome::lost_contact,
+                 format("wheel %d out of contact for %.3f s, longer than ", w, static_cast<double>(run[w - 1]) * a.dt_s) +
+                     limit("monitor.lost_contact", static_cast<double>(limit_ticks) * a.dt_s, "s") + " " + at_where(a, st)};
 }
 
 // The goal distance driven (true arc length since the drive began).
 std::optional<Verdict> passed(const Assets& a, const RunState& st) {
   if (!(st.driving && st.truth.s_m - st.s_drive_start_m >= a.spec.plan.goal_distance_m)) return std::nullopt;
-  return Verdict{Outcome::passed, ""};
+  return Verdict{Outcome::passed, format("%.3f m driven, ", st.truth.s_m - st.s_drive_start_m) +
+                                      limit("goal.distance", a.spec.plan.goal_distance_m, "m") + ", " + at_where(a, st)};
 }
 
+// The time limit, settle included; the distance driven by then is named.
 std::optional<Verdict> timeout(const Assets& a, const RunState& st) {
   if (!(st.tick + 1 >= a.spec.clock.timeout_ticks)) return std::nullopt;
-  return Verdict{Outcome::timeout, "goal.timeout_s reached"};
+  const double driven_m = st.driving ? st.truth.s_m - st.s_drive_start_m : 0.0;
+  return Verdict{Outcome::timeout, limit("goal.timeout", static_cast<double>(a.spec.clock.timeout_ticks) * a.dt_s, "s") +
+                                       format(" reached with %.3f m of ", driven_m) +
+                                       limit("goal.distance", a.spec.plan.goal_distance_m, "m") + " driven " +
+                                       at_where(a, st)};
 }
 
 // Less than monitor.stuck_min_progress_m over the window (record keeps it), looked at whenever
@@ -80,7 +108,13 @@ std::optional<Verdict> stuck(const Assets& a, const RunState& st) {
   if (!(progress.front().first <= st.tick - a.spec.monitor.stuck_window_ticks &&
         st.truth.s_m - progress.front().second < a.spec.monitor.stuck_min_progress_m))
     return std::nullopt;
-  return Verdict{Outcome::stuck, "less than monitor.stuck_min_progress_m in monitor.stuck_window_s"};
+  const double window_s = static_cast<double>(st.tick - progress.front().first) * a.dt_s;
+  return Verdict{Outcome::stuck, format("progress %.3f m in %.3f s, less than ", st.truth.s_m - progress.front().second,
+                                        window_s) +
+                                     limit("monitor.stuck_min_progress", a.spec.monitor.stuck_min_progress_m, "m") +
+                                     " in " +
+                                     limit("monitor.stuck_window", static_cast<double>(a.spec.monitor.stuck_window_ticks) * a.dt_s, "s") +
+                                     " " + at_where(a, st)};
 }
 
 // The order decides ties.
