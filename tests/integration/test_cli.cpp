@@ -312,6 +312,19 @@ TEST_F(Cli, UnknownRobotKeyNamesTheRobotFile) {
                    {"unknown key", "gear_ratio"});
 }
 
+TEST_F(Cli, BadSensorSettingsExit2NamingTheKey) {
+  // A negative noise and an unknown localization, each in a scenario of this test's directory.
+  const std::string head = "name: cli_bad_sensors\nrobot: {file: " + kRepo + "/robots/smartcrawler.yaml}\n" +
+                           "pipe: {inner_diameter_in: 14, length_m: 2}\ngoal: {distance_m: 0.2}\n";
+  const fs::path noise = dir_ / "negative_noise.yaml", loc = dir_ / "unknown_localization.yaml";
+  write_text(noise, head + "sensors: {imu_rate_noise_deg_s: -0.2}\n");
+  write_text(loc, head + "sensors: {localization: gps}\n");
+  expect_bad_input({"run", noise.string()}, noise.string(), "sensors.imu_rate_noise_deg_s",
+                   {"must be >= 0 deg/s", "got -0.2 deg/s"});
+  expect_bad_input({"run", loc.string()}, loc.string(), "sensors.localization",
+                   {"\"gps\" is not allowed", "ground_truth, odometry"});
+}
+
 TEST_F(Cli, WrongType) {
   expect_bad_input({"run", fixture("wrong_type.yaml")}, fixture("wrong_type.yaml"), "goal.distance_m",
                    {"expected a number, got \"far\""});

@@ -160,6 +160,24 @@ TEST(Errors, ValueOutOfRangeNamesTheRange) {
   expect_scenario_error("flow: {speed_mps: 3.5}\n", "flow.speed_mps", "must be in [0, 3] m/s");
 }
 
+// Every sensor setting is checked: a negative noise, an unknown localization, counts that are not a
+// non-negative integer; each names its key (issue 15, milestone 2, item 4).
+TEST(Errors, SensorSettingsAreChecked) {
+  expect_scenario_error("sensors: {imu_angle_noise_deg: -0.05}\n", "sensors.imu_angle_noise_deg", "must be >= 0 deg");
+  expect_scenario_error("sensors: {imu_angle_noise_rad: -1e-3}\n", "sensors.imu_angle_noise_rad", "must be >= 0 rad");
+  expect_scenario_error("sensors: {imu_rate_noise_deg_s: -0.2}\n", "sensors.imu_rate_noise_deg_s", "must be >= 0 deg/s");
+  expect_scenario_error("sensors: {speed_noise_mps: -0.002}\n", "sensors.speed_noise_mps", "must be >= 0 m/s");
+  expect_scenario_error("sensors: {encoder_noise_deg: -0.1}\n", "sensors.encoder_noise_deg", "must be >= 0 deg");
+  expect_scenario_error("sensors: {localization: gps}\n", "sensors.localization", "ground_truth, odometry");
+  expect_scenario_error("sensors: {localization: 1}\n", "sensors.localization", "ground_truth, odometry");
+  expect_scenario_error("sensors: {encoder_counts_per_rev: -1}\n", "sensors.encoder_counts_per_rev",
+                        "integer in [0, 1000000]");
+  expect_scenario_error("sensors: {encoder_counts_per_rev: 1000.5}\n", "sensors.encoder_counts_per_rev",
+                        "integer in [0, 1000000]");
+  expect_scenario_error("sensors: {imu_angle_noise_deg: .nan}\n", "sensors.imu_angle_noise_deg", "expected a number");
+  expect_scenario_error("sensors: {imu_noise_deg: 0.05}\n", "sensors.imu_noise_deg", "unknown key");
+}
+
 TEST(Errors, WheelLateralKeys) {
   expect_scenario_error("pipe: {inner_diameter_in: 14, wheel_lateral: brush}\n", "pipe.wheel_lateral", "coulomb, creep");
   expect_scenario_error("pipe: {inner_diameter_in: 14, wheel_cornering_stiffness_N_per_rad: 100}\n",
