@@ -74,6 +74,8 @@ monitor:
   transient_s: 2              # after drive start; max angles are measured after it
   max_speed_mps: 5            # beyond -> physics_fault
 
-# Self-rescue: reactive (the paper's: strikes and deviations); issue 15 asks that a stall trigger it too.
+# Self-rescue: reactive (the paper's: strikes and deviations) and, as issue 15 asks, a stall the slip
+# detector reports (control/slip_detector.hpp).
 rescue:
   mode: reactive
+  slip_trigger: true

@@ -181,6 +181,17 @@ std::vector<Field<S>> sensors_fields() {
                       "White-noise std of each wheel encoder reading. Default 0"),
       integer_field<S>("encoder_counts_per_rev", 0, 1000000, INPIPE_MEMBER(sensors.encoder_counts_per_rev),
                        "Encoder quantization, counts per wheel revolution; 0 (the default) = none"),
+      number_field<S>("accelerometer_noise", kAcceleration, non_negative(si_unit("m/s^2")),
+                      INPIPE_MEMBER(sensors.accelerometer_noise_mps2),
+                      "White-noise std of the accelerometer's specific force on each body axis, per control "
+                      "sample; the slip detector reads it (control/slip_detector.hpp), not the stabilizer. Default "
+                      "0. Assumed for a MEMS IMU: about 0.05 m/s^2 (a 400 ug/sqrt(Hz) density over a few hundred "
+                      "Hz)"),
+      number_field<S>("accelerometer_bias", kAcceleration, closed(-1, 1, si_unit("m/s^2")),
+                      INPIPE_MEMBER(sensors.accelerometer_bias_mps2),
+                      "Constant bias added to the accelerometer's reading on each body axis. Default 0. Assumed "
+                      "for a MEMS IMU after calibration: about 0.02 m/s^2 (2 mg); the slip detector learns it "
+                      "while the wheels roll"),
   };
 }
 
@@ -266,6 +277,11 @@ std::vector<Field<S>> rescue_fields() {
                     "without it an upper-arm lift tips the robot (docs/physics-findings.md section 9). A run "
                     "refuses the lift when the balancer's trim lean at the pass speed is beyond the monitor's "
                     "unstable angle"),
+      flag_field<S>("slip_trigger", INPIPE_MEMBER(rescue.slip_trigger),
+                    "The reactive machine also activates on a stall the slip detector reports (every wheel on the "
+                    "wall slipping while the body stands; control/slip_detector.hpp), trigger slip, retracting "
+                    "the arms of the slipping wheels by the reactive height. Default false (opt-in in issue 15's "
+                    "milestone 2, so that today's runs keep their outcomes)"),
   };
 }
 

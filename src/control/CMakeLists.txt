@@ -9,6 +9,7 @@ add_library(inpipe_control STATIC
   rescue_machine.cpp
   two_wheel_balance.cpp
   slip_detector.cpp
-  localization.cpp)
+  localization.cpp
+  arm_contacts.cpp)
 inpipe_module(control)
 target_link_libraries(inpipe_control PUBLIC inpipe::core)

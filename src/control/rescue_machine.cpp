@@ -21,7 +21,8 @@ struct Findings {
 bool any_of(const std::array<bool, 3>& a) { return a[0] || a[1] || a[2]; }
 
 // Reactive conditions, most specific first: current (names the blocked wheel), arm angle (names the
-// pushed arm), deviation (the arm inferred from the tilt).
+// pushed arm), slip (a stall: the slipping wheels' arms, with slip_trigger), deviation (the arm
+// inferred from the tilt).
 Findings reactive_findings(const RescueParams& p, const RescueState& s, const RescueInput& in) {
   Findings f;
   std::array<bool, 3> current{}, pushed{};
@@ -36,6 +37,8 @@ Findings reactive_findings(const RescueParams& p, const RescueState& s, const Re
     f = {RescueTrigger::current, current};
   } else if (any_of(pushed)) {
     f = {RescueTrigger::arm_angle, pushed};
+  } else if (p.slip_trigger && in.stall) {
+    f = {RescueTrigger::slip, any_of(in.wheel_slipping) ? in.wheel_slipping : std::array<bool, 3>{true, true, true}};
   } else if (std::max(std::abs(dp), std::abs(dy)) > p.deviation_threshold_rad) {
     const int arm = arm_for_deviation(p, dp, dy);
     if (arm >= 0) {
@@ -480,6 +483,7 @@ const char* to_string(RescueTrigger t) {
     case RescueTrigger::current: return "current";
     case RescueTrigger::arm_angle: return "arm_angle";
     case RescueTrigger::predicted: return "predicted";
+    case RescueTrigger::slip: return "slip";
   }
   return "?";
 }

@@ -23,7 +23,9 @@ double start_inclination_deg(const sim::Assets& a) {
 
 // The trajectory's numeric codes for the rescue machine's enums (documented at trajectory_csv).
 static_assert(static_cast<int>(control::RescueStateKind::stuck) == 7, "rescue_state codes");
-static_assert(static_cast<int>(control::RescueTrigger::predicted) == 4, "rescue_trigger codes");
+static_assert(static_cast<int>(control::RescueTrigger::predicted) == 4 &&
+                  static_cast<int>(control::RescueTrigger::slip) == 5,
+              "rescue_trigger codes");
 
 // Fixed, locale-free number formatting so files are byte-identical across runs and thread counts.
 std::string num(double v, int digits = 9) {
@@ -90,6 +92,25 @@ std::string summary_json(const sim::Assets& a, const sim::RunResult& r) {
     events.push_back(ev);
   }
   j["rescue_events"] = events;
+  // Every slip and stall the slip detector raised (control/slip_detector.hpp), in order.
+  nlohmann::ordered_json slips = nlohmann::ordered_json::array();
+  for (const sim::SlipRecord& e : r.slip_events) {
+    nlohmann::ordered_json ev;
+    ev["kind"] = control::to_string(e.kind);
+    if (e.wheel >= 0)
+      ev["wheel"] = e.wheel + 1;
+    else
+      ev["wheel"] = nullptr;
+    ev["t_start_s"] = e.t_start_s;
+    ev["t_detected_s"] = e.t_detected_s;
+    ev["s_m"] = e.s_m;
+    ev["s_est_m"] = e.s_est_m;
+    ev["wheel_speed_mps"] = e.wheel_speed_mps;
+    ev["body_speed_mps"] = e.body_speed_mps;
+    ev["true_speed_mps"] = e.true_speed_mps;
+    slips.push_back(ev);
+  }
+  j["slip_events"] = slips;
   j["arm_module"] = r.arm_module;
   j["settled_arm_beta_deg"] = r.settled_beta_deg;
   j["settled_sag_mm"] = r.settled_sag_mm;
@@ -183,7 +204,7 @@ std::vector<ColumnGroup> column_groups() {
         {"rescue_state", "code", "0 idle, 1 detect, 2 retract, 3 pass, 4 extend, 5 recover, 6 backup, 7 stuck",
          [](S s, int) { return integer(static_cast<int>(s.rescue_state)); }},
         {"rescue_activations", "count", "activations so far", [](S s, int) { return integer(s.rescue_activations); }},
-        {"rescue_trigger", "code", "of the activation in force: 0 none, 1 deviation, 2 current, 3 arm_angle, 4 predicted",
+        {"rescue_trigger", "code", "of the activation in force: 0 none, 1 deviation, 2 current, 3 arm_angle, 4 predicted, 5 slip",
          [](S s, int) { return integer(static_cast<int>(s.rescue_trigger)); }}}},
       {true,
        {{"rescue_target{i}_deg", "deg", "the winch's target arm angle, 0 = string released",
@@ -197,7 +218,11 @@ std::vector<ColumnGroup> column_groups() {
        {{"s_est_m", "m", "where the controllers believe the body is (sensors.localization; = s_m with ground truth)",
          [](S s, int) { return real(s.s_est_m); }},
         {"rescue_balancing", "0/1", "1: wheel 1 lifted, the two-wheel balancer drives (rescue.two_wheel_balance)",
-         [](S s, int) { return integer(s.rescue_balancing); }}}},
+         [](S s, int) { return integer(s.rescue_balancing); }},
+        {"slipping_wheels", "mask", "the slip detector's slipping wheels: bit 0 wheel 1, bit 1 wheel 2, bit 2 wheel 3",
+         [](S s, int) { return integer(s.slipping_wheels); }},
+        {"stall", "0/1", "1: a stall in force (every wheel on the wall slipping, the body standing)",
+         [](S s, int) { return integer(s.stall); }}}},
   };
 }
 

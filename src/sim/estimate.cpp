@@ -1,19 +1,26 @@
 // estimate: what the controllers measure and where they believe the robot is.
+#include "inpipe/control/arm_contacts.hpp"
 #include "phases.hpp"
 
 namespace inpipe::sim {
 
 namespace {
 
-// Odometry from the encoders (readings with noise and quantization; slip is whatever Bullet's
-// wheels do); the believed state is the truth measured against the route's frame at the estimate.
-void odometry_estimate(const Assets& a, RunState& st) {
-  const RunSensing& sn = a.spec.sensing;
+// The encoders' readings this control tick (noise and quantization; slip is whatever Bullet's
+// wheels do), drawn in every mode from their own stream: the slip detector reads them, and odometry.
+void read_encoders(const Assets& a, RunState& st) {
   control::EncoderModelState truth;
   truth.true_angle_rad = st.x.wheel_angle_rad;
+  st.slip.encoder_rad = control::encoder_readings(a.spec.sensing.encoder, truth, st.encoder_noise);
+}
+
+// Odometry from the encoders; the believed state is the truth measured against the route's frame at
+// the estimate.
+void odometry_estimate(const Assets& a, RunState& st) {
+  const RunSensing& sn = a.spec.sensing;
   control::OdometryInput oin;
   oin.t_s = static_cast<double>(st.tick) * a.dt_s;
-  oin.encoder_angle_rad = control::encoder_readings(sn.encoder, truth, st.encoder_noise);
+  oin.encoder_angle_rad = st.slip.encoder_rad;
   oin.pitch_rate_rad_s = st.truth.euler_rates.y();
   oin.yaw_rate_rad_s = st.truth.euler_rates.z();
   oin.off_wall[0] = st.rescue_out.balance_two_wheels;  // the rescue's last step: wheel 1 lifted
@@ -23,12 +30,51 @@ void odometry_estimate(const Assets& a, RunState& st) {
   st.s_estimate_m = os.output.s_est_m;
 }
 
+// The slip detector (every mode): encoders, the IMU, the sign of last tick's wheel torques, and each
+// wheel's contact from the arm encoders (control/arm_contacts.hpp).
+void watch_slip(const Assets& a, RunState& st) {
+  SlipWatch& w = st.slip;
+  control::SlipInput in;
+  in.t_s = static_cast<double>(st.tick) * a.dt_s;
+  in.encoder_angle_rad = w.encoder_rad;
+  in.w_B_rad_s = w.imu.w_B_rad_s;
+  in.f_B_mps2 = w.imu.f_B_mps2;
+  in.R_WB = w.imu.R_WB;
+  in.wheel_torque_Nm = st.wheel_torque_Nm;  // actuate has not run yet this tick: the last tick's
+  in.off_wall[0] = st.rescue_out.balance_two_wheels;
+  in.contact_yz_m = control::arm_contacts(a.rescue.arm, st.x.beta_rad).from_centreline;
+  const control::SlipStep step = control::slip_step(a.spec.sensing.slip, w.state, in);
+  w.state = step.state;
+  w.out = step.output;
+  w.started = true;
+}
+
+// The events the detector raised this step, with where the robot was and believed it was.
+void keep_slip_events(const RunState& st, RunResult& res) {
+  for (const control::SlipEvent& e : st.slip.out.events) {
+    SlipRecord r;
+    r.kind = e.kind;
+    r.wheel = e.wheel;
+    r.t_start_s = e.t_start_s;
+    r.t_detected_s = e.t_detected_s;
+    r.s_m = st.truth.s_m;
+    r.s_est_m = st.believed.s_m;
+    r.wheel_speed_mps = st.slip.out.wheel_speed_mps;
+    r.body_speed_mps = st.slip.out.body_speed_mps;
+    r.true_speed_mps = st.truth.speed_mps;
+    res.slip_events.push_back(r);
+  }
+}
+
 }  // namespace
 
 void estimate(const Assets& a, RunState& st) {
   const RunSensing& sn = a.spec.sensing;
   st.believed = st.truth;
+  read_encoders(a, st);
+  watch_slip(a, st);
   if (sn.odometry) odometry_estimate(a, st);
+  keep_slip_events(st, st.result);
   // The IMU's and the speed sensor's white noise, drawn in this order from one stream.
   control::StabilizerObservation& obs = st.obs;
   obs.pitch_rad = st.believed.euler.pitch_rad + st.imu_noise.normal(0.0, sn.imu_angle_noise_rad);

@@ -20,6 +20,20 @@ std::string limit(const char* key, double value, const char* unit) {
   return std::string(key) + " " + message_number(value) + " " + unit;
 }
 
+// The last stall the slip detector raised, for a run that ends stuck: when it began and was seen,
+// where, and the wheels' and the body's speeds then; none when there was no stall.
+std::string stall_note(const RunState& st) {
+  const std::vector<SlipRecord>& events = st.result.slip_events;
+  const auto last = std::find_if(events.rbegin(), events.rend(),
+                                 [](const SlipRecord& e) { return e.kind == control::SlipKind::stall; });
+  if (last == events.rend()) return "";
+  const SlipRecord& e = *last;
+  return format("; stalled: every wheel on the wall slipping from t = %.3f s, seen at t = %.3f s, s = %.3f m "
+                "(wheel speeds %.3f, %.3f, %.3f m/s, body %.3f m/s)%s",
+                e.t_start_s, e.t_detected_s, e.s_m, e.wheel_speed_mps[0], e.wheel_speed_mps[1], e.wheel_speed_mps[2],
+                e.body_speed_mps, st.slip.out.stall ? ", still stalled" : ", since ended");
+}
+
 // A non-finite state or a body faster than monitor.max_speed_mps (an explosion).
 std::optional<Verdict> physics_fault(const Assets& a, const RunState& st) {
   const bool finite = st.world.state_is_finite();
@@ -39,8 +53,8 @@ std::optional<Verdict> rescue_gave_up(const Assets& a, const RunState& st) {
   return Verdict{Outcome::stuck,
                  "the self-rescue gave up: " + std::to_string(st.rescue_state.failed_attempts) +
                      " failed attempts (rescue machine max_retries " + std::to_string(st.rescue_params.max_retries) +
-                     ")" + (last ? format(" (the last attempt began at s = %.3f m)", last->s_m) : std::string()) + " " +
-                     at_where(a, st)};
+                     ")" + (last ? format(" (the last attempt began at the believed s = %.3f m)", last->s_m) : std::string()) + " " +
+                     at_where(a, st) + stall_note(st)};
 }
 
 // The phase machine stopped before a junction into a bore the folded wheels do not fit.
@@ -114,7 +128,7 @@ std::optional<Verdict> stuck(const Assets& a, const RunState& st) {
                                      limit("monitor.stuck_min_progress", a.spec.monitor.stuck_min_progress_m, "m") +
                                      " in " +
                                      limit("monitor.stuck_window", static_cast<double>(a.spec.monitor.stuck_window_ticks) * a.dt_s, "s") +
-                                     " " + at_where(a, st)};
+                                     " " + at_where(a, st) + stall_note(st)};
 }
 
 // The order decides ties.

@@ -109,6 +109,9 @@ Sample sample_of(const Assets& a, const RunState& st) {
     smp.clearance_distance_m[i] = c.obstacle_ahead ? c.distance_m : std::numeric_limits<double>::quiet_NaN();
     smp.clearance_height_m[i] = c.obstacle_ahead ? c.height_m : 0.0;
   }
+  for (int i = 0; i < 3; ++i)
+    if (st.slip.out.slipping[i]) smp.slipping_wheels |= 1 << i;
+  smp.stall = st.slip.out.stall ? 1 : 0;
   return smp;
 }
 

@@ -55,6 +55,11 @@ RunSensing sensing_of(const Assets& a) {
   out.encoder.contact_radius_m = a.model.contact_radius_m;
   out.encoder.noise_stddev_rad = s.encoder_noise_rad;
   out.encoder.counts_per_rev = s.encoder_counts_per_rev;
+  out.accelerometer_noise_mps2 = s.accelerometer_noise_mps2;
+  out.accelerometer_bias_mps2 = s.accelerometer_bias_mps2;
+  out.slip.wheel_radius_m = a.scenario.robot.wheel_radius_m;
+  out.slip.contact_radius_m = a.model.contact_radius_m;
+  out.slip.gravity_W = a.gravity_W;
   return out;
 }
 
@@ -62,6 +67,7 @@ RunRescue rescue_of(const config::RescueConfig& r) {
   RunRescue out;
   out.on = r.mode != config::RescueMode::off;
   out.predictive = r.mode == config::RescueMode::predictive;
+  out.slip_trigger = r.slip_trigger;
   out.clearance_every_ticks = r.clearance_every_ticks;
   out.clearance_min_travel_m = r.clearance_min_travel_m;
   out.clearance_max_every_ticks = r.clearance_max_every_ticks;

@@ -12,6 +12,7 @@
 #include "inpipe/control/odometry.hpp"
 #include "inpipe/control/phase_machine.hpp"
 #include "inpipe/control/rescue_machine.hpp"
+#include "inpipe/control/slip_detector.hpp"
 #include "inpipe/control/stabilizer.hpp"
 #include "inpipe/control/two_wheel_balance.hpp"
 #include "inpipe/core/euler.hpp"
@@ -59,6 +60,30 @@ struct RunTally {
   std::deque<std::pair<std::int64_t, double>> progress;  // (tick, true s [m]), kProgressEvery_ticks apart
 };
 
+// The IMU as the slip detector and the localizer read it, on control ticks (sense.cpp): body rates,
+// specific force and attitude, each with its noise.
+struct ImuReading {
+  Eigen::Vector3d w_B_rad_s = Eigen::Vector3d::Zero();  // gyro, body frame
+  Eigen::Vector3d f_B_mps2 = Eigen::Vector3d::Zero();   // accelerometer: R_BW (a_W - g_W), body frame
+  Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();   // attitude, body to world
+};
+
+// The IMU's own noise stream (body rates, attitude, accelerometer), apart from the stabilizer's
+// observation stream so that adding it changed no earlier run's draws. Not in core's RngStream list
+// (another module's file); a stream id well clear of that list's small ones.
+constexpr std::uint64_t kImuBodyStream = 101;
+
+// What the slip detector needs between control ticks, and what it said.
+struct SlipWatch {
+  bool started = false;            // the first control tick seeds the noise and latches the velocity
+  Rng noise{0};
+  Eigen::Vector3d v_prev_W = Eigen::Vector3d::Zero();  // body velocity at the last control tick
+  ImuReading imu;                  // this control tick's reading
+  std::array<double, 3> encoder_rad{};  // this control tick's encoder readings (odometry reads the same)
+  control::SlipState state;
+  control::SlipOutput out;         // the last step's
+};
+
 struct RunState {
   // The run at tick 0: the Bullet world at the initial pose, the controllers designed, the strings
   // just slack, the result's header filled (start.cpp). Throws InputError for an impossible start.
@@ -74,6 +99,9 @@ struct RunState {
   double s_hint_m = 0.0;        // the last true arc length: the next search starts there
   bool driving = false;
   double s_drive_start_m = 0.0; // true arc length where the drive began
+
+  // sense (control ticks): the IMU's reading; estimate: the slip detector's step on it.
+  SlipWatch slip;
 
   // estimate (control ticks): where the controllers believe the robot is, and what they measure.
   Rng imu_noise, encoder_noise;

@@ -100,6 +100,8 @@ control::RescueInput rescue_input(const Assets& a, const RunState& st) {
   in.string_tension_N = st.string_tension_N;  // the last tick's, likewise
   in.string_tension_limit_N.fill(a.string_tension_limit_N);
   in.clearance = st.look.now;
+  in.stall = st.slip.out.stall;  // the slip detector's, this control tick (estimate ran first)
+  in.wheel_slipping = st.slip.out.slipping;
   return in;
 }
 
@@ -108,6 +110,8 @@ control::RescueInput rescue_input(const Assets& a, const RunState& st) {
 void self_rescue(const Assets& a, RunState& st) {
   if (a.spec.rescue.predictive && query_due(a.spec.rescue, st.look, st.tick, st.truth.s_m)) query(a, st);
   dead_reckon(st.look, st.truth.s_m);
+  // rescue.slip_trigger comes from the run spec (the machine's other parameters are Assets::rescue).
+  st.rescue_params.slip_trigger = a.spec.rescue.slip_trigger;
   const control::RescueStep step = control::rescue_step(st.rescue_params, st.rescue_state, rescue_input(a, st));
   st.rescue_state = step.state;
   st.rescue_out = step.output;

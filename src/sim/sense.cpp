@@ -1,9 +1,45 @@
 // sense: the robot's true state relative to the route.
+#include <Eigen/Geometry>
 #include <algorithm>
 
 #include "phases.hpp"
 
 namespace inpipe::sim {
+
+namespace {
+
+// A small rotation of white noise, std sigma about each axis.
+Eigen::Matrix3d noise_rotation(Rng& rng, double sigma_rad) {
+  Eigen::Vector3d v;
+  for (int k = 0; k < 3; ++k) v(k) = rng.normal(0.0, sigma_rad);
+  const double angle = v.norm();
+  return angle > 0.0 ? Eigen::AngleAxisd(angle, v / angle).toRotationMatrix() : Eigen::Matrix3d::Identity();
+}
+
+// The IMU on a control tick: the gyro's body rates, the accelerometer's specific force (the body
+// velocity's change over the control period, less gravity, in the body frame) and the attitude, each
+// with its noise (drawn in that order from the IMU's own stream). The first control tick has no
+// earlier velocity: its acceleration is taken as zero (the robot starts at rest).
+void read_imu(const Assets& a, RunState& st) {
+  const RunSensing& sn = a.spec.sensing;
+  SlipWatch& w = st.slip;
+  if (!w.started) {
+    w.noise = Rng(derive_seed(a.spec.seed, kImuBodyStream));
+    w.v_prev_W = st.x.v_WB_W;
+  }
+  const Eigen::Matrix3d R_WB = st.x.X_WB.linear();
+  const Eigen::Vector3d a_W = (st.x.v_WB_W - w.v_prev_W) / a.spec.clock.control_period_s;
+  w.v_prev_W = st.x.v_WB_W;
+  ImuReading& r = w.imu;
+  r.w_B_rad_s = R_WB.transpose() * st.x.w_WB_W;
+  for (int k = 0; k < 3; ++k) r.w_B_rad_s(k) += w.noise.normal(0.0, sn.imu_rate_noise_rad_s);
+  r.R_WB = R_WB * noise_rotation(w.noise, sn.imu_angle_noise_rad);
+  r.f_B_mps2 = R_WB.transpose() * (a_W - a.gravity_W);
+  for (int k = 0; k < 3; ++k)
+    r.f_B_mps2(k) += sn.accelerometer_bias_mps2 + w.noise.normal(0.0, sn.accelerometer_noise_mps2);
+}
+
+}  // namespace
 
 Sensed sense_at(const Assets& a, const physics::RobotState& x, double s_m) {
   Sensed out;
@@ -30,6 +66,7 @@ void sense(const Assets& a, RunState& st) {
     st.driving = true;
     st.s_drive_start_m = st.truth.s_m;
   }
+  if (st.tick % a.spec.clock.control_every_ticks == 0) read_imu(a, st);
 }
 
 }  // namespace inpipe::sim

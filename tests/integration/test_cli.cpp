@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -209,6 +210,7 @@ TEST_F(Cli, DefaultRunWritesTheThreeFilesAndItsResolvedFileReplaysByteForByte) {
   EXPECT_EQ(r.out, "") << "--quiet prints nothing\n" << r;
   const nlohmann::json summary = check_summary(first);
   EXPECT_EQ(summary.value("seed", 0u), 1u) << "the default scenario's seed";
+  EXPECT_TRUE(summary.contains("slip_events") && summary["slip_events"].empty()) << "no slip on a straight";
   check_trajectory(first);
   const std::string resolved = read_text(first / "resolved.yaml");
   EXPECT_EQ(yaml_value(resolved, "sim", "seed"), "1") << resolved;
@@ -221,6 +223,62 @@ TEST_F(Cli, DefaultRunWritesTheThreeFilesAndItsResolvedFileReplaysByteForByte) {
   expect_same_file(first / "trajectory.csv", replay / "trajectory.csv");
   expect_same_file(first / "resolved.yaml", replay / "resolved.yaml");
   expect_same_summary_but_wall_time(first, replay);
+}
+
+// The slip detector's findings as a user reads them (issue 15, milestone 2, item 2): summary.json's
+// slip_events (kind, wheel, times, s, speeds) and trajectory.csv's slipping_wheels and stall columns,
+// for the weld-bead stall; a run without slip has an empty list (the default run above).
+TEST_F(Cli, WeldBeadStallIsInTheSummaryAndTheTrajectory) {
+  const fs::path out = dir_ / "weld";
+  const CliResult r = run({"run", kRepo + "/benches/scenarios/weld_bead_stall_16in.yaml", "--out", out.string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const nlohmann::json j = check_summary(out);
+  ASSERT_TRUE(j.contains("slip_events") && j["slip_events"].is_array()) << j.dump(2);
+  const nlohmann::json* stall = nullptr;
+  for (const nlohmann::json& e : j["slip_events"]) {
+    for (const char* key : {"kind", "wheel", "t_start_s", "t_detected_s", "s_m", "s_est_m", "wheel_speed_mps",
+                            "body_speed_mps", "true_speed_mps"})
+      EXPECT_TRUE(e.contains(key)) << key << " in " << e.dump();
+    if (e.value("kind", "") == "spin") EXPECT_TRUE(e["wheel"].is_number_integer()) << e.dump();
+    if (e.value("kind", "") == "stall" && !stall) stall = &e;
+  }
+  ASSERT_NE(stall, nullptr) << j.dump(2);
+  EXPECT_TRUE((*stall)["wheel"].is_null());
+  EXPECT_EQ((*stall)["wheel_speed_mps"].size(), 3u);
+  EXPECT_EQ(j.value("outcome", ""), "stuck");
+  // The trajectory's stall column turns 1 at the first record after the detection.
+  const std::vector<std::string> lines = [&] {
+    std::vector<std::string> v;
+    std::istringstream in(read_text(out / "trajectory.csv"));
+    for (std::string line; std::getline(in, line);) v.push_back(line);
+    return v;
+  }();
+  ASSERT_GT(lines.size(), 2u);
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    return f;
+  };
+  const std::vector<std::string> header = split(lines[0]);
+  const auto col = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t t_col = col("t_s"), stall_col = col("stall"), mask_col = col("slipping_wheels");
+  ASSERT_LT(stall_col, header.size());
+  ASSERT_LT(mask_col, header.size());
+  double first_stall_t = NAN;
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    const std::vector<std::string> f = split(lines[k]);
+    if (f[stall_col] == "1") {
+      first_stall_t = std::stod(f[t_col]);
+      EXPECT_EQ(f[mask_col], "7") << "every wheel slips in a stall: " << lines[k];
+      break;
+    }
+  }
+  const double detected = (*stall)["t_detected_s"].get<double>();
+  EXPECT_GE(first_stall_t, detected - 1e-9);
+  EXPECT_LT(first_stall_t, detected + 0.0101);  // a record every 10 ms
 }
 
 TEST_F(Cli, SeedOptionOverridesTheScenarioSeed) {

@@ -176,6 +176,11 @@ TEST(Errors, SensorSettingsAreChecked) {
                         "integer in [0, 1000000]");
   expect_scenario_error("sensors: {imu_angle_noise_deg: .nan}\n", "sensors.imu_angle_noise_deg", "expected a number");
   expect_scenario_error("sensors: {imu_noise_deg: 0.05}\n", "sensors.imu_noise_deg", "unknown key");
+  expect_scenario_error("sensors: {accelerometer_noise_mps2: -0.05}\n", "sensors.accelerometer_noise_mps2",
+                        "must be >= 0 m/s^2");
+  expect_scenario_error("sensors: {accelerometer_bias_mps2: 2}\n", "sensors.accelerometer_bias_mps2",
+                        "must be in [-1, 1] m/s^2");
+  expect_scenario_error("rescue: {slip_trigger: sometimes}\n", "rescue.slip_trigger", "true");
 }
 
 TEST(Errors, WheelLateralKeys) {

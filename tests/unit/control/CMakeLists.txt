@@ -8,6 +8,7 @@ add_executable(test_control
   test_rescue_machine.cpp
   test_two_wheel_balance.cpp
   test_slip_detector.cpp
-  test_localization.cpp)
+  test_localization.cpp
+  test_arm_contacts.cpp)
 target_link_libraries(test_control PRIVATE inpipe::control GTest::gtest_main)
 gtest_discover_tests(test_control)

@@ -631,6 +631,40 @@ TEST(RescueMachine, ArmPushedBeyondItsLimitTriggers) {
   EXPECT_EQ(sc.events.back().arms, (std::array<bool, 3>{true, false, false}));
 }
 
+// A stall (every wheel slipping, the body standing) is a reactive condition only with slip_trigger;
+// it retracts the slipping wheels' arms once it has held detect_confirm_s (0.03 s: 3 steps + 1).
+TEST(RescueMachine, StallTriggersOnlyWhenEnabled) {
+  for (const bool enabled : {false, true}) {
+    Script sc;
+    sc.p.slip_trigger = enabled;
+    sc.steps(100);
+    sc.in.stall = true;
+    sc.in.wheel_slipping = {false, true, true};
+    sc.in.v_est_mps = 0.25;  // odometry on spinning wheels reads high: no speed drop for the current rule
+    sc.steps(3);
+    EXPECT_NE(sc.out.state, RescueStateKind::retract);
+    sc.steps(1);
+    if (!enabled) {
+      EXPECT_EQ(sc.out.state, RescueStateKind::idle);
+      EXPECT_TRUE(sc.events.empty());
+      continue;
+    }
+    ASSERT_EQ(sc.out.state, RescueStateKind::retract);
+    ASSERT_EQ(sc.events.size(), 1u);
+    EXPECT_EQ(sc.events.back().trigger, RescueTrigger::slip);
+    EXPECT_EQ(sc.events.back().arms, (std::array<bool, 3>{false, true, true}));
+    EXPECT_STREQ(to_string(RescueTrigger::slip), "slip");
+  }
+  // No wheel named: every arm.
+  Script sc;
+  sc.p.slip_trigger = true;
+  sc.steps(100);
+  sc.in.stall = true;
+  sc.steps(4);
+  ASSERT_EQ(sc.events.size(), 1u);
+  EXPECT_EQ(sc.events.back().arms, (std::array<bool, 3>{true, true, true}));
+}
+
 TEST(RescueMachine, NoActivationOnSmallNoise) {
   // 20 s of noise well inside the thresholds: attitude 1 deg rms (threshold 10), currents 0.3 +- 0.05 A
   // (0.68), arm angles 0.5 deg rms (8 deg), speed 0.2 +- 0.005 m/s.

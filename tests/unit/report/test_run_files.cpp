@@ -27,7 +27,7 @@ const char* const kHeader =
     "rescue_target1_deg,rescue_target2_deg,rescue_target3_deg,"
     "clearance1_distance_m,clearance1_height_mm,clearance2_distance_m,clearance2_height_mm,"
     "clearance3_distance_m,clearance3_height_mm,"
-    "s_est_m,rescue_balancing";
+    "s_est_m,rescue_balancing,slipping_wheels,stall";
 
 TEST(TrajectoryCsv, TheHeaderIsTheFormatsAndTheColumnListMatchesIt) {
   const std::string csv = trajectory_csv(sim::RunResult{});
@@ -40,7 +40,7 @@ TEST(TrajectoryCsv, TheHeaderIsTheFormatsAndTheColumnListMatchesIt) {
     EXPECT_FALSE(c.meaning.empty()) << c.name;
   }
   EXPECT_EQ(joined, kHeader);
-  EXPECT_EQ(names.size(), 56u) << "every column named once";
+  EXPECT_EQ(names.size(), 58u) << "every column named once";
 }
 
 TEST(TrajectoryCsv, ARowFromAHandSample) {
@@ -78,6 +78,8 @@ TEST(TrajectoryCsv, ARowFromAHandSample) {
   s.clearance_height_m = {0.0, 0.01, 0.0};
   s.s_est_m = 1.24;
   s.rescue_balancing = 1;
+  s.slipping_wheels = 0b101;  // wheels 1 and 3
+  s.stall = 1;
   sim::RunResult r;
   r.trajectory.push_back(s);
   const std::string row =
@@ -89,7 +91,7 @@ TEST(TrajectoryCsv, ARowFromAHandSample) {
       "2,3,4,"
       "0,28.6478898,0,"
       "-1,0,0.25,10,-1,0,"
-      "1.24,1\n";
+      "1.24,1,5,1\n";
   EXPECT_EQ(trajectory_csv(r), std::string(kHeader) + "\n" + row);
 }
 

@@ -96,6 +96,10 @@ struct SensorConfig {
   Localization localization = Localization::odometry;
   double encoder_noise_rad = 0.0;        // white noise std per encoder reading
   int encoder_counts_per_rev = 0;        // quantization; 0 = none
+  // The accelerometer (specific force, body frame; read by the slip detector and the fused
+  // localizer): white noise std per control sample on each axis, and a constant bias on each axis.
+  double accelerometer_noise_mps2 = 0.0;
+  double accelerometer_bias_mps2 = 0.0;
 };
 
 struct ControllerConfig {
@@ -149,6 +153,9 @@ struct RescueConfig {
   // lift (and runs the paper's machine) when the balancer's trim lean at the pass speed lies beyond
   // the monitor's unstable angle (sim/start.cpp).
   bool two_wheel_balance = false;
+  // The reactive machine also activates on a stall seen by the slip detector (every wheel on the
+  // wall slipping, the body not moving; control/slip_detector.hpp): RescueTrigger::slip.
+  bool slip_trigger = false;
 };
 
 // How the loaded files spell the keys that checks after loading name. Those checks run on the

@@ -17,7 +17,7 @@
 namespace inpipe::control {
 
 enum class RescueStateKind { idle, detect, retract, pass, extend, recover, backup, stuck };
-enum class RescueTrigger { none, deviation, current, arm_angle, predicted };
+enum class RescueTrigger { none, deviation, current, arm_angle, predicted, slip };
 enum class RescueOutcome { none, recovered, stuck };
 
 const char* to_string(RescueStateKind s);
@@ -73,6 +73,11 @@ struct RescueParams {
   double arm_baseline_time_constant_s = 0.5;
   // Assumed: three periods of a 100 Hz control loop; one noisy sample never activates.
   double detect_confirm_s = 0.03;
+  // A stall the slip detector reports (RescueInput::stall) is a reactive condition too (trigger
+  // slip): the wheels spin and the body stands, the signature of a wheel or the hull stopped by an
+  // obstacle that neither loads the motors to the current threshold nor pushes an arm back (issue
+  // 15's weld bead). Off by default (the scenario's rescue.slip_trigger).
+  bool slip_trigger = false;
 
   // --- predictive detection ---
   // Inferred: the tallest step a wheel of r_w = 52 mm climbs by friction alone is
@@ -199,6 +204,10 @@ struct RescueInput {
       std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
       std::numeric_limits<double>::infinity()};
   std::array<WheelClearance, 3> clearance{};
+  // The slip detector's (control/slip_detector.hpp) of this step: a stall in force, and which wheels
+  // are slipping (the arms a slip trigger retracts; all three when none is named).
+  bool stall = false;
+  std::array<bool, 3> wheel_slipping{};
 };
 
 struct RescueEvent {

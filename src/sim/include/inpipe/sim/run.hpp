@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "inpipe/control/slip_detector.hpp"
 #include "inpipe/sim/assets.hpp"
 
 namespace inpipe::sim {
@@ -45,6 +46,23 @@ struct Sample {
   int rescue_balancing = 0;  // 1: wheel 1 lifted, the two-wheel balancer drives (rescue.two_wheel_balance)
   std::array<double, 3> rescue_target_beta_rad{};
   std::array<double, 3> clearance_distance_m{}, clearance_height_m{};
+  // The slip detector (control/slip_detector.hpp; every mode) at this tick's last control step:
+  // bit i-1 set when wheel i is slipping, and 1 while a stall is in force.
+  int slipping_wheels = 0;
+  int stall = 0;
+};
+
+// A slip or stall the detector raised (control::SlipEvent), with where the robot was.
+struct SlipRecord {
+  control::SlipKind kind = control::SlipKind::spin;
+  int wheel = -1;               // 0-based for a spin; -1 for a stall
+  double t_start_s = 0.0;       // the excess first passed the gate
+  double t_detected_s = 0.0;    // the event was raised
+  double s_m = 0.0;             // true arc length at detection
+  double s_est_m = 0.0;         // ... as the controllers believed it
+  std::array<double, 3> wheel_speed_mps{};  // the detector's rim speeds at detection
+  double body_speed_mps = 0.0;  // its body speed (IMU anchored to the wheels) at detection
+  double true_speed_mps = 0.0;  // the body's true speed along the route at detection
 };
 
 struct RunResult {
@@ -77,6 +95,7 @@ struct RunResult {
   bool balanced_lift_refused = false;
   std::int64_t clearance_queries = 0;  // predictive: look-ahead rounds (one query per wheel each)
   std::vector<control::RescueEvent> rescue_events;  // every activation and retry, in order
+  std::vector<SlipRecord> slip_events;              // every slip and stall the detector raised, in order
   std::vector<Sample> trajectory;
   physics::RobotState final_state;  // the Bullet state after the last tick
   std::string arm_module;

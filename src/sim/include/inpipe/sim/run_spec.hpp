@@ -7,6 +7,7 @@
 
 #include "inpipe/control/odometry.hpp"
 #include "inpipe/control/phase_machine.hpp"
+#include "inpipe/control/slip_detector.hpp"
 #include "inpipe/physics/world.hpp"
 
 namespace inpipe::sim {
@@ -52,6 +53,10 @@ struct RunSensing {
   bool odometry = false;               // sensors.localization == odometry (else the true arc length)
   control::OdometryParams odometry_params;  // wheel and contact-ring radius of this robot
   control::EncoderModelParams encoder;      // the same radii, encoder noise and counts per revolution
+  // The IMU's body rates and attitude share the noise stds above; the accelerometer has its own.
+  double accelerometer_noise_mps2 = 0.0;    // white-noise std per axis per control sample
+  double accelerometer_bias_mps2 = 0.0;     // constant, on each body axis
+  control::SlipParams slip;                 // the slip detector (every mode): this robot's radii, gravity
 };
 
 // The self-rescue's switches and its clearance look-ahead (config RescueConfig); the machine's own
@@ -59,6 +64,7 @@ struct RunSensing {
 struct RunRescue {
   bool on = false;                      // rescue.mode != off
   bool predictive = false;              // rescue.mode == predictive: the look-ahead runs
+  bool slip_trigger = false;            // rescue.slip_trigger: a stall activates the reactive machine
   int clearance_every_ticks = 10;       // a query at most this often ...
   double clearance_min_travel_m = 0.0;  // ... once the robot moved this far since the last one ...
   int clearance_max_every_ticks = 100;  // ... or this many ticks passed
