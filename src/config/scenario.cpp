@@ -61,6 +61,13 @@ std::string to_string(RescueMode m) {
   return "?";
 }
 
-std::string to_string(Localization l) { return l == Localization::odometry ? "odometry" : "ground_truth"; }
+std::string to_string(Localization l) {
+  switch (l) {
+    case Localization::ground_truth: return "ground_truth";
+    case Localization::odometry: return "odometry";
+    case Localization::fused: return "fused";
+  }
+  return "unknown";
+}
 
 }  // namespace inpipe::config

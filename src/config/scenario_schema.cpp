@@ -173,10 +173,13 @@ std::vector<Field<S>> sensors_fields() {
                       "White-noise std of the IMU's angular rates. Default 0"),
       number_field<S>("speed_noise", kSpeed, non_negative(si_unit("m/s")), INPIPE_MEMBER(sensors.speed_noise_mps),
                       "White-noise std of the measured speed. Default 0"),
-      enum_field<S, Localization>("localization", 2, to_string, INPIPE_MEMBER(sensors.localization),
+      enum_field<S, Localization>("localization", 3, to_string, INPIPE_MEMBER(sensors.localization),
                                   "Where the controllers think the robot is along the route: ground_truth (the "
-                                  "true arc length) or odometry (the default: wheel odometry from the known "
-                                  "start, control/odometry.hpp). The monitor always uses the truth"),
+                                  "true arc length), odometry (the default: wheel odometry from the known "
+                                  "start, control/odometry.hpp) or fused (control/localization.hpp: odometry "
+                                  "over the wheels the slip detector trusts, each wheel's contact from the arm "
+                                  "encoders, the IMU's speed while no wheel is; no map update, "
+                                  "docs/controllers.md section 7). The monitor always uses the truth"),
       number_field<S>("encoder_noise", kAngle, non_negative(si_unit("rad")), INPIPE_MEMBER(sensors.encoder_noise_rad),
                       "White-noise std of each wheel encoder reading. Default 0"),
       integer_field<S>("encoder_counts_per_rev", 0, 1000000, INPIPE_MEMBER(sensors.encoder_counts_per_rev),

@@ -111,6 +111,21 @@ std::string summary_json(const sim::Assets& a, const sim::RunResult& r) {
     slips.push_back(ev);
   }
   j["slip_events"] = slips;
+  // Localization (sensors.localization): the largest |s_est - s| (0 with ground_truth), its sign, when
+  // and where; and s_est - s as the truth left each junction of the route.
+  j["localization"] = config::to_string(a.scenario.sensors.localization);
+  j["max_abs_s_error_m"] = r.max_abs_s_error_m;
+  j["max_s_error"] = {{"s_error_m", r.max_s_error_m}, {"t_s", r.max_s_error_t_s}, {"s_m", r.max_s_error_s_m}};
+  nlohmann::ordered_json exits = nlohmann::ordered_json::array();
+  for (const sim::RunResult::JunctionExitError& e : r.junction_exit_s_errors) {
+    nlohmann::ordered_json ex;
+    ex["id"] = e.id;
+    ex["s_end_m"] = e.s_end_m;
+    ex["t_s"] = e.t_s;
+    ex["s_error_m"] = e.s_error_m;
+    exits.push_back(ex);
+  }
+  j["junction_exit_s_errors"] = exits;
   j["arm_module"] = r.arm_module;
   j["settled_arm_beta_deg"] = r.settled_beta_deg;
   j["settled_sag_mm"] = r.settled_sag_mm;

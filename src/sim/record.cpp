@@ -73,7 +73,7 @@ Sample sample_of(const Assets& a, const RunState& st) {
   smp.tick = st.tick;
   smp.t_s = static_cast<double>(st.tick) * a.dt_s;
   smp.s_m = s.s_m;
-  smp.s_est_m = a.spec.sensing.odometry ? st.s_estimate_m : s.s_m;
+  smp.s_est_m = a.spec.sensing.odometry || a.spec.sensing.fused ? st.s_estimate_m : s.s_m;
   smp.speed_mps = s.speed_mps;
   smp.speed_ref_mps = st.stabilizer.speed_reference_mps();
   smp.roll_rad = s.euler.roll_rad;

@@ -49,6 +49,9 @@ RunSensing sensing_of(const Assets& a) {
   out.imu_rate_noise_rad_s = s.imu_rate_noise_rad_s;
   out.speed_noise_mps = s.speed_noise_mps;
   out.odometry = s.localization == config::Localization::odometry;
+  out.fused = s.localization == config::Localization::fused;
+  out.localization.wheel_radius_m = a.scenario.robot.wheel_radius_m;
+  out.localization.contact_radius_m = a.model.contact_radius_m;
   out.odometry_params.wheel_radius_m = a.scenario.robot.wheel_radius_m;
   out.odometry_params.contact_radius_m = a.model.contact_radius_m;
   out.encoder.wheel_radius_m = a.scenario.robot.wheel_radius_m;

@@ -20,6 +20,7 @@
 #include "inpipe/physics/world.hpp"
 #include "inpipe/robot/winch.hpp"
 #include "inpipe/sim/run.hpp"
+#include "route_map.hpp"
 
 namespace inpipe::sim {
 
@@ -80,8 +81,26 @@ struct SlipWatch {
   Eigen::Vector3d v_prev_W = Eigen::Vector3d::Zero();  // body velocity at the last control tick
   ImuReading imu;                  // this control tick's reading
   std::array<double, 3> encoder_rad{};  // this control tick's encoder readings (odometry reads the same)
+  std::array<Eigen::Vector2d, 3> contact_yz_m{};  // each wheel's contact from the arm encoders
   control::SlipState state;
   control::SlipOutput out;         // the last step's
+};
+
+// sensors.localization: fused (control/localization.hpp): the route map over the assets' route and the
+// filter's state, made at the first control tick.
+struct FusedWatch {
+  std::optional<RouteMapAdapter> map;
+  control::LocalizationState state;
+  control::LocalizationOutput out;
+};
+
+// How far the controllers' s has been from the truth (control ticks): the largest |s_est - s| and
+// where, and the error as the truth leaves each junction of the route.
+struct LocalizationTally {
+  double max_abs_error_m = 0.0;
+  double max_error_m = 0.0;   // signed, s_est - s, at the largest
+  double max_error_t_s = 0.0, max_error_s_m = 0.0;
+  std::size_t next_exit = 0;  // the first junction of the route (in order) the truth has not left yet
 };
 
 struct RunState {
@@ -108,6 +127,8 @@ struct RunState {
   control::OdometryState odometry;
   double s_estimate_m = 0.0;    // odometry's arc length (the start's until the first estimate)
   Sensed believed;
+  FusedWatch fused;
+  LocalizationTally s_error;
   control::StabilizerObservation obs;  // attitude, rates and speed with the IMU's noise
 
   // decide (control ticks): the plan, the self-rescue and the wheel torques.

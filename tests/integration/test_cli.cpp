@@ -152,7 +152,8 @@ nlohmann::json check_summary(const fs::path& dir) {
   EXPECT_NO_THROW(j = nlohmann::json::parse(read_text(dir / "summary.json"))) << dir / "summary.json";
   EXPECT_TRUE(j.is_object());
   for (const char* key : {"outcome", "sim_time_s", "wall_time_s", "distance_m", "seed", "max_abs_pitch_deg",
-                          "max_abs_yaw_deg", "rescue_activations"})
+                          "max_abs_yaw_deg", "rescue_activations", "slip_events", "localization", "max_abs_s_error_m",
+                          "max_s_error", "junction_exit_s_errors"})
     EXPECT_TRUE(j.contains(key)) << "summary.json has no " << key;
   if (!j.is_object()) return j;
   const std::vector<std::string> outcomes = {"passed", "stuck", "lost_contact", "unstable", "timeout",

@@ -78,6 +78,20 @@ TEST(RunSpec, SwitchesAndTheRobotsNumbers) {
   EXPECT_FALSE(b.spec.rescue.on);
   EXPECT_FALSE(b.spec.rescue.predictive);
   EXPECT_FALSE(b.spec.sensing.odometry);
+  EXPECT_FALSE(b.spec.sensing.fused);
+  // fused: the localizer with this robot's wheel; odometry's switch off. The default stays odometry.
+  config::Scenario fused = sc;
+  fused.sensors.localization = config::Localization::fused;
+  fused.rescue.slip_trigger = true;
+  const Assets f = build_assets(fused);
+  EXPECT_TRUE(f.spec.sensing.fused);
+  EXPECT_FALSE(f.spec.sensing.odometry);
+  EXPECT_NEAR(f.spec.sensing.localization.wheel_radius_m, 0.052, 1e-15);
+  EXPECT_NEAR(f.spec.sensing.slip.wheel_radius_m, 0.052, 1e-15);
+  EXPECT_FALSE(f.spec.sensing.localization.map_update);
+  EXPECT_TRUE(f.spec.rescue.slip_trigger);
+  EXPECT_FALSE(a.spec.rescue.slip_trigger);
+  EXPECT_EQ(config::default_scenario().sensors.localization, config::Localization::odometry);
   config::Scenario reactive = sc;
   reactive.rescue.mode = config::RescueMode::reactive;
   const Assets c = build_assets(reactive);

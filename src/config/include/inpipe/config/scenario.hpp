@@ -83,7 +83,7 @@ struct SimConfig {
 // many; one that gives a number gets it.
 constexpr int kCreepSolverIterations = 300;
 
-enum class Localization { ground_truth, odometry };
+enum class Localization { ground_truth, odometry, fused };
 
 struct SensorConfig {
   double imu_angle_noise_rad = 0.0;      // white noise std per control sample
@@ -92,7 +92,9 @@ struct SensorConfig {
   // Where the controllers think the robot is along the route: the true arc length, or wheel
   // odometry (control/odometry.hpp) from the known start. With odometry, the route frame the
   // attitude is measured against, the phase machine's junctions and the rescue's s all come from
-  // the estimate; the monitor always uses the truth. Wheel slip is Bullet's own.
+  // the estimate; the monitor always uses the truth. Wheel slip is Bullet's own. fused: the
+  // localizer of control/localization.hpp (odometry over the wheels the slip detector trusts, each
+  // wheel's contact from the arm encoders, the IMU's speed while no wheel is; the map update off).
   Localization localization = Localization::odometry;
   double encoder_noise_rad = 0.0;        // white noise std per encoder reading
   int encoder_counts_per_rev = 0;        // quantization; 0 = none

@@ -96,6 +96,17 @@ struct RunResult {
   std::int64_t clearance_queries = 0;  // predictive: look-ahead rounds (one query per wheel each)
   std::vector<control::RescueEvent> rescue_events;  // every activation and retry, in order
   std::vector<SlipRecord> slip_events;              // every slip and stall the detector raised, in order
+  // Localization (sensors.localization; all zero with ground_truth): the largest |s_est - s| over the
+  // control ticks, its sign (s_est - s), when and at which true s; and the error s_est - s at the
+  // control tick the truth left each junction of the route (in route order; those it reached).
+  double max_abs_s_error_m = 0.0, max_s_error_m = 0.0, max_s_error_t_s = 0.0, max_s_error_s_m = 0.0;
+  struct JunctionExitError {
+    std::string id;
+    double s_end_m = 0.0;   // where the route leaves the junction
+    double t_s = 0.0;       // the control tick the truth passed it
+    double s_error_m = 0.0; // s_est - s then
+  };
+  std::vector<JunctionExitError> junction_exit_s_errors;
   std::vector<Sample> trajectory;
   physics::RobotState final_state;  // the Bullet state after the last tick
   std::string arm_module;

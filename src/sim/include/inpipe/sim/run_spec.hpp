@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "inpipe/control/localization.hpp"
 #include "inpipe/control/odometry.hpp"
 #include "inpipe/control/phase_machine.hpp"
 #include "inpipe/control/slip_detector.hpp"
@@ -50,7 +51,9 @@ struct RunSensing {
   double imu_angle_noise_rad = 0.0;    // white-noise standard deviations
   double imu_rate_noise_rad_s = 0.0;
   double speed_noise_mps = 0.0;
-  bool odometry = false;               // sensors.localization == odometry (else the true arc length)
+  bool odometry = false;               // sensors.localization == odometry
+  bool fused = false;                  // sensors.localization == fused (neither: the true arc length)
+  control::LocalizationParams localization;  // fused: this robot's radii; the rest the documented defaults
   control::OdometryParams odometry_params;  // wheel and contact-ring radius of this robot
   control::EncoderModelParams encoder;      // the same radii, encoder noise and counts per revolution
   // The IMU's body rates and attitude share the noise stds above; the accelerometer has its own.
