@@ -1,4 +1,11 @@
 include(GoogleTest)
+# MuJoCo 2.2.2 (Debian libmujoco-dev) for the export and cross-engine tests; they skip without it.
+find_library(INPIPE_MUJOCO_LIBRARY mujoco)
+find_path(INPIPE_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+if(NOT INPIPE_MUJOCO_INCLUDE_DIR)
+  unset(INPIPE_MUJOCO_LIBRARY CACHE)
+  set(INPIPE_MUJOCO_LIBRARY "")
+endif()
 # Unit tests mirror src/: tests/unit/<module>/ for every module that is built.
 foreach(m IN LISTS INPIPE_MODULES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${m}/CMakeLists.txt)
@@ -6,6 +13,9 @@ foreach(m IN LISTS INPIPE_MODULES)
   endif()
 endforeach()
 add_subdirectory(integration)
+if(INPIPE_PYTHON_BUILT)
+  add_subdirectory(python)
+endif()
 add_subdirectory(negotiation)
 # The installed library as a downstream project uses it (tests/consumer): cmake --install, then
 # find_package(inpipe), build, run a scenario and compare with inpipe run.
