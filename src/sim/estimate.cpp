@@ -49,7 +49,6 @@ void watch_slip(const Assets& a, RunState& st) {
   const control::SlipStep step = control::slip_step(a.spec.sensing.slip, w.state, in);
   w.state = step.state;
   w.out = step.output;
-  w.started = true;
 }
 
 // The fused localizer (control/localization.hpp) from the known start: the wheels the slip detector

@@ -76,7 +76,7 @@ constexpr std::uint64_t kImuBodyStream = 101;
 
 // What the slip detector needs between control ticks, and what it said.
 struct SlipWatch {
-  bool started = false;            // the first control tick seeds the noise and latches the velocity
+  bool started = false;            // the IMU has read once (its first reading seeded the noise, latched the velocity)
   Rng noise{0};
   Eigen::Vector3d v_prev_W = Eigen::Vector3d::Zero();  // body velocity at the last control tick
   ImuReading imu;                  // this control tick's reading

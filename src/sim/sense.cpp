@@ -26,6 +26,7 @@ void read_imu(const Assets& a, RunState& st) {
   if (!w.started) {
     w.noise = Rng(derive_seed(a.spec.seed, kImuBodyStream));
     w.v_prev_W = st.x.v_WB_W;
+    w.started = true;
   }
   const Eigen::Matrix3d R_WB = st.x.X_WB.linear();
   const Eigen::Vector3d a_W = (st.x.v_WB_W - w.v_prev_W) / a.spec.clock.control_period_s;
