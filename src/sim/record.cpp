@@ -73,7 +73,7 @@ Sample sample_of(const Assets& a, const RunState& st) {
   smp.tick = st.tick;
   smp.t_s = static_cast<double>(st.tick) * a.dt_s;
   smp.s_m = s.s_m;
-  smp.s_est_m = a.spec.sensing.odometry ? st.s_estimate_m : s.s_m;
+  smp.s_est_m = a.spec.sensing.odometry || a.spec.sensing.fused ? st.s_estimate_m : s.s_m;
   smp.speed_mps = s.speed_mps;
   smp.speed_ref_mps = st.stabilizer.speed_reference_mps();
   smp.roll_rad = s.euler.roll_rad;
@@ -109,6 +109,9 @@ Sample sample_of(const Assets& a, const RunState& st) {
     smp.clearance_distance_m[i] = c.obstacle_ahead ? c.distance_m : std::numeric_limits<double>::quiet_NaN();
     smp.clearance_height_m[i] = c.obstacle_ahead ? c.height_m : 0.0;
   }
+  for (int i = 0; i < 3; ++i)
+    if (st.slip.out.slipping[i]) smp.slipping_wheels |= 1 << i;
+  smp.stall = st.slip.out.stall ? 1 : 0;
   return smp;
 }
 

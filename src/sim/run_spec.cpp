@@ -49,12 +49,20 @@ RunSensing sensing_of(const Assets& a) {
   out.imu_rate_noise_rad_s = s.imu_rate_noise_rad_s;
   out.speed_noise_mps = s.speed_noise_mps;
   out.odometry = s.localization == config::Localization::odometry;
+  out.fused = s.localization == config::Localization::fused;
+  out.localization.wheel_radius_m = a.scenario.robot.wheel_radius_m;
+  out.localization.contact_radius_m = a.model.contact_radius_m;
   out.odometry_params.wheel_radius_m = a.scenario.robot.wheel_radius_m;
   out.odometry_params.contact_radius_m = a.model.contact_radius_m;
   out.encoder.wheel_radius_m = a.scenario.robot.wheel_radius_m;
   out.encoder.contact_radius_m = a.model.contact_radius_m;
   out.encoder.noise_stddev_rad = s.encoder_noise_rad;
   out.encoder.counts_per_rev = s.encoder_counts_per_rev;
+  out.accelerometer_noise_mps2 = s.accelerometer_noise_mps2;
+  out.accelerometer_bias_mps2 = s.accelerometer_bias_mps2;
+  out.slip.wheel_radius_m = a.scenario.robot.wheel_radius_m;
+  out.slip.contact_radius_m = a.model.contact_radius_m;
+  out.slip.gravity_W = a.gravity_W;
   return out;
 }
 
@@ -62,6 +70,7 @@ RunRescue rescue_of(const config::RescueConfig& r) {
   RunRescue out;
   out.on = r.mode != config::RescueMode::off;
   out.predictive = r.mode == config::RescueMode::predictive;
+  out.slip_trigger = r.slip_trigger;
   out.clearance_every_ticks = r.clearance_every_ticks;
   out.clearance_min_travel_m = r.clearance_min_travel_m;
   out.clearance_max_every_ticks = r.clearance_max_every_ticks;

@@ -12,6 +12,7 @@
 #include "inpipe/control/odometry.hpp"
 #include "inpipe/control/phase_machine.hpp"
 #include "inpipe/control/rescue_machine.hpp"
+#include "inpipe/control/slip_detector.hpp"
 #include "inpipe/control/stabilizer.hpp"
 #include "inpipe/control/two_wheel_balance.hpp"
 #include "inpipe/core/euler.hpp"
@@ -19,6 +20,7 @@
 #include "inpipe/physics/world.hpp"
 #include "inpipe/robot/winch.hpp"
 #include "inpipe/sim/run.hpp"
+#include "route_map.hpp"
 
 namespace inpipe::sim {
 
@@ -59,6 +61,48 @@ struct RunTally {
   std::deque<std::pair<std::int64_t, double>> progress;  // (tick, true s [m]), kProgressEvery_ticks apart
 };
 
+// The IMU as the slip detector and the localizer read it, on control ticks (sense.cpp): body rates,
+// specific force and attitude, each with its noise.
+struct ImuReading {
+  Eigen::Vector3d w_B_rad_s = Eigen::Vector3d::Zero();  // gyro, body frame
+  Eigen::Vector3d f_B_mps2 = Eigen::Vector3d::Zero();   // accelerometer: R_BW (a_W - g_W), body frame
+  Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();   // attitude, body to world
+};
+
+// The IMU's own noise stream (body rates, attitude, accelerometer), apart from the stabilizer's
+// observation stream so that adding it changed no earlier run's draws. Not in core's RngStream list
+// (another module's file); a stream id well clear of that list's small ones.
+constexpr std::uint64_t kImuBodyStream = 101;
+
+// What the slip detector needs between control ticks, and what it said.
+struct SlipWatch {
+  bool started = false;            // the IMU has read once (its first reading seeded the noise, latched the velocity)
+  Rng noise{0};
+  Eigen::Vector3d v_prev_W = Eigen::Vector3d::Zero();  // body velocity at the last control tick
+  ImuReading imu;                  // this control tick's reading
+  std::array<double, 3> encoder_rad{};  // this control tick's encoder readings (odometry reads the same)
+  std::array<Eigen::Vector2d, 3> contact_yz_m{};  // each wheel's contact from the arm encoders
+  control::SlipState state;
+  control::SlipOutput out;         // the last step's
+};
+
+// sensors.localization: fused (control/localization.hpp): the route map over the assets' route and the
+// filter's state, made at the first control tick.
+struct FusedWatch {
+  std::optional<RouteMapAdapter> map;
+  control::LocalizationState state;
+  control::LocalizationOutput out;
+};
+
+// How far the controllers' s has been from the truth (control ticks): the largest |s_est - s| and
+// where, and the error as the truth leaves each junction of the route.
+struct LocalizationTally {
+  double max_abs_error_m = 0.0;
+  double max_error_m = 0.0;   // signed, s_est - s, at the largest
+  double max_error_t_s = 0.0, max_error_s_m = 0.0;
+  std::size_t next_exit = 0;  // the first junction of the route (in order) the truth has not left yet
+};
+
 struct RunState {
   // The run at tick 0: the Bullet world at the initial pose, the controllers designed, the strings
   // just slack, the result's header filled (start.cpp). Throws InputError for an impossible start.
@@ -75,11 +119,16 @@ struct RunState {
   bool driving = false;
   double s_drive_start_m = 0.0; // true arc length where the drive began
 
+  // sense (control ticks): the IMU's reading; estimate: the slip detector's step on it.
+  SlipWatch slip;
+
   // estimate (control ticks): where the controllers believe the robot is, and what they measure.
   Rng imu_noise, encoder_noise;
   control::OdometryState odometry;
   double s_estimate_m = 0.0;    // odometry's arc length (the start's until the first estimate)
   Sensed believed;
+  FusedWatch fused;
+  LocalizationTally s_error;
   control::StabilizerObservation obs;  // attitude, rates and speed with the IMU's noise
 
   // decide (control ticks): the plan, the self-rescue and the wheel torques.

@@ -94,7 +94,7 @@ struct SimConfig {
 // many; one that gives a number gets it.
 constexpr int kCreepSolverIterations = 300;
 
-enum class Localization { ground_truth, odometry };
+enum class Localization { ground_truth, odometry, fused };
 
 struct SensorConfig {
   double imu_angle_noise_rad = 0.0;      // white noise std per control sample
@@ -103,10 +103,16 @@ struct SensorConfig {
   // Where the controllers think the robot is along the route: the true arc length, or wheel
   // odometry (control/odometry.hpp) from the known start. With odometry, the route frame the
   // attitude is measured against, the phase machine's junctions and the rescue's s all come from
-  // the estimate; the monitor always uses the truth. Wheel slip is Bullet's own.
+  // the estimate; the monitor always uses the truth. Wheel slip is Bullet's own. fused: the
+  // localizer of control/localization.hpp (odometry over the wheels the slip detector trusts, each
+  // wheel's contact from the arm encoders, the IMU's speed while no wheel is; the map update off).
   Localization localization = Localization::odometry;
   double encoder_noise_rad = 0.0;        // white noise std per encoder reading
   int encoder_counts_per_rev = 0;        // quantization; 0 = none
+  // The accelerometer (specific force, body frame; read by the slip detector and the fused
+  // localizer): white noise std per control sample on each axis, and a constant bias on each axis.
+  double accelerometer_noise_mps2 = 0.0;
+  double accelerometer_bias_mps2 = 0.0;
 };
 
 struct ControllerConfig {
@@ -160,6 +166,9 @@ struct RescueConfig {
   // lift (and runs the paper's machine) when the balancer's trim lean at the pass speed lies beyond
   // the monitor's unstable angle (sim/start.cpp).
   bool two_wheel_balance = false;
+  // The reactive machine also activates on a stall seen by the slip detector (every wheel on the
+  // wall slipping, the body not moving; control/slip_detector.hpp): RescueTrigger::slip.
+  bool slip_trigger = false;
 };
 
 // How the loaded files spell the keys that checks after loading name. Those checks run on the
