@@ -2,11 +2,13 @@
 // Problems are reported in file order (robot_children); cross-field checks follow the whole document,
 // except the module radii, checked against body.radius as they are read.
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "load_detail.hpp"
 #include "robot_schema.hpp"
 #include "inpipe/core/error.hpp"
+#include "inpipe/robot/gear_motor.hpp"
 
 namespace inpipe::config::detail {
 namespace {
@@ -78,6 +80,8 @@ void read_section(const YAML::Node& node, const Where& w, const std::string& pre
   const Map m(node, w, keys);
   for (const std::string& key : keys) {
     const std::string rel = join_path(prefix, key);
+    const RobotParam* optional = find_robot_param(rel);
+    if (optional && optional->optional && !m.find(key)) continue;  // left out: its field stays 0
     const YAML::Node& child = m.need(key, "every robot parameter is required");
     if (rel == "name") {
       r.name = to_text(child, m.at(key));
@@ -90,6 +94,58 @@ void read_section(const YAML::Node& node, const Where& w, const std::string& pre
       read_section(child, m.at(key), rel, r);
     }
   }
+}
+
+// Four significant figures, for the motor's messages (the relations hold to about three).
+std::string figures(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", x);
+  return buf;
+}
+
+// The wheel motor's electrical constants: all three or none; when given, the mechanical constants
+// must agree with them (robot::motor_consistency) within kMotorTolerance, the rounding of a
+// catalogue's three significant figures with margin.
+void check_wheel_motor(const RobotParams& r, const Where& where) {
+  const robot::GearMotor& g = r.wheel_motor;
+  const int given = (g.supply_voltage_V > 0.0) + (g.terminal_resistance_ohm > 0.0) + (g.speed_constant_rad_s_per_V > 0.0);
+  if (given == 0) return;
+  const char* keys[] = {"wheel.motor.supply_voltage", "wheel.motor.terminal_resistance", "wheel.motor.speed_constant"};
+  const double values[] = {g.supply_voltage_V, g.terminal_resistance_ohm, g.speed_constant_rad_s_per_V};
+  for (int i = 0; i < 3; ++i)
+    if (!(values[i] > 0.0))
+      where.key(keys[i]).fail("missing: the wheel motor's supply_voltage, terminal_resistance and speed_constant "
+                              "are given all three or none");
+  robot::GearMotorParams p;
+  p.gear_ratio = g.gear_ratio;
+  p.gearbox_efficiency = g.gearbox_efficiency;
+  p.torque_constant_Nm_per_A = g.torque_constant_Nm_per_A;
+  p.no_load_current_A = g.no_load_current_A;
+  p.stall_torque_Nm = g.stall_torque_Nm;
+  p.no_load_speed_rad_s = g.no_load_speed_rad_s;
+  p.max_continuous_torque_Nm = g.max_continuous_torque_Nm;
+  const robot::MotorConsistency c =
+      robot::motor_consistency(p, {g.supply_voltage_V, g.terminal_resistance_ohm, g.speed_constant_rad_s_per_V});
+  constexpr double kMotorTolerance = 0.01;
+  const auto off = [](double a, double b) { return std::abs(a - b) > kMotorTolerance * std::abs(b); };
+  const std::string within = " within 1 %";
+  if (off(c.back_emf_at_no_load_V, c.supply_minus_I0R_V))
+    where.key("wheel.motor.no_load_speed").fail(
+        "must agree with the electrical constants" + within + ": back-EMF at no-load torque_constant x gear_ratio x "
+        "no_load_speed = " + figures(c.back_emf_at_no_load_V) + " V, supply_voltage - no_load_current x "
+        "terminal_resistance = " + figures(c.supply_minus_I0R_V) + " V");
+  if (off(c.stall_torque_Nm, c.stall_torque_from_constants_Nm))
+    where.key("wheel.motor.stall_torque").fail(
+        "must agree with the electrical constants" + within + ": torque_constant x supply_voltage / "
+        "terminal_resistance x gear_ratio x efficiency = " + figures(c.stall_torque_from_constants_Nm) +
+        " N m, stated " + figures(c.stall_torque_Nm) + " N m");
+  if (off(c.kt_times_kn, 1.0))
+    where.key("wheel.motor.speed_constant").fail(
+        "must be the inverse of torque_constant" + within + " (in SI): their product is " + figures(c.kt_times_kn));
+  if (!(c.worst_power_ratio <= 1.0))
+    where.key("wheel.motor.supply_voltage").fail(
+        "too low for the speed-torque line: the motor would deliver " + figures(c.worst_power_ratio) +
+        " times the electrical power it draws");
 }
 
 }  // namespace
@@ -107,6 +163,8 @@ robot::RobotParams parse_robot(const YAML::Node& doc, const Where& where) {
     where.key("drag.speed2").fail("must differ from drag.speed1 (two distinct points of the drag law)");
   if (!(r.drag_force2_N > r.drag_force1_N))
     where.key("drag.force2").fail("must be greater than drag.force1 (" + exact_number(r.drag_force1_N) + " N)");
+
+  check_wheel_motor(r, where);
 
   // Derived: the rescue actuator's continuous output torque, with gearbox losses.
   r.rescue_motor.stall_torque_Nm =

@@ -162,7 +162,7 @@ void robot_rows(std::ostream& o, const std::string& prefix) {
       std::vector<std::string> units;
       for (const Unit& u : p->dim->units) units.push_back(unit_name(u));
       o << "| `" << rel << "` | " << cell(p->dim->what + ": " + code_list(units)) << " | "
-        << cell(range_text(p->range, p->range.stated)) << " |\n";
+        << cell(range_text(p->range, p->range.stated) + (p->optional ? "; optional" : "")) << " |\n";
     } else {
       robot_rows(o, rel);
     }
@@ -242,7 +242,9 @@ std::string scenario_reference_markdown() {
        "A kind allows only its own keys.\n\n";
   network_table(o, n.segment_entries(), true);
   o << "## Robot files\n\n"
-       "A robot document (robots/*.yaml, or `robot.inline`). Every parameter is required and is\n"
+       "A robot document (robots/*.yaml, or `robot.inline`). Every parameter is required (except those\n"
+       "marked optional: the wheel motor's electrical constants, all three or none, checked against its\n"
+       "mechanical constants when given) and is\n"
        "`{value, unit, source, note}`: the value in one of the units listed, its source one of `paper`,\n"
        "`inferred` or `assumed`, and a non-empty note saying where it comes from. A file may start from\n"
        "another with `base: PATH`: the keys it gives replace the base's. The resolved file writes every\n"

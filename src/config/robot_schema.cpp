@@ -19,6 +19,9 @@ const Dimension kAngularSpeed{"an angular speed", {si_unit("rad/s"), {"rpm", 2 *
 const Dimension kCurrent{"a current", {si_unit("A")}};
 const Dimension kTorqueConstant{"a torque constant", {si_unit("N m/A")}};
 const Dimension kRatio{"a dimensionless number", {si_unit("1")}};
+const Dimension kVoltage{"a voltage", {si_unit("V")}};
+const Dimension kResistance{"a resistance", {si_unit("ohm")}};
+const Dimension kSpeedConstant{"a speed constant", {si_unit("rad/s/V"), {"rpm/V", 2 * M_PI, 60, "rad/s/V"}}};
 
 enum class Bound { positive, non_negative, any, efficiency, friction, joint_angle };
 
@@ -30,7 +33,12 @@ RobotParam param(const char* key, const Dimension& dim, Bound b, double& (*field
                       : b == Bound::friction     ? open_closed(0, 2, si)
                       : b == Bound::joint_angle  ? open(0, 90, kAngle.units[1])
                                                  : any_value();
-  return RobotParam{key, &dim, range, field};
+  return RobotParam{key, &dim, range, field, false};
+}
+// A parameter a robot file may leave out (its field then stays 0).
+RobotParam optional(RobotParam p) {
+  p.optional = true;
+  return p;
 }
 
 #define FIELD(member) [](robot::RobotParams& r) -> double& { return r.member; }
@@ -61,6 +69,11 @@ const std::vector<RobotParam>& robot_params() {
       param("wheel.motor.stall_torque", kTorque, B::positive, FIELD(wheel_motor.stall_torque_Nm)),
       param("wheel.motor.no_load_speed", kAngularSpeed, B::positive, FIELD(wheel_motor.no_load_speed_rad_s)),
       param("wheel.motor.max_continuous_torque", kTorque, B::positive, FIELD(wheel_motor.max_continuous_torque_Nm)),
+      optional(param("wheel.motor.supply_voltage", kVoltage, B::positive, FIELD(wheel_motor.supply_voltage_V))),
+      optional(param("wheel.motor.terminal_resistance", kResistance, B::positive,
+                     FIELD(wheel_motor.terminal_resistance_ohm))),
+      optional(param("wheel.motor.speed_constant", kSpeedConstant, B::positive,
+                     FIELD(wheel_motor.speed_constant_rad_s_per_V))),
       param("rescue.motor.nominal_torque", kTorque, B::positive, FIELD(rescue_motor_nominal_torque_Nm)),
       param("rescue.motor.gear_ratio", kRatio, B::positive, FIELD(rescue_motor.gear_ratio)),
       param("rescue.motor.efficiency", kRatio, B::efficiency, FIELD(rescue_motor.gearbox_efficiency)),

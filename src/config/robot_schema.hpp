@@ -22,6 +22,7 @@ struct RobotParam {
   const Dimension* dim;
   Range range;
   double& (*field)(robot::RobotParams&);
+  bool optional = false;  // may be left out (the wheel motor's electrical constants)
 };
 const RobotParam* find_robot_param(const std::string& key);
 

@@ -39,6 +39,10 @@ const robot::Provenance& provenance(const robot::RobotParams& r, const std::stri
   return *it;
 }
 
+bool has_provenance(const robot::RobotParams& r, const std::string& key) {
+  return std::any_of(r.provenance.begin(), r.provenance.end(), [&](const robot::Provenance& p) { return p.key == key; });
+}
+
 // {value, unit, source, note} with the value in SI.
 std::string param(const robot::RobotParams& r, const std::string& key, double si, const std::string& si_unit) {
   const robot::Provenance& p = provenance(r, key);
@@ -59,6 +63,7 @@ void write_robot(std::ostream& o, robot::RobotParams& r, const std::string& pref
           << param(r, "arm.modules[" + std::to_string(i) + "].pivot_radius", m.pivot_radius_m, "m") << "}\n";
       }
     } else if (const RobotParam* p = find_robot_param(rel)) {
+      if (p->optional && !has_provenance(r, rel)) continue;  // left out of the file
       o << indent << key << ": " << param(r, rel, p->field(r), p->dim->units.front().name) << "\n";
     } else {
       o << indent << key << ":\n";

@@ -62,4 +62,38 @@ double continuous_rating_ratio(const GearMotorParams& p, double output_torque_Nm
   return std::fabs(output_torque_Nm) / p.max_continuous_torque_Nm;
 }
 
+MotorConsistency motor_consistency(const GearMotorParams& p, const MotorElectrical& e) {
+  validate(p);
+  const double v[] = {e.supply_voltage_V, e.terminal_resistance_ohm, e.speed_constant_rad_s_per_V};
+  for (double x : v)
+    if (!(std::isfinite(x) && x > 0.0))
+      throw std::invalid_argument("motor_consistency: supply voltage, resistance and speed constant must be > 0");
+  const double U = e.supply_voltage_V, R = e.terminal_resistance_ohm;
+  const double N = p.gear_ratio, eta = p.gearbox_efficiency, kt = p.torque_constant_Nm_per_A;
+  MotorConsistency c;
+  c.back_emf_at_no_load_V = kt * N * p.no_load_speed_rad_s;
+  c.supply_minus_I0R_V = U - p.no_load_current_A * R;
+  c.stall_torque_Nm = p.stall_torque_Nm;
+  c.stall_torque_from_constants_Nm = kt * (U / R) * N * eta;
+  c.kt_times_kn = kt * e.speed_constant_rad_s_per_V;
+  const double w_half = 0.5 * p.no_load_speed_rad_s;
+  c.max_power_out_W = available_torque_Nm(p, w_half, 1.0) * w_half;
+  c.power_in_at_max_power_W = U * winding_current_A(p, available_torque_Nm(p, w_half, 1.0), w_half);
+  constexpr int kSteps = 1000;
+  for (int k = 0; k <= kSteps; ++k) {
+    const double w = p.no_load_speed_rad_s * k / kSteps;
+    const double tau = available_torque_Nm(p, w, 1.0);
+    const double in = U * winding_current_A(p, tau, w);
+    if (in > 0.0) c.worst_power_ratio = std::max(c.worst_power_ratio, tau * w / in);
+  }
+  return c;
+}
+
+bool is_consistent(const MotorConsistency& c, double rel_tol) {
+  const auto near = [rel_tol](double a, double b) { return std::fabs(a - b) <= rel_tol * std::fabs(b); };
+  return near(c.back_emf_at_no_load_V, c.supply_minus_I0R_V) &&
+         near(c.stall_torque_Nm, c.stall_torque_from_constants_Nm) && near(c.kt_times_kn, 1.0) &&
+         c.worst_power_ratio <= 1.0;
+}
+
 }  // namespace inpipe::robot

@@ -91,5 +91,31 @@ TEST(GearMotor, ContinuousRatingAndValidation) {
   EXPECT_THROW(validate(p), std::invalid_argument);
 }
 
+// The relations on the round-number motor, by hand: U = 10.2 V, R = 4 ohm, k_n = 100 rad/s/V.
+//   back-EMF at no-load k_t N w0 = 0.01 x 100 x 10 = 10 V;  U - I0 R = 10.2 - 0.05 x 4 = 10.0 V
+//   stall from the constants: 0.01 x (10.2 / 4) x 100 x 0.8 = 2.04 N m (stated 2.0: 2 % off)
+//   max power out at w0/2: 2 x 0.5 x 5 = 5 W; current there 1.0 / (100 x 0.8 x 0.01) + 0.05 = 1.3 A,
+//   power in 10.2 x 1.3 = 13.26 W.
+TEST(GearMotor, ConsistencyRelationsByHand) {
+  const MotorConsistency c = motor_consistency(motor(), {10.2, 4.0, 100.0});
+  EXPECT_NEAR(c.back_emf_at_no_load_V, 10.0, 1e-12);
+  EXPECT_NEAR(c.supply_minus_I0R_V, 10.0, 1e-12);
+  EXPECT_NEAR(c.stall_torque_from_constants_Nm, 2.04, 1e-12);
+  EXPECT_DOUBLE_EQ(c.stall_torque_Nm, 2.0);
+  EXPECT_NEAR(c.kt_times_kn, 1.0, 1e-12);
+  EXPECT_NEAR(c.max_power_out_W, 5.0, 1e-12);
+  EXPECT_NEAR(c.power_in_at_max_power_W, 13.26, 1e-12);
+  EXPECT_GE(c.worst_power_ratio, 5.0 / 13.26);  // the max-power point is one of the speeds scanned
+  EXPECT_LT(c.worst_power_ratio, 1.0);
+  EXPECT_TRUE(is_consistent(c, 0.03));
+  EXPECT_FALSE(is_consistent(c, 0.01));  // the stall torque is 2 % off
+  // At 3 V the same line would deliver more than it draws: at w0/2, 5 W out for 3 x 1.3 = 3.9 W in.
+  const MotorConsistency low = motor_consistency(motor(), {3.0, 4.0, 100.0});
+  EXPECT_NEAR(low.power_in_at_max_power_W, 3.9, 1e-12);
+  EXPECT_GT(low.worst_power_ratio, 1.0);
+  EXPECT_FALSE(is_consistent(low, 10.0));  // fails on power whatever the tolerance
+  EXPECT_THROW(motor_consistency(motor(), {12.0, 0.0, 100.0}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace inpipe::robot

@@ -54,4 +54,33 @@ double max_output_torque_from_nominal_Nm(double nominal_motor_torque_Nm, double 
 // |torque| / max_continuous_torque: > 1 means the gearhead is above its continuous rating.
 double continuous_rating_ratio(const GearMotorParams& p, double output_torque_Nm);
 
+// The motor's electrical side, as a catalogue sheet states it (the line above uses none of it; it
+// is what the mechanical constants must agree with).
+struct MotorElectrical {
+  double supply_voltage_V = 0.0;            // U, the winding's rated (supply) voltage
+  double terminal_resistance_ohm = 0.0;     // R
+  double speed_constant_rad_s_per_V = 0.0;  // k_n at the motor shaft; k_t k_n = 1 in SI
+};
+
+// How far a gear motor's stated constants are from the DC motor's relations at supply U:
+//   back-EMF at no-load:  k_t * N * w0 = U - I_0 R           (motor speed N w0, k_e = k_t in SI)
+//   stall torque:         stall = k_t (U / R) N eta          (the catalogue convention)
+//   speed constant:       k_t k_n = 1
+//   power:                on the driving line 0 <= w <= w0, U * winding_current_A >= tau * w
+struct MotorConsistency {
+  double back_emf_at_no_load_V = 0.0;       // k_t N w0
+  double supply_minus_I0R_V = 0.0;          // U - I_0 R
+  double stall_torque_Nm = 0.0;             // stated (output)
+  double stall_torque_from_constants_Nm = 0.0;  // k_t U / R N eta
+  double kt_times_kn = 0.0;                 // 1 when consistent
+  double max_power_out_W = 0.0;             // stall w0 / 4, at w0 / 2
+  double power_in_at_max_power_W = 0.0;     // U * winding_current_A there
+  double worst_power_ratio = 0.0;           // max over the driving line of (tau w) / (U I); <= 1
+};
+// Throws std::invalid_argument unless p is valid and U, R, k_n are finite and > 0. The power ratio
+// is taken at 1001 evenly spaced speeds from 0 to w0.
+MotorConsistency motor_consistency(const GearMotorParams& p, const MotorElectrical& e);
+// True when the three equalities hold within rel_tol (relative) and the power ratio is <= 1.
+bool is_consistent(const MotorConsistency& c, double rel_tol);
+
 }  // namespace inpipe::robot

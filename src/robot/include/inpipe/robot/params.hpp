@@ -26,6 +26,11 @@ struct GearMotor {
   double stall_torque_Nm = 0.0;            // output shaft
   double no_load_speed_rad_s = 0.0;        // output shaft
   double max_continuous_torque_Nm = 0.0;   // output shaft
+  // The electrical constants, optional in the robot file (all three or none; 0 = not stated).
+  // When stated, the loader checks the constants above against them (robot::motor_consistency).
+  double supply_voltage_V = 0.0;
+  double terminal_resistance_ohm = 0.0;
+  double speed_constant_rad_s_per_V = 0.0;  // motor shaft
 };
 
 struct ArmModule {
