@@ -5,8 +5,8 @@
 // seed and i, applies the values to a copy of the base scenario, builds its assets and runs the full
 // loop. The study module (study/monte_carlo.hpp) runs them and writes into DIR shard.meta, rows.csv
 // (the resume journal: a rerun with the same --out skips the trials it holds), trials/NNNNNN.yaml,
-// trials.csv and report.md; trials.csv is the same byte for byte on any number of threads, any
-// sharding, and across interruptions. A trial that throws anything but an InputError is recorded
+// trials.csv, report.md and run-info.json; every file but run-info.json (how it ran) is the same
+// byte for byte on any number of threads, any sharding, and across interruptions. A trial that throws anything but an InputError is recorded
 // as outcome `error`; an InputError (the drawn values make an invalid scenario) exits 2.
 //
 // Sharding: shard i/N runs the trial indices k with k mod N == i (round robin, so every shard gets
@@ -96,6 +96,7 @@ int run(const Options& opt) {
   std::printf("monte_carlo: %zu trials in %.1f s: %.2f trials/min on %d thread%s", s.ran, s.wall_s,
               s.wall_s > 0 ? s.ran / s.wall_s * 60.0 : 0.0, s.threads, s.threads == 1 ? "" : "s");
   if (s.resumed) std::printf(" (%zu more resumed from %s)", s.resumed, (ro.out / "rows.csv").c_str());
+  if (!s.discarded.empty()) std::printf(" (%zu of its lines discarded and run again)", s.discarded.size());
   const std::size_t total = static_cast<std::size_t>(opt.trials > 0 ? opt.trials : st.trials);
   std::printf("\nmonte_carlo: shard %s of %zu trials; wrote %s/{trials.csv,report.md}\n", opt.shard.text().c_str(),
               total, opt.out.c_str());

@@ -5,8 +5,9 @@
 // of the p-th (obstacle, height) point has seed derive_seed(study seed, p * seeds + k) in every mode
 // (paired draws). The study module (study/sweep.hpp) runs them and writes into DIR sweep.csv,
 // trials.csv, trials/NNNN.yaml, report.md and plots/; every file is the same byte for byte on any
-// number of threads and shards. Progress (done/total, trials/s, time left) goes to stderr when it
-// is a terminal.
+// number of threads and shards (but run-info.json, which says how it ran). It prints the rates
+// per obstacle, height and mode with their intervals, the critical heights and where the files
+// went. Progress (done/total, trials/s, time left) goes to stderr when it is a terminal.
 //
 // Sharding: shard i/N runs the trials k with k mod N == i and keeps its row store (shard.meta,
 // rows.csv; a rerun resumes); `obstacle_sweep merge DIR... --out DIR` checks the shards hold the
@@ -82,6 +83,19 @@ Options parse_args(int argc, char** argv) {
   return o;
 }
 
+// Where the files went.
+void print_files(const std::string& out, const std::string& no_plot) {
+  std::printf("Files in %s/:\n"
+              "  sweep.csv       this table as CSV, with the count of each failure outcome\n"
+              "  report.md       the same with plots of rate against height, the largest height negotiated in every\n"
+              "                  trial, the outcomes\n"
+              "  trials.csv      one row per trial: seed, outcome, and the command that replays it\n"
+              "  trials/         each trial's resolved scenario\n"
+              "  run-info.json   how this run went (threads, time)\n",
+              out.c_str());
+  if (!no_plot.empty()) std::printf("obstacle_sweep: %s\n", no_plot.c_str());
+}
+
 int run(const Options& opt) {
   const config::Study st = opt.study_file.empty() ? config::default_study() : config::load_study_file(opt.study_file);
   study::RunOptions ro;
@@ -91,26 +105,26 @@ int run(const Options& opt) {
   ro.progress = ::isatty(STDERR_FILENO) == 1;
   const study::SweepResult r = study::run_sweep(st, opt.quick, ro);
   const study::RunSummary& s = r.run;
-  std::printf("obstacle_sweep: %zu trials in %.1f s on %d thread%s (%.2f trials/s)", s.ran, s.wall_s, s.threads,
-              s.threads == 1 ? "" : "s", s.ran / s.wall_s);
-  if (s.resumed) std::printf(" (%zu more resumed from %s/rows.csv)", s.resumed, ro.out.c_str());
+  std::printf("obstacle_sweep: %s%s: %zu trials in %.1f s on %d thread%s (%.2f trials/s)", st.name.c_str(),
+              opt.quick ? " (quick)" : "", s.ran, s.wall_s, s.threads, s.threads == 1 ? "" : "s",
+              s.wall_s > 0 ? s.ran / s.wall_s : 0.0);
+  if (s.resumed) std::printf(", %zu more resumed from %s/rows.csv", s.resumed, ro.out.c_str());
+  if (!s.discarded.empty()) std::printf(" (%zu of its lines discarded and run again)", s.discarded.size());
   if (!r.complete) {
-    std::printf("; shard %s: wrote %s/trials.csv (merge the shards for sweep.csv and report.md)\n",
+    std::printf("\nobstacle_sweep: shard %s: wrote %s/trials.csv (merge the shards for sweep.csv and report.md)\n",
                 opt.shard.text().c_str(), ro.out.c_str());
     return 0;
   }
-  std::printf("; wrote %s/{sweep.csv,trials.csv,report.md}\n", ro.out.c_str());
-  if (!r.no_plot.empty()) std::printf("obstacle_sweep: %s\n", r.no_plot.c_str());
-  std::printf("%s", r.sweep_csv.c_str());
+  std::printf("\n\n%s\n", r.table.c_str());
+  print_files(ro.out.string(), r.no_plot);
   return 0;
 }
 
 int merge(const Options& opt) {
   const std::vector<study::fs::path> dirs(opt.inputs.begin(), opt.inputs.end());
   const study::SweepResult r = study::merge_sweep(dirs, opt.out);
-  std::printf("obstacle_sweep: merged %zu shards into %s/{sweep.csv,trials.csv,report.md}\n", dirs.size(), opt.out.c_str());
-  if (!r.no_plot.empty()) std::printf("obstacle_sweep: %s\n", r.no_plot.c_str());
-  std::printf("%s", r.sweep_csv.c_str());
+  std::printf("obstacle_sweep: merged %zu shard directories\n\n%s\n", dirs.size(), r.table.c_str());
+  print_files(opt.out, r.no_plot);
   return 0;
 }
 

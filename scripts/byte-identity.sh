@@ -11,8 +11,9 @@
 #
 # Both builds read the same input files (this checkout's benches/, pipes/, obstacles/, robots/),
 # and write into folders of the same relative layout. Before comparing, what depends on the clock
-# or on where things live is normalised (see run_outputs): wall times, the replay commands' path to
-# the binary, the checkout's path, and the resume journal rows.csv.
+# or on where things live is normalised (see run_outputs): wall times (the studies' run-info.json is
+# dropped), the replay commands' path to the binary, the checkout's path, and the resume journal
+# rows.csv.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 
@@ -52,12 +53,12 @@ run_outputs() {
     "$mc" "$root/benches/studies/monte_carlo.yaml" --trials 12 --shard 1/2 --out studies/mc-shard1 >/dev/null 2>&1
     "$mc" merge studies/mc-shard0 studies/mc-shard1 --out studies/mc-merged >/dev/null 2>&1
   )
-  # What depends on the clock or on where the build lives, only: wall times, the replay
-  # commands' path to the binary, and rows.csv (the resume journal, in completion order; the
-  # deterministic trials.csv is made from it).
+  # What depends on the clock or on where the build lives, only: wall times (run-info.json; the
+  # seds below are for outputs of builds before it), the replay commands' path to the binary, and
+  # rows.csv (the resume journal, in completion order; the deterministic trials.csv is made from it).
   local rel
   rel=$(realpath --relative-to="$out" "$bin")
-  find "$out" -name rows.csv -delete
+  find "$out" \( -name rows.csv -o -name run-info.json \) -delete
   # Inputs are named by absolute path in resolved.yaml comments, report.md and shard.meta: the
   # checkout's path becomes <root>, so that two checkouts compare.
   grep -rlF "$root" "$out" | xargs -r sed -i "s#$root#<root>#g"

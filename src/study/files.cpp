@@ -1,5 +1,10 @@
 #include "files.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -15,16 +20,26 @@ std::string read_file(const fs::path& p) {
   return s.str();
 }
 
-void write_file(const fs::path& p, const std::string& text) {
+void write_file(const fs::path& p, const std::string& text, bool sync) {
   const fs::path tmp = p.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out.good()) throw InputError(p.string(), "--out", "cannot write this file");
+  const auto fail = [&](const std::string& why) { throw InputError(p.string(), "--out", "cannot write this file: " + why); };
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail(std::strerror(errno));
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = errno;
+      ::close(fd);
+      fail(std::strerror(err));
+    }
+    done += static_cast<std::size_t>(n);
   }
+  if ((sync && ::fsync(fd) != 0) || ::close(fd) != 0) fail(std::strerror(errno));
   std::error_code ec;
   fs::rename(tmp, p, ec);
-  if (ec) throw InputError(p.string(), "--out", "cannot write this file: " + ec.message());
+  if (ec) fail(ec.message());
 }
 
 void make_directory(const fs::path& dir) {

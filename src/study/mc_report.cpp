@@ -199,12 +199,15 @@ void plots(std::ostream& md, const McTable& m, const std::string& study, const f
 
 }  // namespace
 
-std::string mc_report(const ShardMeta& meta, const Rows& rows, const fs::path& out, const std::string& how) {
+std::string mc_report(const ShardMeta& meta, const Rows& rows, const fs::path& out) {
   const McTable m = mc_table(meta.study.columns, rows);
   std::ostringstream md;
+  const std::string shard =
+      meta.shard.count == 1 ? "" : format(" of shard %s (trials k with k mod %d = %d)", meta.shard.text().c_str(),
+                                          meta.shard.count, meta.shard.index);
   md << "# Monte Carlo: " << meta.study.name << "\n\n"
-     << "Study `" << meta.study.file << "` (hash " << meta.study.hash << "), " << m.t.rows.size() << " trials; " << how
-     << "\n\n"
+     << "Study `" << meta.study.file << "` (hash " << meta.study.hash << "), " << m.t.rows.size() << " trials" << shard
+     << ". How it ran (threads, time, resumes, merges) is in `run-info.json`.\n\n"
      << "Trial i runs with seed derive_seed(study seed, i); each parameter is drawn from its own stream under that "
         "seed (src/config/mc_study.hpp). Intervals are Wilson 95 %. A failure is any outcome but `passed`.\n\n";
   const int passed = outcome_rates(md, m);

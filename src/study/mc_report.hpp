@@ -8,8 +8,8 @@
 
 namespace inpipe::study {
 
-// `how` ends the first paragraph (how the rows were made). Draws plots into out/plots when
-// gnuplot is on PATH.
-std::string mc_report(const ShardMeta& meta, const Rows& rows, const std::filesystem::path& out, const std::string& how);
+// Draws plots into out/plots when gnuplot is on PATH. Nothing in it depends on how the rows were
+// made (threads, shards merged, resumes, wall time: run-info.json has those).
+std::string mc_report(const ShardMeta& meta, const Rows& rows, const std::filesystem::path& out);
 
 }  // namespace inpipe::study

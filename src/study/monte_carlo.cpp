@@ -7,6 +7,7 @@
 #include "inpipe/core/text.hpp"
 #include "inpipe/study/columns.hpp"
 #include "mc_report.hpp"
+#include "run_info.hpp"
 
 namespace inpipe::study {
 namespace {
@@ -19,38 +20,35 @@ struct McTrial {
   const TrialRun& run;
 };
 
-std::string one_line(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  return s;
-}
-
 // A number of the run's result; "0" in the row of a trial that threw.
 Column<McTrial> result_number(const char* name, const char* fmt, double sim::RunResult::*member) {
-  return {name, [fmt, member](const McTrial& t) { return t.run.result ? format(fmt, t.run.result->*member) : "0"; }};
+  return {name, FieldType::number,
+          [fmt, member](const McTrial& t) { return t.run.result ? format(fmt, t.run.result->*member) : "0"; }};
 }
 
 // The rows' columns: the trial, one column per parameter, the run's outcome and figures.
 std::vector<Column<McTrial>> columns(const config::McStudy& study) {
   std::vector<Column<McTrial>> c{
-      {"trial", [](const McTrial& t) { return std::to_string(t.index); }},
-      {"seed", [](const McTrial& t) { return std::to_string(t.seed); }},
+      {"trial", FieldType::integer, [](const McTrial& t) { return std::to_string(t.index); }},
+      {"seed", FieldType::integer, [](const McTrial& t) { return std::to_string(t.seed); }},
   };
   for (std::size_t p = 0; p < study.parameters.size(); ++p)
-    c.push_back({study.parameters[p].name, [p](const McTrial& t) { return format("%.6g", t.values.at(p)); }});
+    c.push_back({study.parameters[p].name, FieldType::number,
+                 [p](const McTrial& t) { return format("%.6g", t.values.at(p)); }});
   const std::vector<Column<McTrial>> result{
-      {"outcome", [](const McTrial& t) { return t.run.result ? sim::to_string(t.run.result->outcome) : "error"; }},
+      {"outcome", FieldType::word,
+       [](const McTrial& t) { return t.run.result ? sim::to_string(t.run.result->outcome) : "error"; }},
       result_number("distance_m", "%.4f", &sim::RunResult::distance_m),
       result_number("sim_time_s", "%.3f", &sim::RunResult::sim_time_s),
       result_number("max_abs_pitch_deg", "%.3f", &sim::RunResult::max_abs_pitch_deg),
       result_number("max_abs_yaw_deg", "%.3f", &sim::RunResult::max_abs_yaw_deg),
       result_number("max_abs_pitch_deg_all", "%.3f", &sim::RunResult::max_abs_pitch_deg_all),
       result_number("max_abs_yaw_deg_all", "%.3f", &sim::RunResult::max_abs_yaw_deg_all),
-      {"rescue_activations",
+      {"rescue_activations", FieldType::integer,
        [](const McTrial& t) { return t.run.result ? std::to_string(t.run.result->rescue_activations) : "0"; }},
-      {"outcome_detail",
+      {"outcome_detail", FieldType::text,
        [](const McTrial& t) { return one_line(t.run.result ? t.run.result->outcome_detail : t.run.error); }},
-      {"scenario", [](const McTrial& t) { return mc_scenario_file(t.index); }},
+      {"scenario", FieldType::text, [](const McTrial& t) { return mc_scenario_file(t.index); }},
   };
   c.insert(c.end(), result.begin(), result.end());
   return c;
@@ -65,6 +63,7 @@ McTrials::McTrials(const config::McStudy& study, std::size_t trials) : study_(st
   id_.hash = study.hash;
   id_.trials = trials > 0 ? trials : static_cast<std::size_t>(study.trials);
   id_.columns = header_text(columns(study));
+  id_.types = column_types(columns(study));
 }
 
 std::string McTrials::scenario_file(std::size_t i) const { return mc_scenario_file(i); }
@@ -80,7 +79,7 @@ std::string McTrials::row(std::size_t i, const config::Scenario& scenario, const
 
 StudyIdentity mc_identity_template() {
   StudyIdentity id;
-  id.format = "inpipe-monte-carlo-shard 1";
+  id.format = "inpipe-monte-carlo-shard 2";
   id.program = "monte_carlo";
   return id;
 }
@@ -89,13 +88,15 @@ std::string mc_scenario_file(std::size_t i) { return format("trials/%06zu.yaml",
 
 RunSummary run_monte_carlo(const config::McStudy& study, std::size_t trials, const RunOptions& opt) {
   const McTrials list(study, trials);
-  const RunSummary s = run_shard(list, opt);
+  make_directory(opt.out);
+  const DirLock lock(opt.out, DirLock::Mode::exclusive, "--out", list.identity().program);
+  RunOptions locked = opt;
+  locked.lock = &lock;
+  RunSummary s = run_shard(list, locked);
   const ShardMeta meta{list.identity(), opt.shard};
   write_file(opt.out / "trials.csv", table_text(meta.study.columns, s.rows));
-  const std::string how = "shard " + opt.shard.text() + ", " + std::to_string(s.ran) + " run here on " +
-                          std::to_string(s.threads) + " thread(s) in " + format("%.1f", s.wall_s) + " s" +
-                          (s.resumed ? ", " + std::to_string(s.resumed) + " resumed from " + kRowsName : "") + ".";
-  write_file(opt.out / "report.md", mc_report(meta, s.rows, opt.out, how));
+  write_file(opt.out / "report.md", mc_report(meta, s.rows, opt.out));
+  write_run_info(opt.out, RunInfo{meta.study.program, opt.shard.text(), &s, {}, s.rows.size()});
   return s;
 }
 
@@ -105,9 +106,10 @@ Rows merge_monte_carlo(const std::vector<fs::path>& dirs, const fs::path& out) {
   copy_scenarios(m, out, mc_scenario_file);
   write_store(out, m.meta, m.rows);
   write_file(out / "trials.csv", table_text(m.meta.study.columns, m.rows));
-  const std::string how =
-      "merged from " + std::to_string(dirs.size()) + " shard director" + (dirs.size() == 1 ? "y" : "ies") + ".";
-  write_file(out / "report.md", mc_report(m.meta, m.rows, out, how));
+  write_file(out / "report.md", mc_report(m.meta, m.rows, out));
+  std::vector<std::string> from;
+  for (const fs::path& d : dirs) from.push_back(d.string());
+  write_run_info(out, RunInfo{m.meta.study.program, m.meta.shard.text(), nullptr, from, m.rows.size()});
   return m.rows;
 }
 

@@ -1,12 +1,16 @@
 #include "inpipe/study/runner.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <cstdio>
 #include <exception>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <system_error>
 #include <vector>
 
@@ -25,7 +29,7 @@ ShardMeta open_store(const TrialList& list, const RunOptions& opt) {
   ShardMeta meta{list.identity(), opt.shard};
   std::error_code ec;
   if (!fs::exists(opt.out / kMetaName, ec)) {
-    write_file(opt.out / kMetaName, meta_text(meta));
+    write_file(opt.out / kMetaName, meta_text(meta), true);
     return meta;
   }
   const ShardMeta old = read_meta(opt.out, meta.study);
@@ -77,6 +81,26 @@ ParallelProgress progress_line(const RunOptions& opt, const std::string& program
   return p;
 }
 
+// Appends one journal line with one write() (continued only if the system writes less) and syncs
+// it, so that a line is either whole on disk or detectably not (store.hpp).
+void append_line(int fd, const fs::path& file, const std::string& line) {
+  std::size_t done = 0;
+  while (done < line.size()) {
+    const ssize_t n = ::write(fd, line.data() + done, line.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw InputError(file.string(), "--out", std::string("cannot append a row: ") + std::strerror(errno));
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fdatasync(fd) != 0) throw InputError(file.string(), "--out", std::string("cannot sync: ") + std::strerror(errno));
+}
+
+// Says on stderr which journal lines were not trusted.
+void report_discarded(const std::string& program, const fs::path& file, const std::vector<BadLine>& bad) {
+  for (const BadLine& b : bad)
+    std::fprintf(stderr, "%s: %s: line %zu (bytes %zu-%zu) discarded, %s; its trial runs again\n", program.c_str(),
+                 file.c_str(), b.line, b.begin, b.end, b.why.c_str());
+}
+
 }  // namespace
 
 RunSummary run_shard(const TrialList& list, const RunOptions& opt) {
@@ -88,35 +112,44 @@ RunSummary run_shard(const TrialList& list, const RunOptions& opt) {
                      "N = " + std::to_string(opt.shard.count) + " shards for " + std::to_string(id.trials) +
                          " trials: N must be <= the trials");
   make_directory(opt.out / "trials");
-  const ShardMeta meta = open_store(list, opt);
   RunSummary s;
-  s.rows = read_journal(opt.out, meta, true);
+  std::optional<DirLock> own_lock;
+  if (!opt.lock) own_lock.emplace(opt.out, DirLock::Mode::exclusive, "--out", id.program);
+  const ShardMeta meta = open_store(list, opt);
+  Journal journal = read_journal(opt.out, meta, JournalMode::resume);
+  report_discarded(id.program, opt.out / kRowsName, journal.discarded);
+  s.rows = std::move(journal.rows);
+  s.discarded = std::move(journal.discarded);
   s.resumed = s.rows.size();
   std::vector<std::size_t> todo;
   for (std::size_t k = static_cast<std::size_t>(opt.shard.index); k < id.trials; k += static_cast<std::size_t>(opt.shard.count))
     if (!s.rows.count(k)) todo.push_back(k);
 
-  std::FILE* journal = std::fopen((opt.out / kRowsName).c_str(), "ab");
-  if (!journal) throw InputError((opt.out / kRowsName).string(), "--out", "cannot open for appending");
+  const fs::path rows_file = opt.out / kRowsName;
+  const int fd = ::open(rows_file.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw InputError(rows_file.string(), "--out", std::string("cannot open for appending: ") + std::strerror(errno));
   std::mutex mu;
   const auto body = [&](std::size_t j) {
     const std::size_t i = todo[j];
     const std::string row = run_one(list, i, opt.out);
+    const std::string problem = row_problem(row, id);
+    if (!problem.empty() || row.compare(0, std::to_string(i).size() + 1, std::to_string(i) + ",") != 0)
+      throw std::logic_error("run_shard: the row of trial " + std::to_string(i) + " does not fit its columns: " +
+                             (problem.empty() ? "its first field is not its index" : problem));
+    const std::string line = journal_line(row);
     const std::lock_guard<std::mutex> lock(mu);
-    std::fputs((row + "\n").c_str(), journal);
-    std::fflush(journal);
-    ::fdatasync(::fileno(journal));
+    append_line(fd, rows_file, line);
     s.rows.emplace(i, row);
   };
   const auto t0 = std::chrono::steady_clock::now();
   try {
     s.threads = parallel_for(todo.size(), opt.threads, body, progress_line(opt, id.program, s.resumed, todo.size(), t0));
   } catch (...) {
-    std::fclose(journal);
+    ::close(fd);
     if (opt.progress) std::fprintf(stderr, "\n");
     throw;
   }
-  std::fclose(journal);
+  ::close(fd);
   if (opt.progress) std::fprintf(stderr, "\n");
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   s.ran = todo.size();

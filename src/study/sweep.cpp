@@ -7,12 +7,13 @@
 #include "inpipe/core/error.hpp"
 #include "inpipe/core/text.hpp"
 #include "inpipe/study/columns.hpp"
+#include "run_info.hpp"
 #include "sweep_report.hpp"
 
 namespace inpipe::study {
 namespace {
 
-const char* const kFormat = "inpipe-obstacle-sweep-shard 1";
+const char* const kFormat = "inpipe-obstacle-sweep-shard 2";
 const char* const kEmbeddedStudy = "<embedded default study>";
 
 std::string mm(double m) { return format("%.6g", m * 1000.0); }
@@ -29,19 +30,22 @@ struct SweepTrial {
 // the maxima including the start-up transient.
 const std::vector<Column<SweepTrial>>& columns() {
   static const std::vector<Column<SweepTrial>> c{
-      {"trial", [](const SweepTrial& t) { return std::to_string(t.index); }},
-      {"obstacle", [](const SweepTrial& t) { return t.obstacle; }},
-      {"height_mm", [](const SweepTrial& t) { return mm(t.point.height_m); }},
-      {"rescue", [](const SweepTrial& t) { return config::to_string(t.point.mode); }},
-      {"replicate", [](const SweepTrial& t) { return std::to_string(t.point.replicate); }},
-      {"seed", [](const SweepTrial& t) { return std::to_string(t.point.seed); }},
-      {"outcome", [](const SweepTrial& t) { return sim::to_string(t.result.outcome); }},
-      {"distance_m", [](const SweepTrial& t) { return format("%.4f", t.result.distance_m); }},
-      {"sim_time_s", [](const SweepTrial& t) { return format("%.3f", t.result.sim_time_s); }},
-      {"rescue_activations", [](const SweepTrial& t) { return std::to_string(t.result.rescue_activations); }},
-      {"max_abs_pitch_deg", [](const SweepTrial& t) { return format("%.3f", t.result.max_abs_pitch_deg_all); }},
-      {"max_abs_yaw_deg", [](const SweepTrial& t) { return format("%.3f", t.result.max_abs_yaw_deg_all); }},
-      {"outcome_detail", [](const SweepTrial& t) { return t.result.outcome_detail; }},
+      {"trial", FieldType::integer, [](const SweepTrial& t) { return std::to_string(t.index); }},
+      {"obstacle", FieldType::word, [](const SweepTrial& t) { return t.obstacle; }},
+      {"height_mm", FieldType::number, [](const SweepTrial& t) { return mm(t.point.height_m); }},
+      {"rescue", FieldType::word, [](const SweepTrial& t) { return config::to_string(t.point.mode); }},
+      {"replicate", FieldType::integer, [](const SweepTrial& t) { return std::to_string(t.point.replicate); }},
+      {"seed", FieldType::integer, [](const SweepTrial& t) { return std::to_string(t.point.seed); }},
+      {"outcome", FieldType::word, [](const SweepTrial& t) { return sim::to_string(t.result.outcome); }},
+      {"distance_m", FieldType::number, [](const SweepTrial& t) { return format("%.4f", t.result.distance_m); }},
+      {"sim_time_s", FieldType::number, [](const SweepTrial& t) { return format("%.3f", t.result.sim_time_s); }},
+      {"rescue_activations", FieldType::integer,
+       [](const SweepTrial& t) { return std::to_string(t.result.rescue_activations); }},
+      {"max_abs_pitch_deg", FieldType::number,
+       [](const SweepTrial& t) { return format("%.3f", t.result.max_abs_pitch_deg_all); }},
+      {"max_abs_yaw_deg", FieldType::number,
+       [](const SweepTrial& t) { return format("%.3f", t.result.max_abs_yaw_deg_all); }},
+      {"outcome_detail", FieldType::text, [](const SweepTrial& t) { return one_line(t.result.outcome_detail); }},
   };
   return c;
 }
@@ -59,14 +63,15 @@ std::vector<std::string> scenario_files(const SweepTrials& list) {
 }
 
 // Writes trials.csv and, when the rows hold every trial, sweep.csv and report.md.
-SweepResult write_outputs(const SweepTrials& list, const Rows& rows, const fs::path& out, const std::string& how) {
+SweepResult write_outputs(const SweepTrials& list, const Rows& rows, const fs::path& out) {
   SweepResult r;
   const std::string& columns = list.identity().columns;
   write_file(out / "trials.csv", sweep_trials_csv(columns, rows, out, scenario_files(list)));
   r.complete = rows.size() == list.points().size();
   if (!r.complete) return r;
-  const SweepReport rep = write_sweep_report(list.study(), list.quick(), list.points(), rows, columns, out, how);
+  const SweepReport rep = write_sweep_report(list.study(), list.quick(), list.points(), rows, columns, out);
   r.sweep_csv = rep.sweep_csv;
+  r.table = rep.table;
   r.no_plot = rep.no_plot;
   return r;
 }
@@ -81,6 +86,7 @@ SweepTrials::SweepTrials(const config::Study& study, bool quick)
   id_.extra = {{"quick", quick ? "true" : "false"}};
   id_.trials = points_.size();
   id_.columns = header_text(columns());
+  id_.types = column_types(columns());
   // The hash covers every trial's resolved scenario, so a changed study, base study, base scenario
   // or robot file all show.
   std::string all = std::string(kFormat) + "\n";
@@ -110,11 +116,13 @@ StudyIdentity sweep_identity_template() {
 
 SweepResult run_sweep(const config::Study& study, bool quick, const RunOptions& opt) {
   const SweepTrials list(study, quick);
-  RunSummary run = run_shard(list, opt);
-  std::string how = "on " + std::to_string(run.threads) + " thread" + (run.threads == 1 ? "" : "s") + ": " +
-                    format("%.1f", run.wall_s) + " s wall, " + format("%.2f", run.ran / run.wall_s) + " trials/s";
-  if (run.resumed) how += " (" + std::to_string(run.resumed) + " more resumed from " + kRowsName + ")";
-  SweepResult r = write_outputs(list, run.rows, opt.out, how);
+  make_directory(opt.out);
+  const DirLock lock(opt.out, DirLock::Mode::exclusive, "--out", list.identity().program);
+  RunOptions locked = opt;
+  locked.lock = &lock;
+  RunSummary run = run_shard(list, locked);
+  SweepResult r = write_outputs(list, run.rows, opt.out);
+  write_run_info(opt.out, RunInfo{list.identity().program, opt.shard.text(), &run, {}, run.rows.size()});
   if (r.complete && opt.shard.count == 1) remove_store(opt.out);
   r.run = std::move(run);
   return r;
@@ -135,8 +143,11 @@ SweepResult merge_sweep(const std::vector<fs::path>& dirs, const fs::path& out) 
                          ", " + std::to_string(id.trials) + " trials): it changed since");
   make_directory(out / "trials");
   copy_scenarios(m, out, [&](std::size_t i) { return list.scenario_file(i); });
-  const std::string how = "merged from " + std::to_string(dirs.size()) + " shard director" + (dirs.size() == 1 ? "y" : "ies");
-  return write_outputs(list, m.rows, out, how);
+  SweepResult r = write_outputs(list, m.rows, out);
+  std::vector<std::string> from;
+  for (const fs::path& d : dirs) from.push_back(d.string());
+  write_run_info(out, RunInfo{id.program, m.meta.shard.text(), nullptr, from, m.rows.size()});
+  return r;
 }
 
 }  // namespace inpipe::study

@@ -1,5 +1,6 @@
 #include "sweep_report.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
@@ -117,15 +118,16 @@ void plot_obstacle(const fs::path& dir, const config::Study& study, std::size_t 
   analysis::run_gnuplot(dir.string(), name + ".gp", gp.str(), {name + ".png"});
 }
 
-// The first paragraphs: the study, its trials and seeds, how it ran, what a trial is.
-void report_intro(std::ostream& md, const config::Study& study, bool quick, std::size_t total, const std::string& how) {
+// The first paragraphs: the study, its trials and seeds, what a trial is.
+void report_intro(std::ostream& md, const config::Study& study, bool quick, std::size_t total) {
   const int seeds = quick ? study.quick_seeds : study.seeds;
   md << "# Obstacle sweep: " << study.name << (quick ? " (quick)" : "") << "\n\n"
      << "Study `" << study.source_file << "`, base scenario `"
      << (study.base_scenario_file.empty() ? std::string("<embedded default>") : study.base_scenario_file) << "` ("
      << study.base.name << "). " << total << " trials (" << seeds
      << " seeds per point; replicate k of the p-th (obstacle, height) point has seed derive_seed(" << study.seed
-     << ", p * " << seeds << " + k) in every rescue mode) " << how << ".\n\n"
+     << ", p * " << seeds << " + k) in every rescue mode). How it ran (threads, time, resumes, merges) is in "
+     << "`run-info.json`.\n\n"
      << "Each trial: the obstacle starts at s = " << format("%g", study.obstacle_at_s_m) << " m; the goal is the body centre "
      << format("%g", study.goal_past_obstacle_m) << " m past its far end; timeout = settle + speed ramp + drive at "
      << "the goal speed + " << format("%g", study.timeout_margin_s) << " s. Flow "
@@ -192,6 +194,62 @@ void summary_table(std::ostream& md, const config::Study& study, const std::vect
   md << "\n";
 }
 
+// Cells in columns, left-aligned, two spaces apart, each line indented by two.
+std::string aligned(const std::vector<std::vector<std::string>>& cells) {
+  std::vector<std::size_t> width;
+  for (const auto& row : cells)
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      if (width.size() <= c) width.push_back(0);
+      width[c] = std::max(width[c], row[c].size());
+    }
+  std::string s;
+  for (const auto& row : cells) {
+    std::string line = " ";
+    for (std::size_t c = 0; c < row.size(); ++c) line += " " + row[c] + std::string(width[c] - row[c].size() + 1, ' ');
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    s += line + "\n";
+  }
+  return s;
+}
+
+std::string critical_cell(const std::vector<const Point*>& series);
+
+// The terminal's table: per obstacle the rate at each height in each mode, then the critical
+// heights (the same numbers as report.md's tables).
+std::string terminal_table(const config::Study& study, bool quick, const std::vector<Point>& points) {
+  std::string s = "Negotiation rate against obstacle height: negotiated/trials = rate [Wilson 95 % interval]\n";
+  std::vector<std::string> head{"height (mm)"};
+  for (config::RescueMode m : study.modes) head.push_back(config::to_string(m));
+  for (std::size_t o = 0; o < study.obstacles.size(); ++o) {
+    const config::StudyObstacle& ob = study.obstacles[o];
+    s += "\n" + ob.name + " (roll " + format("%g", ob.roll_rad * 180.0 / M_PI) + " deg)\n";
+    std::vector<std::vector<std::string>> cells{head};
+    for (double h : quick ? ob.quick_heights_m : ob.heights_m) {
+      std::vector<std::string> row{mm(h)};
+      for (config::RescueMode m : study.modes)
+        for (const Point& p : points)
+          if (p.obstacle == o && p.height_m == h && p.mode == m)
+            row.push_back(format("%d/%d = %.2f [%.2f, %.2f]", p.negotiated, p.trials, p.ci.rate, p.ci.low, p.ci.high));
+      cells.push_back(row);
+    }
+    s += aligned(cells);
+  }
+  s += "\nCritical height (negotiation rate 50 %, linear between swept heights)\n";
+  std::vector<std::vector<std::string>> cells{head};
+  cells[0][0] = "obstacle";
+  for (std::size_t o = 0; o < study.obstacles.size(); ++o) {
+    std::vector<std::string> row{study.obstacles[o].name};
+    for (config::RescueMode m : study.modes) {
+      std::vector<const Point*> series;
+      for (const Point& p : points)
+        if (p.obstacle == o && p.mode == m) series.push_back(&p);
+      row.push_back(critical_cell(series));
+    }
+    cells.push_back(row);
+  }
+  return s + aligned(cells);
+}
+
 std::string critical_cell(const std::vector<const Point*>& series) {
   std::vector<double> hs, rs;
   for (const Point* p : series) {
@@ -242,8 +300,7 @@ std::string sweep_trials_csv(const std::string& columns, const Rows& rows, const
 }
 
 SweepReport write_sweep_report(const config::Study& study, bool quick, const std::vector<config::TrialPoint>& points,
-                               const Rows& rows, const std::string& columns, const fs::path& out,
-                               const std::string& how) {
+                               const Rows& rows, const std::string& columns, const fs::path& out) {
   SweepReport rep;
   try {
     analysis::require_gnuplot();
@@ -252,9 +309,10 @@ SweepReport write_sweep_report(const config::Study& study, bool quick, const std
   }
   const std::vector<Point> agg = aggregate(points, rows, columns);
   rep.sweep_csv = sweep_csv(study, agg);
+  rep.table = terminal_table(study, quick, agg);
   write_file(out / "sweep.csv", rep.sweep_csv);
   std::ostringstream md;
-  report_intro(md, study, quick, points.size(), how);
+  report_intro(md, study, quick, points.size());
   make_directory(out / "plots");
   report_rates(md, out, study, quick, agg, rep.no_plot);
   summary_table(md, study, agg, "Critical height (negotiation rate 50 %, linear between swept heights)", critical_cell);

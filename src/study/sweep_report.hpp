@@ -16,14 +16,14 @@ std::string sweep_trials_csv(const std::string& columns, const Rows& rows, const
 
 struct SweepReport {
   std::string sweep_csv;
+  std::string table;    // for a terminal: the rate at each height per obstacle and mode, the critical heights
   std::string no_plot;  // why the plots were skipped, "" when drawn
 };
 
 // Writes out/sweep.csv, out/report.md and out/plots/ from the rows of every trial of the study
-// (points in the study's order). `how` completes the report's first paragraph ("on 2 threads:
-// ..." or "merged from ...").
+// (points in the study's order). Nothing in them depends on how the rows were made (threads,
+// shards, resumes, wall time: run-info.json has those).
 SweepReport write_sweep_report(const config::Study& study, bool quick, const std::vector<config::TrialPoint>& points,
-                               const Rows& rows, const std::string& columns, const std::filesystem::path& out,
-                               const std::string& how);
+                               const Rows& rows, const std::string& columns, const std::filesystem::path& out);
 
 }  // namespace inpipe::study

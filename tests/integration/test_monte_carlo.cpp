@@ -1,17 +1,25 @@
 // benches/monte_carlo as a user runs it, on a tiny study (4 short trials): one process on 1 and on
-// 2 threads, and two shards run as separate processes then merged, all write the same trials.csv and
-// trial scenarios byte for byte; a run interrupted after 2 trials (its rows journal cut to 2 rows
-// and half a line) resumes to the same bytes; a trial's scenario replays with `inpipe run`; bad
-// studies, command lines and merges exit 2 naming what is wrong.
+// 2 threads, and two shards run as separate processes then merged, all write the same trials.csv,
+// report.md and trial scenarios byte for byte; a run interrupted after 2 trials (its rows journal
+// cut to 2 rows and half a line) resumes to the same bytes, and so do runs killed with SIGKILL at
+// three points; a folder in use by another run is refused; a torn row never reaches a merge (exit 2
+// naming file and line, never a crash) and a resume mends it; a trial's scenario replays with
+// `inpipe run`; bad studies, command lines and merges exit 2 naming what is wrong.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -59,6 +67,43 @@ class MonteCarlo : public ::testing::Test {
   fs::path dir_;
 };
 
+// The whole lines of a file (0 when there is none).
+std::size_t lines_in(const fs::path& p) {
+  const std::string t = read_text(p);
+  return static_cast<std::size_t>(std::count(t.begin(), t.end(), '\n'));
+}
+
+// Starts `monte_carlo args...` in dir (its output to files there); returns its pid.
+pid_t start_mc(const fs::path& dir, const std::vector<std::string>& args) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::chdir(dir.c_str()) != 0) ::_exit(127);
+    const int out = ::open("bg_out.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(out, 1);
+    ::dup2(out, 2);
+    std::vector<char*> argv{const_cast<char*>(kMc.c_str())};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(kMc.c_str(), argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// Waits until `rows` exists with at least `lines` whole lines or the process has ended, then kills it
+// with SIGKILL (if it still runs). Which trials it had finished varies; what the test checks does not.
+void kill_after(pid_t pid, const fs::path& rows, std::size_t lines) {
+  int status = 0;
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (fs::exists(rows) && lines_in(rows) >= lines) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
 TEST_F(MonteCarlo, ThreadsAndShardsGiveTheSameBytes) {
   const CliResult one = mc("study.yaml --threads 1 --out single");
   ASSERT_EQ(one.exit_code, 0) << one;
@@ -81,6 +126,17 @@ TEST_F(MonteCarlo, ThreadsAndShardsGiveTheSameBytes) {
   EXPECT_EQ(n, 5) << ref;  // header + 4 trials
   EXPECT_EQ(file("two/trials.csv"), ref);
   EXPECT_EQ(file("merged/trials.csv"), ref);
+  // report.md says nothing of how it ran (run-info.json does); its replay commands name the
+  // directory, so the single run's is compared with the others' after putting their names in.
+  const std::string report = file("single/report.md");
+  const auto renamed = [&](const std::string& rel, const std::string& from) {
+    std::string t = file(rel);
+    for (std::size_t p = 0; (p = t.find(from + "/", p)) != std::string::npos; p += 7) t.replace(p, from.size() + 1, "single/");
+    return t;
+  };
+  EXPECT_EQ(renamed("two/report.md", "two"), report);
+  EXPECT_EQ(renamed("merged/report.md", "merged"), report);
+  EXPECT_NE(file("two/run-info.json").find("\"threads\": 2"), std::string::npos) << file("two/run-info.json");
   EXPECT_NE(file("s0/trials.csv"), ref);  // a shard holds only its own trials
   for (int i = 0; i < 4; ++i) {
     const std::string t = "trials/00000" + std::to_string(i) + ".yaml";
@@ -131,6 +187,76 @@ TEST_F(MonteCarlo, InterruptedRunResumes) {
   ASSERT_EQ(done.exit_code, 0) << done;
   EXPECT_NE(done.out.find("0 trials in"), std::string::npos) << done;
   EXPECT_EQ(file("run/trials.csv"), file("ref/trials.csv"));
+}
+
+// Killed with SIGKILL after 0, 1 and 3 finished trials of 6, on 2 threads: every resume writes the
+// uninterrupted run's trials.csv. The lock dies with its holder.
+TEST_F(MonteCarlo, KilledRunsResumeToTheSameBytes) {
+  const CliResult ref = mc("study.yaml --trials 6 --threads 2 --out ref");
+  ASSERT_EQ(ref.exit_code, 0) << ref;
+  for (const std::size_t after : {0, 1, 3}) {
+    SCOPED_TRACE("killed after " + std::to_string(after) + " rows");
+    const std::string out = "k" + std::to_string(after);
+    kill_after(start_mc(dir_, {"study.yaml", "--trials", "6", "--threads", "2", "--out", out}), dir_ / out / "rows.csv",
+               after);
+    const CliResult again = mc("study.yaml --trials 6 --threads 2 --out " + out);
+    ASSERT_EQ(again.exit_code, 0) << again;
+    EXPECT_EQ(file(out + "/trials.csv"), file("ref/trials.csv"));
+  }
+}
+
+// A folder in use by another run (here the test holds its lock, as a running monte_carlo does)
+// is refused; once the holder lets go it runs.
+TEST_F(MonteCarlo, AFolderInUseIsRefused) {
+  fs::create_directories(dir_ / "busy");
+  const int fd = ::open((dir_ / "busy/.lock").c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  CliResult r = mc("study.yaml --trials 2 --out busy");
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("busy/.lock: --out: the directory busy is in use by another run"), std::string::npos) << r;
+  EXPECT_FALSE(fs::exists(dir_ / "busy/rows.csv"));
+  ASSERT_EQ(mc("study.yaml --trials 2 --shard 0/2 --out s0").exit_code, 0);
+  ASSERT_EQ(mc("study.yaml --trials 2 --shard 1/2 --out s1").exit_code, 0);
+  r = mc("merge s0 s1 --out busy");
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("in use by another run"), std::string::npos) << r;
+  ::close(fd);
+  r = mc("merge s0 s1 --out busy");
+  EXPECT_EQ(r.exit_code, 0) << r;
+}
+
+// The torn row: cut mid-number (9 of its fields) with whole rows after it. A merge exits 2
+// naming the file and line (it used to crash); a resume discards it, says so and runs the trial again.
+TEST_F(MonteCarlo, ATornRowNeverReachesAMerge) {
+  ASSERT_EQ(mc("study.yaml --shard 0/2 --out s0").exit_code, 0);
+  ASSERT_EQ(mc("study.yaml --shard 1/2 --threads 2 --out s1").exit_code, 0);
+  ASSERT_EQ(mc("merge s0 s1 --out good").exit_code, 0);
+  std::istringstream in(file("s1/rows.csv"));
+  std::string a, b;
+  std::getline(in, a);
+  std::getline(in, b);
+  std::size_t cut = 0;
+  for (int commas = 0; commas < 9; ++cut) commas += a[cut] == ',';
+  cut += 3;  // three characters into the tenth field
+  write_text(dir_ / "s1/rows.csv", a.substr(0, cut) + "\n" + b + "\n");
+  CliResult r = mc("merge s0 s1 --out m");
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("s1/rows.csv: line 1: "), std::string::npos) << r;
+  EXPECT_NE(r.err.find("resume this shard"), std::string::npos) << r;
+  EXPECT_FALSE(fs::exists(dir_ / "m/trials.csv"));
+  r = mc("study.yaml --shard 1/2 --out s1");
+  EXPECT_EQ(r.exit_code, 0) << r;
+  EXPECT_NE(r.err.find("s1/rows.csv: line 1 (bytes 0-"), std::string::npos) << r;
+  EXPECT_NE(r.out.find("1 trials in"), std::string::npos) << r;
+  r = mc("merge s0 s1 --out m");
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_EQ(file("m/trials.csv"), file("good/trials.csv"));
+  // A directory of the earlier format is named as such.
+  write_text(dir_ / "s0/shard.meta", "inpipe-monte-carlo-shard 1\n");
+  r = mc("merge s0 s1 --out m2");
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("written by another version of monte_carlo"), std::string::npos) << r;
 }
 
 TEST_F(MonteCarlo, BadInputExitsTwo) {

@@ -1,19 +1,26 @@
 // benches/obstacle_sweep as a user runs it: a tiny sweep (one obstacle kind, two heights, one rescue
-// mode, one seed) on 1 and on 2 threads writes the same sweep.csv, trials.csv and trial scenarios
-// byte for byte, and so do two shard processes merged; a trial's replay command reproduces its
-// outcome; bad studies, command lines and merges exit 2 naming the file and the key. Also the
-// compiled-in default study and the trial scenarios it makes.
+// mode, one seed) on 1 and on 2 threads writes the same sweep.csv, trials.csv, report.md and trial
+// scenarios byte for byte, and so do two shard processes merged; it prints the table of rates
+// (not CSV); a trial's replay command reproduces its outcome; a shard killed with SIGKILL resumes
+// to the same bytes; a folder in use is refused; a torn row never reaches a merge; bad studies,
+// command lines and merges exit 2 naming the file and the key. Also the compiled-in default study
+// and the trial scenarios it makes.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <chrono>
+#include <thread>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <tuple>
 #include <string>
@@ -88,6 +95,8 @@ TEST_F(Sweep, SameBytesOnOneAndTwoThreadsAndReplays) {
   EXPECT_EQ(read_text(dir_ / "sw/sweep.csv"), sweep1);
   EXPECT_EQ(read_text(dir_ / "sw/trials.csv"), trials1);
   EXPECT_EQ(read_text(dir_ / "sw/trials/0000.yaml") + read_text(dir_ / "sw/trials/0001.yaml"), yaml1);
+  EXPECT_EQ(read_text(dir_ / "sw/report.md"), report1);  // how it ran is in run-info.json only
+  EXPECT_NE(read_text(dir_ / "sw/run-info.json").find("\"threads\": 2"), std::string::npos);
   // Not a terminal: no progress on stderr.
   EXPECT_EQ(two.err, "");
 
@@ -111,6 +120,18 @@ TEST_F(Sweep, SameBytesOnOneAndTwoThreadsAndReplays) {
   // report.md's largest height negotiated in every trial, from the two rows by hand: 6 mm if both
   // heights passed, 1 mm if only the lower, none if the lower was lost.
   const std::vector<std::string> row2 = csv_fields(s[2]);
+  // The terminal shows the same counts as a table with their Wilson intervals (n = 1: [0.21, 1.00]
+  // or [0.00, 0.79]) and the critical height, not the CSV.
+  const auto cell = [](const std::string& negotiated) {
+    return negotiated == "1" ? std::string("1/1 = 1.00 [0.21, 1.00]") : std::string("0/1 = 0.00 [0.00, 0.79]");
+  };
+  EXPECT_NE(one.out.find("Negotiation rate against obstacle height"), std::string::npos) << one;
+  EXPECT_NE(one.out.find("\n  1            " + cell(row1[4]) + "\n  6            " + cell(row2[4]) + "\n"),
+            std::string::npos)
+      << one;
+  EXPECT_NE(one.out.find("Critical height"), std::string::npos) << one;
+  EXPECT_NE(one.out.find("Files in sw/:"), std::string::npos) << one;
+  EXPECT_EQ(one.out.find("obstacle,height_mm"), std::string::npos) << one;
   const std::string largest = row1[4] != "1" ? "none (lost at 1 mm)" : row2[4] == "1" ? "6 mm" : "1 mm";
   const std::string& report = report1;
   const std::size_t table = report.find("## Largest height negotiated in every trial");
@@ -157,20 +178,17 @@ TEST_F(Sweep, MergedShardProcessesWriteTheSingleRunsFiles) {
   EXPECT_FALSE(fs::exists(dir_ / "s0/sweep.csv"));  // a shard alone has no sweep table
   const CliResult merged = sweep("merge s1 s0 --out sw");
   ASSERT_EQ(merged.exit_code, 0) << merged;
-  EXPECT_NE(merged.out.find("obstacle,height_mm,rescue"), std::string::npos) << merged;
+  EXPECT_NE(merged.out.find("Critical height"), std::string::npos) << merged;
   const std::set<std::string> files = files_under(dir_ / "single");
   EXPECT_EQ(files_under(dir_ / "sw"), files);
-  EXPECT_TRUE(files.count("sweep.csv") && files.count("trials.csv") && files.count("trials/0001.yaml"));
-  const std::regex how(R"(in every rescue mode\) [^\n]*\.\n)");
+  EXPECT_TRUE(files.count("sweep.csv") && files.count("trials.csv") && files.count("trials/0001.yaml") &&
+              files.count("report.md") && files.count("run-info.json"));
   for (const std::string& f : files) {
-    std::string a = read_text(dir_ / "single" / f), b = read_text(dir_ / "sw" / f);
-    if (f == "report.md") {
-      EXPECT_NE(b.find("in every rescue mode) merged from 2 shard directories."), std::string::npos) << b;
-      a = std::regex_replace(a, how, "");
-      b = std::regex_replace(b, how, "");
+    if (f != "run-info.json") {
+      EXPECT_EQ(read_text(dir_ / "single" / f), read_text(dir_ / "sw" / f)) << f;
     }
-    EXPECT_EQ(a, b) << f;
   }
+  EXPECT_NE(read_text(dir_ / "sw/run-info.json").find("\"command\": \"merge\""), std::string::npos);
 
   // Merges that cannot be: a shard missing, the same shard twice, no --out, no directory.
   CliResult r = sweep("merge s0 --out m");
@@ -185,6 +203,58 @@ TEST_F(Sweep, MergedShardProcessesWriteTheSingleRunsFiles) {
   r = sweep("merge single --out m");  // a complete unsharded run keeps no store
   EXPECT_EQ(r.exit_code, 2) << r;
   EXPECT_NE(r.err.find("shard.meta: missing: not a directory written by obstacle_sweep"), std::string::npos) << r;
+}
+
+// A shard killed with SIGKILL once it has saved a row, resumed; a folder in use; a torn row.
+TEST_F(Sweep, KilledShardResumesAndTornRowsNeverReachAMerge) {
+  std::string study = kTinyStudy;
+  study.replace(study.find("seeds: 1\n"), 9, "seeds: 2\n");
+  write_text(dir_ / "tiny.yaml", study);  // 4 trials
+  ASSERT_EQ(sweep("tiny.yaml --threads 2 --out single").exit_code, 0);
+  ASSERT_EQ(sweep("tiny.yaml --shard 1/2 --out s1").exit_code, 0);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::chdir(dir_.c_str()) != 0) ::_exit(127);
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execl(kSweep.c_str(), kSweep.c_str(), "tiny.yaml", "--shard", "0/2", "--out", "s0", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (read_text(dir_ / "s0/rows.csv").find('\n') != std::string::npos) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  // In use: refused, for a run and for a merge reading it.
+  const int fd = ::open((dir_ / "s0/.lock").c_str(), O_RDWR);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);  // the killed process's lock died with it
+  CliResult r = sweep("tiny.yaml --shard 0/2 --out s0");
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("s0/.lock: --out: the directory s0 is in use by another run"), std::string::npos) << r;
+  r = sweep("merge s0 s1 --out m");
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("s0/.lock: merge: the directory s0 is in use"), std::string::npos) << r;
+  ::close(fd);
+  ASSERT_EQ(sweep("tiny.yaml --shard 0/2 --out s0").exit_code, 0);
+  // A torn row in s1, whole rows after it: the merge refuses it naming file and line.
+  const std::string rows = read_text(dir_ / "s1/rows.csv");
+  write_text(dir_ / "s1/rows.csv", rows.substr(0, 30) + rows.substr(rows.find('\n')));
+  r = sweep("merge s0 s1 --out merged");
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("s1/rows.csv: line 1: "), std::string::npos) << r;
+  EXPECT_NE(r.err.find("resume this shard"), std::string::npos) << r;
+  ASSERT_EQ(sweep("tiny.yaml --shard 1/2 --out s1").exit_code, 0);  // the resume mends it
+  fs::rename(dir_ / "single", dir_ / "ref");
+  r = sweep("merge s0 s1 --out single");
+  ASSERT_EQ(r.exit_code, 0) << r;
+  for (const char* f : {"sweep.csv", "trials.csv", "report.md"})
+    EXPECT_EQ(read_text(dir_ / "single" / f), read_text(dir_ / "ref" / f)) << f;
 }
 
 TEST_F(Sweep, BadInputExitsTwoNamingFileAndKey) {

@@ -1,7 +1,8 @@
 // The Monte Carlo kind on a tiny study (3 short trials, 4 parameters): the columns are the
 // documented ones in their order; a row's drawn values and seed are config::mc_draw's and
-// mc_trial_seed's, its outcome that of running the trial's scenario directly; two threads and
-// two merged shards write the same trials.csv and scenario files; the row of a trial that threw.
+// mc_trial_seed's, its outcome that of running the trial's scenario directly; one thread, two
+// threads and two merged shards write the same trials.csv, report.md and scenario files (into the
+// same path: report.md's replay commands name it); the row of a trial that threw.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -55,7 +56,14 @@ TEST(McKind, RowsAreTheDrawsAndDirectRunsAndMergeToTheSameFiles) {
             "distance_m,sim_time_s,max_abs_pitch_deg,max_abs_yaw_deg,max_abs_pitch_deg_all,max_abs_yaw_deg_all,"
             "rescue_activations,outcome_detail,scenario");
 
-  const RunSummary two = run_monte_carlo(st, 0, options(dir / "two", 2));
+  const fs::path r = dir / "r";
+  const RunSummary one = run_monte_carlo(st, 0, options(r, 1));
+  fs::rename(r, dir / "one");
+  const RunSummary two = run_monte_carlo(st, 0, options(r, 2));
+  EXPECT_EQ(one.rows, two.rows);
+  for (const char* f : {"trials.csv", "report.md"}) EXPECT_EQ(read_text(r / f), read_text(dir / "one" / f)) << f;
+  EXPECT_NE(read_text(r / "run-info.json"), read_text(dir / "one" / "run-info.json"));  // threads
+  fs::rename(r, dir / "two");
   ASSERT_EQ(two.rows.size(), 3u);
   for (const auto& [i, row] : two.rows) {
     const std::vector<std::string> f = csv_fields(row);
@@ -73,13 +81,13 @@ TEST(McKind, RowsAreTheDrawsAndDirectRunsAndMergeToTheSameFiles) {
   run_monte_carlo(st, 0, options(dir / "s0", 1, Shard{0, 2}));
   run_monte_carlo(st, 0, options(dir / "s1", 1, Shard{1, 2}));
   EXPECT_EQ(csv_records(read_text(dir / "s1/trials.csv")).size(), 2u);  // the header and trial 1
-  const Rows merged = merge_monte_carlo({dir / "s0", dir / "s1"}, dir / "merged");
+  const Rows merged = merge_monte_carlo({dir / "s0", dir / "s1"}, r);
   EXPECT_EQ(merged, two.rows);
-  EXPECT_EQ(read_text(dir / "merged/trials.csv"), read_text(dir / "two/trials.csv"));
+  for (const char* f : {"trials.csv", "report.md", "rows.csv"}) EXPECT_EQ(read_text(r / f), read_text(dir / "one" / f)) << f;
   for (std::size_t i = 0; i < 3; ++i)
-    EXPECT_EQ(read_text(dir / "merged" / mc_scenario_file(i)), read_text(dir / "two" / mc_scenario_file(i)));
-  EXPECT_NE(read_text(dir / "merged/report.md").find("## Outcome rates"), std::string::npos);
-  EXPECT_TRUE(fs::exists(dir / "merged" / kMetaName));  // Monte Carlo keeps its store
+    EXPECT_EQ(read_text(r / mc_scenario_file(i)), read_text(dir / "two" / mc_scenario_file(i)));
+  EXPECT_NE(read_text(r / "report.md").find("## Outcome rates"), std::string::npos);
+  EXPECT_TRUE(fs::exists(r / kMetaName));  // Monte Carlo keeps its store
   if (!HasFailure()) fs::remove_all(dir);
 }
 

@@ -37,6 +37,7 @@ class TinyList : public TrialList {
     id_.hash = "0123456789abcdef";
     id_.trials = n;
     id_.columns = "trial,seed,outcome,sim_time_s,distance_m";
+    id_.types = {FieldType::integer, FieldType::integer, FieldType::word, FieldType::number, FieldType::number};
     base_ = config::default_scenario();
     base_.start.settle_s = 0.1;
     base_.goal.timeout_s = 0.25;
@@ -120,7 +121,7 @@ TEST_F(Runner, OneAndTwoThreadsGiveTheRowsOfDirectRuns) {
   }
   // The journal holds every row once (in completion order).
   const ShardMeta meta{one_list.identity(), Shard{}};
-  EXPECT_EQ(read_journal(dir_ / "two", meta, false), two.rows);
+  EXPECT_EQ(read_journal(dir_ / "two", meta, JournalMode::strict).rows, two.rows);
   EXPECT_EQ(two_list.ran(), (std::vector<std::size_t>{0, 1, 2, 3}));
 }
 
@@ -195,7 +196,7 @@ TEST_F(Runner, ATrialThatStopsTheStudyKeepsTheRowsBeforeIt) {
     EXPECT_EQ(e.key_path(), "trial 2");
   }
   // Indices below the failing one always run; 3 may or may not have.
-  const Rows kept = read_journal(dir_ / "run", ShardMeta{failing.identity(), Shard{}}, false);
+  const Rows kept = read_journal(dir_ / "run", ShardMeta{failing.identity(), Shard{}}, JournalMode::strict).rows;
   EXPECT_TRUE(kept.count(0) && kept.count(1) && !kept.count(2)) << rows_text(kept);
   const TinyList fixed(4);
   const RunSummary rest = run_shard(fixed, options(dir_ / "run", 1));

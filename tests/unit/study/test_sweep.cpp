@@ -1,12 +1,11 @@
 // The sweep kind end to end on a tiny study (one weld bead at 1 and 6 mm, rescue off, one seed):
 // one thread and two write the same files; two shards merged write the directory of the single
-// run byte for byte (report.md but for the sentence saying how it ran); sweep.csv's counts are
+// run byte for byte (report.md included; only run-info.json says how each ran); sweep.csv's counts are
 // those of trials.csv's outcomes; a complete unsharded run keeps no store; a merge refuses a study
 // file that changed since the shards ran.
 #include <gtest/gtest.h>
 
 #include <map>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -47,19 +46,13 @@ RunOptions options(const fs::path& out, int threads, Shard shard = {}) {
   return o;
 }
 
-// report.md without the end of its first paragraph's sentence on how it ran.
-std::string without_how(const std::string& report) {
-  return std::regex_replace(report, std::regex(R"(in every rescue mode\) [^\n]*\.\n)"), "in every rescue mode) <how>.\n");
-}
-
-// Every file of a equals the one of b (report.md: but for how it ran), and they hold the same files.
+// Every file of a equals the one of b but run-info.json, and they hold the same files.
 void expect_same_directory(const fs::path& a, const fs::path& b) {
   const std::set<std::string> fa = files_under(a), fb = files_under(b);
   EXPECT_EQ(fa, fb);
+  EXPECT_TRUE(fa.count("report.md") && fa.count("run-info.json"));
   for (const std::string& f : fa) {
-    if (f == "report.md") {
-      EXPECT_EQ(without_how(read_text(a / f)), without_how(read_text(b / f)));
-    } else {
+    if (f != "run-info.json") {
       EXPECT_EQ(read_text(a / f), read_text(b / f)) << f;
     }
   }
@@ -106,7 +99,10 @@ TEST_F(SweepKind, ThreadsAndMergedShardsWriteTheSameDirectory) {
   ASSERT_TRUE(merged.complete);
   EXPECT_EQ(merged.sweep_csv, one.sweep_csv);
   expect_same_directory(dir_ / "single", sw);
-  EXPECT_NE(read_text(sw / "report.md").find("in every rescue mode) merged from 2 shard directories.\n"), std::string::npos);
+  // How each ran is in run-info.json: the threads of a run, the inputs of a merge.
+  EXPECT_NE(read_text(dir_ / "single/run-info.json").find("\"threads\": 1"), std::string::npos);
+  EXPECT_NE(read_text(sw / "run-info.json").find("\"merged_from\": [\n    \"" + (dir_ / "s1").string()), std::string::npos)
+      << read_text(sw / "run-info.json");
 }
 
 TEST_F(SweepKind, SweepCountsAreTheOutcomesOfTheTrials) {

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "inpipe/config/scenario.hpp"
 #include "inpipe/sim/run.hpp"
@@ -31,7 +32,8 @@ class TrialList {
   virtual std::string scenario_file(std::size_t i) const = 0;
   // Trial i's scenario. An InputError (the trial makes an invalid scenario) stops the study.
   virtual config::Scenario scenario(std::size_t i) const = 0;
-  // Trial i's row: one CSV record (no line break) whose first field is i.
+  // Trial i's row: one CSV record on one line whose first field is i, its fields of the types
+  // identity().types names (the runner checks it: a row that is not is our bug, std::logic_error).
   virtual std::string row(std::size_t i, const config::Scenario& scenario, const TrialRun& run) const = 0;
   // true: an exception other than InputError while building the assets or running becomes a row
   // (TrialRun::error) and the study goes on; false: it stops the study.
@@ -43,18 +45,24 @@ struct RunOptions {
   int threads = 1;       // workers, >= 1
   Shard shard;           // which trials this process runs
   bool progress = false; // a progress line on stderr (done/total, trials/s, time left)
+  // The caller's lock of out (a kind holds it while it also writes its outputs); null: run_shard
+  // locks out itself for the time it runs.
+  const DirLock* lock = nullptr;
 };
 
 struct RunSummary {
   Rows rows;               // every row of this shard, finished here or before
   std::size_t ran = 0;     // trials run by this call
   std::size_t resumed = 0; // rows found in the store
+  std::vector<BadLine> discarded;  // journal lines not trusted (their trials ran again)
   int threads = 0;         // workers used
   double wall_s = 0.0;     // of this call's trials
 };
 
-// Runs the shard's trials that the store in opt.out does not hold yet. A new directory gets the
-// store's metadata; one of another study or shard is refused (InputError naming --out). A trial
+// Runs the shard's trials that the store in opt.out does not hold yet. The directory is locked
+// first, unless opt.lock holds it (another run in it: InputError naming --out). A new directory gets the store's metadata;
+// one of another study or shard is refused (InputError naming --out). Journal lines that are cut
+// off, torn or malformed are discarded, each said on stderr, and their trials run again. A trial
 // that stops the study is rethrown (the lowest index) after the others in flight have finished;
 // the rows finished so far stay in the journal.
 RunSummary run_shard(const TrialList& list, const RunOptions& opt);

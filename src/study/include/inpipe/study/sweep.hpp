@@ -8,9 +8,10 @@
 //                     Wilson 95 % interval, and the count of each failure outcome
 //   report.md         rate-against-height plots with interval bands (plots/, gnuplot), the
 //                     critical height (rate 50 %, interpolated) per mode, the failure outcomes
+//   run-info.json     how the last run or merge went (threads, wall time, trials run and resumed)
 // A shard (i/N with N > 1) writes trials.csv of its own trials and keeps its store; merging the
-// shards writes the directory one unsharded run writes, byte for byte but for the sentence of
-// report.md that says how it ran. An unsharded run removes its store once it is complete.
+// shards writes the directory one unsharded run writes, byte for byte but for run-info.json. An
+// unsharded run removes its store once it is complete.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -47,6 +48,7 @@ struct SweepResult {
   RunSummary run;              // the rows and how this call ran (empty for a merge)
   bool complete = false;       // every trial of the study: sweep.csv and report.md were written
   std::string sweep_csv;       // its text, when complete
+  std::string table;           // the rates and critical heights for a terminal, when complete
   std::string no_plot;         // why the plots were skipped ("" when drawn or not complete)
 };
 
