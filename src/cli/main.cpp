@@ -161,6 +161,23 @@ void require_viewer(const char* what) {
 #endif
 }
 
+// Without --out a run goes to out/<scenario name>: a name that would put it anywhere else (an
+// absolute path, a ".." part, or nothing but out/ itself) is bad input naming the scenario's key.
+std::string default_out_dir(const inpipe::config::Scenario& sc) {
+  const std::filesystem::path name(sc.name);
+  bool inside = !name.empty() && !name.is_absolute() && !name.has_root_name();
+  bool named = false;
+  for (const auto& part : name) {
+    if (part == "..") inside = false;
+    if (!part.empty() && part != "." && part != "..") named = true;
+  }
+  if (!inside || !named)
+    throw inpipe::InputError(sc.source_file, "name",
+                             "\"" + sc.name + "\" would put the run outside out/ (it goes to out/<name> when no --out "
+                             "is given): use a relative name without \"..\" parts, or give --out DIR");
+  return "out/" + sc.name;
+}
+
 int cmd_run(const std::vector<std::string>& args) {
   std::string scenario_path, out_dir;
   bool have_seed = false, quiet = false, view = false;
@@ -192,7 +209,7 @@ int cmd_run(const std::vector<std::string>& args) {
                                                       : inpipe::config::load_scenario_file(scenario_path);
   if (have_seed) sc.sim.seed = seed;
   if (rescue) sc.rescue.mode = *rescue;
-  if (out_dir.empty()) out_dir = "out/" + sc.name;
+  if (out_dir.empty()) out_dir = default_out_dir(sc);
   OutputDir out(out_dir);
   const inpipe::sim::Assets assets = inpipe::sim::build_assets(sc);
   const inpipe::sim::RunResult result = inpipe::sim::run(assets);

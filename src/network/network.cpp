@@ -9,8 +9,12 @@
 #include "inpipe/core/error.hpp"
 #include "inpipe/core/text.hpp"
 #include "inpipe/network/straight_pipe.hpp"
+#include "legs.hpp"
 
 namespace inpipe::network {
+
+using namespace detail;
+
 namespace {
 
 // --- limits (each says why) ---
@@ -46,6 +50,11 @@ constexpr double kJoinInclinationTol_rad = 1e-9;
 std::string num(double value) { return message_number(value); }
 std::string deg(double rad) { return num(rad * 180.0 / M_PI) + " deg"; }
 std::string metres_and_inches(double m) { return num(m) + " m = " + num(m / kInch_m) + " in"; }
+
+}  // namespace
+
+// Shared with crossing.cpp (legs.hpp).
+namespace detail {
 
 const char* kind_name(SegmentKind kind) {
   switch (kind) {
@@ -125,13 +134,6 @@ Eigen::Isometry3d branch_frame(const Eigen::Isometry3d& X_centre, double branch_
   return X;
 }
 
-// The geometry one segment produces from the frame and radius it starts with. Used by both the
-// checks (to know what the next segment arrives with) and the compiler.
-struct SegmentGeometry {
-  CentrelineLeg leg;
-  CentrelineLeg branch_leg;  // tees only
-};
-
 SegmentGeometry segment_geometry(const SegmentSpec& seg, const Eigen::Isometry3d& X_begin, double r_begin) {
   SegmentGeometry g;
   switch (seg.kind) {
@@ -156,6 +158,10 @@ SegmentGeometry segment_geometry(const SegmentSpec& seg, const Eigen::Isometry3d
   }
   return g;
 }
+
+}  // namespace detail
+
+namespace {
 
 // --- checks ---
 
@@ -404,6 +410,26 @@ double tee_opening_half_length_m(double R, double r, double angle) {
 
 void validate(const NetworkSpec& spec, const std::string& file, const std::string& key_prefix) {
   Checker(file, key_prefix).network(spec);
+  const std::optional<Crossing> c = find_crossing(spec);
+  if (!c) return;
+  const std::string prefix = key_prefix.empty() ? "" : key_prefix + ".";
+  const auto num = [](double m) { return message_number(std::round(m * 1e6) / 1e6 + 0.0); };  // to 1 um
+  const auto part = [&](const std::string& path, const std::string& id, bool branch_leg) {
+    return (branch_leg ? "the branch leg of " : "") + prefix + path + " (" + id + ")";
+  };
+  const auto point = [&](const Eigen::Vector3d& p) {
+    return "(" + num(p.x()) + ", " + num(p.y()) + ", " + num(p.z()) + ") m";
+  };
+  throw InputError(
+      file, prefix + c->path_a,
+      "the pipes cross: " + part(c->path_a, c->id_a, c->branch_leg_a) + " and " +
+          part(c->path_b, c->id_b, c->branch_leg_b) + " come within " + num(c->distance_m) +
+          " m of each other, centreline to centreline, at " + point(c->point_a_W) + " on the first and " +
+          point(c->point_b_W) + " on the second (world frame); bores of inner radius " + num(c->radius_a_m) + " and " +
+          num(c->radius_b_m) + " m with walls of 1/16 of the bore (assumed: " +
+          num(assumed_wall_thickness_m(c->radius_a_m)) + " and " + num(assumed_wall_thickness_m(c->radius_b_m)) +
+          " m) need " + num(c->needed_m) + " m between the centrelines there, " + num(c->needed_m - c->distance_m) +
+          " m more; re-route one of them");
 }
 
 // --- CentrelineLeg ---

@@ -150,6 +150,8 @@ std::shared_ptr<const octomap::OcTree> load_sediment_octree(const std::string& p
                                                             const std::string& key_path) {
   auto fail = [&](const std::string& message) { throw InputError(file_for_errors, key_path, message); };
   const std::string what = "sediment octree file \"" + path + "\"";
+  // What mends a file that does not match its recipe: the command that writes it from the recipe.
+  const std::string regenerate = "; regenerate it from the recipe: inpipe sediment build " + sh_word(file_for_errors);
 
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) fail(what + " does not exist");
@@ -177,7 +179,7 @@ std::shared_ptr<const octomap::OcTree> load_sediment_octree(const std::string& p
     if (*header.size > max_nodes) {
       fail(what + " contents differ from the recipe: it has " + std::to_string(*header.size) +
            " nodes, more than an octree of the recipe's " + std::to_string(expected.size()) +
-           " voxels can need; regenerate it from the recipe");
+           " voxels can need" + regenerate);
     }
     if (!walk.node(0)) fail(corrupt + walk.error);
     if (walk.pos != bytes.size()) {
@@ -193,8 +195,7 @@ std::shared_ptr<const octomap::OcTree> load_sediment_octree(const std::string& p
 
   const double res = *header.res;
   if (!(std::abs(res - recipe.resolution_m) <= kResolutionRelTol * recipe.resolution_m)) {
-    fail(what + " has resolution " + num(res) + " m, the recipe's is " + num(recipe.resolution_m) +
-         " m; regenerate it from the recipe");
+    fail(what + " has resolution " + num(res) + " m, the recipe's is " + num(recipe.resolution_m) + " m" + regenerate);
   }
 
   // Well-formed: now OctoMap reads it, into a tree with the recipe's exact resolution.
@@ -206,7 +207,6 @@ std::shared_ptr<const octomap::OcTree> load_sediment_octree(const std::string& p
   if (tree->size() != *header.size) fail(corrupt + "OctoMap read a different number of nodes than its header says");
 
   const std::uint64_t n_file = count_occupied_voxels(*tree);
-  const std::string regenerate = "; regenerate it from the recipe (build_sediment_octree, write_sediment_octree)";
   if (n_file == 0 && !expected.empty()) {
     fail(what + " holds an empty octree (no occupied voxels), the recipe gives " + std::to_string(expected.size()) +
          regenerate);

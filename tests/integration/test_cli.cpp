@@ -261,6 +261,34 @@ TEST_F(Cli, WithoutOutWritesToOutSlashScenarioNameInTheWorkingDirectory) {
   EXPECT_EQ(list_dir(out), (std::vector<std::string>{"resolved.yaml", "summary.json", "trajectory.csv"}));
 }
 
+// A name that would take the run out of out/ is refused before anything is written; with --out
+// the name does not matter.
+TEST_F(Cli, ARunNameThatWouldLeaveOutIsRefusedWithoutOut) {
+  const std::string scenario = read_text(fixture("short.yaml"));
+  const std::string away = "inpipe_escaped_" + std::to_string(::getpid());
+  for (const std::string& name : {"../" + away, "a/../../" + away, (dir_ / away).string(), std::string(".."),
+                                  std::string("."), std::string("./")}) {
+    std::string text = scenario;
+    text.replace(text.find("name: cli_short"), 15, "name: \"" + name + "\"");
+    text.replace(text.find("../../../robots"), 15, std::string(INPIPE_SOURCE_DIR) + "/robots");
+    write_text(dir_ / "named.yaml", text);
+    const CliResult r = run({"run", (dir_ / "named.yaml").string(), "--quiet"});
+    EXPECT_EQ(r.exit_code, 2) << name << "\n" << r;
+    EXPECT_NE(r.err.find("named.yaml: name: \"" + name + "\" would put the run outside out/"), std::string::npos)
+        << name << "\n" << r;
+    EXPECT_FALSE(fs::exists(dir_ / "out")) << name;
+    EXPECT_FALSE(fs::exists(dir_.parent_path() / away) || fs::exists(dir_ / away)) << name;
+  }
+  // A relative name with a folder stays inside out/.
+  std::string text = scenario;
+  text.replace(text.find("name: cli_short"), 15, "name: \"a/./b\"");
+  text.replace(text.find("../../../robots"), 15, std::string(INPIPE_SOURCE_DIR) + "/robots");
+  write_text(dir_ / "nested.yaml", text);
+  const CliResult r = run({"run", (dir_ / "nested.yaml").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "out/a/b/summary.json"));
+}
+
 TEST_F(Cli, RelativeScenarioPathResolvesTheRobotAgainstTheScenarioDirectory) {
   const fs::path out = dir_ / "relative";
   const CliResult r = run({"run", "tests/data/cli/short.yaml", "--out", out.string(), "--quiet"}, kRepo);

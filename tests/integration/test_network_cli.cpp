@@ -203,6 +203,27 @@ segments:
   expect_bad_run(s, net, "segments[1].radius_m: ", {"greater than the pipe's inner radius 0.1778 m", "got 0.15 m"});
 }
 
+// A network whose last leg crosses its first straight (a square loop of 1.5 D bends): refused with
+// both segments, where they meet and the clearance they need; nothing runs.
+TEST_F(NetworkCli, SelfIntersectingNetworkNamesBothSegmentsAndTheClearance) {
+  const std::string net = write("loop.yaml", R"(name: loop
+inner_diameter_in: 14
+segments:
+  - {kind: straight, length_m: 2}
+  - {kind: bend, angle_deg: 90, radius_D: 1.5, turn: left}
+  - {kind: straight, length_m: 1}
+  - {kind: bend, angle_deg: 90, radius_D: 1.5, turn: left}
+  - {kind: straight, length_m: 1}
+  - {kind: bend, angle_deg: 90, radius_D: 1.5, turn: left}
+  - {kind: straight, length_m: 3}
+)");
+  const std::string s = scenario("network: {file: " + net + "}\n");
+  expect_bad_run(s, net, "segments[6]: ",
+                 {"the pipes cross: segments[6] (straight6) and segments[0] (straight0) come within 0 m",
+                  "at (0.4666, 0, 0) m on the first and (0.4666, 0, 0) m on the second",
+                  "need 0.40005 m between the centrelines there"});
+}
+
 // The same bend given in inner diameters: the error names radius_D, the key the file gives (network::
 // validate names it bend_radius_m, the NetworkSpec's field).
 TEST_F(NetworkCli, BendRadiusInDiametersBelowTheInnerRadiusNamesRadiusD) {
@@ -447,14 +468,21 @@ TEST_F(NetworkCli, OctreeOfAnotherResolution) {
   build_recipe("at_5mm.yaml", mound_recipe(5, 30), "at_5mm.bt");
   const std::string recipe = write("at_10mm.yaml", mound_recipe(10, 30) + "octree: at_5mm.bt\n");
   expect_bad_run(scenario_with_recipe(recipe), recipe, "octree: ",
-                 {(dir_ / "at_5mm.bt").string(), "has resolution 0.005 m, the recipe's is 0.01 m", "regenerate"});
+                 {(dir_ / "at_5mm.bt").string(), "has resolution 0.005 m, the recipe's is 0.01 m",
+                  "regenerate it from the recipe: inpipe sediment build " + recipe},
+                 {"build_sediment_octree", "write_sediment_octree"});
 }
 
 TEST_F(NetworkCli, OctreeWhoseContentsDifferFromItsRecipe) {
   build_recipe("h15.yaml", mound_recipe(5, 15), "h15.bt");
   const std::string recipe = write("h14.yaml", mound_recipe(5, 14) + "octree: h15.bt\n");
   expect_bad_run(scenario_with_recipe(recipe), recipe, "octree: ",
-                 {(dir_ / "h15.bt").string(), "contents differ from the recipe", "regenerate"});
+                 {(dir_ / "h15.bt").string(), "contents differ from the recipe",
+                  "regenerate it from the recipe: inpipe sediment build " + recipe},
+                 {"build_sediment_octree", "write_sediment_octree"});
+  // The command the message gives mends it.
+  ASSERT_EQ(run({"sediment", "build", recipe}).exit_code, 0);
+  EXPECT_EQ(run({"sediment", "check", recipe}).exit_code, 0);
 }
 
 // ---- 6. Routes -------------------------------------------------------------------------------------

@@ -23,8 +23,39 @@ namespace inpipe::network {
 // Throws InputError(file, key path, message) for the first bad entry, in the order the entries
 // appear in the file (a tee's branch before the segments that follow the tee). Key paths are
 // key_prefix + ".segments[2].bend_radius_m", key_prefix + ".segments[4].branch[0].length_m", ...
-// Every message says what is allowed and what was given.
+// Every message says what is allowed and what was given. Last, with every segment valid, the
+// pipes must not cross (find_crossing): the error names the later segment's key path, the other
+// segment, the two centreline points and the clearance they need.
 void validate(const NetworkSpec& spec, const std::string& file, const std::string& key_prefix);
+
+// The wall thickness a pipe of inner radius r is taken to have when two pipes of a network pass
+// each other: r / 8, 1/16 of the bore. Assumed: AWWA C900 PVC of DR 18 (wall = outside diameter /
+// 18, so 1/16 of the bore), the thickest-walled common water main of 9-22 in; ductile-iron class-52
+// walls (0.31-0.44 in) are thinner. The wall is not meshed (the mesh is the bore's surface).
+double assumed_wall_thickness_m(double inner_radius_m);
+
+// Two parts of a network whose pipes would fill the same space: somewhere their centrelines come
+// within distance_m of each other, where the bores and the walls need needed_m = r_a + w_a + r_b +
+// w_b (w: assumed_wall_thickness_m).
+struct Crossing {
+  // The later part in the file (a), the earlier (b): a segment's path without the key prefix
+  // ("segments[5]", "segments[2].branch[0]"), its id, and whether the part is the tee's branch leg
+  // (from the tee's centre to its branch's end ring) rather than its run.
+  std::string path_a, id_a, path_b, id_b;
+  bool branch_leg_a = false, branch_leg_b = false;
+  Eigen::Vector3d point_a_W = Eigen::Vector3d::Zero(), point_b_W = Eigen::Vector3d::Zero();
+  double radius_a_m = 0.0, radius_b_m = 0.0;  // inner radii there
+  double distance_m = 0.0, needed_m = 0.0;
+};
+
+// The pipes' crossing that comes first in the file (by the later part, then the earlier, then the
+// distance), or none. Each segment of spec must be valid (validate() calls this after its other
+// checks). Where the centreline comes back near itself, the distance between its two stretches has
+// a local minimum over both; those minima are found on samples of the centreline (spacing about a
+// quarter of the smallest inner radius) and refined on the legs themselves. Parts that touch by
+// construction never cross: the centreline near itself (it has no such minimum within half a turn
+// of its tightest bend), and a tee's run with its own branch leg (the tee's opening).
+std::optional<Crossing> find_crossing(const NetworkSpec& spec);
 
 // The shortest branch_length_m (from the run's axis to the branch's end ring) for which the
 // branch's end ring lies entirely outside the run's wall: (R + r cos(angle)) / sin(angle), m.

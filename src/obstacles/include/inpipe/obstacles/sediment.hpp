@@ -90,7 +90,9 @@ void write_sediment_octree(const octomap::OcTree& tree, const std::string& path)
 std::size_t octree_leaf_count(const octomap::OcTree& tree);
 
 // Reads a .bt file written for `recipe` (which must be valid) and checks it, throwing
-// InputError(file_for_errors, key_path, message naming `path`) when:
+// InputError(file_for_errors, key_path, message naming `path`) when (file_for_errors is the
+// recipe's file: a file that does not match it is to be written again with
+// `inpipe sediment build FILE`, which the message says):
 //  - the file does not exist or cannot be read;
 //  - it is not a well-formed OctoMap binary OcTree (header, node structure, byte count and node
 //    count are all checked here before OctoMap parses a byte, so truncated, text or random files
@@ -98,7 +100,7 @@ std::size_t octree_leaf_count(const octomap::OcTree& tree);
 //  - its resolution differs from the recipe's (relative 1e-5: OctoMap writes 6 significant
 //    digits); both values are given;
 //  - it is empty while the recipe is not, or its occupied voxels differ from sediment_voxels(recipe)
-//    (counts given; the message says to regenerate it from the recipe).
+//    (counts given).
 // The tree returned carries the recipe's exact resolution.
 std::shared_ptr<const octomap::OcTree> load_sediment_octree(const std::string& path, const SedimentRecipe& recipe,
                                                             const std::string& file_for_errors,
