@@ -15,6 +15,17 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # What is built besides the library, the inpipe CLI and the bench executables:
 option(INPIPE_BUILD_TESTS "build the test suite (needs GoogleTest)" ON)
 option(INPIPE_WITH_VIEW "build 'inpipe view', the HTML replay (needs npm at build time for three.js)" ON)
+# The sanitizer build of .ci/run's asan step (clang only): every target with ASan and UBSan (any
+# report fatal) and libFuzzer's coverage instrumentation, and the loaders' fuzzers (tests/fuzz).
+option(INPIPE_FUZZ "build with ASan, UBSan and the libFuzzer harnesses of tests/fuzz (clang)" OFF)
+if(INPIPE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "INPIPE_FUZZ needs clang's libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++-14 "
+                        "(Debian packages clang-14 libclang-rt-14-dev: scripts/install-deps.sh --sanitizers)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(GNUInstallDirs)
 include(cmake/inpipe_module.cmake)

@@ -7,6 +7,13 @@ packages=(cmake g++ make pkg-config libbullet-dev libeigen3-dev libyaml-cpp-dev
 # The viewer's build fetches three.js with npm: Debian's npm only when no npm is on the machine
 # (a Node.js from elsewhere brings its own, which Debian's package would conflict with).
 command -v npm >/dev/null 2>&1 || packages+=(npm)
+# --sanitizers: also what .ci/run's sanitizer and fuzzing steps build with (clang and libFuzzer).
+if [ "${1:-}" = "--sanitizers" ]; then
+  packages+=(clang-14 libclang-rt-14-dev)
+elif [ $# -gt 0 ]; then
+  echo "usage: install-deps.sh [--sanitizers]" >&2
+  exit 1
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -5,8 +5,18 @@ foreach(m IN LISTS INPIPE_MODULES)
     add_subdirectory(unit/${m})
   endif()
 endforeach()
+# `--target unit_tests`: the unit tests alone (.ci/run's sanitizer step); ScenarioReference runs inpipe.
+add_custom_target(unit_tests)
+add_dependencies(unit_tests inpipe)
+foreach(m IN LISTS INPIPE_MODULES)
+  if(TARGET test_${m})
+    add_dependencies(unit_tests test_${m})
+  endif()
+endforeach()
 add_subdirectory(integration)
 add_subdirectory(negotiation)
+# The loaders against malformed input (tests/fuzz/README.md).
+add_subdirectory(fuzz)
 # The installed library as a downstream project uses it (tests/consumer): cmake --install, then
 # find_package(inpipe), build, run a scenario and compare with inpipe run.
 add_test(NAME install.ConsumerProject

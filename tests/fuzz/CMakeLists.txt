@@ -1,0 +1,74 @@
+# Fuzzing harnesses over the loaders (README.md here). Every build replays each harness's seed
+# corpus (the repository's own files) and its regression inputs (regressions/<harness>/), label
+# fuzz-replay. A build with INPIPE_FUZZ (clang, libFuzzer) also makes each harness a fuzzer and
+# runs it briefly with a fixed seed and a fixed count of inputs, label fuzz.
+add_library(inpipe_fuzz_targets STATIC targets.cpp)
+target_link_libraries(inpipe_fuzz_targets PUBLIC inpipe::config inpipe::network inpipe::obstacles inpipe::study)
+target_compile_definitions(inpipe_fuzz_targets PRIVATE INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(fuzz_replay replay.cpp)
+target_link_libraries(fuzz_replay PRIVATE inpipe_fuzz_targets)
+
+# The seed corpus of each harness: the repository's files of that kind (directories are read
+# recursively), and hand-written ones where the repository keeps none (seeds/).
+set(src ${PROJECT_SOURCE_DIR})
+set(here ${CMAKE_CURRENT_SOURCE_DIR})
+set(seeds_scenario ${src}/benches/scenarios ${src}/tests/data)
+set(seeds_robot ${src}/robots ${src}/tests/data/config)
+set(seeds_network ${src}/pipes)
+set(seeds_study ${src}/benches/studies)
+set(seeds_mc_study ${src}/benches/studies)
+set(seeds_recipe ${src}/obstacles)
+file(GLOB seeds_octree ${src}/obstacles/*.bt)
+set(seeds_journal ${here}/seeds/journal)
+set(seeds_meta ${here}/seeds/meta)
+set(INPIPE_FUZZ_HARNESSES scenario robot network study mc_study recipe octree journal meta)
+
+# How many inputs the short libFuzzer run of each harness tries after its seeds (fixed, with a
+# fixed seed: the same inputs every run). Chosen so that the nine runs take about a minute on
+# one core of a loaded machine; the longer run is in README.md.
+set(INPIPE_FUZZ_RUNS 3000 CACHE STRING "inputs each harness's ctest fuzz run tries")
+
+foreach(h IN LISTS INPIPE_FUZZ_HARNESSES)
+  set(inputs ${seeds_${h}})
+  if(EXISTS ${here}/regressions/${h})
+    list(APPEND inputs ${here}/regressions/${h})
+  endif()
+  add_test(NAME fuzz.Replay.${h} COMMAND fuzz_replay ${h} ${inputs})
+  set_tests_properties(fuzz.Replay.${h} PROPERTIES LABELS fuzz-replay)
+
+  if(INPIPE_FUZZ)
+    add_executable(fuzz_${h} libfuzzer_entry.cpp)
+    target_compile_definitions(fuzz_${h} PRIVATE INPIPE_FUZZ_TARGET=${h})
+    target_link_libraries(fuzz_${h} PRIVATE inpipe_fuzz_targets)
+    target_link_options(fuzz_${h} PRIVATE -fsanitize=fuzzer)
+    # The seed files, as libFuzzer's list (it writes nothing into a directory it is not given).
+    set(files "")
+    foreach(s IN LISTS inputs)
+      if(IS_DIRECTORY ${s})
+        file(GLOB_RECURSE more LIST_DIRECTORIES false ${s}/*)
+        list(SORT more)
+        list(APPEND files ${more})
+      else()
+        list(APPEND files ${s})
+      endif()
+    endforeach()
+    string(REPLACE ";" "," files "${files}")
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/seeds_${h}.txt "${files}")
+    set(work ${CMAKE_CURRENT_BINARY_DIR}/findings_${h})
+    file(MAKE_DIRECTORY ${work})
+    add_test(NAME fuzz.${h}
+             COMMAND fuzz_${h} -seed=1 -runs=${INPIPE_FUZZ_RUNS} -seed_inputs=@${CMAKE_CURRENT_BINARY_DIR}/seeds_${h}.txt
+                     -artifact_prefix=${work}/ -print_final_stats=1)
+    set_tests_properties(fuzz.${h} PROPERTIES LABELS fuzz)
+  endif()
+endforeach()
+
+# `--target fuzz_tests`: what the tests of this directory run.
+add_custom_target(fuzz_tests)
+add_dependencies(fuzz_tests fuzz_replay)
+if(INPIPE_FUZZ)
+  foreach(h IN LISTS INPIPE_FUZZ_HARNESSES)
+    add_dependencies(fuzz_tests fuzz_${h})
+  endforeach()
+endif()
