@@ -6,6 +6,7 @@
 // sharding, and across interruptions (store.hpp).
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,9 @@ struct RunOptions {
   // The caller's lock of out (a kind holds it while it also writes its outputs); null: run_shard
   // locks out itself for the time it runs.
   const DirLock* lock = nullptr;
+  // Called with (trials of this shard done, of this shard in all) on the calling thread about every
+  // 250 ms while the trials run, and once at the end (the Python bindings' progress callback).
+  std::function<void(std::size_t done, std::size_t total)> on_progress;
 };
 
 struct RunSummary {
