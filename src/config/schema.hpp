@@ -26,7 +26,9 @@ struct Member {
   template <typename F>
   Member(F f) : ref(f), get(f) {}  // NOLINT: implicit from the lambda, by design
 };
-#define INPIPE_MEMBER(path) [](auto& o) -> auto& { return o.path; }
+// (The return type is spelled decltype((o.path)), not auto&: clang cannot convert a generic lambda
+// returning auto& to a function pointer.)
+#define INPIPE_MEMBER(path) [](auto& o) -> decltype((o.path)) { return o.path; }
 
 enum class FieldKind {
   number,   // a quantity: key + unit suffix (inclination_deg | inclination_rad), stored in SI

@@ -634,7 +634,8 @@ void validate(const CompiledNetwork& net, const RouteSpec& spec, const std::stri
   for (const RouteWalkStep& step : steps) {
     if (step.choice) on_route += (on_route.empty() ? "\"" : ", \"") + net.segments()[step.segment].id + "\"";
   }
-  for (const auto& [id, choice] : spec.choices) {
+  for (const auto& entry : spec.choices) {
+    const std::string& id = entry.first;  // a plain reference: C++17 lambdas cannot capture a structured binding
     const bool found = std::any_of(steps.begin(), steps.end(), [&](const RouteWalkStep& s) {
       return s.choice && net.segments()[s.segment].id == id;
     });
