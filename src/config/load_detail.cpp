@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -38,6 +39,44 @@ const std::regex& number_pattern() {
   return pattern;
 }
 
+// YAML's infinities and not-a-number (.inf, -.Inf, .NAN, ...), which no key takes.
+const std::regex& non_finite_pattern() {
+  static const std::regex pattern(R"([-+]?\.(inf|Inf|INF)|\.(nan|NaN|NAN))");
+  return pattern;
+}
+
+// Where `text` stops being YAML text (UTF-8 without control characters other than tab, line feed
+// and carriage return): "" when it is text, else the first bad byte and its line and column.
+std::string binary_problem(const std::string& text) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    std::size_t n = 1;  // bytes of this character
+    bool ok = true;
+    if (c < 0x80) {
+      ok = c >= 0x20 ? c != 0x7f : (c == '\t' || c == '\n' || c == '\r');
+    } else {
+      n = c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3 : c >= 0xf0 && c <= 0xf4 ? 4 : 0;
+      ok = n > 0 && i + n <= text.size();
+      for (std::size_t k = 1; ok && k < n; ++k) ok = (static_cast<unsigned char>(text[i + k]) & 0xc0) == 0x80;
+      if (ok && n >= 3) {  // no overlong forms, surrogates or code points past U+10FFFF
+        const unsigned char d = static_cast<unsigned char>(text[i + 1]);
+        ok = !(c == 0xe0 && d < 0xa0) && !(c == 0xed && d >= 0xa0) && !(c == 0xf0 && d < 0x90) && !(c == 0xf4 && d >= 0x90);
+      }
+    }
+    if (!ok) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", c);
+      return "not a text file: byte " + std::to_string(i) + " (" + hex + ", at line " + std::to_string(line) +
+             ", column " + std::to_string(column) + ") is " + (c < 0x80 ? "a control character" : "not UTF-8") +
+             "; inpipe's files are YAML text (UTF-8, no control characters but tab and line breaks)";
+    }
+    if (c == '\n') ++line, column = 0;
+    i += n, ++column;
+  }
+  return "";
+}
+
 }  // namespace
 
 std::string join(const std::vector<std::string>& v) {
@@ -59,6 +98,8 @@ void Where::written(const std::string& given, const std::string& text) const {
 }
 
 YAML::Node parse_document(const std::string& text, const std::string& file) {
+  const std::string binary = binary_problem(text);
+  if (!binary.empty()) throw InputError(file, "", binary);
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(text);
@@ -109,6 +150,9 @@ bool is_number(const YAML::Node& n) { return !plain_digits(n, number_pattern()).
 double to_double(const YAML::Node& n, const Where& w) {
   const std::string digits = plain_digits(n, number_pattern());
   double v = 0.0;
+  if (digits.empty() && n.IsScalar() && n.Tag() == "?" && std::regex_match(n.Scalar(), non_finite_pattern()))
+    w.fail("expected a finite number, got " + n.Scalar() + " (" +
+           (n.Scalar().back() == 'N' || n.Scalar().back() == 'n' ? "not a number" : "infinite") + ")");
   if (digits.empty()) w.fail("expected a number, got " + describe(n));
   if (!parse_number(digits, v)) w.fail("number out of the range of a double: " + n.Scalar());
   return v;

@@ -1,4 +1,4 @@
-add_executable(test_config test_load.cpp test_write.cpp test_errors.cpp test_schema.cpp)
+add_executable(test_config test_load.cpp test_write.cpp test_errors.cpp test_schema.cpp test_text_errors.cpp)
 target_link_libraries(test_config PRIVATE inpipe::config yaml-cpp GTest::gtest_main)
 target_compile_definitions(test_config PRIVATE
   INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
