@@ -24,10 +24,11 @@ set(seeds_journal ${here}/seeds/journal)
 set(seeds_meta ${here}/seeds/meta)
 set(INPIPE_FUZZ_HARNESSES scenario robot network study mc_study recipe octree journal meta)
 
-# How many inputs the short libFuzzer run of each harness tries after its seeds (fixed, with a
-# fixed seed: the same inputs every run). Chosen so that the nine runs take about a minute on
-# one core of a loaded machine; the longer run is in README.md.
-set(INPIPE_FUZZ_RUNS 3000 CACHE STRING "inputs each harness's ctest fuzz run tries")
+# How many inputs the short libFuzzer run of each harness tries, its seeds included (fixed, with a
+# fixed seed: the same inputs every run). Chosen so that a run takes well under a minute (the
+# scenario harness, the slowest, does about 60 inputs/s under ASan on a loaded core); the longer
+# run is in README.md.
+set(INPIPE_FUZZ_RUNS 2000 CACHE STRING "inputs each harness's ctest fuzz run tries")
 
 foreach(h IN LISTS INPIPE_FUZZ_HARNESSES)
   set(inputs ${seeds_${h}})
