@@ -71,12 +71,13 @@ TEST(TextErrors, NotANumberAndInfinitiesAskForAFiniteNumber) {
     EXPECT_EQ(e.detail(), "expected a finite number, got " + v + " (not a number)");
   }
   for (const std::string v : {".inf", "-.Inf", "+.INF"}) {
-    const InputError e = scenario_error("pipe: {length_m: " + v + "}\n");
+    const InputError e = scenario_error("pipe: {inner_diameter_in: 14, length_m: " + v + "}\n");
     EXPECT_EQ(e.key_path(), "pipe.length_m");
     EXPECT_EQ(e.detail(), "expected a finite number, got " + v + " (infinite)");
   }
   // Quoted, it is a string, as before.
-  EXPECT_EQ(scenario_error("pipe: {length_m: \".nan\"}\n").detail(), "expected a number, got the quoted string \".nan\"");
+  EXPECT_EQ(scenario_error("pipe: {inner_diameter_in: 14, length_m: \".nan\"}\n").detail(),
+            "expected a number, got the quoted string \".nan\"");
 }
 
 }  // namespace
