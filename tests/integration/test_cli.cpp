@@ -240,7 +240,9 @@ TEST_F(Cli, WeldBeadStallIsInTheSummaryAndTheTrajectory) {
     for (const char* key : {"kind", "wheel", "t_start_s", "t_detected_s", "s_m", "s_est_m", "wheel_speed_mps",
                             "body_speed_mps", "true_speed_mps"})
       EXPECT_TRUE(e.contains(key)) << key << " in " << e.dump();
-    if (e.value("kind", "") == "spin") EXPECT_TRUE(e["wheel"].is_number_integer()) << e.dump();
+    if (e.value("kind", "") == "spin") {
+      EXPECT_TRUE(e["wheel"].is_number_integer()) << e.dump();
+    }
     if (e.value("kind", "") == "stall" && !stall) stall = &e;
   }
   ASSERT_NE(stall, nullptr) << j.dump(2);
@@ -318,6 +320,34 @@ TEST_F(Cli, WithoutOutWritesToOutSlashScenarioNameInTheWorkingDirectory) {
     EXPECT_TRUE(fs::is_regular_file(out / f)) << out / f;
   // Exactly these: the check that the directory is writable leaves nothing behind.
   EXPECT_EQ(list_dir(out), (std::vector<std::string>{"resolved.yaml", "summary.json", "trajectory.csv"}));
+}
+
+// A name that would take the run out of out/ is refused before anything is written; with --out
+// the name does not matter.
+TEST_F(Cli, ARunNameThatWouldLeaveOutIsRefusedWithoutOut) {
+  const std::string scenario = read_text(fixture("short.yaml"));
+  const std::string away = "inpipe_escaped_" + std::to_string(::getpid());
+  for (const std::string& name : {"../" + away, "a/../../" + away, (dir_ / away).string(), std::string(".."),
+                                  std::string("."), std::string("./")}) {
+    std::string text = scenario;
+    text.replace(text.find("name: cli_short"), 15, "name: \"" + name + "\"");
+    text.replace(text.find("../../../robots"), 15, std::string(INPIPE_SOURCE_DIR) + "/robots");
+    write_text(dir_ / "named.yaml", text);
+    const CliResult r = run({"run", (dir_ / "named.yaml").string(), "--quiet"});
+    EXPECT_EQ(r.exit_code, 2) << name << "\n" << r;
+    EXPECT_NE(r.err.find("named.yaml: name: \"" + name + "\" would put the run outside out/"), std::string::npos)
+        << name << "\n" << r;
+    EXPECT_FALSE(fs::exists(dir_ / "out")) << name;
+    EXPECT_FALSE(fs::exists(dir_.parent_path() / away) || fs::exists(dir_ / away)) << name;
+  }
+  // A relative name with a folder stays inside out/.
+  std::string text = scenario;
+  text.replace(text.find("name: cli_short"), 15, "name: \"a/./b\"");
+  text.replace(text.find("../../../robots"), 15, std::string(INPIPE_SOURCE_DIR) + "/robots");
+  write_text(dir_ / "nested.yaml", text);
+  const CliResult r = run({"run", (dir_ / "nested.yaml").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "out/a/b/summary.json"));
 }
 
 TEST_F(Cli, RelativeScenarioPathResolvesTheRobotAgainstTheScenarioDirectory) {

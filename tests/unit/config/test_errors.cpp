@@ -181,7 +181,7 @@ TEST(Errors, SensorSettingsAreChecked) {
                         "integer in [0, 1000000]");
   expect_scenario_error("sensors: {encoder_counts_per_rev: 1000.5}\n", "sensors.encoder_counts_per_rev",
                         "integer in [0, 1000000]");
-  expect_scenario_error("sensors: {imu_angle_noise_deg: .nan}\n", "sensors.imu_angle_noise_deg", "expected a number");
+  expect_scenario_error("sensors: {imu_angle_noise_deg: .nan}\n", "sensors.imu_angle_noise_deg", "expected a finite number, got .nan");
   expect_scenario_error("sensors: {imu_noise_deg: 0.05}\n", "sensors.imu_noise_deg", "unknown key");
   expect_scenario_error("sensors: {accelerometer_noise_mps2: -0.05}\n", "sensors.accelerometer_noise_mps2",
                         "must be >= 0 m/s^2");
