@@ -168,7 +168,7 @@ TEST(Forces, PipeFixedForceDirectionsAddATiltStiffness) {
     Fs += Fi * s;
   }
   const double rc = p.contact_radius_m, d = p.contact_axial_offset_m;
-  Eigen::Matrix3d dM_hand;  // columns: pitch, yaw (roll unused)
+  Eigen::Matrix3d dM_hand = Eigen::Matrix3d::Zero();  // columns: pitch, yaw (roll unused, zero)
   dM_hand.col(0) << rc * Fc, rc * NsS - d * F, -rc * NsC;
   dM_hand.col(1) << rc * Fs, -rc * NsC, rc * NcC - d * F;
   for (int c = 0; c < 2; ++c)
