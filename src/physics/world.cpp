@@ -1,6 +1,7 @@
 #include "inpipe/physics/world.hpp"
 
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 
 #include <btBulletDynamicsCommon.h>
@@ -156,7 +157,10 @@ void PhysicsWorld::Impl::create_world(const StepSpec& step) {
   // Two friction directions per contact, solved together as a friction cone, stated explicitly
   // (docs/physics-findings.md section 5).
   world->getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
-  gContactAddedCallback = adjust_internal_edge_contacts;
+  // Bullet's contact callback is one process-wide pointer, the same for every world: set once, so
+  // that worlds built on other threads while one steps do not write it under a running step.
+  static std::once_flag callback_set;
+  std::call_once(callback_set, [] { gContactAddedCallback = adjust_internal_edge_contacts; });
 }
 
 // The shared chunks, each as a static collision object of this world. Bullet's collision objects
