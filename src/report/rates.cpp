@@ -7,28 +7,6 @@
 
 namespace inpipe::report {
 
-RateInterval wilson_interval(int successes, int trials, double z) {
-  if (trials < 0 || successes < 0 || successes > trials)
-    throw std::invalid_argument("wilson_interval: need 0 <= successes <= trials");
-  if (!(z > 0.0)) throw std::invalid_argument("wilson_interval: z must be > 0");
-  RateInterval r;
-  if (trials == 0) {
-    r.rate = std::numeric_limits<double>::quiet_NaN();
-    return r;
-  }
-  const double n = trials;
-  const double p = successes / n;
-  const double z2 = z * z;
-  const double denom = 1.0 + z2 / n;
-  const double centre = (p + z2 / (2.0 * n)) / denom;
-  const double half = z / denom * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
-  r.rate = p;
-  // At 0 and n successes the bound is exactly 0 (1): centre == half in exact arithmetic.
-  r.low = successes == 0 ? 0.0 : std::max(0.0, centre - half);
-  r.high = successes == trials ? 1.0 : std::min(1.0, centre + half);
-  return r;
-}
-
 CriticalHeight critical_height(const std::vector<double>& heights_m, const std::vector<double>& rates, double level) {
   if (heights_m.size() != rates.size()) throw std::invalid_argument("critical_height: one rate per height");
   for (std::size_t i = 1; i < heights_m.size(); ++i)

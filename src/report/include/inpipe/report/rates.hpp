@@ -6,21 +6,15 @@
 #include <optional>
 #include <vector>
 
+#include "inpipe/stats/rates.hpp"
+
 namespace inpipe::report {
 
-// z of a two-sided 95 % normal interval (the 0.975 quantile of the standard normal).
-constexpr double kZ95 = 1.959963984540054;
-
-struct RateInterval {
-  double rate = 0.0;  // successes / trials (NaN when trials == 0)
-  double low = 0.0;   // Wilson score interval, clamped to [0, 1]; exactly 0 at 0 successes
-  double high = 1.0;  // and exactly 1 at trials successes; [0, 1] when trials == 0
-};
-
-// Wilson score interval: centre (p + z^2/2n) / (1 + z^2/n), half-width
-// z / (1 + z^2/n) sqrt(p (1 - p) / n + z^2 / 4n^2), p = successes / trials.
-// std::invalid_argument when successes > trials or z <= 0.
-RateInterval wilson_interval(int successes, int trials, double z = kZ95);
+// The Wilson interval is the stats module's (inpipe/stats/rates.hpp); report names it here for
+// its callers.
+using stats::kZ95;
+using stats::RateInterval;
+using stats::wilson_interval;
 
 // Where a rate falls through `level` as the height grows, by linear interpolation between the
 // last height at or above the level and the first below it (the first such crossing, when the
