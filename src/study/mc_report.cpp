@@ -7,6 +7,7 @@
 #include <map>
 #include <numeric>
 #include <sstream>
+#include <tuple>
 #include <vector>
 
 #include "files.hpp"
@@ -30,6 +31,7 @@ struct McTable {
   Table t;
   std::vector<std::size_t> params;  // columns of the drawn parameters (between seed and outcome)
   std::size_t c_outcome = 0, c_pitch = 0, c_yaw = 0, c_detail = 0, c_trial = 0;
+  std::size_t c_tilt = 0, c_phase = 0, c_place = 0, c_half = 0, c_converged = 0, c_verdict = 0;
   bool passed(std::size_t r) const { return t.rows[r][c_outcome] == "passed"; }
 };
 
@@ -41,6 +43,12 @@ McTable mc_table(const std::string& header, const Rows& rows) {
   m.c_pitch = m.t.col("max_abs_pitch_deg");
   m.c_yaw = m.t.col("max_abs_yaw_deg");
   m.c_detail = m.t.col("outcome_detail");
+  m.c_tilt = m.t.col("max_tilt_deg");
+  m.c_phase = m.t.col("end_phase");
+  m.c_place = m.t.col("end_place");
+  m.c_half = m.t.col("half_step_outcome");
+  m.c_converged = m.t.col("converged_solver_outcome");
+  m.c_verdict = m.t.col("artefact_check");
   for (std::size_t c = m.t.col("seed") + 1; c < m.c_outcome; ++c) m.params.push_back(c);
   return m;
 }
@@ -52,33 +60,46 @@ double angle(const McTable& m, std::size_t r) {
   return std::max(num(m.t.rows[r][m.c_pitch]), num(m.t.rows[r][m.c_yaw]));
 }
 
-// A parameter against the largest angle, passed and failed trials apart; returns the PNG's name.
+// The lowest tilt a log-axis plot draws (deg): a smaller value (0 when nothing tilted) is drawn
+// on this line, and the axis label says so. Assumed: 0.01 deg, below any tilt that matters here.
+constexpr double kTiltFloor_deg = 0.01;
+
+// A parameter against the largest tilt of the whole run (margins.hpp), passed and failed trials
+// apart; returns the PNG's name.
 std::string plot_parameter(const fs::path& dir, const std::string& study, const McTable& m, std::size_t c) {
   const std::string name = m.t.header[c];
   std::string file = name;
   for (char& ch : file)
     if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
   std::ostringstream dat;
-  dat << "# " << name << " against max |angle| after the transient; block 0 passed, block 1 failed\n";
+  dat << "# " << name << " against the largest tilt max(|pitch|, |yaw|) of the whole run [deg]; block 0 passed, "
+      << "block 1 failed\n";
+  bool floored = false;
   for (int failed = 0; failed < 2; ++failed) {
     dat << "# " << (failed ? "failed" : "passed") << "\n";
     for (std::size_t r = 0; r < m.t.rows.size(); ++r)
-      if (!m.passed(r) == (failed == 1)) dat << m.t.rows[r][c] << " " << format("%.3f", angle(m, r)) << "\n";
+      if (!m.passed(r) == (failed == 1)) {
+        dat << m.t.rows[r][c] << " " << m.t.rows[r][m.c_tilt] << "\n";
+        floored = floored || !(num(m.t.rows[r][m.c_tilt]) >= kTiltFloor_deg);
+      }
     dat << "\n\n";
   }
   analysis::write_plot_file(dir.string(), file + ".dat", dat.str());
   std::ostringstream gp;
+  const std::string floor = format("%g", kTiltFloor_deg);
   gp << "set terminal pngcairo size 800,500\nset output '" << file << ".png'\nset grid\nset key outside right top\n"
      << "set title '" << study << ": " << name << "' noenhanced\nset xlabel '" << name << "' noenhanced\n"
-     << "set ylabel 'max |pitch|, |yaw| after transient [deg]'\nset logscale y\n"
+     << "set ylabel 'largest tilt max(|pitch|, |yaw|), whole run [deg]"
+     << (floored ? " (below " + floor + " drawn at " + floor + ")" : std::string()) << "'\nset logscale y\n"
      << "plot ";
   // Only the non-empty blocks: gnuplot warns about an empty one.
   int fails = 0;
   for (std::size_t r = 0; r < m.t.rows.size(); ++r) fails += !m.passed(r);
   const bool any_pass = fails < static_cast<int>(m.t.rows.size()), any_fail = fails > 0;
-  if (any_pass) gp << "'" << file << ".dat' index 0 using 1:($2>0.001?$2:0.001) with points pt 7 ps 1 lc rgb '#1e8449' title 'passed'";
+  const std::string y = "($2>" + floor + "?$2:" + floor + ")";
+  if (any_pass) gp << "'" << file << ".dat' index 0 using 1:" << y << " with points pt 7 ps 1 lc rgb '#1e8449' title 'passed'";
   if (any_pass && any_fail) gp << ", \\\n     ";
-  if (any_fail) gp << "'" << file << ".dat' index 1 using 1:($2>0.001?$2:0.001) with points pt 9 ps 1.3 lc rgb '#c0392b' title 'failed'";
+  if (any_fail) gp << "'" << file << ".dat' index 1 using 1:" << y << " with points pt 9 ps 1.3 lc rgb '#c0392b' title 'failed'";
   gp << "\n";
   analysis::run_gnuplot(dir.string(), file + ".gp", gp.str(), {file + ".png"});
   return file + ".png";
@@ -97,6 +118,127 @@ int outcome_rates(std::ostream& md, const McTable& m) {
        << format("%.3f", ci.high) << "] |\n";
   }
   return count.count("passed") ? count["passed"] : 0;
+}
+
+std::string rate_cell(int k, int n) {
+  const report::RateInterval ci = report::wilson_interval(k, n);
+  return format("%d of %d = %.3f [%.3f, %.3f]", k, n, ci.rate, ci.low, ci.high);
+}
+
+// Failures by outcome x phase x place (margins.hpp, failure_place), each a share of all trials;
+// then the failures before the studied obstacle apart, and the failure rate of the trials that
+// reached it.
+void failure_modes(std::ostream& md, const McTable& m) {
+  const int n = static_cast<int>(m.t.rows.size());
+  std::map<std::tuple<std::string, std::string, std::string>, int> modes;
+  int failed = 0, before = 0, settle = 0;
+  for (std::size_t r = 0; r < m.t.rows.size(); ++r) {
+    if (m.passed(r)) continue;
+    const auto& row = m.t.rows[r];
+    ++modes[{row[m.c_outcome], row[m.c_phase], row[m.c_place]}];
+    ++failed;
+    before += row[m.c_place] == "before_obstacle";
+    settle += row[m.c_place] == "settle";
+  }
+  md << "\n## Failure modes\n\n"
+     << "Each failure by its outcome, the phase it ended in (`settle` before the drive began, else the phase "
+        "machine's) and where the body centre was (src/study/include/inpipe/study/margins.hpp: `at_obstacle` within "
+        "a robot length, 0.3 m, of an obstacle; `before_obstacle` / `after_obstacle` outside that window; `bend`; "
+        "`settle`). Rates are of all trials, Wilson 95 %.\n\n";
+  if (failed == 0) {
+    md << "(No failures.)\n";
+    return;
+  }
+  md << "| outcome | phase | place | failures of all trials |\n|---|---|---|---|\n";
+  for (const auto& [key, k] : modes)
+    md << "| " << std::get<0>(key) << " | " << std::get<1>(key) << " | " << std::get<2>(key) << " | " << rate_cell(k, n)
+       << " |\n";
+  const int reached = n - before - settle;
+  md << "\nFailures before the studied obstacle (the robot never reached it, so they say nothing of the obstacle): "
+     << rate_cell(before + settle, n) << " of all trials (" << settle << " in the settle phase). Failures among the "
+     << reached << " trials that reached the obstacle: "
+     << (reached > 0 ? rate_cell(failed - before - settle, reached) : std::string("-")) << ".\n";
+}
+
+// The artefact check (artefact.hpp): how many failures held at half the time step and at the
+// converged solver setting; the failure rate with the artefacts counted apart.
+void artefact_check(std::ostream& md, const McTable& m) {
+  const int n = static_cast<int>(m.t.rows.size());
+  int failed = 0, held = 0, artefacts = 0, errors = 0;
+  std::map<std::string, int> half, converged;
+  std::vector<std::string> listed;
+  for (std::size_t r = 0; r < m.t.rows.size(); ++r) {
+    if (m.passed(r)) continue;
+    const auto& row = m.t.rows[r];
+    if (row[m.c_outcome] == "error") {
+      ++errors;
+      continue;
+    }
+    ++failed;
+    ++half[row[m.c_half] == "passed" ? "passed" : "failed"];
+    ++converged[row[m.c_converged] == "passed" ? "passed" : "failed"];
+    if (row[m.c_verdict] == "held") ++held;
+    if (row[m.c_verdict] == "artefact") {
+      ++artefacts;
+      listed.push_back("trial " + row[m.c_trial] + " (" + row[m.c_outcome] + "; half step: " + row[m.c_half] +
+                       ", converged solver: " + row[m.c_converged] + ")");
+    }
+  }
+  md << "\n## Artefact check\n\n"
+     << "Every failure was run again at half the time step (sim.tick_hz doubled, the control and recording periods "
+        "kept) and at a converged solver setting (Bullet: 300 solver iterations; the direct solver: a hundredth of "
+        "its tolerance, four times its iterations); src/study/include/inpipe/study/artefact.hpp. A failure that "
+        "either rerun does not repeat (the rerun passes) is a numerical artefact, counted apart from the robot's "
+        "failures.\n\n";
+  if (failed == 0) {
+    md << "(No failures to check" << (errors ? "; trials that threw are not rerun" : "") << ".)\n";
+    return;
+  }
+  md << "| failures checked | held at half step | held at converged solver | held at both | artefacts |\n"
+     << "|---|---|---|---|---|\n"
+     << "| " << failed << " | " << half["failed"] << " | " << converged["failed"] << " | " << held << " | " << artefacts
+     << " |\n\n"
+     << "Robot failures (held at both): " << rate_cell(held, n) << " of all trials; numerical artefacts: "
+     << rate_cell(artefacts, n) << ".";
+  if (errors) md << " Trials that threw (" << errors << ") are not rerun.";
+  md << "\n";
+  if (!listed.empty()) {
+    md << "\nThe artefacts:\n\n";
+    for (const std::string& l : listed) md << "- " << l << "\n";
+  }
+}
+
+// The margins (margins.hpp): their spread among passed and among failed trials.
+void margins(std::ostream& md, const McTable& m) {
+  md << "\n## Margins\n\n"
+     << "Per trial (trials.csv; src/study/include/inpipe/study/margins.hpp): the smallest wheel normal force over "
+        "the drive (0: a wheel left the wall), the largest tilt over the whole run, the largest friction use over "
+        "the steady ticks (1: a wheel at the limit of sliding), the smallest clearance ahead reported by the "
+        "predictive look-ahead (nan without it), the distance short of the goal. Minimum / median / maximum over "
+        "the trials with a value.\n\n"
+     << "| margin | passed: min / median / max | failed: min / median / max |\n|---|---|---|\n";
+  for (const char* name : {"min_wheel_normal_N", "max_tilt_deg", "max_friction_use", "min_clearance_ahead_m",
+                           "short_of_goal_m"}) {
+    const std::size_t c = m.t.col(name);
+    std::vector<double> v[2];
+    for (std::size_t r = 0; r < m.t.rows.size(); ++r) {
+      if (m.t.rows[r][m.c_outcome] == "error") continue;
+      const double x = num(m.t.rows[r][c]);
+      if (std::isfinite(x)) v[m.passed(r) ? 0 : 1].push_back(x);
+    }
+    md << "| " << name;
+    for (auto& x : v) {
+      if (x.empty()) {
+        md << " | -";
+        continue;
+      }
+      std::sort(x.begin(), x.end());
+      const std::size_t k = x.size();
+      const double median = k % 2 ? x[k / 2] : 0.5 * (x[k / 2 - 1] + x[k / 2]);
+      md << " | " << format("%.3g", x.front()) << " / " << format("%.3g", median) << " / " << format("%.3g", x.back());
+    }
+    md << " |\n";
+  }
 }
 
 // One parameter's line of the separation table: the means, d, and the pass rate by quarter.
@@ -211,6 +353,9 @@ std::string mc_report(const ShardMeta& meta, const Rows& rows, const fs::path& o
      << "Trial i runs with seed derive_seed(study seed, i); each parameter is drawn from its own stream under that "
         "seed (src/config/mc_study.hpp). Intervals are Wilson 95 %. A failure is any outcome but `passed`.\n\n";
   const int passed = outcome_rates(md, m);
+  failure_modes(md, m);
+  artefact_check(md, m);
+  margins(md, m);
   separation(md, m, passed);
   worst_trials(md, m, out);
   plots(md, m, meta.study.name, out);

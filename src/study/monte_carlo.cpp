@@ -1,11 +1,14 @@
 #include "inpipe/study/monte_carlo.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "files.hpp"
 #include "inpipe/core/error.hpp"
 #include "inpipe/core/text.hpp"
+#include "inpipe/study/artefact.hpp"
 #include "inpipe/study/columns.hpp"
+#include "inpipe/study/margins.hpp"
 #include "mc_report.hpp"
 #include "run_info.hpp"
 
@@ -18,7 +21,18 @@ struct McTrial {
   std::uint64_t seed;
   const std::vector<double>& values;
   const TrialRun& run;
+  const config::Scenario& scenario;
+  TrialMargins margins;  // zero when the run threw
+  std::string place;     // failure_place of the run's end ("-" when it threw)
 };
+
+// A margin's text: "%.4g", "nan" when it is not defined.
+std::string margin_text(double v) { return std::isnan(v) ? "nan" : format("%.4g", v); }
+
+// The outcome of rerun k of the artefact check, "-" when the trial was not checked.
+std::string rerun_outcome(const McTrial& t, std::size_t k) {
+  return k < t.run.reruns.size() ? t.run.reruns[k].outcome : "-";
+}
 
 // A number of the run's result; "0" in the row of a trial that threw.
 Column<McTrial> result_number(const char* name, const char* fmt, double sim::RunResult::*member) {
@@ -46,6 +60,24 @@ std::vector<Column<McTrial>> columns(const config::McStudy& study) {
       result_number("max_abs_yaw_deg_all", "%.3f", &sim::RunResult::max_abs_yaw_deg_all),
       {"rescue_activations", FieldType::integer,
        [](const McTrial& t) { return t.run.result ? std::to_string(t.run.result->rescue_activations) : "0"; }},
+      // Margins (margins.hpp) and where the run ended (failure modes).
+      {"min_wheel_normal_N", FieldType::number, [](const McTrial& t) { return margin_text(t.margins.min_wheel_normal_N); }},
+      {"max_tilt_deg", FieldType::number, [](const McTrial& t) { return margin_text(t.margins.max_tilt_deg); }},
+      {"max_friction_use", FieldType::number, [](const McTrial& t) { return margin_text(t.margins.max_friction_use); }},
+      {"min_clearance_ahead_m", FieldType::number,
+       [](const McTrial& t) { return margin_text(t.margins.min_clearance_ahead_m); }},
+      {"short_of_goal_m", FieldType::number, [](const McTrial& t) { return margin_text(t.margins.short_of_goal_m); }},
+      {"end_s_m", FieldType::number,
+       [](const McTrial& t) { return t.run.result ? format("%.4f", run_end(*t.run.result).s_m) : "0"; }},
+      {"end_phase", FieldType::word, [](const McTrial& t) { return t.run.result ? run_end(*t.run.result).phase : "-"; }},
+      {"end_place", FieldType::word, [](const McTrial& t) { return t.place; }},
+      // The artefact check of a failure (artefact.hpp): each rerun's outcome and the verdict.
+      {"half_step_outcome", FieldType::word, [](const McTrial& t) { return rerun_outcome(t, 0); }},
+      {"converged_solver_outcome", FieldType::word, [](const McTrial& t) { return rerun_outcome(t, 1); }},
+      {"artefact_check", FieldType::word,
+       [](const McTrial& t) {
+         return t.run.result ? artefact_verdict(sim::to_string(t.run.result->outcome), t.run.reruns) : "-";
+       }},
       {"outcome_detail", FieldType::text,
        [](const McTrial& t) { return one_line(t.run.result ? t.run.result->outcome_detail : t.run.error); }},
       {"scenario", FieldType::text, [](const McTrial& t) { return mc_scenario_file(t.index); }},
@@ -74,7 +106,13 @@ config::Scenario McTrials::scenario(std::size_t i) const {
 
 std::string McTrials::row(std::size_t i, const config::Scenario& scenario, const TrialRun& run) const {
   const std::vector<double> values = config::mc_draw(study_, i);
-  return row_text(columns(study_), McTrial{i, scenario.sim.seed, values, run});
+  McTrial t{i, scenario.sim.seed, values, run, scenario, {}, "-"};
+  if (run.result) {
+    t.margins = trial_margins(*run.result, scenario);
+    const RunEnd end = run_end(*run.result);
+    t.place = failure_place(end.s_m, end.phase, scenario, run.assets ? &run.assets->route : nullptr);
+  }
+  return row_text(columns(study_), t);
 }
 
 StudyIdentity mc_identity_template() {

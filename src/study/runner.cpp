@@ -49,10 +49,11 @@ std::string run_one(const TrialList& list, std::size_t i, const fs::path& out) {
   const config::Scenario sc = list.scenario(i);
   write_file(out / list.scenario_file(i), config::write_resolved_yaml(sc));
   std::optional<sim::RunResult> result;
+  std::optional<sim::Assets> assets;
   TrialRun run;
   try {
-    const sim::Assets assets = sim::build_assets(sc);
-    result = sim::run(assets);
+    assets.emplace(sim::build_assets(sc));
+    result = sim::run(*assets);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
@@ -63,6 +64,8 @@ std::string run_one(const TrialList& list, std::size_t i, const fs::path& out) {
     run.error = "exception of unknown type";
   }
   run.result = result ? &*result : nullptr;
+  run.assets = assets ? &*assets : nullptr;
+  if (list.checks_artefacts() && result && result->outcome != sim::Outcome::passed) run.reruns = artefact_reruns(sc);
   return list.row(i, sc, run);
 }
 

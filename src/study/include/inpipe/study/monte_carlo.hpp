@@ -28,6 +28,7 @@ class McTrials : public TrialList {
   config::Scenario scenario(std::size_t i) const override;
   std::string row(std::size_t i, const config::Scenario& scenario, const TrialRun& run) const override;
   bool records_run_errors() const override { return true; }
+  bool checks_artefacts() const override { return true; }
 
  private:
   const config::McStudy& study_;

@@ -12,6 +12,7 @@
 
 #include "inpipe/config/scenario.hpp"
 #include "inpipe/sim/run.hpp"
+#include "inpipe/study/artefact.hpp"
 #include "inpipe/study/store.hpp"
 
 namespace inpipe::study {
@@ -21,6 +22,10 @@ namespace inpipe::study {
 struct TrialRun {
   const sim::RunResult* result = nullptr;
   std::string error;
+  const sim::Assets* assets = nullptr;  // the run's assets (null when building them threw)
+  // When the kind checks artefacts and the run failed: the artefact reruns (artefact.hpp), in
+  // order; empty otherwise.
+  std::vector<Rerun> reruns;
 };
 
 // A study kind as the runner sees it.
@@ -39,6 +44,9 @@ class TrialList {
   // true: an exception other than InputError while building the assets or running becomes a row
   // (TrialRun::error) and the study goes on; false: it stops the study.
   virtual bool records_run_errors() const { return false; }
+  // true: every trial whose run ends in a failure (any outcome but passed) is run again at half
+  // the time step and at a converged solver setting (artefact.hpp) before its row is made.
+  virtual bool checks_artefacts() const { return false; }
 };
 
 struct RunOptions {
