@@ -43,7 +43,13 @@ PairedRateDifference paired_rate_difference(const PairedCounts& c, double z) {
   // independent samples but with the covariance term 2 phi (distances) from the 2 x 2 table.
   const RateInterval wa = wilson_interval(succ_a, n, z), wb = wilson_interval(succ_b, n, z);
   const double margins = double(succ_a) * (n - succ_a) * double(succ_b) * (n - succ_b);
-  r.phi = margins > 0.0 ? (double(c.both) * c.neither - double(c.only_a) * c.only_b) / std::sqrt(margins) : 0.0;
+  // With no discordant pair phi is 1 and, at equal rates near 1/2, the interval collapses to the
+  // point 0 whatever the number of pairs (Newcombe's zero-width aberration): phi = 0 is used then,
+  // the independent-samples combination, which is wider (conservative).
+  const bool discordant = c.only_a + c.only_b > 0;
+  r.phi = margins > 0.0 && discordant
+              ? (double(c.both) * c.neither - double(c.only_a) * c.only_b) / std::sqrt(margins)
+              : 0.0;
   const double da_lo = r.rate_a - wa.low, da_hi = wa.high - r.rate_a;
   const double db_lo = r.rate_b - wb.low, db_hi = wb.high - r.rate_b;
   const double below = std::sqrt(std::max(0.0, da_lo * da_lo - 2.0 * r.phi * da_lo * db_hi + db_hi * db_hi));

@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 #include "files.hpp"
 #include "inpipe/analysis/plot.hpp"
@@ -14,6 +15,8 @@
 #include "inpipe/core/text.hpp"
 #include "inpipe/report/rates.hpp"
 #include "inpipe/sim/run.hpp"
+#include "inpipe/stats/paired.hpp"
+#include "inpipe/stats/rates.hpp"
 #include "inpipe/study/columns.hpp"
 #include "replay.hpp"
 
@@ -78,14 +81,22 @@ std::string sweep_csv(const config::Study& study, const std::vector<Point>& poin
   return s.str();
 }
 
-std::string critical_text(const report::CriticalHeight& c) {
+// A crossing in mm to a tenth (the heights are swept in whole or half millimetres and a rate of a
+// few seeds places the crossing no finer), or where it is not bracketed.
+std::string crossing_text(const stats::Crossing& c) {
   switch (c.kind) {
-    case report::CriticalHeight::Kind::within: return format("%.2f mm", c.height_m * 1000.0);
-    case report::CriticalHeight::Kind::below_range: return "< " + mm(c.height_m) + " mm (below 50 % at the lowest height)";
-    case report::CriticalHeight::Kind::above_range: return "> " + mm(c.height_m) + " mm (at or above 50 % at every height)";
-    case report::CriticalHeight::Kind::none: break;
+    case stats::Crossing::Kind::within: return format("%.1f", c.height_m * 1000.0);
+    case stats::Crossing::Kind::below_lowest: return "< " + mm(c.height_m);
+    case stats::Crossing::Kind::above_highest: return "> " + mm(c.height_m);
+    case stats::Crossing::Kind::none: break;
   }
   return "-";
+}
+
+// "estimate [from the Wilson band's lower edge, from its upper edge] mm" (stats/rates.hpp).
+std::string critical_interval_text(const stats::CriticalHeightInterval& c) {
+  return crossing_text(c.estimate) + " [" + crossing_text(c.from_low_edge) + ", " + crossing_text(c.from_high_edge) +
+         "] mm";
 }
 
 // Rate against height with interval bands, one curve per mode (plots/<obstacle>.png).
@@ -234,7 +245,7 @@ std::string terminal_table(const config::Study& study, bool quick, const std::ve
     }
     s += aligned(cells);
   }
-  s += "\nCritical height (negotiation rate 50 %, linear between swept heights)\n";
+  s += "\nCritical height (negotiation rate 50 %, linear between swept heights) [where the Wilson band's lower, upper edge cross 50 %]\n";
   std::vector<std::vector<std::string>> cells{head};
   cells[0][0] = "obstacle";
   for (std::size_t o = 0; o < study.obstacles.size(); ++o) {
@@ -251,12 +262,15 @@ std::string terminal_table(const config::Study& study, bool quick, const std::ve
 }
 
 std::string critical_cell(const std::vector<const Point*>& series) {
-  std::vector<double> hs, rs;
+  std::vector<double> hs;
+  std::vector<int> ns, ts;
   for (const Point* p : series) {
     hs.push_back(p->height_m);
-    rs.push_back(p->ci.rate);
+    ns.push_back(p->negotiated);
+    ts.push_back(p->trials);
   }
-  return critical_text(report::critical_height(hs, rs));
+  if (hs.empty()) return "-";
+  return critical_interval_text(stats::critical_height_interval(hs, ns, ts));
 }
 
 std::string largest_cell(const std::vector<const Point*>& series) {
@@ -269,6 +283,52 @@ std::string largest_cell(const std::vector<const Point*>& series) {
   }
   const std::optional<double> h = report::largest_height_always_negotiated(hs, ns, ts);
   return h ? mm(*h) + " mm" : "none (lost at " + mm(hs.front()) + " mm)";
+}
+
+// The modes compared pairwise on common random numbers: at each obstacle and height, replicate k
+// of every mode ran with one seed, so seed k is one pair. Newcombe's paired interval of the rate
+// difference and the exact McNemar p (stats/paired.hpp).
+void report_paired(std::ostream& md, const config::Study& study, const std::vector<config::TrialPoint>& trials,
+                   const Rows& rows, const std::string& columns) {
+  if (study.modes.size() < 2) return;
+  const Table table = make_table(columns, rows);
+  const std::size_t c_outcome = table.col("outcome");
+  // (obstacle, height, mode) -> negotiated by replicate.
+  std::map<std::tuple<std::size_t, double, config::RescueMode>, std::map<int, bool>> by;
+  for (std::size_t i = 0; i < trials.size(); ++i)
+    by[{trials[i].obstacle, trials[i].height_m, trials[i].mode}][trials[i].replicate] =
+        table.rows[i][c_outcome] == sim::to_string(sim::Outcome::passed);
+  md << "## Rescue modes paired on seeds\n\n"
+     << "Replicate k of an (obstacle, height) point runs with the same seed in every rescue mode, so the modes see "
+        "the same sensor noise and each seed is one pair. Per pair of modes A, B: the pairs where both negotiated, "
+        "only A, only B, neither; the difference of the rates A - B with Newcombe's paired 95 % interval (his "
+        "method 10) and the exact two-sided McNemar p (src/stats/include/inpipe/stats/paired.hpp). Only the "
+        "discordant pairs (only A, only B) carry the comparison.\n\n"
+     << "| obstacle | height (mm) | A vs B | both / only A / only B / neither | A - B [95 %] | McNemar p |\n"
+     << "|---|---|---|---|---|---|\n";
+  for (std::size_t o = 0; o < study.obstacles.size(); ++o) {
+    std::vector<double> heights;
+    for (const config::TrialPoint& t : trials)
+      if (t.obstacle == o && (heights.empty() || heights.back() != t.height_m)) heights.push_back(t.height_m);
+    for (double h : heights)
+      for (std::size_t a = 0; a < study.modes.size(); ++a)
+        for (std::size_t b = a + 1; b < study.modes.size(); ++b) {
+          const auto& ra = by.at({o, h, study.modes[a]});
+          const auto& rb = by.at({o, h, study.modes[b]});
+          std::vector<bool> va, vb;
+          for (const auto& [k, ok] : ra) {
+            va.push_back(ok);
+            vb.push_back(rb.at(k));
+          }
+          const stats::PairedCounts pc = stats::count_pairs(va, vb);
+          const stats::PairedRateDifference d = stats::paired_rate_difference(pc);
+          md << "| " << study.obstacles[o].name << " | " << mm(h) << " | " << config::to_string(study.modes[a]) << " vs "
+             << config::to_string(study.modes[b]) << " | " << pc.both << " / " << pc.only_a << " / " << pc.only_b << " / "
+             << pc.neither << " | " << format("%+.2f [%+.2f, %+.2f]", d.difference, d.low, d.high) << " | "
+             << format("%.2g", d.mcnemar_p) << " |\n";
+        }
+  }
+  md << "\n";
 }
 
 void report_outcomes(std::ostream& md, const config::Study& study, const std::vector<Point>& points) {
@@ -315,8 +375,9 @@ SweepReport write_sweep_report(const config::Study& study, bool quick, const std
   report_intro(md, study, quick, points.size());
   make_directory(out / "plots");
   report_rates(md, out, study, quick, agg, rep.no_plot);
-  summary_table(md, study, agg, "Critical height (negotiation rate 50 %, linear between swept heights)", critical_cell);
+  summary_table(md, study, agg, "Critical height (negotiation rate 50 %, linear between swept heights; in brackets where the Wilson 95 % band's lower and upper edges cross 50 %)", critical_cell);
   summary_table(md, study, agg, "Largest height negotiated in every trial (and at every lower height)", largest_cell);
+  report_paired(md, study, points, rows, columns);
   report_outcomes(md, study, agg);
   write_file(out / "report.md", md.str());
   return rep;

@@ -64,6 +64,16 @@ TEST(Paired, EdgeTables) {
   EXPECT_DOUBLE_EQ(all.high, 1.0);
   EXPECT_GT(all.low, 0.0);
   EXPECT_NEAR(all.mcnemar_p, 2.0 / 1024.0, 1e-15);
+  // No discordant pair at rates 1/2: the table's phi is 1, which would make the interval the point
+  // 0; phi = 0 is used, so each side is sqrt(2) times the Wilson half-width of 1 of 2 (0.405469):
+  // -/+ 0.573419; of 5 of 10 (half-width 0.263407): -/+ 0.372514.
+  const PairedRateDifference tied = paired_rate_difference({1, 0, 0, 1});
+  EXPECT_EQ(tied.phi, 0.0);
+  EXPECT_NEAR(tied.low, -0.573419, 1e-6);
+  EXPECT_NEAR(tied.high, 0.573419, 1e-6);
+  const PairedRateDifference tied10 = paired_rate_difference({5, 0, 0, 5});
+  EXPECT_NEAR(tied10.low, -0.372514, 1e-6);
+  EXPECT_NEAR(tied10.high, 0.372514, 1e-6);
   EXPECT_THROW(paired_rate_difference({0, 0, 0, 0}), std::invalid_argument);
   EXPECT_THROW(paired_rate_difference({-1, 2, 0, 0}), std::invalid_argument);
 }

@@ -5,6 +5,6 @@
 # shards equal the single run byte for byte); resume after a kill at 50 journal offsets per kind.
 add_executable(test_study test_store.cpp test_columns.cpp test_runner.cpp test_sweep.cpp test_mc_kind.cpp test_resume.cpp
                test_margins.cpp)
-target_link_libraries(test_study PRIVATE inpipe::study inpipe::config inpipe::sim GTest::gtest_main)
+target_link_libraries(test_study PRIVATE inpipe::study inpipe::stats inpipe::config inpipe::sim GTest::gtest_main)
 target_compile_definitions(test_study PRIVATE INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_study DISCOVERY_TIMEOUT 60)

@@ -14,6 +14,7 @@
 #include "inpipe/config/study.hpp"
 #include "inpipe/core/error.hpp"
 #include "inpipe/core/text.hpp"
+#include "inpipe/stats/paired.hpp"
 #include "inpipe/study/sweep.hpp"
 
 namespace {
@@ -148,3 +149,41 @@ TEST_F(SweepKind, AMergeRefusesAStudyThatChangedSinceTheShardsRan) {
 }
 
 }  // namespace
+
+// Two modes on two seeds: report.md's paired row is the 2 x 2 table of trials.csv's outcomes
+// paired by replicate (the same seed in both modes), with stats' Newcombe interval and McNemar p.
+TEST_F(SweepKind, ModesArePairedBySeedInTheReport) {
+  std::string text = kTinyStudy;
+  const auto replace = [&text](const std::string& from, const std::string& to) {
+    text.replace(text.find(from), from.size(), to);
+  };
+  replace("seeds: 1\nquick_seeds: 1\nrescue: [off]", "seeds: 2\nquick_seeds: 2\nrescue: [off, reactive]");
+  replace("quick_heights_mm: [1, 6]", "quick_heights_mm: [6]");
+  write_text(dir_ / "paired.yaml", text);
+  const config::Study st = config::load_study_file((dir_ / "paired.yaml").string());
+  const SweepResult r = run_sweep(st, true, options(dir_ / "p", 2));
+  ASSERT_TRUE(r.complete);
+  const std::vector<std::string> trials = csv_records(read_text(dir_ / "p/trials.csv"));
+  ASSERT_EQ(trials.size(), 5u);  // the header, off x 2 seeds, reactive x 2 seeds
+  std::map<std::string, std::map<int, std::pair<std::string, bool>>> by_mode;  // mode -> replicate -> (seed, passed)
+  for (std::size_t k = 1; k < trials.size(); ++k) {
+    const std::vector<std::string> f = csv_fields(trials[k]);
+    by_mode[f[3]][std::stoi(f[4])] = {f[5], f[6] == "passed"};
+  }
+  std::vector<bool> a, b;
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(by_mode["off"][k].first, by_mode["reactive"][k].first) << "replicate " << k << " shares its seed";
+    a.push_back(by_mode["off"][k].second);
+    b.push_back(by_mode["reactive"][k].second);
+  }
+  const stats::PairedCounts pc = stats::count_pairs(a, b);
+  const stats::PairedRateDifference d = stats::paired_rate_difference(pc);
+  const std::string row = "| weld_bead | 6 | off vs reactive | " + std::to_string(pc.both) + " / " +
+                          std::to_string(pc.only_a) + " / " + std::to_string(pc.only_b) + " / " +
+                          std::to_string(pc.neither) + " | " +
+                          format("%+.2f [%+.2f, %+.2f]", d.difference, d.low, d.high) + " | " +
+                          format("%.2g", d.mcnemar_p) + " |";
+  const std::string md = read_text(dir_ / "p/report.md");
+  EXPECT_NE(md.find("## Rescue modes paired on seeds"), std::string::npos);
+  EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
+}

@@ -27,7 +27,8 @@ struct PairedRateDifference {
   double rate_a = 0.0, rate_b = 0.0;
   double difference = 0.0;    // rate_a - rate_b = (only_a - only_b) / pairs
   double low = 0.0, high = 0.0;  // Newcombe method 10 interval of the difference, inside [-1, 1]
-  double phi = 0.0;           // the table's correlation coefficient used by the interval
+  double phi = 0.0;           // the table's correlation coefficient used by the interval (0 when a
+                              // margin is 0 or no pair is discordant: see paired.cpp)
   double mcnemar_p = 1.0;     // exact two-sided McNemar p-value (1 when there are no discordant pairs)
 };
 // std::invalid_argument when a count is negative, there are no pairs, or z <= 0.
