@@ -257,8 +257,78 @@ Scenario read_base(const Map& root, const std::string& file, const std::string& 
   return load_scenario_file(st.base_scenario_file);
 }
 
+std::string margin_names() {
+  std::string s;
+  for (const McMargin& m : mc_margins()) s += (s.empty() ? "" : ", ") + std::string(m.name);
+  return s;
+}
+
+// The `design` key (mc_study.hpp, McDesign); the study's parameters are read already.
+McDesign read_design(const YAML::Node& node, const Where& where, const McStudy& st) {
+  const Map m(node, where, {"method", "parameters", "base_samples", "replicates", "sampling", "trajectories", "levels",
+                            "margin", "threshold", "samples_per_level", "p0", "max_levels"});
+  McDesign d;
+  const std::string method = choice(m, "method", {"monte_carlo", "sobol", "morris", "subset"});
+  d.method = method == "sobol" ? McMethod::sobol : method == "morris" ? McMethod::morris
+             : method == "subset" ? McMethod::subset : McMethod::monte_carlo;
+  std::string with;
+  for (const McParameter& p : st.parameters) with += (with.empty() ? "" : ", ") + p.name;
+  if (const YAML::Node* list = m.find("parameters")) {
+    if (!list->IsSequence() || list->size() == 0) m.at("parameters").fail("expected a non-empty list of parameter names");
+    for (std::size_t j = 0; j < list->size(); ++j) {
+      const std::string name = to_text((*list)[j], m.at("parameters").index(j));
+      std::size_t k = 0;
+      while (k < st.parameters.size() && st.parameters[k].name != name) ++k;
+      if (k == st.parameters.size())
+        m.at("parameters").index(j).fail("\"" + name + "\" has no distribution in this study's parameters; a " + method +
+                                         " design varies only those with one: " + with);
+      if (std::find(d.parameters.begin(), d.parameters.end(), k) != d.parameters.end())
+        m.at("parameters").index(j).fail("\"" + name + "\" is listed twice");
+      d.parameters.push_back(k);
+    }
+  } else {
+    for (std::size_t k = 0; k < st.parameters.size(); ++k) d.parameters.push_back(k);
+  }
+  // Keys of one method only.
+  const auto only = [&](const std::vector<std::string>& keys, McMethod of) {
+    for (const std::string& k : keys)
+      if (m.find(k) && d.method != of) m.at(k).fail("is a key of design.method " + to_string(of) + ", not " + method);
+  };
+  only({"base_samples", "replicates", "sampling"}, McMethod::sobol);
+  only({"trajectories", "levels"}, McMethod::morris);
+  only({"margin", "threshold", "samples_per_level", "p0", "max_levels"}, McMethod::subset);
+  if (m.find("parameters") && d.method == McMethod::monte_carlo)
+    m.at("parameters").fail("design.method monte_carlo draws every parameter; parameters is a key of sobol, morris and subset");
+  integer(m, "base_samples", 2, 100000, d.base_samples);
+  integer(m, "replicates", 1, 1000, d.replicates);
+  if (m.find("sampling")) d.sobol_sequence = choice(m, "sampling", {"sobol_sequence", "pseudo_random"}) == "sobol_sequence";
+  if (d.method == McMethod::sobol && d.sobol_sequence && 2 * d.parameters.size() > 25)
+    m.at("parameters").fail("the Sobol' sequence has 25 dimensions: at most 12 parameters (or sampling: pseudo_random)");
+  integer(m, "trajectories", 2, 100000, d.trajectories);
+  integer(m, "levels", 2, 100, d.levels);
+  if (d.levels % 2 != 0) m.at("levels").fail("must be even (the Morris step is levels / (2 (levels - 1)))");
+  if (d.method == McMethod::subset) {
+    d.margin = to_text(m.need("margin", "required: the margin whose crossing is the rare failure, one of " + margin_names()),
+                       m.at("margin"));
+    bool known = false;
+    for (const McMargin& g : mc_margins()) known = known || d.margin == g.name;
+    if (!known) m.at("margin").fail("\"" + d.margin + "\" is not a margin; allowed: " + margin_names());
+    d.threshold = to_double(m.need("threshold", "required: the margin's value at which the trial fails"), m.at("threshold"));
+    if (!std::isfinite(d.threshold)) m.at("threshold").fail("must be a finite number");
+    integer(m, "samples_per_level", 2, 100000, d.samples_per_level);
+    if (const YAML::Node* n = m.find("p0")) d.p0 = to_double(*n, m.at("p0"));
+    integer(m, "max_levels", 1, 20, d.max_levels);
+    const double seeds = d.p0 * d.samples_per_level, chain = 1.0 / d.p0;
+    if (!(d.p0 > 0.0 && d.p0 < 1.0) || std::fabs(seeds - std::round(seeds)) > 1e-9 || std::round(seeds) < 1 ||
+        std::fabs(chain - std::round(chain)) > 1e-9)
+      m.at("p0").fail("must lie in (0, 1) with p0 * samples_per_level and 1 / p0 whole numbers");
+  }
+  return d;
+}
+
 McStudy parse(const std::string& text, const std::string& file, const std::string& base_dir) {
-  const Map root(parse_document(text, file), Where{file, ""}, {"name", "base_scenario", "seed", "trials", "parameters"});
+  const Map root(parse_document(text, file), Where{file, ""},
+                 {"name", "base_scenario", "seed", "trials", "parameters", "design", "artefact_check"});
   McStudy st;
   st.source_file = file;
   if (const YAML::Node* n = root.find("name")) {
@@ -276,6 +346,11 @@ McStudy parse(const std::string& text, const std::string& file, const std::strin
       if (q.name == p.name) root.at("parameters").index(i).key("field").fail("\"" + p.name + "\" is perturbed twice");
     st.parameters.push_back(std::move(p));
   }
+  if (const YAML::Node* n = root.find("design")) {
+    if (!n->IsMap()) root.at("design").fail("expected a map {method: monte_carlo | sobol | morris | subset, ...}");
+    st.design = read_design(*n, root.at("design"), st);
+  }
+  if (root.find("artefact_check")) st.artefact_check = choice(root, "artefact_check", {"true", "false"}) == "true";
   st.hash = fnv1a64_hex("inpipe-monte-carlo-study-v1\n" + text + "\n--- base ---\n" + write_resolved_yaml(st.base));
   return st;
 }
@@ -304,6 +379,24 @@ std::string to_string(McDistribution d) {
     case McDistribution::choice: return "choice";
   }
   return "?";
+}
+
+std::string to_string(McMethod m) {
+  switch (m) {
+    case McMethod::monte_carlo: return "monte_carlo";
+    case McMethod::sobol: return "sobol";
+    case McMethod::morris: return "morris";
+    case McMethod::subset: return "subset";
+  }
+  return "?";
+}
+
+const std::vector<McMargin>& mc_margins() {
+  static const std::vector<McMargin> m{{"min_wheel_normal_N", false},
+                                       {"max_tilt_deg", true},
+                                       {"max_friction_use", true},
+                                       {"short_of_goal_m", true}};
+  return m;
 }
 
 McStudy load_mc_study_file(const std::string& path) {

@@ -7,6 +7,7 @@
 #include <map>
 #include <numeric>
 #include <sstream>
+#include <stdexcept>
 #include <tuple>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "inpipe/core/text.hpp"
 #include "inpipe/report/rates.hpp"
 #include "inpipe/study/columns.hpp"
+#include "inpipe/study/mc_design.hpp"
 #include "replay.hpp"
 
 namespace inpipe::study {
@@ -164,7 +166,7 @@ void failure_modes(std::ostream& md, const McTable& m) {
 // converged solver setting; the failure rate with the artefacts counted apart.
 void artefact_check(std::ostream& md, const McTable& m) {
   const int n = static_cast<int>(m.t.rows.size());
-  int failed = 0, held = 0, artefacts = 0, errors = 0;
+  int failed = 0, held = 0, artefacts = 0, errors = 0, unchecked = 0;
   std::map<std::string, int> half, converged;
   std::vector<std::string> listed;
   for (std::size_t r = 0; r < m.t.rows.size(); ++r) {
@@ -172,6 +174,10 @@ void artefact_check(std::ostream& md, const McTable& m) {
     const auto& row = m.t.rows[r];
     if (row[m.c_outcome] == "error") {
       ++errors;
+      continue;
+    }
+    if (row[m.c_verdict] == "-") {
+      ++unchecked;
       continue;
     }
     ++failed;
@@ -185,11 +191,15 @@ void artefact_check(std::ostream& md, const McTable& m) {
     }
   }
   md << "\n## Artefact check\n\n"
-     << "Every failure was run again at half the time step (sim.tick_hz doubled, the control and recording periods "
+     << "Every failure is run again at half the time step (sim.tick_hz doubled, the control and recording periods "
         "kept) and at a converged solver setting (Bullet: 300 solver iterations; the direct solver: a hundredth of "
         "its tolerance, four times its iterations); src/study/include/inpipe/study/artefact.hpp. A failure that "
         "either rerun does not repeat (the rerun passes) is a numerical artefact, counted apart from the robot's "
         "failures.\n\n";
+  if (unchecked > 0) {
+    md << "Not run (the study's artefact_check: false): " << unchecked << " failures are counted unchecked.\n";
+    return;
+  }
   if (failed == 0) {
     md << "(No failures to check" << (errors ? "; trials that threw are not rerun" : "") << ".)\n";
     return;
@@ -238,6 +248,84 @@ void margins(std::ostream& md, const McTable& m) {
       md << " | " << format("%.3g", x.front()) << " / " << format("%.3g", median) << " / " << format("%.3g", x.back());
     }
     md << " |\n";
+  }
+}
+
+// The outputs the sensitivity indices are computed for: failure (1 for any outcome but passed, 0
+// for passed) and three margins (margins.hpp).
+const std::vector<std::string> kSensitivityOutputs{"failed", "max_tilt_deg", "min_wheel_normal_N", "short_of_goal_m"};
+
+std::vector<double> output_values(const McTable& m, const std::string& name) {
+  std::vector<double> y;
+  const std::size_t c = name == "failed" ? m.c_outcome : m.t.col(name);
+  for (std::size_t r = 0; r < m.t.rows.size(); ++r) {
+    const double v = name == "failed" ? (m.passed(r) ? 0.0 : 1.0) : num(m.t.rows[r][c]);
+    y.push_back(std::isfinite(v) ? v : 0.0);
+  }
+  return y;
+}
+
+// The Sobol or Morris indices of the study's design (mc_design.hpp) for each output.
+void sensitivity(std::ostream& md, const McTable& m, const config::McStudy& study) {
+  const McPoints points(study, 0);
+  const config::McDesign& d = study.design;
+  md << "\n## Sensitivity\n\n";
+  if (m.t.rows.size() != points.size()) {
+    md << "(" << m.t.rows.size() << " of the design's " << points.size() << " points: the indices need them all.)\n";
+    return;
+  }
+  std::vector<std::string> names;
+  for (std::size_t k : d.parameters) names.push_back(study.parameters[k].name);
+  std::string held;
+  for (std::size_t k = 0; k < study.parameters.size(); ++k)
+    if (std::find(d.parameters.begin(), d.parameters.end(), k) == d.parameters.end())
+      held += (held.empty() ? "" : ", ") + study.parameters[k].name;
+  if (points.sobol()) {
+    md << "Sobol first-order (S) and total (ST) indices, Saltelli sampling (src/stats/include/inpipe/stats/"
+          "sensitivity.hpp): "
+       << d.replicates << " independent replicates of " << d.base_samples << " base rows, "
+       << (d.sobol_sequence ? "the Sobol' sequence with a random digital shift per replicate"
+                            : "pseudo-random rows")
+       << ", " << points.size() << " runs (" << d.replicates << " x " << d.base_samples << " x (k + 2), k = "
+       << names.size() << "). Each index is the mean over the replicates with its Student t 95 % interval over them "
+       << "(none with one replicate). The sensor noise follows the A rows (one seed for A_j and every AB_j): it acts as "
+          "one more, unreported input, whose share is what the indices leave.";
+  } else {
+    md << "Morris elementary effects (src/stats/include/inpipe/stats/sensitivity.hpp): " << d.trajectories
+       << " trajectories on a " << d.levels << "-level grid, step " << format("%.3g", points.morris()->delta())
+       << " of each parameter's quantile range, " << points.size() << " runs (r (k + 1), k = " << names.size()
+       << "). mu* = mean |effect| (with its standard error), sigma = the effects' standard deviation (interaction or "
+          "nonlinearity); an effect is the output's change per whole quantile range. Along a trajectory every run has "
+          "the same simulation seed (common random numbers).";
+  }
+  md << (held.empty() ? std::string() : " Held at their medians: " + held + ".") << "\n";
+  for (const std::string& out : kSensitivityOutputs) {
+    const std::vector<double> y = output_values(m, out);
+    md << "\n### " << out << "\n\n";
+    try {
+      if (points.sobol()) {
+        const stats::SobolIndices s = points.sobol()->analyse(y);
+        md << "| parameter | S [95 %] | ST [95 %] |\n|---|---|---|\n";
+        const auto cell = [&](double v, double lo, double hi) {
+          return std::isnan(lo) ? format("%.2f", v) : format("%.2f [%.2f, %.2f]", v, lo, hi);
+        };
+        for (std::size_t p = 0; p < names.size(); ++p)
+          md << "| " << names[p] << " | " << cell(s.first[p], s.first_low[p], s.first_high[p]) << " | "
+             << cell(s.total[p], s.total_low[p], s.total_high[p]) << " |\n";
+        md << "\nOutput variance (mean over replicates): " << format("%.4g", s.variance) << ".\n";
+      } else {
+        const stats::MorrisIndices s = points.morris()->analyse(y);
+        std::vector<std::size_t> order(names.size());
+        std::iota(order.begin(), order.end(), 0);
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.mu_star[a] > s.mu_star[b]; });
+        md << "| parameter (by mu*) | mu* (+- se) | mu | sigma |\n|---|---|---|---|\n";
+        for (std::size_t p : order)
+          md << "| " << names[p] << " | " << format("%.3g", s.mu_star[p]) << " +- " << format("%.2g", s.mu_star_se[p])
+             << " | " << format("%+.3g", s.mu[p]) << " | " << format("%.3g", s.sigma[p]) << " |\n";
+      }
+    } catch (const std::invalid_argument& e) {
+      md << "(Not computed: " << e.what() << ".)\n";
+    }
   }
 }
 
@@ -341,7 +429,7 @@ void plots(std::ostream& md, const McTable& m, const std::string& study, const f
 
 }  // namespace
 
-std::string mc_report(const ShardMeta& meta, const Rows& rows, const fs::path& out) {
+std::string mc_report(const ShardMeta& meta, const Rows& rows, const fs::path& out, const config::McStudy* study) {
   const McTable m = mc_table(meta.study.columns, rows);
   std::ostringstream md;
   const std::string shard =
@@ -350,12 +438,18 @@ std::string mc_report(const ShardMeta& meta, const Rows& rows, const fs::path& o
   md << "# Monte Carlo: " << meta.study.name << "\n\n"
      << "Study `" << meta.study.file << "` (hash " << meta.study.hash << "), " << m.t.rows.size() << " trials" << shard
      << ". How it ran (threads, time, resumes, merges) is in `run-info.json`.\n\n"
-     << "Trial i runs with seed derive_seed(study seed, i); each parameter is drawn from its own stream under that "
-        "seed (src/config/mc_study.hpp). Intervals are Wilson 95 %. A failure is any outcome but `passed`.\n\n";
+     << (study && study->design.method != config::McMethod::monte_carlo
+             ? "Trial i is point i of the study's " + config::to_string(study->design.method) +
+                   " design, run with that design's seed for point i (the Sensitivity section). "
+             : std::string("Trial i runs with seed derive_seed(study seed, i); each parameter is drawn from its own "
+                           "stream under that seed (src/config/mc_study.hpp). "))
+     << "Intervals are Wilson 95 %. A failure is any outcome but `passed`.\n\n";
   const int passed = outcome_rates(md, m);
   failure_modes(md, m);
   artefact_check(md, m);
   margins(md, m);
+  if (study && (study->design.method == config::McMethod::sobol || study->design.method == config::McMethod::morris))
+    sensitivity(md, m, *study);
   separation(md, m, passed);
   worst_trials(md, m, out);
   plots(md, m, meta.study.name, out);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "files.hpp"
 #include "inpipe/core/error.hpp"
@@ -9,6 +10,7 @@
 #include "inpipe/study/artefact.hpp"
 #include "inpipe/study/columns.hpp"
 #include "inpipe/study/margins.hpp"
+#include "inpipe/study/mc_design.hpp"
 #include "mc_report.hpp"
 #include "run_info.hpp"
 
@@ -89,23 +91,34 @@ std::vector<Column<McTrial>> columns(const config::McStudy& study) {
 }  // namespace
 
 McTrials::McTrials(const config::McStudy& study, std::size_t trials) : study_(study) {
+  const bool design = study.design.method == config::McMethod::sobol || study.design.method == config::McMethod::morris;
+  if (design && trials > 0)
+    throw InputError("<command line>", "--trials",
+                     "the study's design." + config::to_string(study.design.method) +
+                         " sets the number of trials (its points); leave --trials out");
+  points_ = std::make_shared<const McPoints>(study, trials);
   id_ = mc_identity_template();
   id_.name = study.name;
   id_.file = study.source_file;
   id_.hash = study.hash;
-  id_.trials = trials > 0 ? trials : static_cast<std::size_t>(study.trials);
+  id_.extra = {{"design", config::to_string(study.design.method)}};
+  id_.trials = points_->size();
   id_.columns = header_text(columns(study));
   id_.types = column_types(columns(study));
 }
 
 std::string McTrials::scenario_file(std::size_t i) const { return mc_scenario_file(i); }
 
+std::vector<double> McTrials::values(std::size_t i) const { return points_->values(i); }
+
 config::Scenario McTrials::scenario(std::size_t i) const {
-  return config::mc_trial_scenario(study_, i, config::mc_draw(study_, i));
+  config::Scenario sc = config::mc_trial_scenario(study_, i, points_->values(i));
+  sc.sim.seed = points_->seed(i);
+  return sc;
 }
 
 std::string McTrials::row(std::size_t i, const config::Scenario& scenario, const TrialRun& run) const {
-  const std::vector<double> values = config::mc_draw(study_, i);
+  const std::vector<double> values = points_->values(i);
   McTrial t{i, scenario.sim.seed, values, run, scenario, {}, "-"};
   if (run.result) {
     t.margins = trial_margins(*run.result, scenario);
@@ -119,6 +132,7 @@ StudyIdentity mc_identity_template() {
   StudyIdentity id;
   id.format = "inpipe-monte-carlo-shard 2";
   id.program = "monte_carlo";
+  id.extra = {{"design", ""}};
   return id;
 }
 
@@ -133,7 +147,7 @@ RunSummary run_monte_carlo(const config::McStudy& study, std::size_t trials, con
   RunSummary s = run_shard(list, locked);
   const ShardMeta meta{list.identity(), opt.shard};
   write_file(opt.out / "trials.csv", table_text(meta.study.columns, s.rows));
-  write_file(opt.out / "report.md", mc_report(meta, s.rows, opt.out));
+  write_file(opt.out / "report.md", mc_report(meta, s.rows, opt.out, &study));
   write_run_info(opt.out, RunInfo{meta.study.program, opt.shard.text(), &s, {}, s.rows.size()});
   return s;
 }
@@ -144,7 +158,17 @@ Rows merge_monte_carlo(const std::vector<fs::path>& dirs, const fs::path& out) {
   copy_scenarios(m, out, mc_scenario_file);
   write_store(out, m.meta, m.rows);
   write_file(out / "trials.csv", table_text(m.meta.study.columns, m.rows));
-  write_file(out / "report.md", mc_report(m.meta, m.rows, out));
+  // A design's report needs its design: the study file again, which must still be the shards' study.
+  std::optional<config::McStudy> study;
+  const std::string method = m.meta.study.extra.at(0).second;
+  if (method != config::to_string(config::McMethod::monte_carlo)) {
+    study.emplace(config::load_mc_study_file(m.meta.study.file));
+    if (study->hash != m.meta.study.hash)
+      throw InputError((dirs.front() / kMetaName).string(), "study_hash",
+                       "the study " + m.meta.study.file + " changed since the shards ran (hash " + study->hash +
+                           ", the shards' " + m.meta.study.hash + ")");
+  }
+  write_file(out / "report.md", mc_report(m.meta, m.rows, out, study ? &*study : nullptr));
   std::vector<std::string> from;
   for (const fs::path& d : dirs) from.push_back(d.string());
   write_run_info(out, RunInfo{m.meta.study.program, m.meta.shard.text(), nullptr, from, m.rows.size()});

@@ -276,6 +276,23 @@ TEST_F(MonteCarlo, BadInputExitsTwo) {
   EXPECT_EQ(r.exit_code, 2) << r;
   EXPECT_NE(r.err.find("trails"), std::string::npos) << r;
 
+  // Designs (issue 19, item 7): a sensitivity method on a parameter without a distribution, a
+  // rare-event target without a margin or with an unknown one, an unknown method; each names its key.
+  const auto design_error = [&](const std::string& design, const std::string& key, const std::string& says) {
+    write_text(dir_ / "design.yaml", std::string(kTinyStudy) + "design: " + design + "\n");
+    const CliResult d = mc("design.yaml --out x");
+    EXPECT_EQ(d.exit_code, 2) << design << "\n" << d;
+    EXPECT_NE(d.err.find(key), std::string::npos) << design << "\n" << d;
+    EXPECT_NE(d.err.find(says), std::string::npos) << design << "\n" << d;
+  };
+  design_error("{method: morris, parameters: [robot.wheel_friction, robot.body_mass_kg]}", "design.parameters[1]",
+               "has no distribution in this study's parameters");
+  design_error("{method: sobol, parameters: [robot.tyre_grip]}", "design.parameters[0]", "has no distribution");
+  design_error("{method: subset, threshold: 30}", "design.margin", "required");
+  design_error("{method: subset, margin: wobble, threshold: 30}", "design.margin", "is not a margin; allowed:");
+  design_error("{method: latin_hypercube}", "design.method", "latin_hypercube");
+  design_error("{method: morris, base_samples: 4}", "design.base_samples", "is a key of design.method sobol");
+  design_error("{method: morris, levels: 3}", "design.levels", "must be even");
   EXPECT_EQ(mc("study.yaml --shard 2/2 --out x").exit_code, 2);
   EXPECT_EQ(mc("study.yaml --threads 0 --out x").exit_code, 2);
   EXPECT_EQ(mc("study.yaml").exit_code, 2);  // no --out

@@ -13,7 +13,10 @@
 #include "inpipe/config/mc_study.hpp"
 #include "inpipe/core/text.hpp"
 #include "inpipe/sim/assets.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/stats/sensitivity.hpp"
 #include "inpipe/study/artefact.hpp"
+#include "inpipe/study/mc_design.hpp"
 #include "inpipe/study/monte_carlo.hpp"
 
 namespace {
@@ -114,6 +117,53 @@ TEST(McKind, TheRowOfATrialThatThrew) {
   expected += ",error,0,0,0,0,0,0,0,0,0,0,0,0,0,-,-,-,-,-,exception: boom at line 2,trials/000002.yaml";
   EXPECT_EQ(list.row(2, list.scenario(2), run), expected);
   fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+// A Morris design over two of the tiny study's parameters (2 trajectories: 6 runs): trial i runs
+// point i of stats::MorrisDesign (its values, the others at their medians, and its seed); one and
+// two threads and merged shards write the same files, report.md's sensitivity section included.
+TEST(McKind, AMorrisDesignRunsItsPointsAndMergesToTheSameFiles) {
+  const fs::path dir = fresh_dir();
+  const std::string text = std::string(kTinyStudy) +
+                           "design: {method: morris, parameters: [flow.speed_mps, robot.wheel_friction], "
+                           "trajectories: 2, levels: 4}\nartefact_check: false\n";
+  // The merge reads the study file again for its design: the study is loaded from a file.
+  write_text(dir / "tiny_morris.yaml", text);
+  const config::McStudy st = config::load_mc_study_file((dir / "tiny_morris.yaml").string());
+  const McTrials list(st, 0);
+  ASSERT_EQ(list.identity().trials, 6u);
+  EXPECT_THROW(McTrials(st, 3), InputError);  // a design sets its own count
+  const stats::MorrisDesign design({uncertain_parameter(st.parameters[1]), uncertain_parameter(st.parameters[0])}, 2, 4,
+                                   st.seed);
+  for (std::size_t i = 0; i < 6; ++i) {
+    const std::vector<double> x = design.point(i), v = list.values(i);
+    EXPECT_EQ(v[1], x[0]);  // flow.speed_mps
+    EXPECT_EQ(v[0], x[1]);  // robot.wheel_friction
+    EXPECT_EQ(v[2], uncertain_parameter(st.parameters[2]).inverse_cdf(0.5));  // held at the median: 2 mm
+    EXPECT_NEAR(v[2], 2.0, 1e-12);
+    EXPECT_EQ(list.scenario(i).sim.seed, design.run_seed(i));
+  }
+  EXPECT_EQ(list.scenario(0).sim.seed, list.scenario(2).sim.seed);  // one trajectory, one seed
+  // Into the same path each time (report.md's replay commands name it).
+  const fs::path r = dir / "r";
+  const RunSummary one = run_monte_carlo(st, 0, options(r, 1));
+  fs::rename(r, dir / "one");
+  const RunSummary two = run_monte_carlo(st, 0, options(r, 2));
+  EXPECT_EQ(one.rows, two.rows);
+  for (const char* f : {"trials.csv", "report.md"}) EXPECT_EQ(read_text(r / f), read_text(dir / "one" / f)) << f;
+  fs::rename(r, dir / "two");
+  run_monte_carlo(st, 0, options(dir / "s0", 2, Shard{0, 2}));
+  run_monte_carlo(st, 0, options(dir / "s1", 1, Shard{1, 2}));
+  EXPECT_EQ(merge_monte_carlo({dir / "s0", dir / "s1"}, r), one.rows);
+  for (const char* f : {"trials.csv", "report.md"}) EXPECT_EQ(read_text(r / f), read_text(dir / "one" / f)) << f;
+  const std::string md = read_text(dir / "one/report.md");
+  EXPECT_NE(md.find("## Sensitivity"), std::string::npos);
+  EXPECT_NE(md.find("Morris elementary effects"), std::string::npos);
+  if (!HasFailure()) fs::remove_all(dir);
 }
 
 }  // namespace

@@ -63,6 +63,40 @@ struct McParameter {
   std::string note;                 // where the distribution comes from
 };
 
+// How the study's trials are chosen (the `design` key; docs/studies.md, "Sensitivity and rare
+// failures"). monte_carlo (the default, no `design` key): trial i draws every parameter (mc_draw).
+// sobol, morris: trial i is point i of a Sobol (Saltelli) or Morris design over `parameters` (all
+// of the study's by default; the others held at their medians), run with the design's seed for
+// point i (common random numbers where the design asks for them; stats/sensitivity.hpp). subset:
+// subset simulation of P(margin crosses threshold) (stats/subset.hpp) in batches through the runner.
+enum class McMethod { monte_carlo, sobol, morris, subset };
+std::string to_string(McMethod m);
+
+// The margins a subset simulation can target (columns of trials.csv, study/margins.hpp) and which
+// way is failure: g = threshold - value for a largest-value margin, value - threshold for a
+// smallest-value one; failure is g <= 0.
+struct McMargin {
+  const char* name;
+  bool failure_above;  // true: the value failing is >= threshold (a largest-value margin)
+};
+const std::vector<McMargin>& mc_margins();
+
+struct McDesign {
+  McMethod method = McMethod::monte_carlo;
+  std::vector<std::size_t> parameters;  // indices into McStudy::parameters that the design varies
+  // sobol
+  int base_samples = 8, replicates = 2;
+  bool sobol_sequence = true;           // sampling: sobol_sequence | pseudo_random
+  // morris
+  int trajectories = 8, levels = 4;
+  // subset
+  std::string margin;                   // one of mc_margins()
+  double threshold = 0.0;
+  int samples_per_level = 20;
+  double p0 = 0.1;
+  int max_levels = 4;
+};
+
 struct McStudy {
   std::string name = "monte_carlo";
   std::string source_file;
@@ -72,6 +106,9 @@ struct McStudy {
   std::uint64_t seed = 1;
   int trials = 20;
   std::vector<McParameter> parameters;
+  McDesign design;
+  // artefact_check: every failure rerun at half the step and a converged solver (study/artefact.hpp).
+  bool artefact_check = true;
   // FNV-1a 64 (hex) of the study file's bytes and the base scenario's resolved YAML: shards of one
   // study record it, and `monte_carlo merge` refuses shards whose hashes differ.
   std::string hash;
@@ -84,6 +121,7 @@ McStudy load_mc_study_file(const std::string& path);
 McStudy load_mc_study_text(const std::string& yaml, const std::string& display_name, const std::string& base_dir);
 
 std::uint64_t mc_trial_seed(const McStudy& study, std::size_t index);
+
 // The drawn value of each parameter of trial `index`, in the parameters' units.
 std::vector<double> mc_draw(const McStudy& study, std::size_t index);
 // The base scenario with the values applied, named "<study>_<index>", checked by writing it

@@ -11,6 +11,7 @@
 //                  trials with their replay commands, plots (plots/, gnuplot; skipped without it)
 // A shard writes these for its own trials; merging the shards writes what one unsharded run writes.
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,19 +20,25 @@
 
 namespace inpipe::study {
 
+class McPoints;  // the study's design: values and seed of each trial (mc_design.hpp)
+
 class McTrials : public TrialList {
  public:
-  // The first `trials` trials of the study (its own count when 0). The study must outlive the list.
+  // The first `trials` trials of the study (its own count when 0); a sobol or morris design has
+  // its own count, and `trials` > 0 is an InputError naming --trials. The study must outlive the list.
   McTrials(const config::McStudy& study, std::size_t trials);
   const StudyIdentity& identity() const override { return id_; }
   std::string scenario_file(std::size_t i) const override;
   config::Scenario scenario(std::size_t i) const override;
   std::string row(std::size_t i, const config::Scenario& scenario, const TrialRun& run) const override;
   bool records_run_errors() const override { return true; }
-  bool checks_artefacts() const override { return true; }
+  bool checks_artefacts() const override { return study_.artefact_check; }
+  std::vector<double> values(std::size_t i) const;  // trial i's parameter values
+  const McPoints& points() const { return *points_; }
 
  private:
   const config::McStudy& study_;
+  std::shared_ptr<const McPoints> points_;
   StudyIdentity id_;
 };
 
