@@ -12,6 +12,7 @@
 #include "inpipe/study/margins.hpp"
 #include "inpipe/study/mc_design.hpp"
 #include "mc_report.hpp"
+#include "mc_subset.hpp"
 #include "run_info.hpp"
 
 namespace inpipe::study {
@@ -118,7 +119,11 @@ config::Scenario McTrials::scenario(std::size_t i) const {
 }
 
 std::string McTrials::row(std::size_t i, const config::Scenario& scenario, const TrialRun& run) const {
-  const std::vector<double> values = points_->values(i);
+  return row_with(i, scenario, run, points_->values(i));
+}
+
+std::string McTrials::row_with(std::size_t i, const config::Scenario& scenario, const TrialRun& run,
+                               const std::vector<double>& values) const {
   McTrial t{i, scenario.sim.seed, values, run, scenario, {}, "-"};
   if (run.result) {
     t.margins = trial_margins(*run.result, scenario);
@@ -139,6 +144,12 @@ StudyIdentity mc_identity_template() {
 std::string mc_scenario_file(std::size_t i) { return format("trials/%06zu.yaml", i); }
 
 RunSummary run_monte_carlo(const config::McStudy& study, std::size_t trials, const RunOptions& opt) {
+  if (study.design.method == config::McMethod::subset) {
+    if (trials > 0)
+      throw InputError("<command line>", "--trials",
+                       "design.method subset sets its runs (samples_per_level and its levels); leave --trials out");
+    return run_mc_subset(study, opt);
+  }
   const McTrials list(study, trials);
   make_directory(opt.out);
   const DirLock lock(opt.out, DirLock::Mode::exclusive, "--out", list.identity().program);

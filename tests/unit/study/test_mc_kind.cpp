@@ -15,6 +15,7 @@
 #include "inpipe/sim/assets.hpp"
 #include "inpipe/core/error.hpp"
 #include "inpipe/stats/sensitivity.hpp"
+#include "inpipe/stats/subset.hpp"
 #include "inpipe/study/artefact.hpp"
 #include "inpipe/study/mc_design.hpp"
 #include "inpipe/study/monte_carlo.hpp"
@@ -163,6 +164,57 @@ TEST(McKind, AMorrisDesignRunsItsPointsAndMergesToTheSameFiles) {
   const std::string md = read_text(dir / "one/report.md");
   EXPECT_NE(md.find("## Sensitivity"), std::string::npos);
   EXPECT_NE(md.find("Morris elementary effects"), std::string::npos);
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+// A subset simulation through the runner on the tiny study (4 samples per level, p0 = 0.5, two
+// levels at most): its batches are the stats estimator's, each point's g is threshold - its row's
+// largest tilt, and one and two threads write the same subset.csv and report.md; a rerun resumes
+// every batch (runs nothing). The estimate is the stats module's from the same margins.
+TEST(McKind, ASubsetSimulationRunsItsBatchesThroughTheRunner) {
+  const fs::path dir = fresh_dir();
+  const std::string text = std::string(kTinyStudy) +
+                           "design: {method: subset, parameters: [flow.speed_mps], margin: max_tilt_deg, threshold: 0.3, "
+                           "samples_per_level: 4, p0: 0.5, max_levels: 2}\nartefact_check: false\n";
+  write_text(dir / "tiny_subset.yaml", text);
+  const config::McStudy st = config::load_mc_study_file((dir / "tiny_subset.yaml").string());
+  const fs::path r = dir / "r";
+  const RunSummary one = run_monte_carlo(st, 0, options(r, 1));
+  fs::rename(r, dir / "one");
+  const RunSummary two = run_monte_carlo(st, 0, options(r, 2));
+  for (const char* f : {"subset.csv", "report.md"}) EXPECT_EQ(read_text(r / f), read_text(dir / "one" / f)) << f;
+  EXPECT_EQ(one.ran, two.ran);
+  EXPECT_EQ(run_monte_carlo(st, 0, options(r, 2)).ran, 0u);  // every batch resumed
+  EXPECT_THROW(run_monte_carlo(st, 0, options(dir / "sh", 1, Shard{0, 2})), InputError);
+  // Replay the estimator on subset.csv's g, batch by batch: the same points and the same estimate.
+  const std::vector<std::string> lines = csv_records(read_text(r / "subset.csv"));
+  const std::vector<std::string> head = csv_fields(lines.at(0));
+  const auto col = [&](const std::string& n) { return std::size_t(std::find(head.begin(), head.end(), n) - head.begin()); };
+  stats::SubsetOptions so;
+  so.samples_per_level = 4;
+  so.p0 = 0.5;
+  so.max_levels = 2;
+  so.seed = st.seed;
+  stats::SubsetSimulation ss({uncertain_parameter(st.parameters[1])}, so);
+  std::size_t line = 1;
+  for (int b = 0; !ss.done(); ++b) {
+    std::vector<double> g;
+    for (const stats::SubsetPoint& p : ss.batch()) {
+      ASSERT_LT(line, lines.size());
+      const std::vector<std::string> f = csv_fields(lines[line++]);
+      EXPECT_EQ(f[col("batch")], std::to_string(b));
+      EXPECT_EQ(f[col("flow.speed_mps")], format("%.6g", p.x[0]));
+      EXPECT_EQ(f[col("g")], format("%.6g", 0.3 - std::stod(f[col("max_tilt_deg")])));
+      g.push_back(std::stod(f[col("g")]));
+    }
+    ss.submit(g);
+  }
+  EXPECT_EQ(line, lines.size());
+  EXPECT_NE(read_text(r / "report.md").find(format("**P(failure) = %.3g**", ss.result().probability)), std::string::npos);
   if (!HasFailure()) fs::remove_all(dir);
 }
 

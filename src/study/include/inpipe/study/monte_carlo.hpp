@@ -34,6 +34,9 @@ class McTrials : public TrialList {
   bool records_run_errors() const override { return true; }
   bool checks_artefacts() const override { return study_.artefact_check; }
   std::vector<double> values(std::size_t i) const;  // trial i's parameter values
+  // The row of trial i run with these parameter values (row() with values(i); subset batches).
+  std::string row_with(std::size_t i, const config::Scenario& scenario, const TrialRun& run,
+                       const std::vector<double>& values) const;
   const McPoints& points() const { return *points_; }
 
  private:
