@@ -395,6 +395,7 @@ const std::vector<McMargin>& mc_margins() {
   static const std::vector<McMargin> m{{"min_wheel_normal_N", false},
                                        {"max_tilt_deg", true},
                                        {"max_friction_use", true},
+                                       {"max_traction_use", true},
                                        {"short_of_goal_m", true}};
   return m;
 }

@@ -11,10 +11,24 @@ TrialMargins trial_margins(const sim::RunResult& run, const config::Scenario& sc
   TrialMargins m;
   m.min_wheel_normal_N = nan;
   m.min_clearance_ahead_m = nan;
+  m.max_traction_use = nan;
+  const double mu = sc.robot.wheel_friction * sc.pipe.wall_friction;
   for (const sim::Sample& smp : run.trajectory) {
-    if (smp.phase != "settle")
-      for (double f : smp.normal_force_N)
+    if (smp.phase != "settle") {
+      double friction = 0.0, normal = 0.0;
+      for (int w = 0; w < 3; ++w) {
+        const double f = smp.normal_force_N[w];
         if (std::isnan(m.min_wheel_normal_N) || f < m.min_wheel_normal_N) m.min_wheel_normal_N = f;
+        if (f > 0.0) {
+          normal += f;
+          friction += std::fabs(smp.friction_force_N[w]);
+        }
+      }
+      if (normal > 0.0 && mu > 0.0) {
+        const double use = friction / (mu * normal);
+        if (std::isnan(m.max_traction_use) || use > m.max_traction_use) m.max_traction_use = use;
+      }
+    }
     for (double d : smp.clearance_distance_m)
       if (std::isfinite(d) && (std::isnan(m.min_clearance_ahead_m) || d < m.min_clearance_ahead_m))
         m.min_clearance_ahead_m = d;

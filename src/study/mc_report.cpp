@@ -223,12 +223,13 @@ void margins(std::ostream& md, const McTable& m) {
   md << "\n## Margins\n\n"
      << "Per trial (trials.csv; src/study/include/inpipe/study/margins.hpp): the smallest wheel normal force over "
         "the drive (0: a wheel left the wall), the largest tilt over the whole run, the largest friction use over "
-        "the steady ticks (1: a wheel at the limit of sliding), the smallest clearance ahead reported by the "
+        "the steady ticks (1: a wheel at the limit of sliding), the largest traction use over the drive (the wheels' "
+        "friction summed over mu times their normal forces summed; 1: the whole grip in use), the smallest clearance ahead reported by the "
         "predictive look-ahead (nan without it), the distance short of the goal. Minimum / median / maximum over "
         "the trials with a value.\n\n"
      << "| margin | passed: min / median / max | failed: min / median / max |\n|---|---|---|\n";
-  for (const char* name : {"min_wheel_normal_N", "max_tilt_deg", "max_friction_use", "min_clearance_ahead_m",
-                           "short_of_goal_m"}) {
+  for (const char* name : {"min_wheel_normal_N", "max_tilt_deg", "max_friction_use", "max_traction_use",
+                           "min_clearance_ahead_m", "short_of_goal_m"}) {
     const std::size_t c = m.t.col(name);
     std::vector<double> v[2];
     for (std::size_t r = 0; r < m.t.rows.size(); ++r) {
@@ -252,8 +253,9 @@ void margins(std::ostream& md, const McTable& m) {
 }
 
 // The outputs the sensitivity indices are computed for: failure (1 for any outcome but passed, 0
-// for passed) and three margins (margins.hpp).
-const std::vector<std::string> kSensitivityOutputs{"failed", "max_tilt_deg", "min_wheel_normal_N", "short_of_goal_m"};
+// for passed) and four margins (margins.hpp).
+const std::vector<std::string> kSensitivityOutputs{"failed", "max_tilt_deg", "min_wheel_normal_N", "max_traction_use",
+                                                   "short_of_goal_m"};
 
 std::vector<double> output_values(const McTable& m, const std::string& name) {
   std::vector<double> y;

@@ -21,7 +21,7 @@ namespace {
 constexpr std::uint64_t kSubsetSeedStream = 0x5B5E7'0001;
 
 // One batch as a trial list: point j runs the study's base scenario with the design's parameters
-// at the point's values (the others at their medians) and a seed from (level, chain, step).
+// at the point's values (the others at their medians) and the subset's one simulation seed.
 class BatchTrials : public TrialList {
  public:
   BatchTrials(const config::McStudy& study, const McTrials& columns_of, std::size_t batch,
@@ -47,11 +47,10 @@ class BatchTrials : public TrialList {
     for (std::size_t j = 0; j < study_.design.parameters.size(); ++j) v.at(study_.design.parameters[j]) = points_.at(i).x.at(j);
     return v;
   }
-  std::uint64_t seed(std::size_t i) const {
-    const stats::SubsetPoint& p = points_.at(i);
-    const std::uint64_t level = derive_seed(derive_seed(study_.seed, kSubsetSeedStream), std::uint64_t(p.level));
-    return derive_seed(derive_seed(level, std::uint64_t(p.chain)), std::uint64_t(p.step));
-  }
+  // One simulation seed for every point: the margin must be a function of the parameters for the
+  // Markov chains (docs/statistics.md section 7), so the estimate is conditional on that one noise
+  // realisation.
+  std::uint64_t seed(std::size_t) const { return derive_seed(study_.seed, kSubsetSeedStream); }
   config::Scenario scenario(std::size_t i) const override {
     config::Scenario sc = config::mc_trial_scenario(study_, i, values(i));
     sc.sim.seed = seed(i);
@@ -135,8 +134,9 @@ RunSummary run_mc_subset(const config::McStudy& study, const RunOptions& opt) {
   for (std::size_t j = 0; j < d.parameters.size(); ++j)
     md << (j ? ", " : "") << study.parameters[d.parameters[j]].name;
   md << " (the others at their medians), " << d.samples_per_level << " samples per level, p0 = " << format("%g", d.p0)
-     << ", at most " << d.max_levels << " levels; each point runs with its own simulation seed from (level, chain, "
-        "step). Every evaluated point is a row of `subset.csv`; batch b's runs are in `batches/NNNN`.\n\n"
+     << ", at most " << d.max_levels << " levels. Every point runs with one simulation seed (the margin must be a "
+        "function of the parameters for the Markov chains), so the estimate is conditional on that sensor-noise "
+        "realisation. Every evaluated point is a row of `subset.csv`; batch b's runs are in `batches/NNNN`.\n\n"
      << "**P(failure) = " << format("%.3g", res.probability) << "**, 95 % interval [" << format("%.3g", res.low) << ", "
      << format("%.3g", res.high) << "] (lognormal with the conservative c.o.v. " << format("%.3g", res.cov_upper)
      << "; the uncorrelated-levels c.o.v. is " << format("%.3g", res.cov) << "), from " << res.evaluations

@@ -7,6 +7,7 @@
 // g = threshold - value (largest-value margins) or value - threshold (smallest-value), from its
 // row; failure is g <= 0. Writes DIR/subset.csv (every evaluated point: batch, level, chain, step,
 // its values, outcome, margin value, g) and DIR/report.md (the estimate, its interval, the levels).
+// Every point runs with one simulation seed (docs/statistics.md section 7).
 #include "inpipe/config/mc_study.hpp"
 #include "inpipe/study/runner.hpp"
 

@@ -67,6 +67,7 @@ std::vector<Column<McTrial>> columns(const config::McStudy& study) {
       {"min_wheel_normal_N", FieldType::number, [](const McTrial& t) { return margin_text(t.margins.min_wheel_normal_N); }},
       {"max_tilt_deg", FieldType::number, [](const McTrial& t) { return margin_text(t.margins.max_tilt_deg); }},
       {"max_friction_use", FieldType::number, [](const McTrial& t) { return margin_text(t.margins.max_friction_use); }},
+      {"max_traction_use", FieldType::number, [](const McTrial& t) { return margin_text(t.margins.max_traction_use); }},
       {"min_clearance_ahead_m", FieldType::number,
        [](const McTrial& t) { return margin_text(t.margins.min_clearance_ahead_m); }},
       {"short_of_goal_m", FieldType::number, [](const McTrial& t) { return margin_text(t.margins.short_of_goal_m); }},

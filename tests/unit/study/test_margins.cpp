@@ -32,9 +32,16 @@ TEST(Margins, FromTheSamplesAndTheRunsFigures) {
   run.max_abs_yaw_deg_all = 7.25;
   run.max_friction_use = {0.3, 0.8, 0.55};
   run.distance_m = 1.2;
+  for (sim::Sample& smp : run.trajectory) smp.friction_force_N = {1, 1, 1};
+  run.trajectory[1].friction_force_N = {2, 3, 1.25};
   config::Scenario sc;
   sc.goal.distance_m = 1.6;
+  sc.robot.wheel_friction = 0.5;
+  sc.pipe.wall_friction = 1.0;
   const TrialMargins m = trial_margins(run, sc);
+  // Traction use per drive sample: (2 + 3 + 1.25) / (0.5 x 6.25) = 2 (a sliding robot); (1 + 1 + 1) /
+  // (0.5 x 7.5) = 0.8; the last (1 + 1 + 1) / (0.5 x 6.5) = 0.923. The settle sample's is not counted.
+  EXPECT_DOUBLE_EQ(m.max_traction_use, 2.0);
   EXPECT_DOUBLE_EQ(m.min_wheel_normal_N, 1.25);
   EXPECT_DOUBLE_EQ(m.max_tilt_deg, 7.25);
   EXPECT_DOUBLE_EQ(m.max_friction_use, 0.8);
@@ -53,6 +60,7 @@ TEST(Margins, UndefinedWithoutDriveOrLookAhead) {
   const TrialMargins m = trial_margins(run, config::Scenario{});
   EXPECT_TRUE(std::isnan(m.min_wheel_normal_N));
   EXPECT_TRUE(std::isnan(m.min_clearance_ahead_m));
+  EXPECT_TRUE(std::isnan(m.max_traction_use));
   EXPECT_EQ(run_end(sim::RunResult{}).phase, "settle");
 }
 

@@ -60,7 +60,7 @@ TEST(McKind, RowsAreTheDrawsAndDirectRunsAndMergeToTheSameFiles) {
   EXPECT_EQ(list.identity().columns,
             "trial,seed,robot.wheel_friction,flow.speed_mps,obstacle.height_mm,pipe.inner_diameter_in,outcome,"
             "distance_m,sim_time_s,max_abs_pitch_deg,max_abs_yaw_deg,max_abs_pitch_deg_all,max_abs_yaw_deg_all,"
-            "rescue_activations,min_wheel_normal_N,max_tilt_deg,max_friction_use,min_clearance_ahead_m,"
+            "rescue_activations,min_wheel_normal_N,max_tilt_deg,max_friction_use,max_traction_use,min_clearance_ahead_m,"
             "short_of_goal_m,end_s_m,end_phase,end_place,half_step_outcome,converged_solver_outcome,artefact_check,"
             "outcome_detail,scenario");
 
@@ -75,7 +75,7 @@ TEST(McKind, RowsAreTheDrawsAndDirectRunsAndMergeToTheSameFiles) {
   ASSERT_EQ(two.rows.size(), 3u);
   for (const auto& [i, row] : two.rows) {
     const std::vector<std::string> f = csv_fields(row);
-    ASSERT_EQ(f.size(), 27u) << row;
+    ASSERT_EQ(f.size(), 28u) << row;
     EXPECT_EQ(f[0], std::to_string(i));
     EXPECT_EQ(f[1], std::to_string(config::mc_trial_seed(st, i)));
     const std::vector<double> v = config::mc_draw(st, i);
@@ -83,13 +83,13 @@ TEST(McKind, RowsAreTheDrawsAndDirectRunsAndMergeToTheSameFiles) {
     const sim::RunResult direct = sim::run(sim::build_assets(config::mc_trial_scenario(st, i, v)));
     EXPECT_EQ(f[6], sim::to_string(direct.outcome));
     EXPECT_EQ(f[7], format("%.4f", direct.distance_m));
-    EXPECT_EQ(f[26], mc_scenario_file(i));
+    EXPECT_EQ(f[27], mc_scenario_file(i));
     // The margins from the direct run (margins.hpp): tilt, distance short of the goal.
     EXPECT_EQ(f[15], format("%.4g", std::max(direct.max_abs_pitch_deg_all, direct.max_abs_yaw_deg_all)));
-    EXPECT_EQ(f[18], format("%.4g", std::max(0.0, 0.25 - direct.distance_m)));
+    EXPECT_EQ(f[19], format("%.4g", std::max(0.0, 0.25 - direct.distance_m)));
     // A passed trial is not rerun; a failure is, and its verdict follows its reruns.
-    if (f[6] == "passed") EXPECT_EQ(f[22] + f[23] + f[24], "---");
-    else EXPECT_EQ(f[24], artefact_verdict(f[6], {{"half_step", f[22]}, {"converged_solver", f[23]}}));
+    if (f[6] == "passed") EXPECT_EQ(f[23] + f[24] + f[25], "---");
+    else EXPECT_EQ(f[25], artefact_verdict(f[6], {{"half_step", f[23]}, {"converged_solver", f[24]}}));
   }
 
   run_monte_carlo(st, 0, options(dir / "s0", 1, Shard{0, 2}));
@@ -115,7 +115,7 @@ TEST(McKind, TheRowOfATrialThatThrew) {
   run.error = "exception: boom\nat line 2";
   std::string expected = "2," + std::to_string(config::mc_trial_seed(st, 2));
   for (double x : v) expected += "," + format("%.6g", x);
-  expected += ",error,0,0,0,0,0,0,0,0,0,0,0,0,0,-,-,-,-,-,exception: boom at line 2,trials/000002.yaml";
+  expected += ",error,0,0,0,0,0,0,0,0,0,0,0,0,0,0,-,-,-,-,-,exception: boom at line 2,trials/000002.yaml";
   EXPECT_EQ(list.row(2, list.scenario(2), run), expected);
   fs::remove_all(dir);
 }

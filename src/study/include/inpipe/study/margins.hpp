@@ -20,6 +20,11 @@ struct TrialMargins {
   // The largest friction use |F_t| / (mu F_n) of any wheel over the steady ticks (the run's
   // max_friction_use; 1 = at the limit of sliding).
   double max_friction_use = 0.0;
+  // The largest traction use over the drive's samples (transient included): the wheels' friction
+  // forces summed over the wheels in contact, over mu times their normal forces summed, with
+  // mu = robot.wheel_friction x pipe.wall_friction (Bullet's combination). 1: the robot's whole
+  // grip is in use and it slides. NaN when no sample of the drive has a wheel pressing.
+  double max_traction_use = 0.0;
   // The smallest clearance ahead: the closest obstacle edge any wheel's look-ahead reported (m);
   // NaN when nothing was reported (only rescue.mode predictive queries the clearance).
   double min_clearance_ahead_m = 0.0;
