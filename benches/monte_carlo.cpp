@@ -9,6 +9,10 @@
 // byte for byte on any number of threads, any sharding, and across interruptions. A trial that throws anything but an InputError is recorded
 // as outcome `error`; an InputError (the drawn values make an invalid scenario) exits 2.
 //
+// A study's `design` (config/mc_study.hpp, docs/studies.md) runs a Sobol or Morris design instead
+// of independent draws (report.md's Sensitivity section), or a subset simulation of a rare failure
+// (subset.csv and report.md; not shardable).
+//
 // Sharding: shard i/N runs the trial indices k with k mod N == i (round robin, so every shard gets
 // a similar mix of the study). `monte_carlo merge DIR... --out DIR` checks that the shards hold the
 // same study (hash and trial count) and together every index exactly once, and writes the merged
