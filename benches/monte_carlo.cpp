@@ -102,8 +102,11 @@ int run(const Options& opt) {
   if (s.resumed) std::printf(" (%zu more resumed from %s)", s.resumed, (ro.out / "rows.csv").c_str());
   if (!s.discarded.empty()) std::printf(" (%zu of its lines discarded and run again)", s.discarded.size());
   const std::size_t total = static_cast<std::size_t>(opt.trials > 0 ? opt.trials : st.trials);
-  std::printf("\nmonte_carlo: shard %s of %zu trials; wrote %s/{trials.csv,report.md}\n", opt.shard.text().c_str(),
-              total, opt.out.c_str());
+  if (st.design.method == config::McMethod::subset)
+    std::printf("\nmonte_carlo: subset simulation; wrote %s/{subset.csv,report.md}\n", opt.out.c_str());
+  else
+    std::printf("\nmonte_carlo: shard %s of %zu trials; wrote %s/{trials.csv,report.md}\n", opt.shard.text().c_str(),
+                total, opt.out.c_str());
   return 0;
 }
 
