@@ -6,7 +6,7 @@
 //
 // AnalyticWallShape: a static concave shape (CUSTOM_CONCAVE_SHAPE_TYPE) whose box is the wall's;
 // it has no triangles (processAllTriangles reports none, so ray tests and convex shapes other
-// than spheres do not see it: world.cpp keeps the hull on the meshed wall).
+// than spheres do not see it: world.cpp lets only the wheels collide with it).
 // AnalyticWallSphereAlgorithm: each call replaces the manifold's points by the wall's contacts
 // with the sphere (AnalyticWall::sphere_contacts) that lie within the manifold's contact-breaking
 // threshold; the manifold point's index on the wall side is the piece's index. A fresh manifold

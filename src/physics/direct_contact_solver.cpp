@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include <BulletCollision/BroadphaseCollision/btBroadphaseProxy.h>
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
@@ -56,7 +57,18 @@ void DirectContactSolver::gather(btPersistentManifold** manifolds, int numManifo
   points_.clear();
   stops_.clear();
   limits_.clear();
-  for (int k = 0; k < numManifolds; ++k) {
+  // The manifolds in a canonical order, by the world indices of their two objects: the island
+  // hands them over in the broadphase's pair order, which depends on the broadphase's history
+  // (when static boxes move to its fixed set, how pairs are cleaned up), and the rows' order
+  // decides the last bits of the solve.
+  manifold_order_.resize(static_cast<std::size_t>(numManifolds));
+  for (int k = 0; k < numManifolds; ++k) manifold_order_[static_cast<std::size_t>(k)] = k;
+  const auto key = [&](int k) {
+    const int i0 = manifolds[k]->getBody0()->getWorldArrayIndex(), i1 = manifolds[k]->getBody1()->getWorldArrayIndex();
+    return std::make_pair(std::min(i0, i1), std::max(i0, i1));
+  };
+  std::stable_sort(manifold_order_.begin(), manifold_order_.end(), [&](int x, int y) { return key(x) < key(y); });
+  for (const int k : manifold_order_) {
     btPersistentManifold* manifold = manifolds[k];
     const btMultiBodyLinkCollider* a = btMultiBodyLinkCollider::upcast(manifold->getBody0());
     const btMultiBodyLinkCollider* b = btMultiBodyLinkCollider::upcast(manifold->getBody1());

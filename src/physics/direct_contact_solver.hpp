@@ -109,6 +109,7 @@ class DirectContactSolver : public btMultiBodyConstraintSolver {
   btMultiBody* body_ = nullptr;
   std::array<int, 3> wheel_links_{};
   ArticulatedBody art_;
+  std::vector<int> manifold_order_;
   std::vector<Point> points_;
   std::vector<Stop> stops_;
   std::vector<btMultiBodyJointLimitConstraint*> limits_;  // every stop constraint seen this step

@@ -53,6 +53,15 @@ constexpr double kContactProcessingThreshold_m = 2.0e-4;
 // Collision groups used only when the wall has analytic pieces: the wheels meet the analytic wall,
 // the hull the meshed pipe wall.
 constexpr int kAnalyticGroup = 64, kPipeMeshGroup = 128;
+// The static objects' broadphase mask: the robot's colliders (and ray tests), never another static
+// object. Two wall chunks, or a chunk and the analytic wall, would otherwise make a pair of their
+// own for every pair of overlapping boxes, an empty collision every step whose count grows with the
+// network (docs/performance.md, "The new path's tick, profiled").
+constexpr int kStaticMask =
+    btBroadphaseProxy::AllFilter ^ (btBroadphaseProxy::StaticFilter | kAnalyticGroup | kPipeMeshGroup);
+
+// A static object never moves: Bullet need not recompute its box every step (see create_world).
+void make_static(btCollisionObject& object) { object.setActivationState(ISLAND_SLEEPING); }
 
 }  // namespace
 
@@ -154,6 +163,9 @@ void PhysicsWorld::Impl::create_world(const StepSpec& step) {
   world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, solver.get(), &collision_config);
   world->setGravity(bt(step.gravity_W));
   world->getSolverInfo().m_numIterations = step.solver_iterations;
+  // Only active objects get their boxes recomputed each step: the robot's colliders, not the wall's
+  // chunks (make_static), whose number grows with the network.
+  world->setForceUpdateAllAabbs(false);
   // Two friction directions per contact, solved together as a friction cone, stated explicitly
   // (docs/physics-findings.md section 5).
   world->getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
@@ -165,8 +177,8 @@ void PhysicsWorld::Impl::create_world(const StepSpec& step) {
 
 // The shared chunks, each as a static collision object of this world. Bullet's collision objects
 // take a non-const shape pointer but only read it during collision detection. With the analytic
-// wall the wheels meet it instead of the meshed pipe wall, which the hull keeps (collision groups
-// kPipeMeshGroup, kAnalyticGroup; without it every group is as before).
+// wall the wheels meet it instead of the meshed pipe wall, and the hull meets neither (collision
+// groups kPipeMeshGroup, kAnalyticGroup; see add_colliders); without it every group is as before.
 void PhysicsWorld::Impl::add_wall(std::shared_ptr<const Wall> shared_wall) {
   wall = std::move(shared_wall);
   analytic = wall->has_analytic();
@@ -180,7 +192,8 @@ void PhysicsWorld::Impl::add_wall(std::shared_ptr<const Wall> shared_wall) {
     object->setCollisionFlags(object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT |
                               btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
     const int group = analytic && c.surface == Surface::pipe_wall ? kPipeMeshGroup : btBroadphaseProxy::StaticFilter;
-    world->addCollisionObject(object.get(), group, btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    make_static(*object);
+    world->addCollisionObject(object.get(), group, kStaticMask);
     wall_objects.push_back(std::move(object));
   }
   if (analytic) {
@@ -192,7 +205,8 @@ void PhysicsWorld::Impl::add_wall(std::shared_ptr<const Wall> shared_wall) {
     object->setSpinningFriction(0.0);
     object->setUserIndex(kSurfacePipeWall);
     object->setCollisionFlags(object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
-    world->addCollisionObject(object.get(), kAnalyticGroup, btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    make_static(*object);
+    world->addCollisionObject(object.get(), kAnalyticGroup, kStaticMask);
     wall_objects.push_back(std::move(object));
   }
 }
@@ -251,8 +265,11 @@ void PhysicsWorld::Impl::add_colliders(const MultibodySpec& r) {
   base_collider->setFriction(r.body_friction);
   base_collider->setContactProcessingThreshold(kContactProcessingThreshold_m);
   base_collider->setActivationState(DISABLE_DEACTIVATION);
-  world->addCollisionObject(base_collider.get(), btBroadphaseProxy::DefaultFilter,
-                            btBroadphaseProxy::StaticFilter | (analytic ? kPipeMeshGroup : 0));
+  // With the analytic wall the hull meets obstacle and sediment chunks only, not the meshed pipe
+  // wall: over the scenario catalog no hull point on the pipe wall ever came within the contact
+  // processing threshold (docs/performance.md, "The new path's tick, profiled"), and the pair cost
+  // a BVH walk every step. The meshed pipe wall then stays only for ray tests.
+  world->addCollisionObject(base_collider.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::StaticFilter);
   mb->setBaseCollider(base_collider.get());
   wheel_shape = std::make_unique<btSphereShape>(r.wheel_radius_m);
   for (int i = 0; i < 3; ++i) {

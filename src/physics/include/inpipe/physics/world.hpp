@@ -43,7 +43,8 @@ struct WallSpec {
   double friction = 1.0;
   // Opt-in: the pipe wall as the network describes it (sim/analytic_wall.hpp). With pieces, the
   // wheels collide with it instead of the chunks whose surface is Surface::pipe_wall; the hull
-  // keeps colliding with those chunks, and every chunk of Surface::obstacle stays for both. Its
+  // collides with neither (physics/world.cpp says why), those chunks stay for ray_cast only, and
+  // every chunk of Surface::obstacle stays for the wheels and the hull. Its
   // contacts are reported (read_contact_points) with chunk = chunks.size() and triangle = the piece.
   AnalyticWallSpec analytic;
 };
