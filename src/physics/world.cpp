@@ -60,8 +60,12 @@ constexpr int kAnalyticGroup = 64, kPipeMeshGroup = 128;
 constexpr int kStaticMask =
     btBroadphaseProxy::AllFilter ^ (btBroadphaseProxy::StaticFilter | kAnalyticGroup | kPipeMeshGroup);
 
-// A static object never moves: Bullet need not recompute its box every step (see create_world).
-void make_static(btCollisionObject& object) { object.setActivationState(ISLAND_SLEEPING); }
+// A static object never moves: with the direct solve Bullet need not recompute its box every step
+// (see create_world). Bullet's own solvers keep the old way: their rows come in the broadphase's
+// pair order, which sleeping static boxes change, and today's path stays byte-identical.
+void make_static(btCollisionObject& object, bool direct) {
+  if (direct) object.setActivationState(ISLAND_SLEEPING);
+}
 
 }  // namespace
 
@@ -123,6 +127,7 @@ struct PhysicsWorld::Impl {
 
   std::shared_ptr<const Wall> wall;
   bool analytic = false;  // the wall has analytic pieces (set by add_wall)
+  bool direct = false;    // StepSpec::contact.kind is direct (set by create_world)
   std::vector<std::unique_ptr<btCollisionObject>> wall_objects;
   std::unique_ptr<btMultiBody> body;
   std::unique_ptr<btCapsuleShapeX> body_shape;
@@ -163,9 +168,10 @@ void PhysicsWorld::Impl::create_world(const StepSpec& step) {
   world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, solver.get(), &collision_config);
   world->setGravity(bt(step.gravity_W));
   world->getSolverInfo().m_numIterations = step.solver_iterations;
-  // Only active objects get their boxes recomputed each step: the robot's colliders, not the wall's
-  // chunks (make_static), whose number grows with the network.
-  world->setForceUpdateAllAabbs(false);
+  // With the direct solve only active objects get their boxes recomputed each step: the robot's
+  // colliders, not the wall's chunks (make_static), whose number grows with the network.
+  direct = step.contact.kind == ContactSolverKind::direct;
+  if (direct) world->setForceUpdateAllAabbs(false);
   // Two friction directions per contact, solved together as a friction cone, stated explicitly
   // (docs/physics-findings.md section 5).
   world->getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
@@ -192,7 +198,7 @@ void PhysicsWorld::Impl::add_wall(std::shared_ptr<const Wall> shared_wall) {
     object->setCollisionFlags(object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT |
                               btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
     const int group = analytic && c.surface == Surface::pipe_wall ? kPipeMeshGroup : btBroadphaseProxy::StaticFilter;
-    make_static(*object);
+    make_static(*object, direct);
     world->addCollisionObject(object.get(), group, kStaticMask);
     wall_objects.push_back(std::move(object));
   }
@@ -205,7 +211,7 @@ void PhysicsWorld::Impl::add_wall(std::shared_ptr<const Wall> shared_wall) {
     object->setSpinningFriction(0.0);
     object->setUserIndex(kSurfacePipeWall);
     object->setCollisionFlags(object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
-    make_static(*object);
+    make_static(*object, direct);
     world->addCollisionObject(object.get(), kAnalyticGroup, kStaticMask);
     wall_objects.push_back(std::move(object));
   }
