@@ -65,7 +65,10 @@ void ArticulatedBody::assemble_mass_matrix() {
   const int bodies = static_cast<int>(mass_.size());
   M_.setZero(ndof_, ndof_);
   constexpr int kMaxColumns = 6 + 16;
-  std::array<int, kMaxColumns> index{};
+  // A base velocity column (v = e_a, w = 0) needs no dot products: v_p . v_q is the a-th component
+  // of v_q and w_p . (I w_q) vanishes. The shortcut is exact: 1 x and the zero products add only
+  // signed zeros, and M's entries (accumulated from +0) cannot tell them apart.
+  std::array<int, kMaxColumns> index{}, linear{};  // linear: the axis a of a v_base column, else -1
   std::array<Eigen::Vector3d, kMaxColumns> v, w, Iw;
   for (int k = 0; k < bodies; ++k) {
     int n = 0;
@@ -73,18 +76,30 @@ void ArticulatedBody::assemble_mass_matrix() {
       const Eigen::Vector3d r = com_[k] - com_[0];
       for (int a = 0; a < 3; ++a) {
         const Eigen::Vector3d e = Eigen::Vector3d::Unit(a);
-        index[n] = a, w[n] = e, v[n] = e.cross(r), ++n;              // omega_base
-        index[n] = 3 + a, w[n].setZero(), v[n] = e, ++n;             // v_base
+        index[n] = a, linear[n] = -1, w[n] = e, v[n] = e.cross(r), ++n;    // omega_base
+        index[n] = 3 + a, linear[n] = a, w[n].setZero(), v[n] = e, ++n;    // v_base
       }
     }
     for (int j = k; j > 0; j = parent_[j]) {
       if (n == kMaxColumns) throw std::logic_error("ArticulatedBody: chain too deep");
-      index[n] = dof_[j], w[n] = axis_[j], v[n] = axis_[j].cross(com_[k] - pivot_[j]), ++n;
+      index[n] = dof_[j], linear[n] = -1, w[n] = axis_[j], v[n] = axis_[j].cross(com_[k] - pivot_[j]), ++n;
     }
-    for (int p = 0; p < n; ++p) Iw[p] = inertia_[k] * w[p];
     for (int p = 0; p < n; ++p)
-      for (int q = p; q < n; ++q)
-        M_(std::min(index[p], index[q]), std::max(index[p], index[q])) += mass_[k] * v[p].dot(v[q]) + w[p].dot(Iw[q]);
+      if (linear[p] < 0) Iw[p] = inertia_[k] * w[p];
+    const double m = mass_[k];
+    for (int p = 0; p < n; ++p)
+      for (int q = p; q < n; ++q) {
+        double& entry = M_(std::min(index[p], index[q]), std::max(index[p], index[q]));
+        if (linear[p] >= 0 && linear[q] >= 0) {
+          if (linear[p] == linear[q]) entry += m;
+        } else if (linear[p] >= 0) {
+          entry += m * v[q][linear[p]];
+        } else if (linear[q] >= 0) {
+          entry += m * v[p][linear[q]];
+        } else {
+          entry += m * v[p].dot(v[q]) + w[p].dot(Iw[q]);
+        }
+      }
   }
   for (int i = 0; i < ndof_; ++i)
     for (int j = 0; j < i; ++j) M_(i, j) = M_(j, i);

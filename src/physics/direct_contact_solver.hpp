@@ -118,7 +118,7 @@ class DirectContactSolver : public btMultiBodyConstraintSolver {
   std::vector<std::array<double, 2>> stop_cache_;  // per limits_ entry, per row
   std::vector<btMultiBodyJointLimitConstraint*> stop_cache_keys_;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J_;  // rows' Jacobians (m x n)
-  Eigen::MatrixXd L_;  // Cholesky factor of M (lower)
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> L_;  // Cholesky factor of M (lower), by rows
   Eigen::MatrixXd Y_;  // L^-1 J^T (n x m)
   Eigen::VectorXd compliance_, lambda_, dv_, u_;
   ContactRows rows_;

@@ -365,6 +365,8 @@ RobotState PhysicsWorld::read_state() const {
   return s;
 }
 
+Eigen::Vector3d PhysicsWorld::read_base_velocity_W() const { return eig(impl_->body->getBaseVel()); }
+
 std::array<WheelContact, 3> PhysicsWorld::read_wheel_contacts() const {
   std::array<WheelContact, 3> out{};
   const Impl& m = *impl_;

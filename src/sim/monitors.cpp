@@ -38,7 +38,7 @@ std::string stall_note(const RunState& st) {
 std::optional<Verdict> physics_fault(const Assets& a, const RunState& st) {
   const bool finite = st.world.state_is_finite();
   if (!finite) return Verdict{Outcome::physics_fault, "non-finite state " + at_where(a, st)};
-  const double speed_mps = st.world.read_state().v_WB_W.norm();
+  const double speed_mps = st.world.read_base_velocity_W().norm();
   if (!(speed_mps > a.spec.monitor.max_speed_mps)) return std::nullopt;
   return Verdict{Outcome::physics_fault, format("body speed %.3f m/s beyond ", speed_mps) +
                                              limit("monitor.max_speed", a.spec.monitor.max_speed_mps, "m/s") + " " +

@@ -194,6 +194,8 @@ class PhysicsWorld {
 
   // Observe.
   RobotState read_state() const;
+  // read_state().v_WB_W alone (the monitor's speed check, without the rest of read_state's work).
+  Eigen::Vector3d read_base_velocity_W() const;
   std::array<WheelContact, 3> read_wheel_contacts() const;
   BodyContact read_body_contact() const;
   // Every manifold point between the robot and the wall, in manifold order (diagnostics).
