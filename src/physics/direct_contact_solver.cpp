@@ -253,8 +253,24 @@ void DirectContactSolver::assemble(const btContactSolverInfo& info) {
   // W = J M^-1 J^T + C + eps I, from the Cholesky factor M = L L^T: Y = L^-1 J^T, W = Y^T Y.
   // Plain loops: the matrices are too small for Eigen's blocked kernels to pay for their set-up.
   cholesky(art_.mass_matrix());
+  // Y = L^-1 J^T by forward substitution, two columns per pass over L (each sum over k in order).
   Y_.resize(n, m);
-  for (int r = 0; r < m; ++r) {
+  int r = 0;
+  for (; r + 1 < m; r += 2) {
+    double* y0 = Y_.col(r).data();
+    double* y1 = Y_.col(r + 1).data();
+    for (int i = 0; i < n; ++i) {
+      const double* l = L_.row(i).data();
+      double sum0 = J_(r, i), sum1 = J_(r + 1, i);
+      for (int k = 0; k < i; ++k) {
+        sum0 -= l[k] * y0[k];
+        sum1 -= l[k] * y1[k];
+      }
+      y0[i] = sum0 / l[i];
+      y1[i] = sum1 / l[i];
+    }
+  }
+  if (r < m) {
     double* y = Y_.col(r).data();
     for (int i = 0; i < n; ++i) {
       double sum = J_(r, i);
@@ -262,15 +278,29 @@ void DirectContactSolver::assemble(const btContactSolverInfo& info) {
       y[i] = sum / L_(i, i);
     }
   }
+  // Two entries of a row of W per pass over Y's column r (each sum still over i in order).
   rows_.W.resize(m, m);
-  for (int r = 0; r < m; ++r)
-    for (int c = r; c < m; ++c) {
-      double sum = 0.0;
-      const double* a = Y_.col(r).data();
+  for (int r = 0; r < m; ++r) {
+    const double* a = Y_.col(r).data();
+    int c = r;
+    for (; c + 1 < m; c += 2) {
+      const double* b0 = Y_.col(c).data();
+      const double* b1 = Y_.col(c + 1).data();
+      double sum0 = 0.0, sum1 = 0.0;
+      for (int i = 0; i < n; ++i) {
+        sum0 += a[i] * b0[i];
+        sum1 += a[i] * b1[i];
+      }
+      rows_.W(r, c) = rows_.W(c, r) = sum0;
+      rows_.W(r, c + 1) = rows_.W(c + 1, r) = sum1;
+    }
+    if (c < m) {
       const double* b = Y_.col(c).data();
+      double sum = 0.0;
       for (int i = 0; i < n; ++i) sum += a[i] * b[i];
       rows_.W(r, c) = rows_.W(c, r) = sum;
     }
+  }
   rows_.W.diagonal() += compliance_;
   const double eps = m > 0 ? kRegularization * rows_.W.diagonal().maxCoeff() : 0.0;
   rows_.W.diagonal().array() += eps;
@@ -284,10 +314,24 @@ void DirectContactSolver::cholesky(const Eigen::MatrixXd& M) {
     for (int k = 0; k < j; ++k) d -= L_(j, k) * L_(j, k);
     if (!(d > 0.0)) throw std::logic_error("DirectContactSolver: mass matrix not positive definite");
     L_(j, j) = std::sqrt(d);
-    for (int i = j + 1; i < n; ++i) {
+    // Two rows per pass over row j of L (each sum over k in order).
+    const double* lj = L_.row(j).data();
+    int i = j + 1;
+    for (; i + 1 < n; i += 2) {
+      const double* li0 = L_.row(i).data();
+      const double* li1 = L_.row(i + 1).data();
+      double sum0 = M(i, j), sum1 = M(i + 1, j);
+      for (int k = 0; k < j; ++k) {
+        sum0 -= li0[k] * lj[k];
+        sum1 -= li1[k] * lj[k];
+      }
+      L_(i, j) = sum0 / lj[j];
+      L_(i + 1, j) = sum1 / lj[j];
+    }
+    if (i < n) {
       double sum = M(i, j);
-      for (int k = 0; k < j; ++k) sum -= L_(i, k) * L_(j, k);
-      L_(i, j) = sum / L_(j, j);
+      for (int k = 0; k < j; ++k) sum -= L_(i, k) * lj[k];
+      L_(i, j) = sum / lj[j];
     }
   }
 }
