@@ -50,15 +50,13 @@ bool adjust_internal_edge_contacts(btManifoldPoint& cp, const btCollisionObjectW
 // "What a tick costs, and why", and docs/physics-findings.md section 5).
 constexpr double kContactProcessingThreshold_m = 2.0e-4;
 
-// Collision groups used only when the wall has analytic pieces: the wheels meet the analytic wall,
-// the hull the meshed pipe wall.
-constexpr int kAnalyticGroup = 64, kPipeMeshGroup = 128;
+// The collision group of the analytic wall (when the wall has analytic pieces): only the wheels meet it.
+constexpr int kAnalyticGroup = 64;
 // The static objects' broadphase mask: the robot's colliders (and ray tests), never another static
-// object. Two wall chunks, or a chunk and the analytic wall, would otherwise make a pair of their
-// own for every pair of overlapping boxes, an empty collision every step whose count grows with the
-// network (docs/performance.md, "The new path's tick, profiled").
-constexpr int kStaticMask =
-    btBroadphaseProxy::AllFilter ^ (btBroadphaseProxy::StaticFilter | kAnalyticGroup | kPipeMeshGroup);
+// object. Two chunks, or a chunk and the analytic wall, would otherwise make a pair of their own for
+// every pair of overlapping boxes, an empty collision every step
+// (docs/performance.md, "The new path's tick, profiled").
+constexpr int kStaticMask = btBroadphaseProxy::AllFilter ^ (btBroadphaseProxy::StaticFilter | kAnalyticGroup);
 
 // A static object never moves: with the direct solve Bullet need not recompute its box every step
 // (see create_world). Bullet's own solvers keep the old way: their rows come in the broadphase's
@@ -129,6 +127,7 @@ struct PhysicsWorld::Impl {
   bool analytic = false;  // the wall has analytic pieces (set by add_wall)
   bool direct = false;    // StepSpec::contact.kind is direct (set by create_world)
   std::vector<std::unique_ptr<btCollisionObject>> wall_objects;
+  std::vector<const btCollisionObject*> ray_only;  // wall objects kept out of the world (add_wall)
   std::unique_ptr<btMultiBody> body;
   std::unique_ptr<btCapsuleShapeX> body_shape;
   std::unique_ptr<btSphereShape> wheel_shape;
@@ -154,7 +153,8 @@ struct PhysicsWorld::Impl {
       if (c) world->removeCollisionObject(c.get());
     if (base_collider) world->removeCollisionObject(base_collider.get());
     if (body) world->removeMultiBody(body.get());
-    for (auto& w : wall_objects) world->removeCollisionObject(w.get());
+    for (auto& w : wall_objects)
+      if (w->getBroadphaseHandle()) world->removeCollisionObject(w.get());  // not the ray-only chunks
   }
 };
 
@@ -183,8 +183,8 @@ void PhysicsWorld::Impl::create_world(const StepSpec& step) {
 
 // The shared chunks, each as a static collision object of this world. Bullet's collision objects
 // take a non-const shape pointer but only read it during collision detection. With the analytic
-// wall the wheels meet it instead of the meshed pipe wall, and the hull meets neither (collision
-// groups kPipeMeshGroup, kAnalyticGroup; see add_colliders); without it every group is as before.
+// wall the wheels meet it (collision group kAnalyticGroup) instead of the meshed pipe wall, the
+// hull meets neither (see add_colliders), and the pipe wall's chunks stay out of the world.
 void PhysicsWorld::Impl::add_wall(std::shared_ptr<const Wall> shared_wall) {
   wall = std::move(shared_wall);
   analytic = wall->has_analytic();
@@ -197,9 +197,14 @@ void PhysicsWorld::Impl::add_wall(std::shared_ptr<const Wall> shared_wall) {
     object->setSpinningFriction(0.0);
     object->setCollisionFlags(object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT |
                               btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
-    const int group = analytic && c.surface == Surface::pipe_wall ? kPipeMeshGroup : btBroadphaseProxy::StaticFilter;
-    make_static(*object, direct);
-    world->addCollisionObject(object.get(), group, kStaticMask);
+    if (analytic && c.surface == Surface::pipe_wall) {
+      // Nothing collides with the meshed pipe wall here: it stays out of the world, whose per-step
+      // loops run over every object it holds, and answers ray_cast only.
+      ray_only.push_back(object.get());
+    } else {
+      make_static(*object, direct);
+      world->addCollisionObject(object.get(), btBroadphaseProxy::StaticFilter, kStaticMask);
+    }
     wall_objects.push_back(std::move(object));
   }
   if (analytic) {
@@ -274,7 +279,7 @@ void PhysicsWorld::Impl::add_colliders(const MultibodySpec& r) {
   // With the analytic wall the hull meets obstacle and sediment chunks only, not the meshed pipe
   // wall: over the scenario catalog no hull point on the pipe wall ever came within the contact
   // processing threshold (docs/performance.md, "The new path's tick, profiled"), and the pair cost
-  // a BVH walk every step. The meshed pipe wall then stays only for ray tests.
+  // a BVH walk every step. The meshed pipe wall then stays only for ray tests (add_wall).
   world->addCollisionObject(base_collider.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::StaticFilter);
   mb->setBaseCollider(base_collider.get());
   wheel_shape = std::make_unique<btSphereShape>(r.wheel_radius_m);
@@ -475,6 +480,14 @@ std::optional<Eigen::Vector3d> PhysicsWorld::ray_cast(const Eigen::Vector3d& fro
   const btVector3 a(from_W.x(), from_W.y(), from_W.z()), b(to_W.x(), to_W.y(), to_W.z());
   btCollisionWorld::ClosestRayResultCallback hit(a, b);
   impl_->world->rayTest(a, b, hit);
+  // The chunks kept out of the world: the same callback keeps the closest hit of all.
+  btTransform from, to;
+  from.setIdentity();
+  to.setIdentity();
+  from.setOrigin(a);
+  to.setOrigin(b);
+  for (const btCollisionObject* o : impl_->ray_only)
+    btCollisionWorld::rayTestSingle(from, to, const_cast<btCollisionObject*>(o), o->getCollisionShape(), o->getWorldTransform(), hit);
   if (!hit.hasHit()) return std::nullopt;
   return Eigen::Vector3d(hit.m_hitPointWorld.x(), hit.m_hitPointWorld.y(), hit.m_hitPointWorld.z());
 }

@@ -168,6 +168,32 @@ TEST(DirectContact, TheWheelsTouchTheAnalyticWallOnly) {
   for (int i = 0; i < 3; ++i) EXPECT_EQ(per_wheel[i], 1) << "wheel " << i + 1;
 }
 
+// With the analytic wall nothing collides with the meshed pipe wall and its chunks stay out of the
+// world, but ray_cast still meets them: the same rays hit the same points as in a world on the
+// meshed wall alone (to rounding: Bullet's world query and its single-object query round the hit
+// fraction differently).
+TEST(DirectContact, TheMeshedPipeWallStillAnswersRaysOnTheAnalyticPath) {
+  const sim::Assets& a = still_water_assets();
+  const physics::InitialState init = sim::analytic_initial_state(a);
+  physics::PhysicsWorld analytic(a.multibody, analytic_wall(), direct_creep(a), init);
+  physics::PhysicsWorld meshed(a.multibody, a.wall, sim::step_spec(a), init);
+  // A point on the pipe's axis 1.5 m ahead of the robot, rays out to 1 m in 12 directions.
+  const Vector3d x = init.X_WB.linear().col(0);
+  const Vector3d o = init.X_WB.translation() + 1.5 * x;
+  int hits = 0;
+  for (int k = 0; k < 12; ++k) {
+    const double phi = 2.0 * M_PI * (k + 0.3) / 12.0;
+    const Vector3d dir = std::cos(phi) * init.X_WB.linear().col(1) + std::sin(phi) * init.X_WB.linear().col(2);
+    const auto h_analytic = analytic.ray_cast(o, o + dir);
+    const auto h_meshed = meshed.ray_cast(o, o + dir);
+    ASSERT_TRUE(h_meshed.has_value()) << "direction " << k;
+    ASSERT_TRUE(h_analytic.has_value()) << "direction " << k;
+    EXPECT_LT((*h_analytic - *h_meshed).norm(), 1e-12) << "direction " << k;
+    ++hits;
+  }
+  EXPECT_EQ(hits, 12);
+}
+
 // Rigid Coulomb at rest is statically indeterminate (the V stance's wedge): the direct solve with a
 // rigid lateral row does not meet the statics, so the oracle above can tell the two laws apart.
 TEST(DirectContact, AtRestRigidCoulombDoesNotMeetTheStatics) {
