@@ -2,11 +2,12 @@
 // the testbed's overhead over bare Bullet, and (optionally) the MuJoCo peer's step, side by side.
 //
 // 1. Runs the embedded default scenario (or SCENARIO.yaml) `repeats` times on each path and reports
-//    the median microseconds per tick and real-time factor:
-//      today: the scenario as given (the default: meshed wall, Bullet's solver at 30 iterations,
-//             rigid Coulomb);
-//      new:   the same scenario with pipe.wall_model: analytic, sim.contact_solver: direct and
-//             pipe.wheel_lateral: creep (the converged contact of issue 16).
+//    the median microseconds per tick and real-time factor. Both paths are stated in full
+//    (benches/contact_paths.hpp), whatever the scenario chooses:
+//      today: pipe.wall_model: mesh, sim.contact_solver: bullet, sim.solver_iterations: 30,
+//             pipe.wheel_lateral: coulomb (the contact before issue 16, kept behind those keys);
+//      new:   pipe.wall_model: analytic, sim.contact_solver: direct, pipe.wheel_lateral: creep (the
+//             converged contact of issue 16, the scenarios' default once it is switched).
 // 2. On each path, records every tick's actuation (arm, wheel torques, drag force) from one run and
 //    replays it open loop in a fresh world built from the same assets: the same scene, stepped by
 //    bare physics with no controller, sensing, motor models or monitor. The physics is deterministic,
@@ -36,6 +37,8 @@
 #include "inpipe/core/text.hpp"
 #include "inpipe/sim/assets.hpp"
 #include "inpipe/sim/run.hpp"
+
+#include "contact_paths.hpp"
 
 namespace {
 
@@ -184,17 +187,15 @@ int main(int argc, char** argv) {
         throw InputError("<command line>", a, usage);
       }
     }
-    const config::Scenario today = path.empty() ? config::default_scenario() : config::load_scenario_file(path);
-    config::Scenario next = today;
-    next.pipe.wall_model = config::WallModel::analytic;
-    next.sim.contact_solver = config::ContactSolver::direct;
-    next.pipe.wheel_lateral.kind = physics::WheelLateral::creep;
+    const config::Scenario given = path.empty() ? config::default_scenario() : config::load_scenario_file(path);
+    config::Scenario today = given, next = given;
+    bench::state_today_path(today);
+    bench::state_new_path(next);
     const PathFigures a = measure(today, repeats);
     const PathFigures b = measure(next, repeats);
     const double dt_s = 1.0 / today.sim.tick_hz;
-    std::printf("bench_tick: scenario '%s' at %d Hz, %d repeats; today = as given, new = wall_model analytic, "
-                "contact_solver direct, wheel_lateral creep\n",
-                today.name.c_str(), today.sim.tick_hz, repeats);
+    std::printf("bench_tick: scenario '%s' at %d Hz, %d repeats; today = %s; new = %s\n", today.name.c_str(),
+                today.sim.tick_hz, repeats, bench::kTodayPath, bench::kNewPath);
     print_path("today", a, dt_s);
     print_path("new", b, dt_s);
     std::printf("  ratio  new / today: testbed %.3f wall, %.3f CPU; bare %.3f wall, %.3f CPU\n", b.full_us / a.full_us,

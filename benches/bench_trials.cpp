@@ -4,8 +4,10 @@
 // simulated time (1 s settle + 1.8 m at 0.2 m/s), each with its own seed; the assets are built once
 // and shared read-only by the workers (DESIGN habit 7). Prints the figures and the projected time
 // of 1000 trials; asserts nothing about time.
-//   --path today: the default scenario's contact (meshed wall, Bullet's solver, Coulomb; the default)
-//   --path new:   pipe.wall_model analytic, sim.contact_solver direct, pipe.wheel_lateral creep
+//   --path today: pipe.wall_model mesh, sim.contact_solver bullet, sim.solver_iterations 30,
+//                 pipe.wheel_lateral coulomb (the contact before issue 16)
+//   --path new:   pipe.wall_model analytic, sim.contact_solver direct, pipe.wheel_lateral creep (default)
+//   (both stated in full, benches/contact_paths.hpp, whatever the default scenario chooses)
 //   --threads T:  only T threads (default: 1, then 2)
 //
 // usage: bench_trials [--trials N] [--threads T] [--path today|new]
@@ -22,6 +24,8 @@
 #include "inpipe/sim/assets.hpp"
 #include "inpipe/sim/run.hpp"
 #include "inpipe/study/command_line.hpp"
+
+#include "contact_paths.hpp"
 
 namespace {
 
@@ -54,7 +58,7 @@ int main(int argc, char** argv) {
   }
   int trials = 12;
   std::vector<int> thread_counts{1, 2};
-  bool new_path = false;
+  bool new_path = true;
   const char* usage = "usage: bench_trials [--trials N] [--threads T] [--path today|new]";
   try {
     for (int i = 1; i < argc; ++i) {
@@ -77,12 +81,12 @@ int main(int argc, char** argv) {
   }
   inpipe::config::Scenario base = inpipe::config::default_scenario();
   base.goal.distance_m = 1.8;  // with the 1 s settle and the ramp: about 10 s of simulated time
-  if (new_path) {
-    base.pipe.wall_model = inpipe::config::WallModel::analytic;
-    base.sim.contact_solver = inpipe::config::ContactSolver::direct;
-    base.pipe.wheel_lateral.kind = inpipe::physics::WheelLateral::creep;
-  }
-  std::printf("bench_trials: %s contact path\n", new_path ? "the new (analytic, direct, creep)" : "today's");
+  if (new_path)
+    inpipe::bench::state_new_path(base);
+  else
+    inpipe::bench::state_today_path(base);
+  std::printf("bench_trials: %s contact path (%s)\n", new_path ? "the new" : "today's",
+              new_path ? inpipe::bench::kNewPath : inpipe::bench::kTodayPath);
   for (const int threads : thread_counts) {
     const auto [wall, sim] = run_trials(base, trials, threads);
     const double per_min = trials / wall * 60.0;
