@@ -2,8 +2,9 @@
 // of 10-second trials in under 10 minutes on this 2-core machine, issue 16's 1.5 minutes on 2
 // threads with the converged contact). A trial is the default scenario shortened to about 10 s of
 // simulated time (1 s settle + 1.8 m at 0.2 m/s), each with its own seed; the assets are built once
-// and shared read-only by the workers (DESIGN habit 7). Prints the figures and the projected time
-// of 1000 trials; asserts nothing about time.
+// and shared read-only by the workers (DESIGN habit 7). Prints the figures, the projected time of
+// 1000 trials and the trials' CPU time over all threads (on a shared machine the figure to read);
+// asserts nothing about time.
 //   --path today: pipe.wall_model mesh, sim.contact_solver bullet, sim.solver_iterations 30,
 //                 pipe.wheel_lateral coulomb (the contact before issue 16)
 //   --path new:   pipe.wall_model analytic, sim.contact_solver direct, pipe.wheel_lateral creep (default)
@@ -17,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include <sys/resource.h>
+
 #include "inpipe/config/load.hpp"
 #include "inpipe/core/error.hpp"
 #include "inpipe/core/parallel.hpp"
@@ -29,8 +32,20 @@
 
 namespace {
 
-// Runs trials 0..n-1 on `threads` workers; returns the wall seconds and the total simulated seconds.
-std::pair<double, double> run_trials(const inpipe::config::Scenario& base, int n, int threads) {
+// The process's CPU time (every thread), seconds.
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+struct TrialFigures {
+  double wall_s = 0.0, cpu_s = 0.0, sim_s = 0.0;  // the trials' wall clock and CPU time; simulated time
+};
+
+// Runs trials 0..n-1 on `threads` workers (the assets built before the timing).
+TrialFigures run_trials(const inpipe::config::Scenario& base, int n, int threads) {
   std::vector<inpipe::sim::Assets> assets;
   assets.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
@@ -39,13 +54,15 @@ std::pair<double, double> run_trials(const inpipe::config::Scenario& base, int n
     assets.push_back(inpipe::sim::build_assets(sc));
   }
   std::vector<double> sim_s(static_cast<std::size_t>(n), 0.0);
+  TrialFigures f;
+  const double c0 = process_cpu_s();
   const auto t0 = std::chrono::steady_clock::now();
   inpipe::parallel_for(static_cast<std::size_t>(n), threads,
                        [&](std::size_t i) { sim_s[i] = inpipe::sim::run(assets[i]).sim_time_s; });
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  double total = 0.0;
-  for (const double s : sim_s) total += s;
-  return {wall, total};
+  f.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  f.cpu_s = process_cpu_s() - c0;
+  for (const double s : sim_s) f.sim_s += s;
+  return f;
 }
 
 }  // namespace
@@ -88,10 +105,12 @@ int main(int argc, char** argv) {
   std::printf("bench_trials: %s contact path (%s)\n", new_path ? "the new" : "today's",
               new_path ? inpipe::bench::kNewPath : inpipe::bench::kTodayPath);
   for (const int threads : thread_counts) {
-    const auto [wall, sim] = run_trials(base, trials, threads);
-    const double per_min = trials / wall * 60.0;
-    std::printf("%d thread%s: %d trials (%.1f s simulated each) in %.1f s: %.1f trials/min; 1000 such trials: %.1f min\n",
-                threads, threads == 1 ? " " : "s", trials, sim / trials, wall, per_min, 1000.0 / per_min);
+    const TrialFigures f = run_trials(base, trials, threads);
+    const double per_min = trials / f.wall_s * 60.0;
+    std::printf("%d thread%s: %d trials (%.1f s simulated each) in %.1f s: %.1f trials/min; 1000 such trials: %.1f min; "
+                "CPU time %.1f s over the threads (%.1f s per thread)\n",
+                threads, threads == 1 ? " " : "s", trials, f.sim_s / trials, f.wall_s, per_min, 1000.0 / per_min, f.cpu_s,
+                f.cpu_s / threads);
   }
   return 0;
 }
