@@ -9,6 +9,8 @@
 #include <sstream>
 #include <regex>
 
+#include <yaml-cpp/eventhandler.h>
+
 #include "inpipe/core/error.hpp"
 
 namespace inpipe::config::detail {
@@ -97,19 +99,57 @@ void Where::written(const std::string& given, const std::string& text) const {
   if (spellings) spellings->add_value(file, key(given).path, text);
 }
 
+namespace {
+
+// Where each document of a YAML stream starts, as the parser reports it (nothing else is kept).
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+std::string at_mark(const YAML::Mark& m) {
+  return "line " + std::to_string(m.line + 1) + ", column " + std::to_string(m.column + 1);
+}
+
+}  // namespace
+
+// The documents are counted first, by a parse that stops where yaml-cpp (0.7, Debian's) would loop:
+// a document that starts with a token no value can start with (a top-level ',') is reported as an
+// empty document without the token being consumed, so YAML::LoadAll would append empty documents
+// until memory runs out. A document starting where the one before it started made no progress.
 YAML::Node parse_document(const std::string& text, const std::string& file) {
   const std::string binary = binary_problem(text);
   if (!binary.empty()) throw InputError(file, "", binary);
-  std::vector<YAML::Node> docs;
+  DocumentStarts docs;
   try {
-    docs = YAML::LoadAll(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    while (parser.HandleNextDocument(docs)) {
+      const std::size_t n = docs.starts.size();
+      if (n >= 2 && docs.starts[n - 1].pos == docs.starts[n - 2].pos) {
+        const YAML::Mark& m = docs.starts[n - 1];
+        const std::string token = m.pos >= 0 && static_cast<std::size_t>(m.pos) < text.size()
+                                      ? "\"" + text.substr(static_cast<std::size_t>(m.pos), 1) + "\""
+                                      : "this token";
+        throw InputError(file, "", at_mark(m) + ": " + token +
+                                       " cannot start a YAML value (expected a map, a list or a scalar)");
+      }
+    }
+    if (docs.starts.size() > 1)
+      throw InputError(file, "", "expected one YAML document, found " + std::to_string(docs.starts.size()));
+    return docs.starts.empty() ? YAML::Node() : YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw InputError(file, "", "line " + std::to_string(e.mark.line + 1) + ", column " +
-                                   std::to_string(e.mark.column + 1) + ": " + e.msg);
+    throw InputError(file, "", at_mark(e.mark) + ": " + e.msg);
   }
-  if (docs.size() > 1)
-    throw InputError(file, "", "expected one YAML document, found " + std::to_string(docs.size()));
-  return docs.empty() ? YAML::Node() : docs.front();
 }
 
 Map::Map(const YAML::Node& node, Where where, std::vector<std::string> allowed)

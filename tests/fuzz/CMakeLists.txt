@@ -29,6 +29,12 @@ set(INPIPE_FUZZ_HARNESSES scenario robot network study mc_study recipe octree jo
 # scenario harness, the slowest, does about 60 inputs/s under ASan on a loaded core); the longer
 # run is in README.md.
 set(INPIPE_FUZZ_RUNS 2000 CACHE STRING "inputs each harness's ctest fuzz run tries")
+# A backstop, not the measure of the run: run_fuzz.sh fails the test when this time ends the run
+# before its count. Per input, a unit running longer than INPIPE_FUZZ_UNIT_TIMEOUT seconds is a
+# finding (libFuzzer writes it as timeout-*), reached long before a runaway allocation would meet
+# libFuzzer's RSS limit, whose report walks the whole heap and can take minutes at 2 GB.
+set(INPIPE_FUZZ_MAX_SECONDS 300 CACHE STRING "time after which a ctest fuzz run is stopped and fails")
+set(INPIPE_FUZZ_UNIT_TIMEOUT 20 CACHE STRING "seconds one input may take in a ctest fuzz run")
 
 foreach(h IN LISTS INPIPE_FUZZ_HARNESSES)
   set(inputs ${seeds_${h}})
@@ -58,9 +64,12 @@ foreach(h IN LISTS INPIPE_FUZZ_HARNESSES)
     file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/seeds_${h}.txt "${files}")
     set(work ${CMAKE_CURRENT_BINARY_DIR}/findings_${h})
     file(MAKE_DIRECTORY ${work})
+    # The scratch directory is fixed (targets.cpp, scratch_dir) so that the run is the same every time.
     add_test(NAME fuzz.${h}
-             COMMAND fuzz_${h} -seed=1 -runs=${INPIPE_FUZZ_RUNS} -seed_inputs=@${CMAKE_CURRENT_BINARY_DIR}/seeds_${h}.txt
-                     -artifact_prefix=${work}/ -print_final_stats=1)
+             COMMAND ${here}/run_fuzz.sh $<TARGET_FILE:fuzz_${h}> ${INPIPE_FUZZ_RUNS} ${INPIPE_FUZZ_MAX_SECONDS}
+                     ${CMAKE_CURRENT_BINARY_DIR}/scratch_${h}
+                     -seed_inputs=@${CMAKE_CURRENT_BINARY_DIR}/seeds_${h}.txt -timeout=${INPIPE_FUZZ_UNIT_TIMEOUT}
+                     -artifact_prefix=${work}/)
     set_tests_properties(fuzz.${h} PROPERTIES LABELS fuzz)
   endif()
 endforeach()

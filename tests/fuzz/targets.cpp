@@ -52,10 +52,20 @@ std::string text(const std::uint8_t* data, std::size_t size) {
   return std::string(reinterpret_cast<const char*>(data), size);
 }
 
-// This process's scratch directory, removed at exit.
+// This process's scratch directory, removed at exit: INPIPE_FUZZ_SCRATCH if set (ctest's fixed-seed
+// runs set one per harness), else one named by the process id. Its path is in the loaders' messages,
+// and libFuzzer learns from the strings the code compares, so a path that changed from run to run
+// would change which inputs a "fixed" seed tries; ctest's runs give the same path every time.
+fs::path scratch_dir() {
+  if (const char* d = std::getenv("INPIPE_FUZZ_SCRATCH"); d && *d) return fs::absolute(d);
+  return fs::temp_directory_path() / ("inpipe-fuzz-" + std::to_string(::getpid()));
+}
+
 class Scratch {
  public:
-  Scratch() : dir_(fs::temp_directory_path() / ("inpipe-fuzz-" + std::to_string(::getpid()))) {
+  Scratch() : dir_(scratch_dir()) {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);  // what an earlier run left (a run ended by a crash does not clean up)
     fs::create_directories(dir_);
   }
   ~Scratch() {

@@ -262,6 +262,16 @@ TEST(Errors, MoreThanOneDocument) {
   expect_scenario_error("name: a\n---\nname: b\n", "", "expected one YAML document, found 2");
 }
 
+// A document starting with a token no value starts with: yaml-cpp 0.7's LoadAll reported it as an
+// empty document without consuming the token, again and again, until memory ran out (found by the
+// robot harness, tests/fuzz/regressions/robot/top_level_comma.yaml). Before the fix these hang.
+TEST(Errors, TopLevelCommaIsRefusedNotLoopedOn) {
+  const auto scenario = [](const std::string& text) { return [text] { load_scenario_text(text, "test.yaml", kRobots); }; };
+  expect_error(scenario(",\n"), "test.yaml", "", "line 1, column 1: \",\" cannot start a YAML value");
+  expect_error(scenario("name: a\n---\n, b\n"), "test.yaml", "", "line 3, column 1: \",\" cannot start a YAML value");
+  expect_robot_error("name: smartcrawler", ",", "", "\",\" cannot start a YAML value");
+}
+
 
 // Robot files that start from a base (robots/smartcrawler_9in.yaml is one): a temporary file with
 // `text`, base paths relative to the repository's robots/ directory.
