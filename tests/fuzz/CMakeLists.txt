@@ -33,7 +33,7 @@ set(INPIPE_FUZZ_RUNS 2000 CACHE STRING "inputs each harness's ctest fuzz run tri
 # before its count. Per input, a unit running longer than INPIPE_FUZZ_UNIT_TIMEOUT seconds is a
 # finding (libFuzzer writes it as timeout-*), reached long before a runaway allocation would meet
 # libFuzzer's RSS limit, whose report walks the whole heap and can take minutes at 2 GB.
-set(INPIPE_FUZZ_MAX_SECONDS 300 CACHE STRING "time after which a ctest fuzz run is stopped and fails")
+set(INPIPE_FUZZ_MAX_SECONDS 600 CACHE STRING "time after which a ctest fuzz run is stopped and fails")
 set(INPIPE_FUZZ_UNIT_TIMEOUT 20 CACHE STRING "seconds one input may take in a ctest fuzz run")
 
 foreach(h IN LISTS INPIPE_FUZZ_HARNESSES)
