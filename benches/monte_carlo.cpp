@@ -9,6 +9,10 @@
 // byte for byte on any number of threads, any sharding, and across interruptions. A trial that throws anything but an InputError is recorded
 // as outcome `error`; an InputError (the drawn values make an invalid scenario) exits 2.
 //
+// A study's `design` (config/mc_study.hpp, docs/studies.md) runs a Sobol or Morris design instead
+// of independent draws (report.md's Sensitivity section), or a subset simulation of a rare failure
+// (subset.csv and report.md; not shardable).
+//
 // Sharding: shard i/N runs the trial indices k with k mod N == i (round robin, so every shard gets
 // a similar mix of the study). `monte_carlo merge DIR... --out DIR` checks that the shards hold the
 // same study (hash and trial count) and together every index exactly once, and writes the merged
@@ -98,8 +102,11 @@ int run(const Options& opt) {
   if (s.resumed) std::printf(" (%zu more resumed from %s)", s.resumed, (ro.out / "rows.csv").c_str());
   if (!s.discarded.empty()) std::printf(" (%zu of its lines discarded and run again)", s.discarded.size());
   const std::size_t total = static_cast<std::size_t>(opt.trials > 0 ? opt.trials : st.trials);
-  std::printf("\nmonte_carlo: shard %s of %zu trials; wrote %s/{trials.csv,report.md}\n", opt.shard.text().c_str(),
-              total, opt.out.c_str());
+  if (st.design.method == config::McMethod::subset)
+    std::printf("\nmonte_carlo: subset simulation; wrote %s/{subset.csv,report.md}\n", opt.out.c_str());
+  else
+    std::printf("\nmonte_carlo: shard %s of %zu trials; wrote %s/{trials.csv,report.md}\n", opt.shard.text().c_str(),
+                total, opt.out.c_str());
   return 0;
 }
 

@@ -5,6 +5,7 @@
 // same path: report.md's replay commands name it); the row of a trial that threw.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,11 @@
 #include "inpipe/config/mc_study.hpp"
 #include "inpipe/core/text.hpp"
 #include "inpipe/sim/assets.hpp"
+#include "inpipe/core/error.hpp"
+#include "inpipe/stats/sensitivity.hpp"
+#include "inpipe/stats/subset.hpp"
+#include "inpipe/study/artefact.hpp"
+#include "inpipe/study/mc_design.hpp"
 #include "inpipe/study/monte_carlo.hpp"
 
 namespace {
@@ -54,7 +60,9 @@ TEST(McKind, RowsAreTheDrawsAndDirectRunsAndMergeToTheSameFiles) {
   EXPECT_EQ(list.identity().columns,
             "trial,seed,robot.wheel_friction,flow.speed_mps,obstacle.height_mm,pipe.inner_diameter_in,outcome,"
             "distance_m,sim_time_s,max_abs_pitch_deg,max_abs_yaw_deg,max_abs_pitch_deg_all,max_abs_yaw_deg_all,"
-            "rescue_activations,outcome_detail,scenario");
+            "rescue_activations,min_wheel_normal_N,max_tilt_deg,max_friction_use,max_traction_use,min_clearance_ahead_m,"
+            "short_of_goal_m,end_s_m,end_phase,end_place,half_step_outcome,converged_solver_outcome,artefact_check,"
+            "outcome_detail,scenario");
 
   const fs::path r = dir / "r";
   const RunSummary one = run_monte_carlo(st, 0, options(r, 1));
@@ -67,7 +75,7 @@ TEST(McKind, RowsAreTheDrawsAndDirectRunsAndMergeToTheSameFiles) {
   ASSERT_EQ(two.rows.size(), 3u);
   for (const auto& [i, row] : two.rows) {
     const std::vector<std::string> f = csv_fields(row);
-    ASSERT_EQ(f.size(), 16u) << row;
+    ASSERT_EQ(f.size(), 28u) << row;
     EXPECT_EQ(f[0], std::to_string(i));
     EXPECT_EQ(f[1], std::to_string(config::mc_trial_seed(st, i)));
     const std::vector<double> v = config::mc_draw(st, i);
@@ -75,7 +83,13 @@ TEST(McKind, RowsAreTheDrawsAndDirectRunsAndMergeToTheSameFiles) {
     const sim::RunResult direct = sim::run(sim::build_assets(config::mc_trial_scenario(st, i, v)));
     EXPECT_EQ(f[6], sim::to_string(direct.outcome));
     EXPECT_EQ(f[7], format("%.4f", direct.distance_m));
-    EXPECT_EQ(f[15], mc_scenario_file(i));
+    EXPECT_EQ(f[27], mc_scenario_file(i));
+    // The margins from the direct run (margins.hpp): tilt, distance short of the goal.
+    EXPECT_EQ(f[15], format("%.4g", std::max(direct.max_abs_pitch_deg_all, direct.max_abs_yaw_deg_all)));
+    EXPECT_EQ(f[19], format("%.4g", std::max(0.0, 0.25 - direct.distance_m)));
+    // A passed trial is not rerun; a failure is, and its verdict follows its reruns.
+    if (f[6] == "passed") EXPECT_EQ(f[23] + f[24] + f[25], "---");
+    else EXPECT_EQ(f[25], artefact_verdict(f[6], {{"half_step", f[23]}, {"converged_solver", f[24]}}));
   }
 
   run_monte_carlo(st, 0, options(dir / "s0", 1, Shard{0, 2}));
@@ -101,9 +115,107 @@ TEST(McKind, TheRowOfATrialThatThrew) {
   run.error = "exception: boom\nat line 2";
   std::string expected = "2," + std::to_string(config::mc_trial_seed(st, 2));
   for (double x : v) expected += "," + format("%.6g", x);
-  expected += ",error,0,0,0,0,0,0,0,exception: boom at line 2,trials/000002.yaml";
+  expected += ",error,0,0,0,0,0,0,0,0,0,0,0,0,0,0,-,-,-,-,-,exception: boom at line 2,trials/000002.yaml";
   EXPECT_EQ(list.row(2, list.scenario(2), run), expected);
   fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+// A Morris design over two of the tiny study's parameters (2 trajectories: 6 runs): trial i runs
+// point i of stats::MorrisDesign (its values, the others at their medians, and its seed); one and
+// two threads and merged shards write the same files, report.md's sensitivity section included.
+TEST(McKind, AMorrisDesignRunsItsPointsAndMergesToTheSameFiles) {
+  const fs::path dir = fresh_dir();
+  const std::string text = std::string(kTinyStudy) +
+                           "design: {method: morris, parameters: [flow.speed_mps, robot.wheel_friction], "
+                           "trajectories: 2, levels: 4}\nartefact_check: false\n";
+  // The merge reads the study file again for its design: the study is loaded from a file.
+  write_text(dir / "tiny_morris.yaml", text);
+  const config::McStudy st = config::load_mc_study_file((dir / "tiny_morris.yaml").string());
+  const McTrials list(st, 0);
+  ASSERT_EQ(list.identity().trials, 6u);
+  EXPECT_THROW(McTrials(st, 3), InputError);  // a design sets its own count
+  const stats::MorrisDesign design({uncertain_parameter(st.parameters[1]), uncertain_parameter(st.parameters[0])}, 2, 4,
+                                   st.seed);
+  for (std::size_t i = 0; i < 6; ++i) {
+    const std::vector<double> x = design.point(i), v = list.values(i);
+    EXPECT_EQ(v[1], x[0]);  // flow.speed_mps
+    EXPECT_EQ(v[0], x[1]);  // robot.wheel_friction
+    EXPECT_EQ(v[2], uncertain_parameter(st.parameters[2]).inverse_cdf(0.5));  // held at the median: 2 mm
+    EXPECT_NEAR(v[2], 2.0, 1e-12);
+    EXPECT_EQ(list.scenario(i).sim.seed, design.run_seed(i));
+  }
+  EXPECT_EQ(list.scenario(0).sim.seed, list.scenario(2).sim.seed);  // one trajectory, one seed
+  // Into the same path each time (report.md's replay commands name it).
+  const fs::path r = dir / "r";
+  const RunSummary one = run_monte_carlo(st, 0, options(r, 1));
+  fs::rename(r, dir / "one");
+  const RunSummary two = run_monte_carlo(st, 0, options(r, 2));
+  EXPECT_EQ(one.rows, two.rows);
+  for (const char* f : {"trials.csv", "report.md"}) EXPECT_EQ(read_text(r / f), read_text(dir / "one" / f)) << f;
+  fs::rename(r, dir / "two");
+  run_monte_carlo(st, 0, options(dir / "s0", 2, Shard{0, 2}));
+  run_monte_carlo(st, 0, options(dir / "s1", 1, Shard{1, 2}));
+  EXPECT_EQ(merge_monte_carlo({dir / "s0", dir / "s1"}, r), one.rows);
+  for (const char* f : {"trials.csv", "report.md"}) EXPECT_EQ(read_text(r / f), read_text(dir / "one" / f)) << f;
+  const std::string md = read_text(dir / "one/report.md");
+  EXPECT_NE(md.find("## Sensitivity"), std::string::npos);
+  EXPECT_NE(md.find("Morris elementary effects"), std::string::npos);
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+// A subset simulation through the runner on the tiny study (4 samples per level, p0 = 0.5, two
+// levels at most): its batches are the stats estimator's, each point's g is threshold - its row's
+// largest tilt, and one and two threads write the same subset.csv and report.md; a rerun resumes
+// every batch (runs nothing). The estimate is the stats module's from the same margins.
+TEST(McKind, ASubsetSimulationRunsItsBatchesThroughTheRunner) {
+  const fs::path dir = fresh_dir();
+  const std::string text = std::string(kTinyStudy) +
+                           "design: {method: subset, parameters: [flow.speed_mps], margin: max_tilt_deg, threshold: 0.3, "
+                           "samples_per_level: 4, p0: 0.5, max_levels: 2}\nartefact_check: false\n";
+  write_text(dir / "tiny_subset.yaml", text);
+  const config::McStudy st = config::load_mc_study_file((dir / "tiny_subset.yaml").string());
+  const fs::path r = dir / "r";
+  const RunSummary one = run_monte_carlo(st, 0, options(r, 1));
+  fs::rename(r, dir / "one");
+  const RunSummary two = run_monte_carlo(st, 0, options(r, 2));
+  for (const char* f : {"subset.csv", "report.md"}) EXPECT_EQ(read_text(r / f), read_text(dir / "one" / f)) << f;
+  EXPECT_EQ(one.ran, two.ran);
+  EXPECT_EQ(run_monte_carlo(st, 0, options(r, 2)).ran, 0u);  // every batch resumed
+  EXPECT_THROW(run_monte_carlo(st, 0, options(dir / "sh", 1, Shard{0, 2})), InputError);
+  // Replay the estimator on subset.csv's g, batch by batch: the same points and the same estimate.
+  const std::vector<std::string> lines = csv_records(read_text(r / "subset.csv"));
+  const std::vector<std::string> head = csv_fields(lines.at(0));
+  const auto col = [&](const std::string& n) { return std::size_t(std::find(head.begin(), head.end(), n) - head.begin()); };
+  stats::SubsetOptions so;
+  so.samples_per_level = 4;
+  so.p0 = 0.5;
+  so.max_levels = 2;
+  so.seed = st.seed;
+  stats::SubsetSimulation ss({uncertain_parameter(st.parameters[1])}, so);
+  std::size_t line = 1;
+  for (int b = 0; !ss.done(); ++b) {
+    std::vector<double> g;
+    for (const stats::SubsetPoint& p : ss.batch()) {
+      ASSERT_LT(line, lines.size());
+      const std::vector<std::string> f = csv_fields(lines[line++]);
+      EXPECT_EQ(f[col("batch")], std::to_string(b));
+      EXPECT_EQ(f[col("flow.speed_mps")], format("%.6g", p.x[0]));
+      EXPECT_EQ(f[col("g")], format("%.6g", 0.3 - std::stod(f[col("max_tilt_deg")])));
+      g.push_back(std::stod(f[col("g")]));
+    }
+    ss.submit(g);
+  }
+  EXPECT_EQ(line, lines.size());
+  EXPECT_NE(read_text(r / "report.md").find(format("**P(failure) = %.3g**", ss.result().probability)), std::string::npos);
+  if (!HasFailure()) fs::remove_all(dir);
 }
 
 }  // namespace
