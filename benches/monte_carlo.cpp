@@ -27,6 +27,7 @@
 #include "inpipe/core/error.hpp"
 #include "inpipe/study/command_line.hpp"
 #include "inpipe/study/monte_carlo.hpp"
+#include "inpipe/study/scenario_set.hpp"
 
 namespace {
 
@@ -119,6 +120,8 @@ int main(int argc, char** argv) {
     std::printf("%s\n", kUsage);
     return 0;
   }
+  // A scenario-set study (`kind: scenario_set`, study/scenario_set.hpp) runs on the same runner.
+  if (study::is_scenario_set_command(argc, argv)) return study::scenario_set_command(argc, argv);
   try {
     const Options opt = parse_args(argc, argv);
     return opt.merge ? merge(opt) : run(opt);

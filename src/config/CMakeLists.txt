@@ -53,3 +53,5 @@ const char* const kEmbeddedStudy = R"inpipe_embed(@INPIPE_EMBED_STUDY@)inpipe_em
 target_sources(inpipe_config PRIVATE load_study.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_study.cpp)
 # Monte Carlo studies (config/mc_study.hpp, benches/monte_carlo).
 target_sources(inpipe_config PRIVATE load_mc_study.cpp)
+# Scenario-set studies: scenario files x seeds x variants of overrides (config/scenario_set.hpp).
+target_sources(inpipe_config PRIVATE load_scenario_set.cpp)

@@ -2,7 +2,8 @@
 # scenarios -> a parallel, shardable, resumable runner -> rows (row store) -> CSV and reports.
 add_library(inpipe_study STATIC
   files.cpp store.cpp columns.cpp runner.cpp run_info.cpp command_line.cpp replay.cpp
-  sweep.cpp sweep_report.cpp monte_carlo.cpp mc_report.cpp)
+  sweep.cpp sweep_report.cpp monte_carlo.cpp mc_report.cpp
+  scenario_set.cpp)
 inpipe_module(study)
 target_link_libraries(inpipe_study PUBLIC inpipe::core inpipe::config inpipe::sim
-                      PRIVATE inpipe::report inpipe::analysis nlohmann_json::nlohmann_json)
+                      PRIVATE inpipe::report inpipe::stats inpipe::analysis nlohmann_json::nlohmann_json)
