@@ -89,6 +89,17 @@ std::vector<Column<SetTrial>> columns() {
 
 double num(const std::string& s) { return std::strtod(s.c_str(), nullptr); }
 
+std::vector<std::string> split_words(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t b = 0;
+  while (b < s.size()) {
+    const std::size_t e = std::min(s.find(' ', b), s.size());
+    if (e > b) out.push_back(s.substr(b, e - b));
+    b = e + 1;
+  }
+  return out;
+}
+
 std::string mm(double m) { return format("%.1f", m * 1000.0); }
 
 std::string report_md(const ShardMeta& meta, const Rows& rows) {
@@ -114,13 +125,15 @@ std::string report_md(const ShardMeta& meta, const Rows& rows) {
 std::string cases_csv(const std::vector<CaseSummary>& cases) {
   std::string o = "case,variant,rescue,trials,passed,wilson_low,wilson_high";
   for (const std::string& k : kOutcomes) o += "," + k;
-  o += ",max_abs_junction_exit_s_error_m,max_abs_s_error_m\n";
+  o += ",max_abs_junction_exit_s_error_m,max_abs_s_error_m,junction_exit_max_abs_s_errors_m\n";
   for (const CaseSummary& c : cases) {
     o += c.case_name + "," + c.variant + "," + c.rescue + "," + std::to_string(c.trials) + "," + std::to_string(c.passed) +
          format(",%.4f,%.4f", c.wilson_low, c.wilson_high);
     for (const std::string& k : kOutcomes) o += "," + std::to_string(c.outcomes.count(k) ? c.outcomes.at(k) : 0);
     o += c.max_abs_junction_exit_error_m < 0 ? ",nan" : format(",%.4f", c.max_abs_junction_exit_error_m);
-    o += format(",%.4f\n", c.max_abs_s_error_m);
+    std::string each;
+    for (const auto& j : c.junction_exit_errors_m) each += (each.empty() ? "" : " ") + j.first + "=" + format("%.4f", j.second);
+    o += format(",%.4f,", c.max_abs_s_error_m) + csv_field(each) + "\n";
   }
   return o;
 }
@@ -161,8 +174,12 @@ StudyIdentity scenario_set_identity_template() {
 std::vector<CaseSummary> case_summaries(const std::string& header, const Rows& rows) {
   const Table t = make_table(header, rows);
   std::vector<CaseSummary> out;
+  const auto optional_col = [&](const char* name) {
+    return std::find(t.header.begin(), t.header.end(), name) == t.header.end() ? std::string::npos : t.col(name);
+  };
   const std::size_t cc = t.col("case"), cv = t.col("variant"), co = t.col("outcome"), cs = t.col("seed"),
-                    cr = t.col("rescue"), cj = t.col("max_abs_junction_exit_s_error_m"), ce = t.col("max_abs_s_error_m");
+                    cr = t.col("rescue"), cj = optional_col("max_abs_junction_exit_s_error_m"),
+                    ce = optional_col("max_abs_s_error_m"), cl = optional_col("junction_exit_s_errors");
   for (const auto& r : t.rows) {
     auto it = std::find_if(out.begin(), out.end(),
                            [&](const CaseSummary& c) { return c.case_name == r[cc] && c.variant == r[cv]; });
@@ -177,9 +194,20 @@ std::vector<CaseSummary> case_summaries(const std::string& header, const Rows& r
     ++it->outcomes[r[co]];
     if (r[co] == "passed") ++it->passed;
     else it->seeds[r[co]].push_back(std::strtol(r[cs].c_str(), nullptr, 10));
-    it->max_abs_s_error_m = std::max(it->max_abs_s_error_m, num(r[ce]));
-    const double j = num(r[cj]);
+    if (ce != std::string::npos) it->max_abs_s_error_m = std::max(it->max_abs_s_error_m, num(r[ce]));
+    const double j = cj != std::string::npos ? num(r[cj]) : std::nan("");
     if (!std::isnan(j)) it->max_abs_junction_exit_error_m = std::max(it->max_abs_junction_exit_error_m, j);
+    if (cl != std::string::npos)
+      for (const std::string& item : split_words(r[cl])) {
+        const std::size_t eq = item.find('=');
+        if (eq == std::string::npos) continue;
+        const std::string id = item.substr(0, eq);
+        const double e = std::abs(num(item.substr(eq + 1)));
+        auto jt = std::find_if(it->junction_exit_errors_m.begin(), it->junction_exit_errors_m.end(),
+                               [&](const auto& p) { return p.first == id; });
+        if (jt == it->junction_exit_errors_m.end()) it->junction_exit_errors_m.emplace_back(id, e);
+        else jt->second = std::max(jt->second, e);
+      }
   }
   for (CaseSummary& c : out) {
     const stats::RateInterval w = stats::wilson_interval(c.passed, c.trials);
@@ -201,8 +229,8 @@ std::string outcome_counts_text(const CaseSummary& c) {
 
 std::string case_table_markdown(const std::vector<CaseSummary>& cases, bool with_errors) {
   std::string o = "| case | variant | rescue | passed | Wilson 95 % | outcomes | failed seeds |";
-  o += with_errors ? " max junction-exit error (mm) | max s error (mm) |\n" : "\n";
-  o += with_errors ? "|---|---|---|---|---|---|---|---|---|\n" : "|---|---|---|---|---|---|---|\n";
+  o += with_errors ? " max junction-exit error (mm) | each junction's (mm) | max s error (mm) |\n" : "\n";
+  o += with_errors ? "|---|---|---|---|---|---|---|---|---|---|\n" : "|---|---|---|---|---|---|---|\n";
   for (const CaseSummary& c : cases) {
     std::string failed;
     for (const auto& kv : c.seeds) {
@@ -213,9 +241,12 @@ std::string case_table_markdown(const std::vector<CaseSummary>& cases, bool with
     o += "| " + c.case_name + " | " + c.variant + " | " + c.rescue + " | " + std::to_string(c.passed) + "/" +
          std::to_string(c.trials) + " | " + format("%.2f-%.2f", c.wilson_low, c.wilson_high) + " | " +
          outcome_counts_text(c) + " | " + (failed.empty() ? "—" : failed) + " |";
-    if (with_errors)
+    if (with_errors) {
+      std::string each;
+      for (const auto& j : c.junction_exit_errors_m) each += (each.empty() ? "" : ", ") + j.first + " " + mm(j.second);
       o += " " + (c.max_abs_junction_exit_error_m < 0 ? std::string("—") : mm(c.max_abs_junction_exit_error_m)) + " | " +
-           mm(c.max_abs_s_error_m) + " |";
+           (each.empty() ? std::string("—") : each) + " | " + mm(c.max_abs_s_error_m) + " |";
+    }
     o += "\n";
   }
   return o;

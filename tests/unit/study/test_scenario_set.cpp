@@ -125,12 +125,14 @@ TEST(ScenarioSet, CountsAreTheHandCheckedOnesOnAnyThreadsAndMergedShards) {
 
 TEST(ScenarioSet, SummaryOfMixedRowsHasTheHandWilsonInterval) {
   // 15 passed and 1 unstable (seed 7) of one case, as trials.csv rows.
-  const std::string header =
-      "trial,case,variant,seed,rescue,outcome,max_abs_s_error_m,max_abs_junction_exit_s_error_m,outcome_detail";
+  // Two junctions, b1 and b2; seed 7 never leaves b1, seed 4 leaves b2 with -12 mm.
+  const std::string header = "trial,case,variant,seed,rescue,outcome,max_abs_s_error_m,max_abs_junction_exit_s_error_m,"
+                             "junction_exit_s_errors,outcome_detail";
   Rows rows;
   for (std::size_t k = 0; k < 16; ++k)
     rows[k] = std::to_string(k) + ",bend,fused," + std::to_string(k + 1) + ",off," + (k == 6 ? "unstable" : "passed") +
-              "," + (k == 3 ? "0.0400" : "0.0100") + "," + (k == 6 ? "nan" : "0.0050") + ",x";
+              "," + (k == 3 ? "0.0400" : "0.0100") + "," + (k == 6 ? "nan" : k == 3 ? "0.0120" : "0.0050") + "," +
+              (k == 6 ? "" : k == 3 ? "b1=+0.0030 b2=-0.0120" : "b1=-0.0050 b2=+0.0010") + ",x";
   const std::vector<CaseSummary> c = case_summaries(header, rows);
   ASSERT_EQ(c.size(), 1u);
   EXPECT_EQ(c[0].passed, 15);
@@ -139,8 +141,13 @@ TEST(ScenarioSet, SummaryOfMixedRowsHasTheHandWilsonInterval) {
   EXPECT_EQ(outcome_counts_text(c[0]), "passed 15 · unstable 1");
   EXPECT_EQ(c[0].seeds.at("unstable"), std::vector<long>{7});
   EXPECT_DOUBLE_EQ(c[0].max_abs_s_error_m, 0.04);
-  EXPECT_DOUBLE_EQ(c[0].max_abs_junction_exit_error_m, 0.005);
-  EXPECT_NE(case_table_markdown(c).find("| bend | fused | off | 15/16 | 0.72-0.99 | passed 15 · unstable 1 | unstable: 7 | 5.0 | 40.0 |"),
+  EXPECT_DOUBLE_EQ(c[0].max_abs_junction_exit_error_m, 0.012);
+  ASSERT_EQ(c[0].junction_exit_errors_m.size(), 2u);
+  EXPECT_EQ(c[0].junction_exit_errors_m[0].first, "b1");
+  EXPECT_DOUBLE_EQ(c[0].junction_exit_errors_m[0].second, 0.005);
+  EXPECT_DOUBLE_EQ(c[0].junction_exit_errors_m[1].second, 0.012);
+  EXPECT_NE(case_table_markdown(c).find(
+                "| bend | fused | off | 15/16 | 0.72-0.99 | passed 15 · unstable 1 | unstable: 7 | 12.0 | b1 5.0, b2 12.0 | 40.0 |"),
             std::string::npos)
       << case_table_markdown(c);
 }

@@ -13,6 +13,7 @@
 // Run by benches/monte_carlo when its study file says `kind: scenario_set` (scenario_set_command).
 #include <cstddef>
 #include <map>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -46,8 +47,11 @@ struct CaseSummary {
   std::map<std::string, std::vector<long>> seeds;    // outcome other than passed -> its seeds
   double max_abs_s_error_m = 0.0;                    // over the trials
   double max_abs_junction_exit_error_m = -1.0;       // over every junction exit; < 0: none reached
+  // Each junction's largest |s_est - s| at its exit over the trials that left it, in route order.
+  std::vector<std::pair<std::string, double>> junction_exit_errors_m;
 };
 // The rows of a trials.csv table (header, rows), in the order their (case, variant) first appear.
+// The error columns may be left out (the catalog's pins): the errors are then 0 and none.
 std::vector<CaseSummary> case_summaries(const std::string& header, const Rows& rows);
 // "passed 15 · unstable 1" in report order (passed first, then the monitor's outcomes, then error).
 std::string outcome_counts_text(const CaseSummary& c);
