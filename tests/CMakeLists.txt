@@ -25,6 +25,8 @@ if(INPIPE_PYTHON_BUILT)
   add_subdirectory(python)
 endif()
 add_subdirectory(negotiation)
+# The catalog over seeds against its pinned outcomes (label catalog).
+add_subdirectory(catalog)
 # The loaders against malformed input (tests/fuzz/README.md).
 add_subdirectory(fuzz)
 # The installed library as a downstream project uses it (tests/consumer): cmake --install, then
