@@ -184,3 +184,28 @@ TEST(ScenarioSet, BadOverridesAreInputErrorsNamingTheKey) {
 }
 
 }  // namespace
+
+namespace {
+
+// monte_carlo's hook: a scenario-set file is recognised, and an unknown override key is exit 2.
+TEST(ScenarioSet, CommandRecognisesTheKindAndExitsTwoOnAnUnknownKey) {
+  const fs::path dir = fresh_dir();
+  write_text(dir / "a.yaml", case_file("a", 0.25));
+  write_text(dir / "bad.yaml", "kind: scenario_set\nname: bad\nscenarios: [a.yaml]\nseeds: {first: 1, last: 1}\n"
+                               "overrides: {sensors.localizaton: fused}\n");
+  const std::string study = (dir / "bad.yaml").string(), out = (dir / "out").string(), mc = (dir / "a.yaml").string();
+  std::vector<std::string> words{"monte_carlo", study, "--out", out};
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  EXPECT_TRUE(is_scenario_set_command(static_cast<int>(argv.size()), argv.data()));
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(scenario_set_command(static_cast<int>(argv.size()), argv.data()), 2);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("overrides.sensors.localizaton"), std::string::npos) << err;
+  words[1] = mc;  // a scenario file is not a scenario set: monte_carlo's own loader takes it
+  argv.clear();
+  for (std::string& w : words) argv.push_back(w.data());
+  EXPECT_FALSE(is_scenario_set_command(static_cast<int>(argv.size()), argv.data()));
+}
+
+}  // namespace
