@@ -110,14 +110,14 @@ std::string report_md(const ShardMeta& meta, const Rows& rows) {
   o += "Passed k/n with the Wilson 95 % interval; the largest |s_est - s| at a junction exit and over the run "
        "(mm; over the case's trials).\n\n";
   o += case_table_markdown(cases);
-  o += "\n## Failures\n\nEvery trial that did not pass: case, variant, seed, outcome and its detail; replay with the "
-       "command beside it.\n\n";
+  o += "\n## Failures\n\nEvery trial that did not pass: case, variant, seed, outcome and its detail, and the command "
+       "that replays it, run from this report's directory.\n\n";
   const Table t = make_table(meta.study.columns, rows);
-  const std::string inpipe = inpipe_binary();
+  const std::string inpipe = fs::absolute(inpipe_binary()).lexically_normal().string();
   for (const auto& r : t.rows) {
     if (r[t.col("outcome")] == "passed") continue;
     o += "- " + r[t.col("case")] + " " + r[t.col("variant")] + " seed " + r[t.col("seed")] + ": **" + r[t.col("outcome")] +
-         "** " + r[t.col("outcome_detail")] + " (`" + replay_command(inpipe, r[t.col("scenario")], "out/replay") + "`)\n";
+         "** " + r[t.col("outcome_detail")] + " (`" + replay_command(inpipe, r[t.col("scenario")], "replay/" + r[t.col("trial")]) + "`)\n";
   }
   return o;
 }
