@@ -40,7 +40,6 @@ sim:
   control_every_ticks: 1
   record_every_ticks: 10
   seed: 1
-  solver_iterations: 30
 
 # Measurement noise (white, std per control sample). Assumed: MEMS-IMU-class values, not from the paper;
 # the controllers localize by wheel odometry.

@@ -1,6 +1,7 @@
-# benches/scenarios/default.yaml with the creep wheel contact instead of Bullet's rigid Coulomb
-# friction sideways, and the solver iterations it needs. Everything else as the default. Base of
-# benches/studies/creep.yaml. Run: `inpipe run benches/scenarios/default_creep.yaml --out DIR`.
+# benches/scenarios/default.yaml with the creep wheel contact solved by Bullet's iterative solver on
+# the meshed wall (the path docs/physics-findings.md section 3.1 measured), with the iterations it
+# needs, instead of the default converged direct solve against the analytic wall (section 3.2).
+# Everything else as the default. Base of benches/studies/creep.yaml. Run: `inpipe run benches/scenarios/default_creep.yaml --out DIR`.
 name: default_creep
 
 # The robot file, relative to this file; arm_module auto picks the module for the pipe diameter.
@@ -11,7 +12,8 @@ pipe:
   inner_diameter_in: 14
   length_m: 4
   inclination_deg: 0
-  # The opt-in creep wheel contact (physics/wheel_lateral.hpp, docs/physics-findings.md s.3.1):
+  wall_model: mesh
+  # The creep wheel contact (physics/wheel_lateral.hpp, docs/physics-findings.md s.3.1; the default):
   # rolling-direction friction stays rigid Coulomb; sideways a slip-angle creep force. Parameters
   # assumed: C_alpha 140 N/rad (brush model of a solid rubber tread), v_min 0.05 m/s (relaxation
   # length 3.4 mm over the stabilizer's 0.065 s).
@@ -45,6 +47,7 @@ sim:
   control_every_ticks: 1
   record_every_ticks: 10
   seed: 1
+  contact_solver: bullet
   solver_iterations: 300   # creep needs them: at 30 the V stance's wedge mode is not converged (s.3.1)
 
 # Measurement noise (white, std per control sample). Assumed: MEMS-IMU-class values, not from the paper;

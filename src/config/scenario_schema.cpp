@@ -25,8 +25,8 @@ bool straight_pipe(const S& s) { return !s.network; }
 std::string physics_lateral_name(physics::WheelLateral k) { return k == physics::WheelLateral::creep ? "creep" : "coulomb"; }
 const char* const kWheelLateral = "wheel_lateral";
 
-// The contact's opt-in keys are written only when they leave today's path (mesh wall, Bullet's
-// solver), so that a resolved file of today's path is as before.
+// The contact's keys are written only when they leave the default (analytic wall, the direct
+// solver, the creep lateral law), so that a resolved file of the default path names none of them.
 bool analytic_wall(const S& s) { return s.pipe.wall_model == WallModel::analytic; }
 bool direct_solver(const S& s) { return s.sim.contact_solver == ContactSolver::direct; }
 
@@ -66,17 +66,18 @@ std::vector<Field<S>> pipe_fields() {
                       "wheel.friction times this. Assumed: 1, so that the robot file's wheel friction is the "
                       "contact's"),
       enum_field<S, WallModel>("wall_model", 2, to_string, INPIPE_MEMBER(pipe.wall_model),
-                               "What the wheels collide with: mesh, the chunked triangle mesh of the wall (the "
-                               "default), or analytic, the wall as the network describes it (cylinder, torus, cone, "
-                               "a tee's run with its opening; sim/analytic_wall.hpp), with the start stance on the "
-                               "true bore. The hull, obstacles and sediment stay meshes. Written only when analytic")
-          .written_if(analytic_wall),
+                               "What the wheels collide with: analytic (the default), the wall as the network "
+                               "describes it (cylinder, torus, cone, a tee's run with its opening; "
+                               "sim/analytic_wall.hpp), with the start stance on the true bore, or mesh, the chunked "
+                               "triangle mesh of the wall (the earlier default, kept for comparison and as the "
+                               "tests' oracle). The hull, obstacles and sediment stay meshes. Written only when mesh")
+          .written_if([](const S& s) { return !analytic_wall(s); }),
       enum_field<S, physics::WheelLateral>(
           kWheelLateral, 2, physics_lateral_name, INPIPE_MEMBER(pipe.wheel_lateral.kind),
-          "The wheel-wall contact's sideways law (physics/wheel_lateral.hpp): coulomb, Bullet's rigid friction "
-          "cone (the default), or creep, a slip-angle creep force sideways (docs/physics-findings.md section "
-          "3.1). Written only when creep")
-          .written_if(creep),
+          "The wheel-wall contact's sideways law (physics/wheel_lateral.hpp): creep (the default), a slip-angle "
+          "creep force sideways, as a rolling tyre has (docs/physics-findings.md sections 3.1-3.2), or coulomb, "
+          "Bullet's rigid friction cone (the earlier default, kept for comparison). Written only when coulomb")
+          .written_if([](const S& s) { return !creep(s); }),
       number_field<S>("wheel_cornering_stiffness", kNPerRad, positive(si_unit("N/rad")),
                       INPIPE_MEMBER(pipe.wheel_lateral.cornering_stiffness_N_per_rad),
                       "Creep law: cornering stiffness C_alpha per wheel. Assumed, from the brush model of a solid "
@@ -164,14 +165,15 @@ std::vector<Field<S>> sim_fields() {
       seed_field<S>("seed", INPIPE_MEMBER(sim.seed),
                     "Seed of the run's random streams (the sensor noise). inpipe run --seed overrides it"),
       enum_field<S, ContactSolver>("contact_solver", 2, to_string, INPIPE_MEMBER(sim.contact_solver),
-                                   "What resolves a step's contacts and joint stops: bullet, Bullet's sequential "
-                                   "impulses over sim.solver_iterations sweeps (the default), or direct, the robot's "
-                                   "rows as one dense problem per step solved to 1e-11 N s (physics/world.hpp; "
-                                   "docs/physics-findings.md section 3.1). Written only when direct")
-          .written_if(direct_solver),
+                                   "What resolves a step's contacts and joint stops: direct (the default), the "
+                                   "robot's rows as one dense problem per step solved to 1e-11 N s "
+                                   "(physics/world.hpp; docs/physics-findings.md section 3.2), or bullet, Bullet's "
+                                   "sequential impulses over sim.solver_iterations sweeps (the earlier default, kept "
+                                   "for comparison). Written only when bullet")
+          .written_if([](const S& s) { return !direct_solver(s); }),
       integer_field<S>("solver_iterations", 1, 1000, INPIPE_MEMBER(sim.solver_iterations),
-                       "Bullet's constraint-solver iterations per step. Default assumed; with the creep law and "
-                       "no number given, " + std::to_string(kCreepSolverIterations) +
+                       "Bullet's constraint-solver iterations per step (contact_solver: bullet). Default "
+                       "assumed: 30; with the creep law and no number given, " + std::to_string(kCreepSolverIterations) +
                            " (inferred: the creep V stance's rest state converges only then, "
                            "docs/physics-findings.md section 3.1)")
           .only_if([](const S& s) { return !direct_solver(s); }, "contact_solver: bullet only",
@@ -180,7 +182,7 @@ std::vector<Field<S>> sim_fields() {
                                         "each step is solved to its tolerance");
                    })
           .when_absent([](S& s) {
-            if (creep(s)) s.sim.solver_iterations = kCreepSolverIterations;
+            if (creep(s) && !direct_solver(s)) s.sim.solver_iterations = kCreepSolverIterations;
           }),
   };
 }

@@ -1,5 +1,6 @@
-// The opt-in creep wheel contact (pipe.wheel_lateral: creep, physics/wheel_lateral.hpp) in the full
-// loop, against hand statics and against itself:
+// The creep wheel contact (pipe.wheel_lateral: creep, physics/wheel_lateral.hpp; the default, solved
+// by the direct solve against the analytic wall) in the full loop, against hand statics and against
+// itself. The Bullet-solver cases state pipe.wall_model: mesh and sim.contact_solver: bullet:
 //   - statics oracle: the robot at rest in the horizontal 14 in pipe in still water (stabilizer
 //     holding station). With no lateral friction the wall's force on each wheel in the pipe's
 //     cross-section is along its facet's normal only, so the three normal forces follow from three
@@ -60,11 +61,12 @@ struct Statics {
 // Mean normal forces over the last 0.5 s against the frictionless-lateral cross-section statics.
 // analytic_direct: the scenario keys pipe.wall_model: analytic and sim.contact_solver: direct (the
 // wall is then the true circle: every normal is radial, through the wheel centre).
+// Otherwise the meshed wall with Bullet's solver (the earlier default path).
 Statics rest_statics(physics::WheelLateral kind, int solver_iterations, bool analytic_direct = false) {
   config::Scenario sc = at_rest(kind, solver_iterations);
-  if (analytic_direct) {
-    sc.pipe.wall_model = config::WallModel::analytic;
-    sc.sim.contact_solver = config::ContactSolver::direct;
+  if (!analytic_direct) {
+    sc.pipe.wall_model = config::WallModel::mesh;
+    sc.sim.contact_solver = config::ContactSolver::bullet;
   }
   const sim::Assets a = sim::build_assets(sc);
   const sim::RunResult r = sim::run(a);
@@ -154,11 +156,15 @@ TEST(WheelCreep, AtRestTheNormalForcesAreTheFrictionlessLateralStatics) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(s.measured_N[i], s.oracle_N[i], 0.03 * s.oracle_N[i]) << "wheel " << i + 1;
 }
 
-// The same on the path the scenario keys select (pipe.wall_model: analytic, sim.contact_solver:
-// direct, creep): every step converged, and the normals within 2% of the statics (issue 16's
-// target; the upper wheel now rests on the circle, not on a vertex ridge).
+// The same at the default contact (pipe.wall_model: analytic, sim.contact_solver: direct, creep;
+// the test checks the defaults are those): every step converged, and the normals within 2% of the
+// statics (issue 16's target; the upper wheel now rests on the circle, not on a vertex ridge).
 TEST(WheelCreep, AtRestOnTheAnalyticWallWithTheDirectSolveTheNormalsAreTheStatics) {
-  const Statics s = rest_statics(physics::WheelLateral::creep, 30, true);
+  const config::Scenario d = config::default_scenario();
+  EXPECT_EQ(d.pipe.wall_model, config::WallModel::analytic);
+  EXPECT_EQ(d.sim.contact_solver, config::ContactSolver::direct);
+  EXPECT_EQ(d.pipe.wheel_lateral.kind, physics::WheelLateral::creep);
+  const Statics s = rest_statics(d.pipe.wheel_lateral.kind, d.sim.solver_iterations, true);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(s.measured_N[i], s.oracle_N[i], 0.02 * s.oracle_N[i]) << "wheel " << i + 1;
 }
 
@@ -178,9 +184,12 @@ TEST(WheelCreep, AtRestRigidCoulombCarriesWeightInLateralFriction) {
 // the fitted flow, the robot file's friction 0.6): lost with rigid Coulomb (a lower wheel slips at
 // about 0.14 m/s of the ramp), passed with creep -- the lower wheels' friction budget is no longer
 // spent on the V stance's wedge. Pins the finding of docs/physics-findings.md s.3.1.
+// On Bullet's solver and the meshed wall, where s.3.1 measured it.
 TEST(WheelCreep, ThirtyDegreeClimbsLostWithCoulombPassWithCreep) {
   for (const double v : {0.2, 0.3}) {
     config::Scenario sc = config::default_scenario();
+    sc.pipe.wall_model = config::WallModel::mesh;
+    sc.sim.contact_solver = config::ContactSolver::bullet;
     sc.pipe.inclination_rad = 30.0 * M_PI / 180.0;
     sc.pipe.wheel_lateral.kind = physics::WheelLateral::creep;
     sc.sim.solver_iterations = 300;
@@ -198,6 +207,26 @@ TEST(WheelCreep, ThirtyDegreeClimbsLostWithCoulombPassWithCreep) {
   }
 }
 
+// Issue 16's second figure at the default contact: in a still-water drive at 0.1 m/s the lower
+// wheels' mean friction use (summary.json mean_friction_use) is at most 0.2. Compared against the
+// rigid-Coulomb wedge's ~0.9 (docs/physics-findings.md s.3.1) and a V-block without lateral
+// friction, which needs only the rolling resistance's traction.
+TEST(WheelCreep, StillWaterDriveAtTheDefaultContactUsesLittleFriction) {
+  config::Scenario sc = config::default_scenario();
+  sc.flow.speed_fitted = false;
+  sc.flow.speed_mps = 0.0;
+  sc.goal.speed_mps = 0.1;
+  sc.goal.distance_m = 1.0;
+  sc.goal.timeout_s = sc.start.settle_s + 1.0 / 0.1 + 10.0;
+  const sim::RunResult r = sim::run(sim::build_assets(sc));
+  std::printf("[figures] still water, 0.1 m/s, default contact: %s, friction use %.3f / %.3f / %.3f\n",
+              sim::to_string(r.outcome).c_str(), r.mean_friction_use[0], r.mean_friction_use[1],
+              r.mean_friction_use[2]);
+  EXPECT_EQ(r.outcome, sim::Outcome::passed) << r.outcome_detail;
+  EXPECT_LE(r.mean_friction_use[1], 0.2);
+  EXPECT_LE(r.mean_friction_use[2], 0.2);
+}
+
 TEST(WheelCreep, SameSeedSameTrajectoryAndTheResolvedFileReplaysIt) {
   config::Scenario sc = config::default_scenario();
   sc.pipe.wheel_lateral.kind = physics::WheelLateral::creep;
@@ -208,13 +237,15 @@ TEST(WheelCreep, SameSeedSameTrajectoryAndTheResolvedFileReplaysIt) {
   EXPECT_GT(first.size(), 1000u);
   EXPECT_EQ(first, report::trajectory_csv(sim::run(assets)));
   const std::string resolved = config::write_resolved_yaml(assets.scenario);
-  EXPECT_NE(resolved.find("wheel_lateral: creep"), std::string::npos);
+  EXPECT_EQ(resolved.find("wheel_lateral:"), std::string::npos);  // the default is not written
   const config::Scenario again = config::load_scenario_text(resolved, "resolved.yaml", ".");
   EXPECT_EQ(resolved, config::write_resolved_yaml(again));
   EXPECT_EQ(first, report::trajectory_csv(sim::run(sim::build_assets(again))));
-  // And creep is not coulomb: the same scenario with the default contact differs.
+  // And creep is not coulomb: the same scenario with rigid Coulomb sideways differs, and says so.
   sc.pipe.wheel_lateral.kind = physics::WheelLateral::coulomb;
-  EXPECT_NE(first, report::trajectory_csv(sim::run(sim::build_assets(sc))));
+  const sim::Assets coulomb = sim::build_assets(sc);
+  EXPECT_NE(config::write_resolved_yaml(coulomb.scenario).find("wheel_lateral: coulomb"), std::string::npos);
+  EXPECT_NE(first, report::trajectory_csv(sim::run(coulomb)));
 }
 
 }  // namespace

@@ -139,7 +139,7 @@ TEST(Errors, WrongType) {
 
 TEST(Errors, IntegerFieldGivenAFloat) {
   expect_scenario_error("sim: {tick_hz: 1000.5}\n", "sim.tick_hz", "expected an integer in [100, 20000], got \"1000.5\"");
-  expect_scenario_error("sim: {solver_iterations: 1e2}\n", "sim.solver_iterations", "expected an integer in [1, 1000]");
+  expect_scenario_error("sim: {contact_solver: bullet, solver_iterations: 1e2}\n", "sim.solver_iterations", "expected an integer in [1, 1000]");
   expect_scenario_error("sim: {seed: 1.5}\n", "sim.seed", "expected an integer in [0, 18446744073709551615]");
   expect_scenario_error("sim: {seed: -1}\n", "sim.seed", "expected an integer in [0, 18446744073709551615]");
   expect_scenario_error("sim: {seed: 18446744073709551616}\n", "sim.seed", "must be an integer in [0, 18446744073709551615]");
@@ -192,7 +192,8 @@ TEST(Errors, SensorSettingsAreChecked) {
 
 TEST(Errors, WheelLateralKeys) {
   expect_scenario_error("pipe: {inner_diameter_in: 14, wheel_lateral: brush}\n", "pipe.wheel_lateral", "coulomb, creep");
-  expect_scenario_error("pipe: {inner_diameter_in: 14, wheel_cornering_stiffness_N_per_rad: 100}\n",
+  // creep is the default: its parameters are refused only beside wheel_lateral: coulomb.
+  expect_scenario_error("pipe: {inner_diameter_in: 14, wheel_lateral: coulomb, wheel_cornering_stiffness_N_per_rad: 100}\n",
                         "pipe.wheel_cornering_stiffness_N_per_rad", "only allowed with wheel_lateral: creep");
   expect_scenario_error("pipe: {inner_diameter_in: 14, wheel_lateral: coulomb, wheel_creep_min_speed_mps: 0.1}\n",
                         "pipe.wheel_creep_min_speed_mps", "only allowed with wheel_lateral: creep");

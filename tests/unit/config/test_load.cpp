@@ -149,18 +149,21 @@ TEST(LoadScenario, MissingKeysTakeTheHeaderDefaults) {
   EXPECT_EQ(s.sensors.imu_angle_noise_rad, 0.0);
 }
 
-// The creep contact needs 300 solver iterations (docs/physics-findings.md section 3.1): chosen
+// The creep contact on Bullet's solver needs 300 iterations (docs/physics-findings.md section 3.1):
 // without sim.solver_iterations it gets them; a number the file gives is kept, and the Coulomb
-// contact keeps the default 30.
+// contact keeps the default 30. With the default direct solver the count is not read (stays 30).
 TEST(LoadScenario, CreepWithoutSolverIterationsGetsThreeHundred) {
   const auto iterations = [](const std::string& extra) {
     return load_scenario_text("robot: {file: smartcrawler.yaml}\n" + extra, "creep.yaml", kSource + "/robots")
         .sim.solver_iterations;
   };
-  EXPECT_EQ(iterations("pipe: {inner_diameter_in: 14, wheel_lateral: creep}\n"), 300);
-  EXPECT_EQ(iterations("pipe: {inner_diameter_in: 14, wheel_lateral: creep}\nsim: {seed: 3}\n"), 300);
-  EXPECT_EQ(iterations("pipe: {inner_diameter_in: 14, wheel_lateral: creep}\nsim: {solver_iterations: 30}\n"), 30);
-  EXPECT_EQ(iterations("pipe: {inner_diameter_in: 14, wheel_lateral: coulomb}\n"), 30);
+  const std::string bullet = "sim: {contact_solver: bullet}\n";
+  EXPECT_EQ(iterations("pipe: {inner_diameter_in: 14, wheel_lateral: creep}\n" + bullet), 300);
+  EXPECT_EQ(iterations("pipe: {inner_diameter_in: 14, wheel_lateral: creep}\nsim: {contact_solver: bullet, seed: 3}\n"), 300);
+  EXPECT_EQ(iterations("pipe: {inner_diameter_in: 14, wheel_lateral: creep}\n"
+                       "sim: {contact_solver: bullet, solver_iterations: 30}\n"), 30);
+  EXPECT_EQ(iterations("pipe: {inner_diameter_in: 14, wheel_lateral: coulomb}\n" + bullet), 30);
+  EXPECT_EQ(iterations("pipe: {inner_diameter_in: 14}\n" + bullet), 300);  // creep is the default
   EXPECT_EQ(iterations("pipe: {inner_diameter_in: 14}\n"), 30);
 }
 

@@ -118,7 +118,7 @@ TEST(WriteResolved, AwkwardValuesRoundTripBitForBit) {
       "goal: {distance_m: 1e-300, speed_mps: 1.56, timeout_s: 99999.99999999999}\n"
       "start: {axial_position_m: 0, settle_s: 0.333333333333333333, roll_deg: -59.99, pitch_rad: -0.0, yaw_deg: 7}\n"
       "sim: {tick_hz: 20000, control_every_ticks: 7, record_every_ticks: 100000, seed: 18446744073709551615,\n"
-      "      solver_iterations: 1}\n"
+      "      contact_solver: bullet, solver_iterations: 1}\n"
       "sensors: {imu_angle_noise_deg: 0.123456789, imu_rate_noise_deg_s: 1e-9, speed_noise_mps: 2.5e-7}\n"
       "controller: {max_angle_deg: 3.3, max_rate_deg_s: 45, max_speed_error_mps: 0.011,\n"
       "             max_speed_error_integral_m: 1e-5, max_torque_Nm: 0.29999999999999999}\n"
@@ -153,7 +153,9 @@ TEST(WriteResolved, WheelLateralCreepRoundTripsAndCoulombIsNotWritten) {
   EXPECT_EQ(s.pipe.wheel_lateral.min_speed_mps, 0.030000000000000002);
   expect_round_trip(s);
   const std::string text = write_resolved_yaml(s);
-  EXPECT_NE(text.find("  wheel_lateral: creep\n  wheel_cornering_stiffness_N_per_rad: 123.45678901234567\n"
+  // creep is the default: its parameters are written, the kind is not.
+  EXPECT_EQ(text.find("wheel_lateral:"), std::string::npos) << text;
+  EXPECT_NE(text.find("  wheel_cornering_stiffness_N_per_rad: 123.45678901234567\n"
                       "  wheel_creep_min_speed_mps: 0.030000000000000002\n"),
             std::string::npos) << text;
   // Creep with the parameters' defaults.
@@ -162,38 +164,41 @@ TEST(WriteResolved, WheelLateralCreepRoundTripsAndCoulombIsNotWritten) {
   EXPECT_EQ(d.pipe.wheel_lateral.cornering_stiffness_N_per_rad, 140.0);
   EXPECT_EQ(d.pipe.wheel_lateral.min_speed_mps, 0.05);
   expect_round_trip(d);
-  // coulomb, said or not: nothing written.
+  // coulomb: the kind written, the creep parameters not.
   const Scenario c = load_scenario_text("robot: {file: smartcrawler.yaml}\npipe: {inner_diameter_in: 14, wheel_lateral: coulomb}\n",
                                         "coulomb.yaml", kRobots);
   EXPECT_EQ(c.pipe.wheel_lateral.kind, physics::WheelLateral::coulomb);
-  for (const char* key : {"wheel_lateral", "wheel_cornering", "wheel_creep"})
+  EXPECT_NE(write_resolved_yaml(c).find("  wheel_lateral: coulomb\n"), std::string::npos);
+  for (const char* key : {"wheel_cornering", "wheel_creep"})
     EXPECT_EQ(write_resolved_yaml(c).find(key), std::string::npos) << key;
+  expect_round_trip(c);
   EXPECT_EQ(write_resolved_yaml(default_scenario()).find("wheel_lateral"), std::string::npos);
 }
 
-// The contact's opt-in keys: read, written only when they leave today's path (mesh, bullet), and
-// read back; stated at today's values they leave the resolved file as without them.
-TEST(WriteResolved, ContactKeysRoundTripAndTodaysPathIsNotWritten) {
+// The contact's keys: read, written only when they leave the default (analytic, direct, creep),
+// and read back; stated at the default values they leave the resolved file as without them.
+TEST(WriteResolved, ContactKeysRoundTripAndTheDefaultIsNotWritten) {
   const Scenario s = load_scenario_text(
-      "robot: {file: smartcrawler.yaml}\npipe: {inner_diameter_in: 14, wall_model: analytic, wheel_lateral: creep}\n"
-      "sim: {contact_solver: direct}\n",
-      "direct.yaml", kRobots);
-  EXPECT_EQ(s.pipe.wall_model, WallModel::analytic);
-  EXPECT_EQ(s.sim.contact_solver, ContactSolver::direct);
+      "robot: {file: smartcrawler.yaml}\npipe: {inner_diameter_in: 14, wall_model: mesh, wheel_lateral: coulomb}\n"
+      "sim: {contact_solver: bullet, solver_iterations: 30}\n",
+      "earlier.yaml", kRobots);
+  EXPECT_EQ(s.pipe.wall_model, WallModel::mesh);
+  EXPECT_EQ(s.sim.contact_solver, ContactSolver::bullet);
   expect_round_trip(s);
   const std::string text = write_resolved_yaml(s);
-  EXPECT_NE(text.find("  wall_model: analytic\n"), std::string::npos) << text;
-  EXPECT_NE(text.find("  contact_solver: direct\n"), std::string::npos) << text;
-  EXPECT_EQ(text.find("solver_iterations"), std::string::npos) << text;  // not Bullet's solver
-  const Scenario today = load_scenario_text(
-      "robot: {file: smartcrawler.yaml}\npipe: {inner_diameter_in: 14, wall_model: mesh}\n"
-      "sim: {contact_solver: bullet, solver_iterations: 30}\n",
-      "today.yaml", kRobots);
-  EXPECT_EQ(today.pipe.wall_model, WallModel::mesh);
-  EXPECT_EQ(today.sim.contact_solver, ContactSolver::bullet);
+  EXPECT_NE(text.find("  wall_model: mesh\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("  contact_solver: bullet\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("  solver_iterations: 30\n"), std::string::npos) << text;
+  const Scenario stated = load_scenario_text(
+      "robot: {file: smartcrawler.yaml}\npipe: {inner_diameter_in: 14, wall_model: analytic, wheel_lateral: creep}\n"
+      "sim: {contact_solver: direct}\n",
+      "stated.yaml", kRobots);
+  EXPECT_EQ(stated.pipe.wall_model, WallModel::analytic);
+  EXPECT_EQ(stated.sim.contact_solver, ContactSolver::direct);
   const Scenario plain = load_scenario_text("robot: {file: smartcrawler.yaml}\npipe: {inner_diameter_in: 14}\n",
                                             "plain.yaml", kRobots);
-  EXPECT_EQ(write_resolved_yaml(today), write_resolved_yaml(plain));
+  EXPECT_EQ(write_resolved_yaml(stated), write_resolved_yaml(plain));
+  EXPECT_EQ(write_resolved_yaml(plain).find("solver_iterations"), std::string::npos);  // not Bullet's solver
   for (const char* key : {"wall_model", "contact_solver"})
     EXPECT_EQ(write_resolved_yaml(default_scenario()).find(key), std::string::npos) << key;
 }

@@ -24,13 +24,13 @@
 namespace inpipe::config {
 
 enum class FlowDirection { against, with };  // relative to the robot's direction of travel
-// pipe.wall_model: what the wheels collide with. mesh: the chunked triangle mesh of the wall (the
-// default); analytic: the wall as the network describes it (sim/analytic_wall.hpp: cylinder, torus,
-// cone, a tee's run with its opening and branch). The hull, obstacles and sediment stay meshes.
+// pipe.wall_model: what the wheels collide with. mesh: the chunked triangle mesh of the wall;
+// analytic (the default): the wall as the network describes it (sim/analytic_wall.hpp: cylinder,
+// torus, cone, a tee's run with its opening and branch). The hull, obstacles and sediment stay meshes.
 enum class WallModel { mesh, analytic };
 // sim.contact_solver: what resolves a step's contacts and joint stops. bullet: Bullet's sequential
-// impulses, sim.solver_iterations sweeps (the default); direct: one dense problem per step solved to
-// its tolerance (physics/world.hpp, ContactSolverKind::direct).
+// impulses, sim.solver_iterations sweeps; direct (the default): one dense problem per step solved to
+// its tolerance (physics/world.hpp, ContactSolverKind::direct; docs/physics-findings.md section 3.2).
 enum class ContactSolver { bullet, direct };
 using RescueMode = control::RescueMode;  // control/rescue_mode.hpp
 
@@ -49,11 +49,12 @@ struct PipeConfig {
   double chunk_length_m = 1.0;        // mesh chunking (cost per tick independent of length)
   double wall_friction = 1.0;         // Bullet coefficient; contact friction = wheel_friction * this
   // The wheel-wall contact's sideways (axle-direction) law, physics/wheel_lateral.hpp: coulomb
-  // (Bullet's rigid friction cone, the default) or creep (rigid Coulomb along the rolling direction,
-  // a slip-angle creep force F_lat = -C_alpha v_lat / max(|v_x|, v_min) sideways). The two creep
+  // (Bullet's rigid friction cone) or creep (the default: rigid Coulomb along the rolling direction,
+  // a slip-angle creep force F_lat = -C_alpha v_lat / max(|v_x|, v_min) sideways; a rolling tyre
+  // holds no static lateral force, docs/physics-findings.md sections 3.1-3.2). The two creep
   // parameters are only read, and only written, with creep; their defaults are assumed (see there).
-  physics::WheelLateralModel wheel_lateral;
-  WallModel wall_model = WallModel::mesh;
+  physics::WheelLateralModel wheel_lateral{physics::WheelLateral::creep};
+  WallModel wall_model = WallModel::analytic;
 };
 
 struct FlowConfig {
@@ -84,14 +85,15 @@ struct SimConfig {
   int control_every_ticks = 1;
   int record_every_ticks = 10;
   std::uint64_t seed = 1;
-  ContactSolver contact_solver = ContactSolver::bullet;
-  int solver_iterations = 30;  // kCreepSolverIterations when the file chooses creep and gives none;
-                               // Bullet's solver only (not read with ContactSolver::direct)
+  ContactSolver contact_solver = ContactSolver::direct;
+  int solver_iterations = 30;  // Bullet's solver only (not read with ContactSolver::direct);
+                               // kCreepSolverIterations when the lateral law is creep and the file
+                               // gives none
 };
 // Inferred (docs/physics-findings.md section 3.1): with the creep wheel contact the V stance's
 // wedge mode converges slowly per Gauss-Seidel iteration; at 30 the rest state is not converged,
-// at 300 it is. A scenario file that chooses creep without giving the solver's iterations gets this
-// many; one that gives a number gets it.
+// at 300 it is. A scenario file that chooses Bullet's solver with the creep law without giving the
+// solver's iterations gets this many; one that gives a number gets it.
 constexpr int kCreepSolverIterations = 300;
 
 enum class Localization { ground_truth, odometry, fused };
