@@ -1,17 +1,20 @@
 # The rescue demonstration (issue 5): an obstacle the stabilizer alone does not negotiate and both
 # rescue modes do. `inpipe run benches/scenarios/rescue_demo.yaml --rescue off|reactive|predictive`.
-# Outcomes, seeds 1-8: off stuck, reactive passed, predictive passed, one activation each
-# (tests/integration/test_rescue_loop.cpp RescueDemo.*; docs/physics-findings.md section 9).
+# Outcomes at the default contact (analytic wall, direct solve, creep), seed 1: off unstable,
+# reactive passed, predictive passed, one activation each (tests/integration/test_rescue_loop.cpp
+# RescueDemo.*). With the earlier rigid-Coulomb contact, seeds 1-8: off stuck, reactive passed,
+# predictive passed (docs/physics-findings.md section 9).
 #
 # The obstacle: a 20 mm crown step, 80 mm long (obstacles/crown_step_20mm.yaml), in the track of
 # wheel 1, the upper wheel of the upright V stance, in a level 14 in main, against a 0.2 m/s flow.
 #
-# Why the stabilizer alone is stuck (measured, --rescue off, seed 1): cruising at 0.1 m/s the drag
-# is 3.0 N, and the two lower wheels carry it at a mean 0.96 of their friction limit (mu = 0.6).
-# At the step's face wheel 1, pressed on the crown by its spring with 4-5 N, would have to roll up
-# a 20 mm edge with a 52 mm wheel (the contact normal 52 deg from the wall's, acos(32/52)); no
-# wheel has traction left for that: wheel 1 spins up to 33 rad/s (ten times its rolling rate), the
-# robot stops at s = 1.209 m and tilts nose up to 21 deg: stuck.
+# Why the stabilizer alone fails (measured, --rescue off, seed 1): cruising at 0.1 m/s the drag
+# is 3.0 N, and the two lower wheels carry it at a mean 0.24 of their friction limit (mu = 0.6;
+# with rigid Coulomb the stance's wedge had them at 0.96). At the step's face wheel 1, pressed on
+# the crown by its spring with 4-5 N, would have to roll up a 20 mm edge with a 52 mm wheel (the
+# contact normal 52 deg from the wall's, acos(32/52)); it cannot: wheel 1 spins up to 35 rad/s
+# (ten times its rolling rate), the robot stops at s = 1.204 m and tilts nose up past the
+# monitor's 30 deg: unstable (with rigid Coulomb: stuck at s = 1.209 m, 21 deg).
 #
 # Why both rescue modes pass: the string folds arm 1 onto its fold stop and lifts wheel 1 off the
 # crown (reactive: after the tilt passes 10 deg at the stall, the robot first backs off 0.1 m on
@@ -26,11 +29,12 @@
 # is slack, the stabilizer takes over.
 #
 # Where it stops working (measured): in still water the balanced robot leans back 12-17 deg instead
-# and the lifted wheel meets the step: the reactive rescue ends stuck, the predictive one passes
-# only on its third and last attempt, scraping wheel 1 over the edge. At 0.2 m/s cruise the strike
-# itself tips the robot (off and reactive: unstable); the predictive rescue, which lifts before it,
-# passes.
-# At the fitted 0.43 m/s flow no wheel can be lifted at all (section 9).
+# and the lifted wheel meets the step: at the default contact the reactive rescue still passes,
+# scraping wheel 1 over the edge (with rigid Coulomb it ended stuck, and the predictive one passed
+# only on its third and last attempt). Measured with rigid Coulomb and not re-measured at the
+# default: at 0.2 m/s cruise the strike itself tips the robot (off and reactive: unstable); the
+# predictive rescue, which lifts before it, passes; at the fitted 0.43 m/s flow no wheel can be
+# lifted at all (section 9).
 name: rescue_demo
 
 robot: {file: ../../robots/smartcrawler.yaml, arm_module: auto}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <BulletCollision/BroadphaseCollision/btBroadphaseProxy.h>
@@ -352,6 +353,29 @@ void DirectContactSolver::write_back() {
   }
 }
 
+bool DirectContactSolver::body_state_is_finite() const {
+  const int n = 6 + body_->getNumDofs();
+  const double* qd = body_->getVelocityVector();
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(qd[i])) return false;
+  const btVector3& p = body_->getBasePos();
+  const btQuaternion& r = body_->getWorldToBaseRot();
+  if (!std::isfinite(p.x() + p.y() + p.z()) || !std::isfinite(r.x() + r.y() + r.z() + r.w())) return false;
+  for (int i = 0; i < body_->getNumLinks(); ++i)
+    if (!std::isfinite(body_->getJointPos(i))) return false;
+  return true;
+}
+
+void DirectContactSolver::skip_non_finite_step() {
+  lambda_.setZero(3 * static_cast<int>(points_.size()) + static_cast<int>(stops_.size()));
+  write_back();
+  stats_.iterations = stats_.gauss_seidel_sweeps = 0;
+  stats_.residual_Ns = std::numeric_limits<double>::quiet_NaN();
+  stats_.converged = false;
+  ++stats_.steps_not_converged;
+  ++stats_.steps_non_finite;
+}
+
 void DirectContactSolver::solveMultiBodyGroup(btCollisionObject** /*bodies*/, int /*numBodies*/,
                                               btPersistentManifold** manifolds, int numManifolds,
                                               btTypedConstraint** /*constraints*/, int numConstraints,
@@ -373,9 +397,20 @@ void DirectContactSolver::solveMultiBodyGroup(btCollisionObject** /*bodies*/, in
     stats_.converged = true;
     return;
   }
+  // A non-finite state (an explosion, a NaN force) has no contact problem to solve: no impulse is
+  // applied and the step is counted non-finite, so state_is_finite() is false and the run's monitor
+  // reports a physics fault (the factorization and the row scales would otherwise throw).
+  if (!body_state_is_finite()) {
+    skip_non_finite_step();
+    return;
+  }
   art_.read(*body_);
   choose_directions(info);
   assemble(info);
+  if (!rows_.W.allFinite() || !rows_.b.allFinite()) {
+    skip_non_finite_step();
+    return;
+  }
   warm_start();
   const ContactSolveResult r = solver_.solve(rows_, lambda_);
   stats_.iterations = r.iterations;

@@ -103,6 +103,9 @@ class DirectContactSolver : public btMultiBodyConstraintSolver {
   void velocity_change();
   void warm_start();
   void write_back();
+  // A non-finite body state, and the step that skips the solve for it (no impulse, counted).
+  bool body_state_is_finite() const;
+  void skip_non_finite_step();
 
   WheelLateralModel lateral_;
   ContactSolver solver_;

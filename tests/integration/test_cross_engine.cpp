@@ -6,18 +6,18 @@
 //
 // Compared, per case of Fig. 6 (stopped and 0.3 m/s on 0 deg, stopped on 90 deg; 0.3 m/s on 90 deg
 // loses the robot in both engines, physics-findings section 7, and is reported only), over the last
-// 2 s, against inpipe's default contact (Bullet's rigid Coulomb, 30 solver iterations) and the
+// 2 s, against inpipe's earlier default contact (meshed wall, Bullet's rigid Coulomb, 30 solver iterations) and the
 // creep contact (pipe.wheel_lateral: creep, 300 iterations):
 //   - the mean wheel torque: within 1 % of both (it is set by the traction, drag + m g sin(slope),
 //     and the wheel radius); each wheel's within 0.01 N m of the creep contact's;
-//   - each wheel's normal force: within 2 % of the creep contact's (the default contact's lower
+//   - each wheel's normal force: within 2 % of the creep contact's (the rigid-Coulomb contact's lower
 //     wheels differ: its static circumferential friction carries part of the weight);
 //   - the upper arm's angle: within 0.3 deg of the creep contact's and 0.6 deg of the default's
 //     (whose wedge lifts lower arm 2 off its stop by 0.4 deg at 0.3 m/s); the lower arms on their
 //     fold stop within 0.1 deg in MuJoCo;
 // and at rest in still water, each engine's normal forces against the hand statics of
 // tests/integration/test_wheel_creep.cpp evaluated on its own settled pose: MuJoCo and the creep
-// contact within 2 %, the default contact's lower wheels below 80 % of it.
+// contact within 2 %, the rigid-Coulomb contact's lower wheels below 80 % of it.
 // The MJCF's stops and contacts are as stiff as MuJoCo allows (solref 2 dt, src/export/mjcf.cpp):
 // with MuJoCo's default softness the lower arms sank 1.2 deg past their stop and the upper arm
 // settled 4 deg higher.
@@ -66,8 +66,16 @@ struct Measured {
 constexpr double kHold_s = 2.0;
 
 // The base scenario: the default (14 in straight, fitted flow against), noise-free sensing.
+// The inpipe side compares the contact the MuJoCo export models (docs/export.md: the straight
+// wall's facets as boxes): the meshed wall, stated, on Bullet's solver -- rigid Coulomb at 30
+// iterations (the earlier default) and, through creep(), the creep law at 300. The default
+// (analytic wall, direct solve) is not this comparison's subject.
 config::Scenario base_scenario() {
   config::Scenario sc = config::default_scenario();
+  sc.pipe.wall_model = config::WallModel::mesh;
+  sc.pipe.wheel_lateral = physics::WheelLateralModel{physics::WheelLateral::coulomb};
+  sc.sim.contact_solver = config::ContactSolver::bullet;
+  sc.sim.solver_iterations = 30;
   sc.sensors.imu_angle_noise_rad = 0.0;
   sc.sensors.imu_rate_noise_rad_s = 0.0;
   sc.sensors.speed_noise_mps = 0.0;
@@ -311,7 +319,7 @@ TEST(CrossEngine, NormalForcesAtRestMatchTheStaticsAndTheCreepContact) {
     EXPECT_NEAR(crp.normal_N[i], o_creep[i], 0.02 * o_creep[i]) << "wheel " << i + 1 << ": creep against the statics";
     EXPECT_NEAR(mj.normal_N[i], crp.normal_N[i], 0.02 * crp.normal_N[i]) << "wheel " << i + 1 << ": MuJoCo against creep";
   }
-  // The default contact's known under-load of the lower wheels (physics-findings s.3.1): MuJoCo
+  // Rigid Coulomb's known under-load of the lower wheels (physics-findings s.3.1): MuJoCo
   // does not share it.
   EXPECT_LT(std::min(coulomb.normal_N[1] / o_coulomb[1], coulomb.normal_N[2] / o_coulomb[2]), 0.8);
   EXPECT_NEAR(mj.beta_deg[0], crp.beta_deg[0], 0.3);

@@ -30,8 +30,18 @@ std::string name_of(const testing::TestParamInfo<DriveCase>& info) {
   return buf;
 }
 
-sim::RunResult drive(const DriveCase& c, double wheel_friction) {
+// The earlier default contact, stated: the meshed wall, Bullet's solver with 30 iterations and the
+// rigid-Coulomb lateral law (the default is the analytic wall, the direct solve and the creep law).
+void state_rigid_coulomb(config::Scenario& sc) {
+  sc.pipe.wall_model = config::WallModel::mesh;
+  sc.pipe.wheel_lateral = physics::WheelLateralModel{physics::WheelLateral::coulomb};
+  sc.sim.contact_solver = config::ContactSolver::bullet;
+  sc.sim.solver_iterations = 30;
+}
+
+sim::RunResult drive(const DriveCase& c, double wheel_friction, bool rigid_coulomb = false) {
   config::Scenario sc = config::default_scenario();
+  if (rigid_coulomb) state_rigid_coulomb(sc);
   sc.robot.wheel_friction = wheel_friction;
   sc.pipe.inner_diameter_m = c.diameter_in * 0.0254;
   sc.pipe.inclination_rad = deg2rad(c.incline_deg);
@@ -94,7 +104,7 @@ class TractionLimited : public testing::TestWithParam<DriveCase> {};
 
 TEST_P(TractionLimited, WheelSlipsAtTheAssumedFriction) {
   const DriveCase c = GetParam();
-  const sim::RunResult r = drive(c, file_friction());
+  const sim::RunResult r = drive(c, file_friction(), true);
   EXPECT_NE(r.outcome, sim::Outcome::passed);
   // The failure starts with a wheel slipping (rim speed 0.1 m/s above the body's) while the
   // attitude is still held (both angles under 2 deg).
@@ -116,6 +126,21 @@ TEST_P(TractionLimited, WheelSlipsAtTheAssumedFriction) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ThirtyDegreesFast, TractionLimited,
+                         testing::Values(DriveCase{14, 0.2, 30}, DriveCase{14, 0.3, 30}, DriveCase{22, 0.2, 30},
+                                         DriveCase{22, 0.3, 30}),
+                         name_of);
+
+// The same four climbs at the default contact (analytic wall, direct solve, creep lateral law):
+// without the V stance's indeterminate circumferential friction the lower wheels' traction is not
+// used up sideways, and the robot climbs where rigid Coulomb slipped (issue 16; the criteria are the
+// Drive cases').
+class ClimbsAtTheDefaultContact : public testing::TestWithParam<DriveCase> {};
+
+TEST_P(ClimbsAtTheDefaultContact, PassesThreeMetresStabilized) {
+  expect_passed_stabilized(drive(GetParam(), file_friction()));
+}
+
+INSTANTIATE_TEST_SUITE_P(ThirtyDegreesFast, ClimbsAtTheDefaultContact,
                          testing::Values(DriveCase{14, 0.2, 30}, DriveCase{14, 0.3, 30}, DriveCase{22, 0.2, 30},
                                          DriveCase{22, 0.3, 30}),
                          name_of);
@@ -145,8 +170,9 @@ TEST(NineInch, ThePapersRobotIsRefusedWithItsReach) {
   }
 }
 
-sim::RunResult nine_inch_run(double speed_mps) {
+sim::RunResult nine_inch_run(double speed_mps, bool rigid_coulomb = false) {
   config::Scenario sc = config::load_scenario_file(std::string(INPIPE_SOURCE_DIR) + "/benches/scenarios/straight_9in.yaml");
+  if (rigid_coulomb) state_rigid_coulomb(sc);
   sc.goal.speed_mps = speed_mps;
   sc.goal.timeout_s = sc.start.settle_s + sc.goal.distance_m / speed_mps + 10.0;
   const sim::RunResult r = sim::run(sim::build_assets(sc));
@@ -161,8 +187,17 @@ TEST(NineInch, TheVariantDrivesTheCleanPipeAtItsScenarioSpeed) {
   expect_passed_stabilized(r);
 }
 
-TEST(NineInch, TheVariantIsTractionLimitedAgainstTheFlowAt0p2) {
+// At the default contact the variant drives the clean pipe at 0.2 m/s as well (issue 16: the
+// traction limit below is the rigid-Coulomb contact's).
+TEST(NineInch, TheVariantDrivesAt0p2AtTheDefaultContact) {
   const sim::RunResult r = nine_inch_run(0.2);
+  EXPECT_EQ(r.arm_module, "9in");
+  expect_passed_stabilized(r);
+}
+
+// With rigid Coulomb on the meshed wall (stated; the earlier default).
+TEST(NineInch, TheVariantIsTractionLimitedAgainstTheFlowAt0p2) {
+  const sim::RunResult r = nine_inch_run(0.2, true);
   EXPECT_NE(r.outcome, sim::Outcome::passed);
   const double r_w = 0.030;  // robots/smartcrawler_9in.yaml
   double slip_at_s = -1.0, tilt_at_s = -1.0;

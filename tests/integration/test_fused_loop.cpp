@@ -18,9 +18,17 @@ namespace {
 
 const std::string kRepo = INPIPE_SOURCE_DIR;
 
-sim::RunResult run_bend(config::Localization loc) {
+// rigid_coulomb: the earlier default contact, stated (meshed wall, Bullet's solver with 30
+// iterations, rigid Coulomb), under which the wheels slip in the bend and odometry drifts.
+sim::RunResult run_bend(config::Localization loc, bool rigid_coulomb = false) {
   config::Scenario sc = config::load_scenario_file(kRepo + "/benches/scenarios/bend_90_1p5D_14in.yaml");
   sc.sensors.localization = loc;
+  if (rigid_coulomb) {
+    sc.pipe.wall_model = config::WallModel::mesh;
+    sc.pipe.wheel_lateral = physics::WheelLateralModel{physics::WheelLateral::coulomb};
+    sc.sim.contact_solver = config::ContactSolver::bullet;
+    sc.sim.solver_iterations = 30;
+  }
   sc.sim.seed = 1;
   return sim::run(sim::build_assets(sc));
 }
@@ -33,9 +41,11 @@ double recorded_max_abs_error_m(const sim::RunResult& r) {
   return m;
 }
 
-TEST(FusedLoop, LeavesTheBendCloserThanOdometry) {
-  const sim::RunResult odo = run_bend(config::Localization::odometry);
-  const sim::RunResult fused = run_bend(config::Localization::fused);
+// Where the wheels slip (rigid Coulomb in the bend), the fused estimate leaves the bend with less
+// than half odometry's error.
+TEST(FusedLoop, LeavesTheBendCloserThanOdometryWhereTheWheelsSlip) {
+  const sim::RunResult odo = run_bend(config::Localization::odometry, true);
+  const sim::RunResult fused = run_bend(config::Localization::fused, true);
   ASSERT_EQ(fused.outcome, sim::Outcome::passed) << fused.outcome_detail;
   ASSERT_EQ(odo.junction_exit_s_errors.size(), 1u);
   ASSERT_EQ(fused.junction_exit_s_errors.size(), 1u);
@@ -50,6 +60,22 @@ TEST(FusedLoop, LeavesTheBendCloserThanOdometry) {
     EXPECT_EQ(std::abs(r->max_s_error_m), r->max_abs_s_error_m);
   }
   // Nothing slipped grossly on this route.
+  EXPECT_TRUE(fused.slip_events.empty());
+}
+
+// At the default contact (analytic wall, direct solve, creep) the wheels hardly slip in the bend:
+// odometry's own error at the exit is then small, and both estimates leave the bend within the same
+// 2 cm as above; neither is claimed better than the other.
+TEST(FusedLoop, LeavesTheBendWithinTwoCentimetresAtTheDefaultContact) {
+  const sim::RunResult odo = run_bend(config::Localization::odometry);
+  const sim::RunResult fused = run_bend(config::Localization::fused);
+  ASSERT_EQ(odo.outcome, sim::Outcome::passed) << odo.outcome_detail;
+  ASSERT_EQ(fused.outcome, sim::Outcome::passed) << fused.outcome_detail;
+  ASSERT_EQ(odo.junction_exit_s_errors.size(), 1u);
+  ASSERT_EQ(fused.junction_exit_s_errors.size(), 1u);
+  EXPECT_LT(std::abs(odo.junction_exit_s_errors[0].s_error_m), 0.02);
+  EXPECT_LT(std::abs(fused.junction_exit_s_errors[0].s_error_m), 0.02);
+  EXPECT_TRUE(odo.slip_events.empty());
   EXPECT_TRUE(fused.slip_events.empty());
 }
 

@@ -613,13 +613,16 @@ DemoFacts run_demo(config::RescueMode mode, bool still_water = false) {
   return f;
 }
 
-// The stabilizer alone: the lower wheels already carry the drag near their friction limit while
-// cruising, so at the step nothing is left to climb it: wheel 1 spins, the robot stops at the step
-// and tilts: stuck. The scenario comment's figures are checked here.
-TEST(RescueDemo, TheStabilizerAloneIsStuckAtTheCrownStep) {
+// The stabilizer alone at the default contact (analytic wall, direct solve, creep): cruising, the
+// lower wheels carry the drag well inside their friction limit, but wheel 1 cannot roll up the
+// step's face: it spins, the robot stops at the step and tilts nose up past the monitor's 30 deg:
+// unstable. (With the earlier rigid-Coulomb contact the wedge had the lower wheels at 0.96 of their
+// limit already while cruising, and the robot ended stuck at 21 deg.) The scenario comment's
+// figures are checked here.
+TEST(RescueDemo, TheStabilizerAloneFailsAtTheCrownStep) {
   const DemoFacts f = run_demo(config::RescueMode::off);
   const sim::RunResult& r = f.r;
-  EXPECT_EQ(r.outcome, sim::Outcome::stuck) << r.outcome_detail;
+  EXPECT_EQ(r.outcome, sim::Outcome::unstable) << r.outcome_detail;
   EXPECT_EQ(r.rescue_activations, 0);
   const double s_end = r.trajectory.back().s_m;
   EXPECT_GT(s_end, f.step_s_m - 0.05);
@@ -647,7 +650,9 @@ TEST(RescueDemo, TheStabilizerAloneIsStuckAtTheCrownStep) {
   // The drag law at the cruise speed against the flow, c (v - v_flow)^2 (3.0 N).
   const double v_rel = f.sc.goal.speed_mps - f.flow_velocity_mps;
   EXPECT_NEAR(drag_sum / cruise, f.drag_coeff_N_s2_per_m2 * v_rel * v_rel, 0.1);
-  EXPECT_GT(use_low, 0.9);
+  // The drag's share at the lower wheels' press (about 8 N each at mu 0.6) is about 0.3 of their
+  // limit; measured below it (the upper wheel carries a share): far from slipping while cruising.
+  EXPECT_LT(use_low, 0.5);
   EXPECT_GT(wheel1_spin, 10.0 * f.sc.goal.speed_mps / f.sc.robot.wheel_radius_m) << "wheel 1 slips: ten times its rolling rate";
   EXPECT_GT(tilt * r2d, 15.0);
 }
@@ -726,12 +731,13 @@ TEST(RescueDemo, TheNineInchVariantLiftsWheel1OverTheSameStep) {
   expect_balanced_pass(pred, control::RescueTrigger::predicted, "9 in variant, rescue_demo's step");
 }
 
-// The finding the scenario's comment states: in still water the balanced robot leans back instead,
-// the lifted wheel meets the step, and the reactive rescue does not pass (measured: stuck after three
-// attempts; the predictive one passes on its third and last attempt, scraping wheel 1 over the edge).
-TEST(RescueDemo, InStillWaterTheLiftedWheelMeetsTheStepAndTheRescueFails) {
+// The finding the scenario's comment states: in still water the balanced robot leans back instead
+// and the lifted wheel meets the step. At the default contact the reactive rescue still passes,
+// scraping wheel 1 over the edge (measured; with the earlier rigid-Coulomb contact it ended stuck
+// after three attempts).
+TEST(RescueDemo, InStillWaterTheLiftedWheelMeetsTheStep) {
   const DemoFacts f = run_demo(config::RescueMode::reactive, true);
-  EXPECT_NE(f.r.outcome, sim::Outcome::passed) << f.r.outcome_detail;
+  EXPECT_EQ(f.r.outcome, sim::Outcome::passed) << f.r.outcome_detail;
   int touching = 0;
   double lean_max = -1.0;
   for (const sim::Sample& smp : f.r.trajectory) {

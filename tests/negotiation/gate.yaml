@@ -12,10 +12,10 @@ obstacle_at_s_m: 1.2
 goal_past_obstacle_m: 1.0
 timeout_margin_s: 10
 obstacles:
-  # Sediment under the floor wheel (robot rolled 60 deg): a 10 mm mound is negotiated by the
-  # stabilizer alone; a 25 mm mound is lost by the stabilizer alone and by the reactive rescue and
-  # negotiated by the predictive rescue (by its brake-and-creep speed profile: the floor arm is on
-  # its fold stop, so its retraction is clamped; docs/physics-findings.md §9).
+  # Sediment under the floor wheel (robot rolled 60 deg): at the default contact (analytic wall,
+  # direct solve, creep) the 10 mm and 25 mm mounds are negotiated in every mode. With the earlier
+  # rigid-Coulomb contact the 25 mm mound was lost by the stabilizer alone and by the reactive
+  # rescue and negotiated by the predictive rescue (docs/physics-findings.md §3.2, §9).
   - name: sediment_mound
     sediment: {kind: mound, resolution_mm: 5, length_m: 0.5, width_mm: 200}
     heights_mm: [10, 25]

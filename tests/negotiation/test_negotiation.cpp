@@ -11,11 +11,14 @@
 // rescue modes (the same noise draws in every mode): unchanged. Before that, the 432-trial default study
 // (benches/studies/default.yaml, 8 seeds per point) had shown the same picture with more seeds:
 // mound 10 mm 8/8 in every mode, mound 25 mm off 0/8, reactive 0/8, predictive 8/8, weld bead 6 mm
-// 0/8 (stuck) in every mode. What they guard:
-//  - the stabilizer alone still negotiates a small obstacle (10 mm mound under the floor wheel);
-//  - the predictive rescue negotiates what the stabilizer alone does not (25 mm mound), and the
-//    reactive rescue does not;
+// 0/8 (stuck) in every mode. Re-measured on 2026-12-21 at the new default contact (analytic wall,
+// direct solve, creep lateral law; issue 16): the 25 mm mound moved from 0/4 (unstable:4) to 4/4
+// with the stabilizer alone and with the reactive rescue, as docs/physics-findings.md §3.2
+// predicted (the rigid-Coulomb wedge no longer uses up the lower wheels' traction); every other
+// count is unchanged. What they guard:
+//  - the stabilizer alone negotiates the 10 mm and 25 mm mounds under the floor wheel, in every mode;
 //  - a 6 mm weld bead is lost in every mode (the finding of docs/physics-findings.md §8-§9).
+// At the new default the gate has no point where the rescue modes differ (the 25 mm mound was it).
 // The sweep's output is deterministic in the seeds, so a changed count means obstacle negotiation
 // changed: the change must say why and update these numbers with the new measurement.
 #include <gtest/gtest.h>
@@ -48,8 +51,8 @@ const Expected kGate[] = {
     {"sediment_mound", 10, "off", 4, 4, ""},
     {"sediment_mound", 10, "reactive", 4, 4, ""},
     {"sediment_mound", 10, "predictive", 4, 4, ""},
-    {"sediment_mound", 25, "off", 4, 0, "unstable:4"},
-    {"sediment_mound", 25, "reactive", 4, 0, "unstable:4"},
+    {"sediment_mound", 25, "off", 4, 4, ""},
+    {"sediment_mound", 25, "reactive", 4, 4, ""},
     {"sediment_mound", 25, "predictive", 4, 4, ""},
     {"weld_bead", 6, "off", 4, 0, "stuck:4"},
     {"weld_bead", 6, "reactive", 4, 0, "stuck:4"},

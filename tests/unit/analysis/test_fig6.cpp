@@ -1,10 +1,10 @@
 // The paper's four Fig. 6 cases (Sec. IV-C) from the simulation, with the robot file's parameters
 // (wheel radius 52 mm and mass 0.64 kg inferred from Fig. 6, wheel friction 0.6 assumed) in the
 // default 14 in pipe against the fitted flow. The issue asks for the simulated torques within 15 %
-// of the paper's. That holds for all four; but the robot does not survive the fourth case (0.3 m/s
-// up a vertical pipe): it tracks 0.3 m/s for about 0.3 s, then a lower wheel loses its grip and the
-// attitude is lost. The paper's figure for that case is a torque the robot would need, not one it
-// can sustain with these springs; the tests pin both.
+// of the paper's. That holds for all four. At the default contact (analytic wall, direct solve,
+// creep) the robot also tracks the fourth case (0.3 m/s up a vertical pipe). With the earlier
+// rigid-Coulomb contact (stated in Fig6RigidCoulomb) it does not survive it: it tracks 0.3 m/s for
+// about 0.3 s, then a lower wheel loses its grip and the attitude is lost; the tests pin both.
 #include <cmath>
 #include <set>
 #include <string>
@@ -100,8 +100,33 @@ TEST_F(Fig6, StoppedInAVerticalPipeHoldsOnlyBecauseTheTrailingArmsSelfEnergize) 
   EXPECT_GT(c.wheel_normal_force_N, 1.5 * c.model_normal_force_N);
 }
 
-TEST_F(Fig6, DrivingUpAVerticalPipeAt0p3LosesAWheelsGrip) {
+TEST_F(Fig6, DrivingUpAVerticalPipeAt0p3TracksAtTheDefaultContact) {
   const TorqueCase& c = paper_case(0.3, 90.0);
+  EXPECT_EQ(c.outcome, "tracking") << c.outcome_detail;
+  expect_within_15_percent_of_the_paper(c);
+  EXPECT_NEAR(c.model_torque_Nm, 0.4208, 1e-4);  // (18 + 6.2784) x 0.052 / 3
+  EXPECT_NEAR(c.mean_speed_mps, 0.3, 0.01);
+  // The simulated (self-energized) press carries the 24.3 N that eq. (4)'s could not.
+  EXPECT_GT(c.friction_needed_model, 2.0 * c.friction_assumed);
+  EXPECT_LT(c.friction_needed, c.friction_assumed);
+}
+
+// The fourth case with the earlier default contact, stated (meshed wall, Bullet's solver with 30
+// iterations, rigid Coulomb): the finding below is that contact's.
+TorqueCase rigid_coulomb_case(double speed_mps, double slope_deg) {
+  config::Scenario sc = config::default_scenario();
+  sc.pipe.wall_model = config::WallModel::mesh;
+  sc.pipe.wheel_lateral = physics::WheelLateralModel{physics::WheelLateral::coulomb};
+  sc.sim.contact_solver = config::ContactSolver::bullet;
+  sc.sim.solver_iterations = 30;
+  TorqueCase c = run_torque_case(sc, speed_mps, slope_deg, TorqueOptions{}.hold_s);
+  for (const PaperTorque& p : kPaperTorques)
+    if (p.speed_mps == speed_mps && p.slope_deg == slope_deg) c.paper_torque_Nm = p.torque_Nm;
+  return c;
+}
+
+TEST(Fig6RigidCoulomb, DrivingUpAVerticalPipeAt0p3LosesAWheelsGrip) {
+  const TorqueCase c = rigid_coulomb_case(0.3, 90.0);
   // It reaches 0.3 m/s, tracks it briefly, then a lower wheel slips for good and the attitude goes.
   EXPECT_EQ(c.outcome, "unstable") << c.outcome_detail;
   EXPECT_TRUE(c.reached_reference);

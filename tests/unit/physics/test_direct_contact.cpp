@@ -33,10 +33,13 @@ namespace {
 
 using Eigen::Vector3d;
 
-// The default scenario in still water.
+// The default scenario in still water, with pipe.wall_model: mesh stated (the default is now the
+// analytic wall): the meshed wall is this file's subject, and the analytic wall is built from it
+// below for the cases that compare the two.
 const sim::Assets& still_water_assets() {
   static const sim::Assets assets = [] {
     config::Scenario sc = config::default_scenario();
+    sc.pipe.wall_model = config::WallModel::mesh;
     sc.flow.speed_fitted = false;
     sc.flow.speed_mps = 0.0;
     return sim::build_assets(sc);

@@ -40,6 +40,20 @@ const sim::Assets& default_assets() {
   return assets;
 }
 
+// The earlier default contact, stated: the meshed wall, Bullet's solver with 30 iterations and the
+// rigid-Coulomb lateral law (for the tests about the 64-gon mesh's facets).
+const sim::Assets& mesh_coulomb_assets() {
+  static const sim::Assets assets = [] {
+    config::Scenario sc = config::default_scenario();
+    sc.pipe.wall_model = config::WallModel::mesh;
+    sc.pipe.wheel_lateral = physics::WheelLateralModel{physics::WheelLateral::coulomb};
+    sc.sim.contact_solver = config::ContactSolver::bullet;
+    sc.sim.solver_iterations = 30;
+    return sim::build_assets(sc);
+  }();
+  return assets;
+}
+
 std::shared_ptr<const physics::Wall> empty_wall() {
   return std::make_shared<const physics::Wall>(physics::WallSpec{});
 }
@@ -458,7 +472,8 @@ TEST(PhysicsStep, ThrowsWhenBulletRunsNoStep) {
 }
 
 // ------------------------------------------------------------------------------------------------
-// (e) Press force of the upper wheel in the default 14 in pipe mesh, base clamped at the settled
+// (e) Press force of the upper wheel in the default 14 in pipe, meshed wall (the earlier default
+// contact, stated: mesh, Bullet's solver, rigid Coulomb; the facet figures below are the mesh's), base clamped at the settled
 // stance, springs (and the arm damping) applied each tick as the run loop does (sim/actuate.cpp), the same constant
 // wheel torque tau on all three wheels (the wheels stick: |tau| / r_w is well below mu N).
 //
@@ -483,7 +498,7 @@ struct PressResult {
 };
 
 PressResult press_upper_wheel(double tau) {
-  const sim::Assets& a = default_assets();
+  const sim::Assets& a = mesh_coulomb_assets();
   physics::MultibodySpec spec = a.multibody;
   spec.fixed_base = true;
   physics::PhysicsWorld world(spec, a.wall, sim::step_spec(a), sim::initial_state(a));
@@ -514,16 +529,16 @@ PressResult press_upper_wheel(double tau) {
 }
 
 double static_press_N(double beta, double tau) {
-  const physics::MultibodySpec& s = default_assets().multibody;
+  const physics::MultibodySpec& s = mesh_coulomb_assets().multibody;
   const double g = 9.81;
   const double lever = s.arm_length_m * std::cos(beta);
-  return robot::spring_moment_Nm(default_assets().spring, beta) / lever -
+  return robot::spring_moment_Nm(mesh_coulomb_assets().spring, beta) / lever -
          g * (s.arm_mass_kg * s.arm_com_from_pivot_m / s.arm_length_m + s.wheel_mass_kg) +
          tau * (s.arm_length_m * std::sin(beta) + s.wheel_radius_m) / (s.wheel_radius_m * lever);
 }
 
 TEST(PhysicsPress, UpperWheelNormalForceMatchesTheArmsMomentBalance) {
-  const sim::Assets& a = default_assets();
+  const sim::Assets& a = mesh_coulomb_assets();
   // The settled stance of the default robot (worked by hand in tests/unit/sim): 46.408 deg.
   ASSERT_NEAR(a.stance.beta_rad[0], 0.809973247139277, 1e-9);
   ASSERT_NEAR(a.route.frame_at(0.0).linear()(0, 0), 1.0, 1e-15);  // horizontal pipe: the arm plane is vertical

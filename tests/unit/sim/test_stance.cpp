@@ -108,9 +108,29 @@ TEST(Stance, AgainstTheTrueCircle) {
 }
 
 // build_assets derives the same geometry from the robot file: the stops from the spring's theta
-// range, the 14in module, and the facet-inscribed radius of the 64-gon mesh.
+// range, the 14in module, and the pipe radius the wheels touch -- the true circle with the default
+// analytic wall, the facet-inscribed radius of the 64-gon mesh with pipe.wall_model: mesh.
 TEST(Stance, DefaultAssetsUseTheHandGeometry) {
   const Assets a = build_assets(config::default_scenario());
+  ASSERT_EQ(a.scenario.pipe.wall_model, config::WallModel::analytic);
+  const StanceGeometry& g = a.stance_geometry;
+  EXPECT_EQ(a.arm_module.name, "14in");
+  EXPECT_NEAR(g.pipe_radius_m, 0.1778, 1e-9);
+  EXPECT_NEAR(g.pivot_radius_m, 0.080, 1e-15);
+  EXPECT_NEAR(g.pivot_axial_offset_m, 0.055, 1e-15);
+  EXPECT_NEAR(g.arm_length_m, 0.082, 1e-15);
+  EXPECT_NEAR(g.wheel_radius_m, 0.052, 1e-15);
+  EXPECT_NEAR(g.beta_min_rad, kBetaMin, 1e-8);
+  EXPECT_NEAR(g.beta_max_rad, kBetaMax, 1e-8);
+  ASSERT_TRUE(a.stance.feasible);
+  EXPECT_NEAR(a.stance.sag_m, 0.014172734, 2e-9);
+  EXPECT_NEAR(a.stance.beta_rad[0] * 180.0 / kPi, 47.001773, 1e-6);
+}
+
+TEST(Stance, MeshedWallAssetsUseTheFacetRadius) {
+  config::Scenario sc = config::default_scenario();
+  sc.pipe.wall_model = config::WallModel::mesh;
+  const Assets a = build_assets(sc);
   const StanceGeometry& g = a.stance_geometry;
   EXPECT_EQ(a.arm_module.name, "14in");
   EXPECT_NEAR(g.pipe_radius_m, kFacetRadius_m, 1e-9);
