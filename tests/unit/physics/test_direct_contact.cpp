@@ -18,6 +18,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include "inpipe/config/load.hpp"
@@ -292,6 +293,33 @@ TEST(DirectContact, SameInputsGiveTheSameStateBitForBit) {
   EXPECT_EQ(end[0].beta_rad, end[1].beta_rad);
   EXPECT_EQ(end[0].wheel_rate_rad_s, end[1].wheel_rate_rad_s);
   EXPECT_GT(end[0].X_WB.translation().x() - sim::analytic_initial_state(a).X_WB.translation().x(), 0.1);
+}
+
+// A non-finite state (here a NaN force on the base, with the wheels on the wall and the creep law,
+// whose lateral compliance then comes from a NaN velocity) is not solved and not thrown on: the
+// step applies no impulse and is counted non-finite, and the world says its state is not finite (the
+// run's monitor turns that into a physics fault). Stepping on stays quiet.
+TEST(DirectContact, ANonFiniteStateIsCountedNotThrown) {
+  const sim::Assets& a = still_water_assets();
+  for (const bool analytic : {false, true}) {
+    SCOPED_TRACE(analytic ? "analytic wall" : "meshed wall");
+    physics::PhysicsWorld world(a.multibody, analytic ? analytic_wall() : a.wall, direct_creep(a),
+                                analytic ? sim::analytic_initial_state(a) : sim::initial_state(a));
+    sim::PhysicsDrive drive(a, 1e9, 0.0);
+    for (int k = 0; k < 50; ++k) {
+      drive.actuate(k, world);
+      world.step();
+    }
+    ASSERT_TRUE(world.state_is_finite());
+    ASSERT_EQ(world.read_contact_solve().steps_non_finite, 0);
+    ASSERT_FALSE(world.read_contact_points().empty());
+    world.add_base_force_W(Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
+    EXPECT_NO_THROW(world.step());
+    EXPECT_FALSE(world.state_is_finite());
+    EXPECT_GE(world.read_contact_solve().steps_non_finite, 1);
+    for (int k = 0; k < 3; ++k) EXPECT_NO_THROW(world.step());
+    EXPECT_FALSE(world.state_is_finite());
+  }
 }
 
 // A clamped base, every arm on the wall, arm 1 (the upper one, its plane vertical) folded onto its
