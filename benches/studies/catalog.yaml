@@ -53,15 +53,3 @@ scenarios:
 
 # Assumed: 16 seeds, the issue's count; 16/16 bounds the pass rate above 0.81 (Wilson 95 %).
 seeds: {first: 1, last: 16}
-
-# The contact, sensors and localization of the defaults switch (issue 16's converged contact, the
-# IMU's accelerometer noise, fused localization), stated here until that switch is on main; the
-# files then need no overrides and this block goes.
-overrides:
-  pipe.wall_model: analytic
-  sim.contact_solver: direct
-  pipe.wheel_lateral: creep
-  sim.solver_iterations: null
-  sensors.accelerometer_noise_mps2: 0.05
-  sensors.accelerometer_bias_mps2: 0.02
-  sensors.localization: fused

@@ -33,13 +33,10 @@ scenarios:
 # Assumed: 16 seeds, the issue's count; 16/16 bounds the pass rate above 0.81 (Wilson 95 %).
 seeds: {first: 1, last: 16}
 
-# The contact and sensors of the defaults (issue 16's converged contact, the IMU's MEMS-class
-# accelerometer), stated while the catalog files still say otherwise.
+# The IMU's accelerometer noise the fused estimator is assumed to see (a MEMS class: about
+# 400 ug/sqrt(Hz) over ~150 Hz, a 2 mg bias after calibration), stated while the catalog files leave
+# it at zero. The contact is the default (issue 16's converged contact).
 overrides:
-  pipe.wall_model: analytic
-  sim.contact_solver: direct
-  pipe.wheel_lateral: creep
-  sim.solver_iterations: null
   sensors.accelerometer_noise_mps2: 0.05
   sensors.accelerometer_bias_mps2: 0.02
 
