@@ -2,7 +2,7 @@
 # rescue modes do. `inpipe run benches/scenarios/rescue_demo.yaml --rescue off|reactive|predictive`.
 # Outcomes at the default contact (analytic wall, direct solve, creep), seed 1: off unstable,
 # reactive passed, predictive passed, one activation each (tests/integration/test_rescue_loop.cpp
-# RescueDemo.*). With the earlier rigid-Coulomb contact, seeds 1-8: off stuck, reactive passed,
+# RescueDemo.*); reactive over seeds 1-16: passed 16/16 (the ctest label catalog). With the earlier rigid-Coulomb contact, seeds 1-8: off stuck, reactive passed,
 # predictive passed (docs/physics-findings.md section 9).
 #
 # The obstacle: a 20 mm crown step, 80 mm long (obstacles/crown_step_20mm.yaml), in the track of
