@@ -44,14 +44,25 @@ wheel:
   radius:      {value: 52, unit: mm, source: inferred, note: "Fig. 6: 0.11 N m at rest on 0 deg with 6.3 N drag gives r_w = 3 x 0.11 / 6.3 = 52 mm (tau = F_D r_w / 3)"}
   mass:        {value: 0.03, unit: kg, source: assumed, note: "wheel and hub; its spin inertia is that of a disc"}
   friction:    {value: 0.6, unit: "1", source: assumed, note: "rubber tyre on a wet PVC / cement-lined wall; Bullet multiplies it by the wall's 1.0"}
+  # The wheel gear motor. All values assumed: the paper does not name it. Round values of the class
+  # of a 22 mm, 12 V graphite-brushed DC motor with a two-stage planetary gearhead (the class of
+  # maxon's DCX 22 with a GPX 22 head, or Faulhaber's 2232 SR with a 22F head), not copied from a
+  # catalogue line. Its constants agree with one another (the loader checks back-EMF at no-load =
+  # U - I0 R, stall = k_t U / R x N x eta, k_t k_n = 1, power in >= power out, within 1 %); the
+  # speed-torque line is the earlier set's (stall about 1 N m, no-load about 35 rad/s), whose
+  # electrical side could not exist (robots/smartcrawler_inconsistent_motor.yaml, docs/physics-findings.md
+  # section 5).
   motor:
-    gear_ratio:        {value: 100, unit: "1", source: assumed, note: "the paper does not name the wheel gear motor; a 100:1 micro gear motor"}
-    efficiency:        {value: 0.7, unit: "1", source: assumed, note: "typical for a multi-stage spur/planetary gearhead"}
-    torque_constant:   {value: 0.0136, unit: N m/A, source: assumed, note: "small 12 V DC motor"}
-    no_load_current:   {value: 0.05, unit: A, source: assumed, note: "small DC motor"}
-    stall_torque:      {value: 1.0, unit: N m, source: assumed, note: "output; covers the 0.4 N m of Fig. 6 with margin"}
-    no_load_speed:     {value: 35, unit: rad/s, source: assumed, note: "output; 35 x 0.052 = 1.82 m/s, above the group's 1.56 m/s top speed"}
-    max_continuous_torque: {value: 0.6, unit: N m, source: assumed, note: "gearhead rating; 1.5 x Fig. 6's largest torque"}
+    supply_voltage:      {value: 12, unit: V, source: assumed, note: "a 12 V winding of a 22 mm brushed DC motor (the earlier set's 12 V, smartcrawler_inconsistent_motor.yaml)"}
+    terminal_resistance: {value: 3.0, unit: ohm, source: assumed, note: "22 mm brushed motor, 12 V winding: stall current 12 / 3 = 4 A"}
+    torque_constant:     {value: 0.0117, unit: N m/A, source: assumed, note: "12 V winding of the same motor; back-EMF at no-load 0.0117 x 29 x 34.87 = 11.83 V = 12 - 0.05 x 3"}
+    speed_constant:      {value: 816, unit: rpm/V, source: assumed, note: "1 / torque_constant: 1 / 0.0117 V s/rad = 85.5 rad/s/V"}
+    no_load_current:     {value: 0.05, unit: A, source: assumed, note: "22 mm brushed motor, 12 V winding"}
+    gear_ratio:          {value: 29, unit: "1", source: assumed, note: "two-stage planetary head; brings the motor's 9660 rpm no-load to about 35 rad/s at the wheel (1.81 m/s on the 52 mm wheel, above the group's 1.56 m/s top speed)"}
+    efficiency:          {value: 0.75, unit: "1", source: assumed, note: "two-stage planetary gearhead at its rated point"}
+    no_load_speed:       {value: 333, unit: rpm, source: assumed, note: "output: (U - I0 R) / (k_t N) = 11.85 / (0.0117 x 29) = 34.9 rad/s"}
+    stall_torque:        {value: 1.02, unit: N m, source: assumed, note: "output: k_t U / R x N x eta = 0.0117 x 4 x 29 x 0.75 = 1.018 N m; covers the 0.4 N m of Fig. 6 with margin"}
+    max_continuous_torque: {value: 0.6, unit: N m, source: assumed, note: "gearhead rating: 1.5 x Fig. 6's largest torque; the reactive rescue's current threshold is the current at this torque (sim/assets.cpp)"}
 
 rescue:
   motor:

@@ -390,6 +390,12 @@ void self_rescue_assets(const config::Scenario& s, Assets& a) {
   a.rescue.arm.beta_min_rad = a.stance_geometry.beta_min_rad;
   a.rescue.arm.beta_max_rad = a.stance_geometry.beta_max_rad;
   a.rescue.two_wheel_balance = s.rescue.two_wheel_balance;
+  // The reactive current trigger: the winding current at the gearhead's continuous torque rating,
+  // driving at standstill (the speed has dropped when the rule applies), i.e.
+  // I = tau_cont / (N eta k_t) + I0. Above it the motor works beyond what it may hold for long,
+  // which a strike on an obstacle does and normal driving should not (Fig. 6's largest torque is
+  // 2/3 of the rating in the robot file); the figures are in docs/controllers.md section 5.
+  a.rescue.current_threshold_A = robot::winding_current_A(a.wheel_motor, a.wheel_motor.max_continuous_torque_Nm, 0.0);
   control::validate(a.rescue);
   // The largest tension the winch holds: the rescue motor's output stall torque on the spool.
   a.string_tension_limit_N = a.winch.motor.stall_torque_Nm / a.winch.geometry.spool_radius_m;

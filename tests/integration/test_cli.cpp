@@ -412,10 +412,10 @@ TEST_F(Cli, UnknownScenarioKey) {
 TEST_F(Cli, UnknownRobotKeyNamesTheRobotFile) {
   // The repository's robot with one typo, referenced by a scenario in this test's directory.
   std::string robot = read_text(kRepo + "/robots/smartcrawler.yaml");
-  const std::string from = "    gear_ratio:        {value: 100,";
+  const std::string from = "    gear_ratio:          {value: 29,";
   const std::size_t at = robot.find(from);
   ASSERT_NE(at, std::string::npos) << "robots/smartcrawler.yaml changed; update this test";
-  robot.replace(at, from.size(), "    gear_ratoi:        {value: 100,");
+  robot.replace(at, from.size(), "    gear_ratoi:          {value: 29,");
   const fs::path robot_file = dir_ / "typo_robot.yaml", scenario = dir_ / "typo_scenario.yaml";
   write_text(robot_file, robot);
   write_text(scenario, "name: cli_typo_robot\nrobot: {file: typo_robot.yaml}\n"

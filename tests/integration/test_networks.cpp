@@ -350,8 +350,9 @@ INSTANTIATE_TEST_SUITE_P(Catalog, TeeBranchDrive, ::testing::Values("tee_branch_
 // lost there, whether it runs through or heads for the branch (the phase machine drives to the
 // tee's centre before it rotates). Rolls every 15 deg over [-60, 60] deg cover every placement of
 // the three identical arms. Each drive: the catalog tee scenario with the near-equal network,
-// started 1.5 m in; lost (unstable) between where the opening begins, less half a body, and the
-// tee's centre.
+// started 1.5 m in; lost between where the opening begins, less half a body, and the tee's centre:
+// unstable, or stuck with every wheel slipping (the stall named), which the 18 in branch drive at
+// -30 deg of roll ends in since the wheel motor's constants agree (issue 16 item 4).
 struct NearEqualCase {
   const char* scenario;
   const char* network;
@@ -396,7 +397,10 @@ TEST_P(NearEqualTeeDrive, LostAtTheOpeningAtEveryRoll) {
     sc.goal.distance_m = centre + 0.8 - sc.start.axial_position_m;
     a.spec = sim::derive_run_spec(a);
     const sim::RunResult r = sim::run(a);
-    EXPECT_EQ(r.outcome, sim::Outcome::unstable) << r.outcome_detail;
+    if (r.outcome == sim::Outcome::stuck)
+      EXPECT_NE(r.outcome_detail.find("every wheel on the wall slipping"), std::string::npos) << r.outcome_detail;
+    else
+      EXPECT_EQ(r.outcome, sim::Outcome::unstable) << r.outcome_detail;
     const double s_end = sc.start.axial_position_m + r.distance_m;
     EXPECT_GT(s_end, opening_begins - 0.12) << "lost before the opening";
     EXPECT_LT(s_end, centre) << "lost only past the tee's centre";

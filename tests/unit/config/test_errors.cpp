@@ -116,8 +116,8 @@ TEST(Errors, ModulePivotRadiusMustBeOutsideTheBody) {
 
 TEST(Errors, RobotRangesAndCrossChecks) {
   expect_robot_error("mass:        {value: 0.40,", "mass:        {value: 0,", "body.mass", "must be > 0 kg, got 0 kg");
-  expect_robot_error("efficiency:        {value: 0.7,", "efficiency:        {value: 70,", "wheel.motor.efficiency",
-                     "must be in (0, 1], got 70");
+  expect_robot_error("efficiency:          {value: 0.75,", "efficiency:          {value: 75,", "wheel.motor.efficiency",
+                     "must be in (0, 1], got 75");
   expect_robot_error("theta_max:   {value: 66, unit: deg", "theta_max:   {value: 95, unit: deg", "spring.theta_max",
                      "must be in (0, 90) deg (= (0, 1.5708) rad), got 95 deg");
   expect_robot_error("theta_max:   {value: 66,", "theta_max:   {value: 15,", "spring.theta_max",

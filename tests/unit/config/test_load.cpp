@@ -83,7 +83,8 @@ TEST(DefaultScenario, RescueMotorTorqueAtTheOutputIncludesGearboxLosses) {
 
 TEST(DefaultScenario, ProvenanceRecordsValuesAsWritten) {
   const robot::RobotParams r = default_scenario().robot;
-  EXPECT_EQ(r.provenance.size(), 42u + 6u + 1u);  // scalar parameters, module radii, derived torque
+  EXPECT_EQ(r.provenance.size(), 42u + 3u + 6u + 1u);  // scalar parameters, the wheel motor's electrical
+                                                         // constants, module radii, derived torque
   const robot::Provenance& radius = provenance(r, "body.radius");
   EXPECT_EQ(radius.value, 40.0);
   EXPECT_EQ(radius.unit, "mm");

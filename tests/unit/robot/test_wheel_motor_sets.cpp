@@ -1,6 +1,7 @@
 // The robot files' wheel gear motors against the DC motor's relations (robot::motor_consistency):
-// robots/smartcrawler.yaml's set (today's default) fails them, robots/smartcrawler_consistent_motor.yaml's
-// meets them, and the loader refuses an electrical set that disagrees with the mechanical one.
+// robots/smartcrawler_inconsistent_motor.yaml's set (the default before issue 16 item 4) fails them,
+// robots/smartcrawler.yaml's meets them, and the loader refuses an electrical set that disagrees
+// with the mechanical one.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -31,16 +32,16 @@ GearMotorParams params(const GearMotor& g) {
   return p;
 }
 
-// Today's set states no electrical constants; its note calls it a "small 12 V DC motor". At 12 V:
+// The earlier set states no electrical constants; its note calls it a "small 12 V DC motor". At 12 V:
 //   back-EMF at no-load 0.0136 x 100 x 35 = 47.6 V, against at most 12 V (U - I0 R <= U for any R);
 //   the R that would make the stall relation hold, k_t U N eta / stall = 0.0136 x 12 x 70 / 1 = 11.424 ohm,
 //   leaves U - I0 R = 12 - 0.05 x 11.424 = 11.4288 V;
 //   at the max-power point (0.5 N m, 17.5 rad/s) 8.75 W out; current 0.5 / (100 x 0.7 x 0.0136) + 0.05
 //   = 0.57521 A, 12 x that = 6.9025 W in.
-TEST(WheelMotorSets, TodaysDefaultSetFailsTheRelations) {
-  const RobotParams r = config::load_robot_file(kSource + "/robots/smartcrawler.yaml");
+TEST(WheelMotorSets, TheEarlierSetFailsTheRelations) {
+  const RobotParams r = config::load_robot_file(kSource + "/robots/smartcrawler_inconsistent_motor.yaml");
   const GearMotor& g = r.wheel_motor;
-  EXPECT_EQ(g.supply_voltage_V, 0.0);  // not stated: the file keeps today's constants unchanged
+  EXPECT_EQ(g.supply_voltage_V, 0.0);  // not stated: the file keeps the earlier constants unchanged
   const double U = 12.0;
   const double R = g.torque_constant_Nm_per_A * U * g.gear_ratio * g.gearbox_efficiency / g.stall_torque_Nm;
   EXPECT_NEAR(R, 11.424, 1e-9);
@@ -63,8 +64,8 @@ TEST(WheelMotorSets, TodaysDefaultSetFailsTheRelations) {
 //   stall from the constants 0.0117 x 4 x 29 x 0.75 = 1.0179 N m (0.21 % from 1.02)
 //   k_t k_n = 0.0117 x 816 x 2 pi / 60 = 0.99978
 //   max power out 1.02 x 34.872 / 4 = 8.892 W; in: 12 x (0.51 / (29 x 0.75 x 0.0117) + 0.05) = 24.65 W
-TEST(WheelMotorSets, ConsistentSetMeetsTheRelations) {
-  const RobotParams r = config::load_robot_file(kSource + "/robots/smartcrawler_consistent_motor.yaml");
+TEST(WheelMotorSets, TheDefaultSetMeetsTheRelations) {
+  const RobotParams r = config::load_robot_file(kSource + "/robots/smartcrawler.yaml");
   const GearMotor& g = r.wheel_motor;
   const MotorConsistency c =
       motor_consistency(params(g), {g.supply_voltage_V, g.terminal_resistance_ohm, g.speed_constant_rad_s_per_V});
@@ -78,16 +79,16 @@ TEST(WheelMotorSets, ConsistentSetMeetsTheRelations) {
   EXPECT_LT(c.worst_power_ratio, 1.0);
   EXPECT_TRUE(is_consistent(c, 0.01));
   EXPECT_FALSE(is_consistent(c, 0.001));  // the rounding of three significant figures shows
-  // Only the wheel motor differs from the base file.
-  const RobotParams base = config::load_robot_file(kSource + "/robots/smartcrawler.yaml");
-  EXPECT_EQ(r.wheel_radius_m, base.wheel_radius_m);
-  EXPECT_EQ(r.rescue_motor.torque_constant_Nm_per_A, base.rescue_motor.torque_constant_Nm_per_A);
-  EXPECT_EQ(r.provenance.size(), base.provenance.size() + 3);  // the three electrical constants
+  // Only the wheel motor differs from the earlier file.
+  const RobotParams earlier = config::load_robot_file(kSource + "/robots/smartcrawler_inconsistent_motor.yaml");
+  EXPECT_EQ(r.wheel_radius_m, earlier.wheel_radius_m);
+  EXPECT_EQ(r.rescue_motor.torque_constant_Nm_per_A, earlier.rescue_motor.torque_constant_Nm_per_A);
+  EXPECT_EQ(r.provenance.size(), earlier.provenance.size() + 3);  // the three electrical constants
 }
 
-// A robot file in a temporary folder starting from robots/smartcrawler.yaml with `motor` as its
+// A robot file in a temporary folder starting from robots/<base> with `motor` as its
 // wheel.motor overrides; returns the loader's error text ("" when it loads).
-std::string load_error(const std::string& motor, const std::string& base = "smartcrawler.yaml") {
+std::string load_error(const std::string& motor, const std::string& base = "smartcrawler_inconsistent_motor.yaml") {
   const auto dir = std::filesystem::temp_directory_path() / ("inpipe_wheel_motor_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "robot.yaml").string();
@@ -104,7 +105,7 @@ TEST(WheelMotorSets, LoaderRefusesElectricalConstantsThatDisagree) {
   const std::string u = "    supply_voltage: {value: 12, unit: V, source: assumed, note: x}\n";
   const std::string r = "    terminal_resistance: {value: 11.424, unit: ohm, source: assumed, note: x}\n";
   const std::string k = "    speed_constant: {value: 73.529411764705882, unit: rad/s/V, source: assumed, note: x}\n";
-  // Today's mechanical constants with the electrical ones that fit their stall torque: the
+  // The earlier mechanical constants with the electrical ones that fit their stall torque: the
   // back-EMF relation fails, and the message names the key and both numbers.
   const std::string e = load_error(u + r + k);
   EXPECT_NE(e.find("wheel.motor.no_load_speed"), std::string::npos) << e;
@@ -119,14 +120,14 @@ TEST(WheelMotorSets, LoaderRefusesElectricalConstantsThatDisagree) {
                 .find("not a unit of a voltage"),
             std::string::npos);
   // On the consistent set: a stall torque 10 % high, a speed constant in the wrong unit's number.
-  const std::string c = "smartcrawler_consistent_motor.yaml";
+  const std::string c = "smartcrawler.yaml";
   const std::string stall = load_error("    stall_torque: {value: 1.12, unit: N m, source: assumed, note: x}\n", c);
   EXPECT_NE(stall.find("wheel.motor.stall_torque"), std::string::npos) << stall;
   EXPECT_NE(stall.find("1.018 N m"), std::string::npos) << stall;
   const std::string kn = load_error("    speed_constant: {value: 816, unit: rad/s/V, source: assumed, note: x}\n", c);
   EXPECT_NE(kn.find("wheel.motor.speed_constant"), std::string::npos) << kn;
   EXPECT_EQ(load_error("    stall_torque: {value: 1.02, unit: N m, source: assumed, note: y}\n", c), "");
-  // Nothing stated: today's file loads.
+  // Nothing stated: the earlier file loads.
   EXPECT_EQ(load_error("    stall_torque: {value: 1.0, unit: N m, source: assumed, note: x}\n"), "");
 }
 

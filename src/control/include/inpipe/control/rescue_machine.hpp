@@ -55,9 +55,9 @@ struct RescueParams {
   // Assumed: 5x the stabilizer's 2 deg tolerance (outside its noise band) and well inside the
   // +-25 deg from which the group's LQR converged (docs/background.md, related papers). The paper gives none.
   double deviation_threshold_rad = 10.0 * M_PI / 180.0;
-  // Inferred: the wheel motor's current at the gearhead's max continuous torque 0.6 N m with the
-  // robot file's assumed constants: 0.6 / (100 * 0.7 * 0.0136) + 0.05 = 0.680 A. Fig. 6's largest
-  // normal load, 0.4 N m, draws 0.47 A, so normal driving stays below.
+  // Inferred: the wheel motor's current at the gearhead's continuous torque rating. The simulator
+  // sets it from the robot file's wheel motor (sim/assets.cpp); this default is that rule for the
+  // earlier motor (robots/smartcrawler_inconsistent_motor.yaml), the scale of the unit tests' currents.
   double current_threshold_A = 0.680;
   // Assumed: "while speed drops" = below half the reference; the stabilizer tracks the reference
   // closely on straights (docs/physics-findings.md section 3).
