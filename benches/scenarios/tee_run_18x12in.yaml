@@ -48,15 +48,8 @@ sim:
   record_every_ticks: 10
   seed: 1
 
-# Measurement noise (white, std per control sample). Assumed: MEMS-IMU-class values, not from the paper;
-# the controllers localize by wheel odometry.
-sensors:
-  imu_angle_noise_deg: 0.05
-  imu_rate_noise_deg_s: 0.2
-  speed_noise_mps: 0.002
-  localization: odometry      # wheel odometry from the start (ground_truth: the true arc length)
-  encoder_noise_deg: 0.1      # assumed: a 1000-count encoder's reading noise
-  encoder_counts_per_rev: 1000
+# Sensors and localization: the defaults (realistic MEMS-class noise, fused localization;
+# docs/scenario-reference.md, sensors).
 
 # Bryson's-rule tolerances for the LQR weights (assumed; the scenario.hpp defaults), and the
 # multi-phase motion controller.

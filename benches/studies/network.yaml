@@ -33,13 +33,9 @@ scenarios:
 # Assumed: 16 seeds, the issue's count; 16/16 bounds the pass rate above 0.81 (Wilson 95 %).
 seeds: {first: 1, last: 16}
 
-# The IMU's accelerometer noise the fused estimator is assumed to see (a MEMS class: about
-# 400 ug/sqrt(Hz) over ~150 Hz, a 2 mg bias after calibration), stated while the catalog files leave
-# it at zero. The contact is the default (issue 16's converged contact).
-overrides:
-  sensors.accelerometer_noise_mps2: 0.05
-  sensors.accelerometer_bias_mps2: 0.02
-
+# The sensors, the contact and the localization are the defaults (realistic MEMS-class noise with
+# the accelerometer's 0.05 m/s^2 and 2 mg bias, fused localization, issue 16's converged contact);
+# the odometry variant states wheel odometry for the comparison.
 variants:
   localization:
     fused: {sensors.localization: fused}

@@ -191,34 +191,44 @@ std::vector<Field<S>> sensors_fields() {
   return {
       number_field<S>("imu_angle_noise", kAngle, non_negative(si_unit("rad")),
                       INPIPE_MEMBER(sensors.imu_angle_noise_rad),
-                      "White-noise std of the IMU's attitude angles, per control sample. Default 0 (exact)"),
+                      "White-noise std of the IMU's attitude angles, per control sample. Default 0.05 deg. "
+                      "Assumed: the attitude output of a MEMS IMU with on-board fusion (the class of Bosch's "
+                      "BNO055 or TDK InvenSense's ICM-20948 with its motion processor), its sample-to-sample noise, "
+                      "not its absolute accuracy; 0 = exact"),
       number_field<S>("imu_rate_noise", kRate, non_negative(si_unit("rad/s")),
                       INPIPE_MEMBER(sensors.imu_rate_noise_rad_s),
-                      "White-noise std of the IMU's angular rates. Default 0"),
+                      "White-noise std of the IMU's angular rates. Default 0.2 deg/s. Assumed: a MEMS gyro of the "
+                      "same class, about 0.015 deg/s/sqrt(Hz) over a bandwidth of about 150 Hz; 0 = exact"),
       number_field<S>("speed_noise", kSpeed, non_negative(si_unit("m/s")), INPIPE_MEMBER(sensors.speed_noise_mps),
-                      "White-noise std of the measured speed. Default 0"),
+                      "White-noise std of the measured speed the stabilizer reads. Default 0.002 m/s. Assumed: "
+                      "about 1 % of the 0.2 m/s cruise, of the order of the encoders' speed over one control "
+                      "period; 0 = exact"),
       enum_field<S, Localization>("localization", 3, to_string, INPIPE_MEMBER(sensors.localization),
-                                  "Where the controllers think the robot is along the route: ground_truth (the "
-                                  "true arc length), odometry (the default: wheel odometry from the known "
-                                  "start, control/odometry.hpp) or fused (control/localization.hpp: odometry "
-                                  "over the wheels the slip detector trusts, each wheel's contact from the arm "
-                                  "encoders, the IMU's speed while no wheel is; no map update, "
-                                  "docs/controllers.md section 7). The monitor always uses the truth"),
+                                  "Where the controllers think the robot is along the route: fused (the "
+                                  "default, control/localization.hpp: odometry over the wheels the slip detector "
+                                  "trusts, each wheel's contact from the arm encoders, the IMU's speed while no "
+                                  "wheel is; no map update, docs/controllers.md section 7), odometry (wheel "
+                                  "odometry from the known start, control/odometry.hpp) or ground_truth (the "
+                                  "true arc length: ideal localization). The monitor always uses the truth"),
       number_field<S>("encoder_noise", kAngle, non_negative(si_unit("rad")), INPIPE_MEMBER(sensors.encoder_noise_rad),
-                      "White-noise std of each wheel encoder reading. Default 0"),
+                      "White-noise std of each wheel encoder reading. Default 0.1 deg. Assumed: a 1000-count "
+                      "incremental encoder (the class of a magnetic encoder such as ams' AS5047 in its ABI mode, "
+                      "or a two-channel optical encoder on the motor), its reading noise about a third of a count; "
+                      "0 = exact"),
       integer_field<S>("encoder_counts_per_rev", 0, 1000000, INPIPE_MEMBER(sensors.encoder_counts_per_rev),
-                       "Encoder quantization, counts per wheel revolution; 0 (the default) = none"),
+                       "Encoder quantization, counts per wheel revolution. Default 1000 (the encoder class of "
+                       "encoder_noise); 0 = none"),
       number_field<S>("accelerometer_noise", kAcceleration, non_negative(si_unit("m/s^2")),
                       INPIPE_MEMBER(sensors.accelerometer_noise_mps2),
                       "White-noise std of the accelerometer's specific force on each body axis, per control "
-                      "sample; the slip detector reads it (control/slip_detector.hpp), not the stabilizer. Default "
-                      "0. Assumed for a MEMS IMU: about 0.05 m/s^2 (a 400 ug/sqrt(Hz) density over a few hundred "
-                      "Hz)"),
+                      "sample; the slip detector and the fused localizer read it (control/slip_detector.hpp), not "
+                      "the stabilizer. Default 0.05 m/s^2. Assumed for a MEMS IMU of the class above: a 400 "
+                      "ug/sqrt(Hz) density over a few hundred Hz; 0 = exact"),
       number_field<S>("accelerometer_bias", kAcceleration, closed(-1, 1, si_unit("m/s^2")),
                       INPIPE_MEMBER(sensors.accelerometer_bias_mps2),
-                      "Constant bias added to the accelerometer's reading on each body axis. Default 0. Assumed "
-                      "for a MEMS IMU after calibration: about 0.02 m/s^2 (2 mg); the slip detector learns it "
-                      "while the wheels roll"),
+                      "Constant bias added to the accelerometer's reading on each body axis. Default 0.02 m/s^2. "
+                      "Assumed for a MEMS IMU of the class above after calibration (2 mg); the slip detector "
+                      "learns it while the wheels roll; 0 = none"),
   };
 }
 

@@ -204,7 +204,7 @@ TEST_P(BendDrive, PassesWithTheAnglesWithinTwoDegrees) {
   EXPECT_LT(after, 2.0) << "angles not back within 2 deg after the turn";
   std::cout << "[figures] " << GetParam() << ": max |angle| " << during << " deg around the bend, " << after
             << " deg after it; max |s_est - s| " << s_error * 1e3 << " mm\n";
-  EXPECT_EQ(sc.sensors.localization, config::Localization::odometry);
+  EXPECT_EQ(sc.sensors.localization, config::Localization::fused);  // the default; the file states none
   // Phases: approach before the bend's start, turn inside it, straight again after it.
   bool approached = false, turned = false, straight_after = false;
   for (const sim::Sample& smp : r.trajectory) {
@@ -245,7 +245,7 @@ class TeeRunDrive : public ::testing::TestWithParam<const char*> {};
 TEST_P(TeeRunDrive, PassesWithTheOpeningBetweenTwoWheels) {
   const config::Scenario sc = config::load_scenario_file(kRepo + "/benches/scenarios/" + GetParam() + ".yaml");
   ASSERT_TRUE(sc.controller.phase_machine);
-  EXPECT_EQ(sc.sensors.localization, config::Localization::odometry);
+  EXPECT_EQ(sc.sensors.localization, config::Localization::fused);  // the default; the file states none
   const sim::Assets a = sim::build_assets(sc);
   const auto tee = a.route.next_junction(0.0);
   ASSERT_TRUE(tee.has_value());

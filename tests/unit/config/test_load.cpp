@@ -147,7 +147,16 @@ TEST(LoadScenario, MissingKeysTakeTheHeaderDefaults) {
   EXPECT_EQ(s.controller.max_angle_rad, defaults.controller.max_angle_rad);
   EXPECT_EQ(s.monitor.max_speed_mps, defaults.monitor.max_speed_mps);
   EXPECT_EQ(s.sim.solver_iterations, defaults.sim.solver_iterations);
-  EXPECT_EQ(s.sensors.imu_angle_noise_rad, 0.0);
+  // The sensors' defaults are the realistic ones (issue 15 item 5), fused localization.
+  EXPECT_EQ(s.sensors.imu_angle_noise_rad, defaults.sensors.imu_angle_noise_rad);
+  EXPECT_NEAR(s.sensors.imu_angle_noise_rad, 0.05 * M_PI / 180.0, 1e-15);
+  EXPECT_NEAR(s.sensors.imu_rate_noise_rad_s, 0.2 * M_PI / 180.0, 1e-15);
+  EXPECT_EQ(s.sensors.speed_noise_mps, 0.002);
+  EXPECT_NEAR(s.sensors.encoder_noise_rad, 0.1 * M_PI / 180.0, 1e-15);
+  EXPECT_EQ(s.sensors.encoder_counts_per_rev, 1000);
+  EXPECT_EQ(s.sensors.accelerometer_noise_mps2, 0.05);
+  EXPECT_EQ(s.sensors.accelerometer_bias_mps2, 0.02);
+  EXPECT_EQ(s.sensors.localization, Localization::fused);
 }
 
 // The creep contact on Bullet's solver needs 300 iterations (docs/physics-findings.md section 3.1):

@@ -91,7 +91,7 @@ TEST(RunSpec, SwitchesAndTheRobotsNumbers) {
   EXPECT_FALSE(f.spec.sensing.localization.map_update);
   EXPECT_TRUE(f.spec.rescue.slip_trigger);
   EXPECT_FALSE(a.spec.rescue.slip_trigger);
-  EXPECT_EQ(config::default_scenario().sensors.localization, config::Localization::odometry);
+  EXPECT_EQ(config::default_scenario().sensors.localization, config::Localization::fused);
   config::Scenario reactive = sc;
   reactive.rescue.mode = config::RescueMode::reactive;
   const Assets c = build_assets(reactive);

@@ -98,23 +98,25 @@ constexpr int kCreepSolverIterations = 300;
 
 enum class Localization { ground_truth, odometry, fused };
 
+// The defaults are realistic sensors (issue 15 item 5; assumed, the classes are in the schema's
+// rows, src/config/scenario_schema.cpp): a file that wants ideal sensors states zeros.
 struct SensorConfig {
-  double imu_angle_noise_rad = 0.0;      // white noise std per control sample
-  double imu_rate_noise_rad_s = 0.0;
-  double speed_noise_mps = 0.0;
+  double imu_angle_noise_rad = 0.05 * M_PI / 180.0;  // white noise std per control sample
+  double imu_rate_noise_rad_s = 0.2 * M_PI / 180.0;
+  double speed_noise_mps = 0.002;
   // Where the controllers think the robot is along the route: the true arc length, or wheel
   // odometry (control/odometry.hpp) from the known start. With odometry, the route frame the
   // attitude is measured against, the phase machine's junctions and the rescue's s all come from
   // the estimate; the monitor always uses the truth. Wheel slip is Bullet's own. fused: the
   // localizer of control/localization.hpp (odometry over the wheels the slip detector trusts, each
   // wheel's contact from the arm encoders, the IMU's speed while no wheel is; the map update off).
-  Localization localization = Localization::odometry;
-  double encoder_noise_rad = 0.0;        // white noise std per encoder reading
-  int encoder_counts_per_rev = 0;        // quantization; 0 = none
+  Localization localization = Localization::fused;
+  double encoder_noise_rad = 0.1 * M_PI / 180.0;  // white noise std per encoder reading
+  int encoder_counts_per_rev = 1000;              // quantization; 0 = none
   // The accelerometer (specific force, body frame; read by the slip detector and the fused
   // localizer): white noise std per control sample on each axis, and a constant bias on each axis.
-  double accelerometer_noise_mps2 = 0.0;
-  double accelerometer_bias_mps2 = 0.0;
+  double accelerometer_noise_mps2 = 0.05;
+  double accelerometer_bias_mps2 = 0.02;
 };
 
 struct ControllerConfig {
