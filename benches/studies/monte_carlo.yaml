@@ -11,6 +11,15 @@ seed: 1
 # Assumed: 20, the benchmark size of the issue (1 and 2 threads); pass --trials for more.
 trials: 20
 
+# The sensitivity of the outcome and the margins to the parameters below: a Sobol (Saltelli) design
+# run after the 20 plain trials, as trials 20-723 (src/config/mc_study.hpp, docs/studies.md;
+# report.md's Sensitivity section). Assumed: 4 independent replicates (a t interval over them) of
+# 16 base rows of the Sobol' sequence, 4 x 16 x (9 + 2) = 704 runs: the smallest design whose
+# indices on failure resolve the leading parameters (docs/physics-findings.md section 12). Sobol
+# rather than Morris: a Morris grid of 4 levels puts the patch's angle only at 0, 120, 240 and 360
+# deg, which is 3 places, in step with the robot's three wheels (section 12).
+sensitivity: {method: sobol, base_samples: 16, replicates: 4, sampling: sobol_sequence}
+
 # The base scenario, inline (the embedded robot robots/smartcrawler.yaml, since no robot is named).
 # Every key left out takes the scenario.hpp default, as in benches/scenarios/default.yaml.
 base_scenario:

@@ -263,12 +263,14 @@ std::string margin_names() {
   return s;
 }
 
-// The `design` key (mc_study.hpp, McDesign); the study's parameters are read already.
-McDesign read_design(const YAML::Node& node, const Where& where, const McStudy& st) {
+// The `design` key, or (`key` "sensitivity", methods sobol and morris only) the `sensitivity` key
+// (mc_study.hpp, McDesign); the study's parameters are read already.
+McDesign read_design(const YAML::Node& node, const Where& where, const McStudy& st, const std::string& key,
+                     const std::vector<std::string>& methods) {
   const Map m(node, where, {"method", "parameters", "base_samples", "replicates", "sampling", "trajectories", "levels",
                             "margin", "threshold", "samples_per_level", "p0", "max_levels"});
   McDesign d;
-  const std::string method = choice(m, "method", {"monte_carlo", "sobol", "morris", "subset"});
+  const std::string method = choice(m, "method", methods);
   d.method = method == "sobol" ? McMethod::sobol : method == "morris" ? McMethod::morris
              : method == "subset" ? McMethod::subset : McMethod::monte_carlo;
   std::string with;
@@ -292,7 +294,7 @@ McDesign read_design(const YAML::Node& node, const Where& where, const McStudy& 
   // Keys of one method only.
   const auto only = [&](const std::vector<std::string>& keys, McMethod of) {
     for (const std::string& k : keys)
-      if (m.find(k) && d.method != of) m.at(k).fail("is a key of design.method " + to_string(of) + ", not " + method);
+      if (m.find(k) && d.method != of) m.at(k).fail("is a key of " + key + ".method " + to_string(of) + ", not " + method);
   };
   only({"base_samples", "replicates", "sampling"}, McMethod::sobol);
   only({"trajectories", "levels"}, McMethod::morris);
@@ -328,7 +330,7 @@ McDesign read_design(const YAML::Node& node, const Where& where, const McStudy& 
 
 McStudy parse(const std::string& text, const std::string& file, const std::string& base_dir) {
   const Map root(parse_document(text, file), Where{file, ""},
-                 {"name", "base_scenario", "seed", "trials", "parameters", "design", "artefact_check"});
+                 {"name", "base_scenario", "seed", "trials", "parameters", "design", "sensitivity", "artefact_check"});
   McStudy st;
   st.source_file = file;
   if (const YAML::Node* n = root.find("name")) {
@@ -348,7 +350,24 @@ McStudy parse(const std::string& text, const std::string& file, const std::strin
   }
   if (const YAML::Node* n = root.find("design")) {
     if (!n->IsMap()) root.at("design").fail("expected a map {method: monte_carlo | sobol | morris | subset, ...}");
-    st.design = read_design(*n, root.at("design"), st);
+    st.design = read_design(*n, root.at("design"), st, "design", {"monte_carlo", "sobol", "morris", "subset"});
+  }
+  if (const YAML::Node* n = root.find("sensitivity")) {
+    if (!n->IsMap()) root.at("sensitivity").fail("expected a map {method: sobol | morris, its size, parameters: [...]}");
+    if (st.design.method != McMethod::monte_carlo)
+      root.at("sensitivity").fail("is a key of a plain Monte Carlo study (design.method monte_carlo, or no design); this "
+                                  "study's design.method " + to_string(st.design.method) +
+                                  " is a design itself (its report has its own indices where it is sobol or morris)");
+    st.sensitivity = read_design(*n, root.at("sensitivity"), st, "sensitivity", {"sobol", "morris"});
+    // Trial files are trials/NNNNNN.yaml: the plain trials and the design's points together at most a million.
+    const McDesign& d = *st.sensitivity;
+    const double k = static_cast<double>(d.parameters.size());
+    const double points = d.method == McMethod::sobol ? double(d.base_samples) * d.replicates * (k + 2)
+                                                      : double(d.trajectories) * (k + 1);
+    if (points + st.trials > 1e6)
+      root.at("sensitivity").fail(format("has %.0f points, with the %d plain trials more than 1000000 (the trial files' "
+                                         "six digits); allowed: a design of at most %.0f points",
+                                         points, st.trials, 1e6 - st.trials));
   }
   if (root.find("artefact_check")) st.artefact_check = choice(root, "artefact_check", {"true", "false"}) == "true";
   st.hash = fnv1a64_hex("inpipe-monte-carlo-study-v1\n" + text + "\n--- base ---\n" + write_resolved_yaml(st.base));

@@ -167,6 +167,13 @@ Study parse_study(const YAML::Node& doc, const std::string& file, const std::str
   for (const Override& o : overrides())
     for (const std::string& k : o.at.field->keys(o.prefix)) keys.push_back(k);
   keys.push_back("obstacles");
+  keys.push_back("artefact_check");
+  // A sensitivity design needs uncertain parameters with distributions, which a sweep has none of
+  // (its heights, modes and seeds are fixed lists): say so rather than "unknown key".
+  if (doc.IsMap() && doc["sensitivity"])
+    Where{file, ""}.key("sensitivity").fail(
+        "an obstacle sweep has no uncertain parameters with a distribution to rank (its heights, rescue modes and seeds "
+        "are fixed lists); sensitivity is a key of Monte Carlo studies (benches/monte_carlo, config/mc_study.hpp)");
   const Map root(doc, Where{file, ""}, keys);
   Study st;
   st.source_file = file;
@@ -209,6 +216,7 @@ Study parse_study(const YAML::Node& doc, const std::string& file, const std::str
       st.modes.push_back(mode);
     }
   }
+  if (root.find("artefact_check")) st.artefact_check = choice(root, "artefact_check", {"true", "false"}) == "true";
   quantity(root, "obstacle_at_s", kMeters, positive(si_unit("m")), st.obstacle_at_s_m);
   quantity(root, "goal_past_obstacle", kMeters, open_closed(0, 100, si_unit("m")), st.goal_past_obstacle_m);
   quantity(root, "timeout_margin", kSeconds, closed(0, 1e4, si_unit("s")), st.timeout_margin_s);

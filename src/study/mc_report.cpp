@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
@@ -267,13 +268,24 @@ std::vector<double> output_values(const McTable& m, const std::string& name) {
   return y;
 }
 
-// The Sobol or Morris indices of the study's design (mc_design.hpp) for each output.
-void sensitivity(std::ostream& md, const McTable& m, const config::McStudy& study) {
-  const McPoints points(study, 0);
-  const config::McDesign& d = study.design;
+// The Sobol or Morris indices of the study's design (mc_design.hpp) for each output; m holds the
+// design's rows only, in point order.
+void sensitivity(std::ostream& md, const McTable& m, const config::McStudy& study, const McPoints& points) {
+  const config::McDesign& d = *points.design();
+  const std::size_t n_points = points.size() - points.design_offset();
   md << "\n## Sensitivity\n\n";
-  if (m.t.rows.size() != points.size()) {
-    md << "(" << m.t.rows.size() << " of the design's " << points.size() << " points: the indices need them all.)\n";
+  if (points.design_offset() > 0) {
+    int failed = 0;
+    for (std::size_t r = 0; r < m.t.rows.size(); ++r) failed += !m.passed(r);
+    md << "The study's `sensitivity` design: trials " << points.design_offset() << "-" << points.size() - 1
+       << " (after the plain sample's " << points.design_offset() << " trials) are its " << n_points
+       << " points; their values are the design's, not draws from the distributions, so they are left out of every "
+          "rate, failure mode, margin and plot above (those are the plain sample's), and they are not rerun by the "
+          "artefact check. "
+       << failed << " of the " << m.t.rows.size() << " points failed.\n\n";
+  }
+  if (m.t.rows.size() != n_points) {
+    md << "(" << m.t.rows.size() << " of the design's " << n_points << " points: the indices need them all.)\n";
     return;
   }
   std::vector<std::string> names;
@@ -288,14 +300,14 @@ void sensitivity(std::ostream& md, const McTable& m, const config::McStudy& stud
        << d.replicates << " independent replicates of " << d.base_samples << " base rows, "
        << (d.sobol_sequence ? "the Sobol' sequence with a random digital shift per replicate"
                             : "pseudo-random rows")
-       << ", " << points.size() << " runs (" << d.replicates << " x " << d.base_samples << " x (k + 2), k = "
+       << ", " << n_points << " runs (" << d.replicates << " x " << d.base_samples << " x (k + 2), k = "
        << names.size() << "). Each index is the mean over the replicates with its Student t 95 % interval over them "
        << "(none with one replicate). The sensor noise follows the A rows (one seed for A_j and every AB_j): it acts as "
           "one more, unreported input, whose share is what the indices leave.";
   } else {
     md << "Morris elementary effects (src/stats/include/inpipe/stats/sensitivity.hpp): " << d.trajectories
        << " trajectories on a " << d.levels << "-level grid, step " << format("%.3g", points.morris()->delta())
-       << " of each parameter's quantile range, " << points.size() << " runs (r (k + 1), k = " << names.size()
+       << " of each parameter's quantile range, " << n_points << " runs (r (k + 1), k = " << names.size()
        << "). mu* = mean |effect| (with its standard error), sigma = the effects' standard deviation (interaction or "
           "nonlinearity); an effect is the output's change per whole quantile range. Along a trajectory every run has "
           "the same simulation seed (common random numbers).";
@@ -432,14 +444,31 @@ void plots(std::ostream& md, const McTable& m, const std::string& study, const f
 }  // namespace
 
 std::string mc_report(const ShardMeta& meta, const Rows& rows, const fs::path& out, const config::McStudy* study) {
-  const McTable m = mc_table(meta.study.columns, rows);
+  // The design's points (a sobol or morris study: every row; a sensitivity design: the rows after
+  // the plain sample's) and the plain sample's rows.
+  std::optional<McPoints> points;
+  if (study && study->sensitivity) {
+    const McPoints whole(*study, 0);
+    const std::size_t n_design = whole.size() - whole.design_offset();
+    points.emplace(*study, meta.study.trials > n_design ? meta.study.trials - n_design : 1);
+  } else if (study && (study->design.method == config::McMethod::sobol || study->design.method == config::McMethod::morris)) {
+    points.emplace(*study, 0);
+  }
+  Rows plain, design;
+  for (const auto& [i, row] : rows) (points && points->is_design_point(i) ? design : plain).emplace(i, row);
+  const McTable m = mc_table(meta.study.columns, points && points->design_offset() == 0 ? rows : plain);
   std::ostringstream md;
   const std::string shard =
       meta.shard.count == 1 ? "" : format(" of shard %s (trials k with k mod %d = %d)", meta.shard.text().c_str(),
                                           meta.shard.count, meta.shard.index);
   md << "# Monte Carlo: " << meta.study.name << "\n\n"
-     << "Study `" << meta.study.file << "` (hash " << meta.study.hash << "), " << m.t.rows.size() << " trials" << shard
-     << ". How it ran (threads, time, resumes, merges) is in `run-info.json`.\n\n"
+     << "Study `" << meta.study.file << "` (hash " << meta.study.hash << "), " << m.t.rows.size() << " trials"
+     << (points && points->design_offset() > 0
+             ? format(" of the plain sample and %zu points of its %s sensitivity design (trials %zu-%zu; the Sensitivity "
+                      "section)", design.size(), config::to_string(points->design()->method).c_str(),
+                      points->design_offset(), points->size() - 1)
+             : std::string())
+     << shard << ". How it ran (threads, time, resumes, merges) is in `run-info.json`.\n\n"
      << (study && study->design.method != config::McMethod::monte_carlo
              ? "Trial i is point i of the study's " + config::to_string(study->design.method) +
                    " design, run with that design's seed for point i (the Sensitivity section). "
@@ -450,8 +479,10 @@ std::string mc_report(const ShardMeta& meta, const Rows& rows, const fs::path& o
   failure_modes(md, m);
   artefact_check(md, m);
   margins(md, m);
-  if (study && (study->design.method == config::McMethod::sobol || study->design.method == config::McMethod::morris))
-    sensitivity(md, m, *study);
+  if (points) {
+    if (points->design_offset() == 0) sensitivity(md, m, *study, *points);
+    else sensitivity(md, mc_table(meta.study.columns, design), *study, *points);
+  }
   separation(md, m, passed);
   worst_trials(md, m, out);
   plots(md, m, meta.study.name, out);

@@ -60,7 +60,7 @@ class BatchTrials : public TrialList {
     return mc_.row_with(i, sc, run, values(i));
   }
   bool records_run_errors() const override { return true; }
-  bool checks_artefacts() const override { return study_.artefact_check; }
+  bool checks_artefacts(std::size_t) const override { return study_.artefact_check; }
 
  private:
   const config::McStudy& study_;

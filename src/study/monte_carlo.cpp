@@ -103,10 +103,17 @@ McTrials::McTrials(const config::McStudy& study, std::size_t trials) : study_(st
   id_.name = study.name;
   id_.file = study.source_file;
   id_.hash = study.hash;
-  id_.extra = {{"design", config::to_string(study.design.method)}};
+  // A sensitivity design after the plain sample: "monte_carlo+sobol" (a merge then reads the study
+  // again for the design).
+  id_.extra = {{"design", config::to_string(study.design.method) +
+                              (study.sensitivity ? "+" + config::to_string(study.sensitivity->method) : std::string())}};
   id_.trials = points_->size();
   id_.columns = header_text(columns(study));
   id_.types = column_types(columns(study));
+}
+
+bool McTrials::checks_artefacts(std::size_t i) const {
+  return study_.artefact_check && !(study_.sensitivity && points_->is_design_point(i));
 }
 
 std::string McTrials::scenario_file(std::size_t i) const { return mc_scenario_file(i); }

@@ -65,7 +65,7 @@ std::string run_one(const TrialList& list, std::size_t i, const fs::path& out) {
   }
   run.result = result ? &*result : nullptr;
   run.assets = assets ? &*assets : nullptr;
-  if (list.checks_artefacts() && result && result->outcome != sim::Outcome::passed) run.reruns = artefact_reruns(sc);
+  if (list.checks_artefacts(i) && result && result->outcome != sim::Outcome::passed) run.reruns = artefact_reruns(sc);
   return list.row(i, sc, run);
 }
 

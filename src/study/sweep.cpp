@@ -6,6 +6,7 @@
 #include "inpipe/config/write.hpp"
 #include "inpipe/core/error.hpp"
 #include "inpipe/core/text.hpp"
+#include "inpipe/study/artefact.hpp"
 #include "inpipe/study/columns.hpp"
 #include "run_info.hpp"
 #include "sweep_report.hpp"
@@ -24,7 +25,11 @@ struct SweepTrial {
   const config::TrialPoint& point;
   const std::string& obstacle;
   const sim::RunResult& result;
+  const std::vector<Rerun>& reruns;  // the artefact check's (artefact.hpp); empty for a pass
 };
+
+// The outcome of rerun k of the artefact check, "-" when the trial was not checked.
+std::string rerun_outcome(const SweepTrial& t, std::size_t k) { return k < t.reruns.size() ? t.reruns[k].outcome : "-"; }
 
 // The rows' columns (trials.csv adds the scenario file and the replay command). The angles are
 // the maxima including the start-up transient.
@@ -45,6 +50,14 @@ const std::vector<Column<SweepTrial>>& columns() {
        [](const SweepTrial& t) { return format("%.3f", t.result.max_abs_pitch_deg_all); }},
       {"max_abs_yaw_deg", FieldType::number,
        [](const SweepTrial& t) { return format("%.3f", t.result.max_abs_yaw_deg_all); }},
+      // The artefact check of a failure (artefact.hpp): each rerun's outcome and the verdict
+      // (held, artefact; "-" for a pass or a study without the check).
+      {"half_step_outcome", FieldType::word, [](const SweepTrial& t) { return rerun_outcome(t, 0); }},
+      {"converged_solver_outcome", FieldType::word, [](const SweepTrial& t) { return rerun_outcome(t, 1); }},
+      {"artefact_check", FieldType::word,
+       [](const SweepTrial& t) {
+         return t.reruns.empty() ? std::string("-") : artefact_verdict(sim::to_string(t.result.outcome), t.reruns);
+       }},
       {"outcome_detail", FieldType::text, [](const SweepTrial& t) { return one_line(t.result.outcome_detail); }},
   };
   return c;
@@ -89,7 +102,7 @@ SweepTrials::SweepTrials(const config::Study& study, bool quick)
   id_.types = column_types(columns());
   // The hash covers every trial's resolved scenario, so a changed study, base study, base scenario
   // or robot file all show.
-  std::string all = std::string(kFormat) + "\n";
+  std::string all = std::string(kFormat) + "\n" + (study.artefact_check ? "artefact_check\n" : "");
   for (std::size_t i = 0; i < points_.size(); ++i) all += config::write_resolved_yaml(scenario(i));
   id_.hash = fnv1a64_hex(all);
 }
@@ -103,7 +116,7 @@ config::Scenario SweepTrials::scenario(std::size_t i) const { return config::tri
 std::string SweepTrials::row(std::size_t i, const config::Scenario&, const TrialRun& run) const {
   check(run.result != nullptr, "sweep: a row has its run's result");
   const config::TrialPoint& p = points_.at(i);
-  return row_text(columns(), SweepTrial{i, p, study_.obstacles.at(p.obstacle).name, *run.result});
+  return row_text(columns(), SweepTrial{i, p, study_.obstacles.at(p.obstacle).name, *run.result, run.reruns});
 }
 
 StudyIdentity sweep_identity_template() {

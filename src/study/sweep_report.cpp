@@ -36,6 +36,7 @@ struct Point {
   config::RescueMode mode = config::RescueMode::off;
   int trials = 0, negotiated = 0;
   std::map<std::string, int> failures;  // by outcome name
+  int held = 0, artefacts = 0;          // the artefact check's verdicts on its failures
   report::RateInterval ci;
 };
 
@@ -43,7 +44,7 @@ struct Point {
 std::vector<Point> aggregate(const std::vector<config::TrialPoint>& trials, const Rows& rows, const std::string& columns) {
   const Table table = make_table(columns, rows);
   check(table.rows.size() == trials.size(), "sweep report: a row for every trial");
-  const std::size_t c_outcome = table.col("outcome");
+  const std::size_t c_outcome = table.col("outcome"), c_verdict = table.col("artefact_check");
   std::vector<Point> points;
   for (std::size_t i = 0; i < trials.size(); ++i) {
     const config::TrialPoint& t = trials[i];
@@ -61,6 +62,8 @@ std::vector<Point> aggregate(const std::vector<config::TrialPoint>& trials, cons
     ++p.trials;
     if (outcome == sim::to_string(sim::Outcome::passed)) ++p.negotiated;
     else ++p.failures[outcome];
+    p.held += table.rows[i][c_verdict] == "held";
+    p.artefacts += table.rows[i][c_verdict] == "artefact";
   }
   for (Point& p : points) p.ci = report::wilson_interval(p.negotiated, p.trials);
   return points;
@@ -258,7 +261,14 @@ std::string terminal_table(const config::Study& study, bool quick, const std::ve
     }
     cells.push_back(row);
   }
-  return s + aligned(cells);
+  s += aligned(cells);
+  if (study.artefact_check) {
+    int failed = 0, held = 0, artefacts = 0;
+    for (const Point& p : points) failed += p.trials - p.negotiated, held += p.held, artefacts += p.artefacts;
+    s += format("\nArtefact check (half step, converged solver): %d failures, %d held, %d numerical artefacts\n", failed,
+                held, artefacts);
+  }
+  return s;
 }
 
 std::string critical_cell(const std::vector<const Point*>& series) {
@@ -345,6 +355,50 @@ void report_outcomes(std::ostream& md, const config::Study& study, const std::ve
   }
 }
 
+// The artefact check (artefact.hpp): per obstacle, height and mode with a failure, how many held
+// at both reruns and how many were numerical artefacts; the totals per obstacle and mode.
+void report_artefacts(std::ostream& md, const config::Study& study, const std::vector<Point>& points) {
+  md << "\n## Artefact check\n\n";
+  if (!study.artefact_check) {
+    md << "Not run (the study's artefact_check: false): the failures above are counted unchecked.\n";
+    return;
+  }
+  md << "Every failure is run again at half the time step (sim.tick_hz doubled, the control and recording periods "
+        "kept) and at a converged solver setting (Bullet: 300 solver iterations; the direct solver: a hundredth of "
+        "its tolerance, four times its iterations); src/study/include/inpipe/study/artefact.hpp. A failure that "
+        "either rerun does not repeat (the rerun passes) is a numerical artefact; one that both repeat held. The "
+        "rates above count the recorded outcome; without the artefacts a point's robot failures are its held ones. "
+        "Each rerun's outcome is in trials.csv (half_step_outcome, converged_solver_outcome, artefact_check).\n\n";
+  int failed = 0, held = 0, artefacts = 0;
+  for (const Point& p : points) {
+    failed += p.trials - p.negotiated;
+    held += p.held;
+    artefacts += p.artefacts;
+  }
+  if (failed == 0) {
+    md << "(No failures to check.)\n";
+    return;
+  }
+  md << "Failures checked: " << failed << "; held at both reruns: " << held << "; numerical artefacts: " << artefacts
+     << ".\n\n| obstacle | height (mm) | rescue | failures | held | artefacts |\n|---|---|---|---|---|---|\n";
+  for (const Point& p : points)
+    if (p.trials > p.negotiated)
+      md << "| " << study.obstacles[p.obstacle].name << " | " << mm(p.height_m) << " | " << config::to_string(p.mode)
+         << " | " << p.trials - p.negotiated << " | " << p.held << " | " << p.artefacts << " |\n";
+  md << "\nPer obstacle and mode (held / artefacts of the failures, all heights):\n\n";
+  mode_header(md, study, "obstacle");
+  for (std::size_t o = 0; o < study.obstacles.size(); ++o) {
+    md << "| " << study.obstacles[o].name << " |";
+    for (config::RescueMode m : study.modes) {
+      int f = 0, h = 0, a = 0;
+      for (const Point& p : points)
+        if (p.obstacle == o && p.mode == m) f += p.trials - p.negotiated, h += p.held, a += p.artefacts;
+      md << " " << f << " failed: " << h << " held, " << a << " artefact" << (a == 1 ? "" : "s") << " |";
+    }
+    md << "\n";
+  }
+}
+
 }  // namespace
 
 std::string sweep_trials_csv(const std::string& columns, const Rows& rows, const fs::path& out,
@@ -379,6 +433,7 @@ SweepReport write_sweep_report(const config::Study& study, bool quick, const std
   summary_table(md, study, agg, "Largest height negotiated in every trial (and at every lower height)", largest_cell);
   report_paired(md, study, points, rows, columns);
   report_outcomes(md, study, agg);
+  report_artefacts(md, study, agg);
   write_file(out / "report.md", md.str());
   return rep;
 }

@@ -293,6 +293,27 @@ TEST_F(MonteCarlo, BadInputExitsTwo) {
   design_error("{method: latin_hypercube}", "design.method", "latin_hypercube");
   design_error("{method: morris, base_samples: 4}", "design.base_samples", "is a key of design.method sobol");
   design_error("{method: morris, levels: 3}", "design.levels", "must be even");
+  // The sensitivity block after a plain sample: only sobol or morris, only on a plain study, its
+  // parameters with a distribution, its size in range.
+  const auto sensitivity_error = [&](const std::string& extra, const std::string& key, const std::string& says) {
+    write_text(dir_ / "sens.yaml", std::string(kTinyStudy) + extra + "\n");
+    const CliResult d = mc("sens.yaml --out x");
+    EXPECT_EQ(d.exit_code, 2) << extra << "\n" << d;
+    EXPECT_NE(d.err.find(key), std::string::npos) << extra << "\n" << d;
+    EXPECT_NE(d.err.find(says), std::string::npos) << extra << "\n" << d;
+  };
+  sensitivity_error("sensitivity: {method: subset}", "sensitivity.method", "allowed: sobol, morris");
+  sensitivity_error("sensitivity: {method: fast99}", "sensitivity.method", "fast99");
+  sensitivity_error("sensitivity: {method: morris, trajectories: 1}", "sensitivity.trajectories", "[2, 100000]");
+  sensitivity_error("sensitivity: {method: sobol, base_samples: 100000, replicates: 10}", "sensitivity",
+                    "more than 1000000");
+  sensitivity_error("sensitivity: {method: sobol, parameters: [robot.body_mass_kg]}", "sensitivity.parameters[0]",
+                    "has no distribution in this study's parameters");
+  sensitivity_error("sensitivity: {method: morris, base_samples: 4}", "sensitivity.base_samples",
+                    "is a key of sensitivity.method sobol");
+  sensitivity_error("sensitivity: [morris]", "sensitivity", "expected a map");
+  sensitivity_error("design: {method: morris}\nsensitivity: {method: sobol}", "sensitivity",
+                    "is a key of a plain Monte Carlo study");
   EXPECT_EQ(mc("study.yaml --shard 2/2 --out x").exit_code, 2);
   EXPECT_EQ(mc("study.yaml --threads 0 --out x").exit_code, 2);
   EXPECT_EQ(mc("study.yaml").exit_code, 2);  // no --out

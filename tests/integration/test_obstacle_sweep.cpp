@@ -285,6 +285,10 @@ TEST_F(Sweep, BadInputExitsTwoNamingFileAndKey) {
       {"nodules_too_short", replace("obstacle: {kind: weld_bead, length_mm: 10}",
                                     "obstacle: {kind: nodules, length_mm: 10, count: 3, seed: 1}"),
        "obstacles[0].heights_mm[1]: height 6 mm: obstacles[0].obstacle.length_mm: nodules need length >= 2 x height"},
+      // A sensitivity design on a study without distributions (issue 19): named, not "unknown key".
+      {"sensitivity", base + "sensitivity: {method: morris, trajectories: 4}\n",
+       "sensitivity: an obstacle sweep has no uncertain parameters with a distribution"},
+      {"artefact_word", base + "artefact_check: maybe\n", "artefact_check"},
   };
   write_text(dir_ / "tiny_ok.yaml", base);  // 2 trials: 3 shards are too many
   for (const Case& c : cases) {

@@ -167,6 +167,70 @@ TEST(McKind, AMorrisDesignRunsItsPointsAndMergesToTheSameFiles) {
   if (!HasFailure()) fs::remove_all(dir);
 }
 
+// A Sobol design after the plain sample (the `sensitivity` key; 2 parameters, 2 replicates of 2
+// base rows: 16 points): trials 0-2 are the plain draws (mc_draw, mc_trial_seed), trial 3 + j point
+// j of stats::SobolDesign (its values, the others at their medians, its seed); only the plain
+// trials get the artefact check; report.md counts the plain sample and carries the indices; one
+// and two threads and merged shards write the same files.
+TEST(McKind, ASensitivityDesignRunsAfterThePlainSample) {
+  const fs::path dir = fresh_dir();
+  const std::string text = std::string(kTinyStudy) +
+                           "sensitivity: {method: sobol, parameters: [flow.speed_mps, obstacle.height_mm], "
+                           "base_samples: 2, replicates: 2}\n";
+  write_text(dir / "tiny_sens.yaml", text);
+  const config::McStudy st = config::load_mc_study_file((dir / "tiny_sens.yaml").string());
+  ASSERT_TRUE(st.sensitivity);
+  const McTrials list(st, 0);
+  ASSERT_EQ(list.identity().trials, 3u + 16u);
+  EXPECT_EQ(list.identity().extra.at(0).second, "monte_carlo+sobol");
+  const stats::SobolDesign design({uncertain_parameter(st.parameters[1]), uncertain_parameter(st.parameters[2])}, 2, 2,
+                                  st.seed, stats::SobolDesign::Sampling::sobol_sequence);  // the study's default
+  ASSERT_EQ(design.size(), 16u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(list.values(i), config::mc_draw(st, i));
+    EXPECT_EQ(list.scenario(i).sim.seed, config::mc_trial_seed(st, i));
+    EXPECT_TRUE(list.checks_artefacts(i));
+  }
+  for (std::size_t j = 0; j < 16; ++j) {
+    const std::vector<double> x = design.point(j), v = list.values(3 + j);
+    EXPECT_EQ(v[1], x[0]);  // flow.speed_mps
+    EXPECT_EQ(v[2], x[1]);  // obstacle.height_mm
+    EXPECT_EQ(v[0], uncertain_parameter(st.parameters[0]).inverse_cdf(0.5));  // friction at its median, 0.6
+    EXPECT_NEAR(v[0], 0.6, 1e-12);
+    EXPECT_EQ(list.scenario(3 + j).sim.seed, design.run_seed(j));
+    EXPECT_FALSE(list.checks_artefacts(3 + j));
+  }
+  // --trials moves the design after the plain sample it sets.
+  EXPECT_EQ(McTrials(st, 5).identity().trials, 5u + 16u);
+  EXPECT_EQ(McTrials(st, 5).values(5), list.values(3));
+
+  const fs::path r = dir / "r";
+  const RunSummary one = run_monte_carlo(st, 0, options(r, 1));
+  fs::rename(r, dir / "one");
+  const RunSummary two = run_monte_carlo(st, 0, options(r, 2));
+  EXPECT_EQ(one.rows, two.rows);
+  for (const char* f : {"trials.csv", "report.md"}) EXPECT_EQ(read_text(r / f), read_text(dir / "one" / f)) << f;
+  fs::rename(r, dir / "two");
+  run_monte_carlo(st, 0, options(dir / "s0", 2, Shard{0, 2}));
+  run_monte_carlo(st, 0, options(dir / "s1", 1, Shard{1, 2}));
+  EXPECT_EQ(merge_monte_carlo({dir / "s0", dir / "s1"}, r), one.rows);
+  for (const char* f : {"trials.csv", "report.md"}) EXPECT_EQ(read_text(r / f), read_text(dir / "one" / f)) << f;
+  // A design point's row never carries an artefact verdict.
+  for (const auto& [i, row] : one.rows)
+    if (i >= 3) EXPECT_EQ(csv_fields(row).at(25), "-") << row;
+  const std::string md = read_text(dir / "one/report.md");
+  EXPECT_NE(md.find("3 trials of the plain sample and 16 points of its sobol sensitivity design (trials 3-18"),
+            std::string::npos) << md;
+  // The outcome table counts the 3 plain trials only.
+  int plain_passed = 0;
+  for (std::size_t i = 0; i < 3; ++i) plain_passed += csv_fields(one.rows.at(i)).at(6) == "passed";
+  EXPECT_NE(md.find(format("| passed | %d | ", plain_passed)), std::string::npos) << md;
+  EXPECT_NE(md.find("## Sensitivity"), std::string::npos);
+  EXPECT_NE(md.find("Sobol first-order (S) and total (ST) indices"), std::string::npos);
+  EXPECT_NE(md.find("| obstacle.height_mm | "), std::string::npos);
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
 }  // namespace
 
 namespace {

@@ -5,6 +5,7 @@
 // file that changed since the shards ran.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 #include <string>
@@ -15,6 +16,7 @@
 #include "inpipe/core/error.hpp"
 #include "inpipe/core/text.hpp"
 #include "inpipe/stats/paired.hpp"
+#include "inpipe/study/artefact.hpp"
 #include "inpipe/study/sweep.hpp"
 
 namespace {
@@ -104,6 +106,66 @@ TEST_F(SweepKind, ThreadsAndMergedShardsWriteTheSameDirectory) {
   EXPECT_NE(read_text(dir_ / "single/run-info.json").find("\"threads\": 1"), std::string::npos);
   EXPECT_NE(read_text(sw / "run-info.json").find("\"merged_from\": [\n    \"" + (dir_ / "s1").string()), std::string::npos)
       << read_text(sw / "run-info.json");
+}
+
+// The artefact check in the sweep: a 1 mm bead passes, a 40 mm one (a ninth of the bore) fails.
+// The failure's row holds the outcomes of its two reruns, which are those of running
+// artefact_reruns on its scenario directly, and the verdict artefact_verdict gives; report.md counts
+// it (held / artefact per obstacle, height and mode); 1 and 2 threads and merged shards write the
+// same directory; with artefact_check: false nothing is rerun and the study is another study.
+TEST_F(SweepKind, TheArtefactCheckRerunsEveryFailureAndTheReportCountsIt) {
+  std::string text = kTinyStudy;
+  text.replace(text.find("heights_mm: [1, 6]"), 18, "heights_mm: [1, 40]");
+  write_text(dir_ / "tall.yaml", text);
+  const config::Study st = config::load_study_file((dir_ / "tall.yaml").string());
+  ASSERT_TRUE(st.artefact_check);  // the default
+  const fs::path sw = dir_ / "sw";
+  const SweepResult one = run_sweep(st, false, options(sw, 1));
+  ASSERT_TRUE(one.complete);
+  const std::vector<std::string> trials = csv_records(read_text(sw / "trials.csv"));
+  ASSERT_EQ(trials.size(), 3u);
+  const std::vector<std::string> head = csv_fields(trials[0]);
+  const auto col = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(head.begin(), head.end(), name) - head.begin());
+  };
+  const std::vector<std::string> pass = csv_fields(trials[1]), fail = csv_fields(trials[2]);
+  ASSERT_EQ(pass[col("outcome")], "passed") << trials[1];
+  ASSERT_NE(fail[col("outcome")], "passed") << trials[2];
+  for (const char* c : {"half_step_outcome", "converged_solver_outcome", "artefact_check"})
+    EXPECT_EQ(pass[col(c)], "-") << c;
+  const SweepTrials list(st, false);
+  const std::vector<Rerun> direct = artefact_reruns(list.scenario(1));
+  ASSERT_EQ(direct.size(), 2u);
+  EXPECT_EQ(fail[col("half_step_outcome")], direct[0].outcome);
+  EXPECT_EQ(fail[col("converged_solver_outcome")], direct[1].outcome);
+  const std::string verdict = artefact_verdict(fail[col("outcome")], direct);
+  EXPECT_EQ(fail[col("artefact_check")], verdict);
+  const std::string md = read_text(sw / "report.md");
+  const bool held = verdict == "held";
+  EXPECT_NE(md.find(format("Failures checked: 1; held at both reruns: %d; numerical artefacts: %d.", held ? 1 : 0,
+                           held ? 0 : 1)),
+            std::string::npos) << md;
+  EXPECT_NE(md.find(format("| weld_bead | 40 | off | 1 | %d | %d |", held ? 1 : 0, held ? 0 : 1)), std::string::npos)
+      << md;
+  EXPECT_NE(one.table.find("Artefact check (half step, converged solver): 1 failures"), std::string::npos) << one.table;
+  fs::rename(sw, dir_ / "single");
+  run_sweep(st, false, options(sw, 2));
+  expect_same_directory(dir_ / "single", sw);
+  fs::remove_all(sw);
+  run_sweep(st, false, options(dir_ / "s0", 1, Shard{0, 2}));
+  run_sweep(st, false, options(dir_ / "s1", 2, Shard{1, 2}));
+  ASSERT_TRUE(merge_sweep({dir_ / "s0", dir_ / "s1"}, sw).complete);
+  expect_same_directory(dir_ / "single", sw);
+
+  write_text(dir_ / "unchecked.yaml", text + "artefact_check: false\n");
+  const config::Study off = config::load_study_file((dir_ / "unchecked.yaml").string());
+  EXPECT_FALSE(off.artefact_check);
+  EXPECT_NE(SweepTrials(off, false).identity().hash, list.identity().hash);
+  run_sweep(off, false, options(dir_ / "off", 1));
+  const std::vector<std::string> f = csv_fields(csv_records(read_text(dir_ / "off/trials.csv")).at(2));
+  EXPECT_EQ(f[col("outcome")], fail[col("outcome")]);
+  EXPECT_EQ(f[col("artefact_check")], "-");
+  EXPECT_NE(read_text(dir_ / "off/report.md").find("Not run (the study's artefact_check: false)"), std::string::npos);
 }
 
 TEST_F(SweepKind, SweepCountsAreTheOutcomesOfTheTrials) {

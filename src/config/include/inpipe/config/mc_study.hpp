@@ -10,6 +10,7 @@
 // so a trial's values depend only on (study seed, i, p): the same on any thread and any shard, and
 // adding a parameter at the end of the list leaves the others' draws unchanged.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -107,7 +108,14 @@ struct McStudy {
   int trials = 20;
   std::vector<McParameter> parameters;
   McDesign design;
-  // artefact_check: every failure rerun at half the step and a converged solver (study/artefact.hpp).
+  // sensitivity: a Sobol or Morris design (method sobol or morris, with its size and parameters)
+  // run after the plain sample of a monte_carlo study: trials 0..trials-1 are the plain draws,
+  // trials `trials`.. the design's points (point j is trial trials + j, with the design's values
+  // and seed for point j, so it depends only on (seed, j)); report.md gets their indices beside
+  // the plain sample's rates. Empty: no sensitivity runs. Only with design.method monte_carlo.
+  std::optional<McDesign> sensitivity;
+  // artefact_check: every failure rerun at half the step and a converged solver (study/artefact.hpp);
+  // with a sensitivity design, the failures of the plain sample only (its points are not rerun).
   bool artefact_check = true;
   // FNV-1a 64 (hex) of the study file's bytes and the base scenario's resolved YAML: shards of one
   // study record it, and `monte_carlo merge` refuses shards whose hashes differ.

@@ -45,6 +45,9 @@ struct Study {
   double goal_past_obstacle_m = 1.0;     // the goal: body centre this far past the obstacle's end
   double timeout_margin_s = 10.0;        // timeout = settle + ramp + drive at goal speed + margin
   std::vector<StudyObstacle> obstacles;
+  // artefact_check: every failed trial run again at half the time step and at a converged solver
+  // setting (study/artefact.hpp), counted in report.md as held or a numerical artefact.
+  bool artefact_check = true;
 };
 
 // Relative base_scenario paths are resolved against the study file's directory.

@@ -32,7 +32,8 @@ class McTrials : public TrialList {
   config::Scenario scenario(std::size_t i) const override;
   std::string row(std::size_t i, const config::Scenario& scenario, const TrialRun& run) const override;
   bool records_run_errors() const override { return true; }
-  bool checks_artefacts() const override { return study_.artefact_check; }
+  // The plain sample's failures; a sensitivity design's points are not rerun.
+  bool checks_artefacts(std::size_t i) const override;
   std::vector<double> values(std::size_t i) const;  // trial i's parameter values
   // The row of trial i run with these parameter values (row() with values(i); subset batches).
   std::string row_with(std::size_t i, const config::Scenario& scenario, const TrialRun& run,

@@ -44,9 +44,9 @@ class TrialList {
   // true: an exception other than InputError while building the assets or running becomes a row
   // (TrialRun::error) and the study goes on; false: it stops the study.
   virtual bool records_run_errors() const { return false; }
-  // true: every trial whose run ends in a failure (any outcome but passed) is run again at half
+  // true: trial i, when its run ends in a failure (any outcome but passed), is run again at half
   // the time step and at a converged solver setting (artefact.hpp) before its row is made.
-  virtual bool checks_artefacts() const { return false; }
+  virtual bool checks_artefacts(std::size_t /*i*/) const { return false; }
 };
 
 struct RunOptions {

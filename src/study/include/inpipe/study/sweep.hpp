@@ -3,7 +3,8 @@
 // study (obstacle, height, rescue mode, replicate), its scenario config::trial_scenario. Writes,
 // besides the row store (store.hpp), into the output directory:
 //   trials/NNNN.yaml  each trial's resolved scenario (4 digits, more for 10,000 trials or more)
-//   trials.csv        one row per trial: its seed, outcome, and the command that replays it
+//   trials.csv        one row per trial: its seed, outcome, the artefact check of a failure (its
+//                     reruns' outcomes and verdict, artefact.hpp), and the command that replays it
 //   sweep.csv         one row per (obstacle, height, rescue mode): trials, negotiated, rate,
 //                     Wilson 95 % interval, and the count of each failure outcome
 //   report.md         rate-against-height plots with interval bands (plots/, gnuplot), the
@@ -29,6 +30,8 @@ class SweepTrials : public TrialList {
   std::string scenario_file(std::size_t i) const override;
   config::Scenario scenario(std::size_t i) const override;
   std::string row(std::size_t i, const config::Scenario& scenario, const TrialRun& run) const override;
+  // Every failure, when the study's artefact_check is on (artefact.hpp).
+  bool checks_artefacts(std::size_t) const override { return study_.artefact_check; }
 
   const config::Study& study() const { return study_; }
   bool quick() const { return quick_; }
