@@ -7,7 +7,9 @@
 // trials.csv, trials/NNNN.yaml, report.md and plots/; every file is the same byte for byte on any
 // number of threads and shards (but run-info.json, which says how it ran). It prints the rates
 // per obstacle, height and mode with their intervals, the critical heights and where the files
-// went. Progress (done/total, trials/s, time left) goes to stderr when it is a terminal.
+// went. Every failure is run again at half the time step and at a converged solver setting (the
+// artefact check, study key artefact_check; study/artefact.hpp), which costs three runs per failure.
+// Progress (done/total, trials/s, time left) goes to stderr when it is a terminal.
 //
 // Sharding: shard i/N runs the trials k with k mod N == i and keeps its row store (shard.meta,
 // rows.csv; a rerun resumes); `obstacle_sweep merge DIR... --out DIR` checks the shards hold the
@@ -88,8 +90,9 @@ void print_files(const std::string& out, const std::string& no_plot) {
   std::printf("Files in %s/:\n"
               "  sweep.csv       this table as CSV, with the count of each failure outcome\n"
               "  report.md       the same with plots of rate against height, the largest height negotiated in every\n"
-              "                  trial, the outcomes\n"
-              "  trials.csv      one row per trial: seed, outcome, and the command that replays it\n"
+              "                  trial, the modes paired on seeds, the outcomes, the artefact check (held / artefact)\n"
+              "  trials.csv      one row per trial: seed, outcome, a failure's reruns at half the step and a\n"
+              "                  converged solver and their verdict, and the command that replays it\n"
               "  trials/         each trial's resolved scenario\n"
               "  run-info.json   how this run went (threads, time)\n",
               out.c_str());

@@ -12,7 +12,11 @@ name: monte_carlo_14in_morris
 seed: 1
 # Not read by a design (the design sets the runs); kept as the plain study's.
 trials: 20
-design: {method: morris, trajectories: 8, levels: 4}
+# Assumed: 6 levels. With 4 the grid puts the patch's angle only at 0, 120, 240 and 360 deg, midway
+# between the three wheels of the V stance (60, 180, 300 deg), so no grid point has a wheel on the
+# patch and its height shows no effect (docs/physics-findings.md section 12); 6 levels give
+# 0, 72, ..., 360 deg.
+design: {method: morris, trajectories: 8, levels: 6}
 artefact_check: false
 
 # The base scenario, inline (the embedded robot robots/smartcrawler.yaml, since no robot is named).
