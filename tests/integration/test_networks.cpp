@@ -351,8 +351,9 @@ INSTANTIATE_TEST_SUITE_P(Catalog, TeeBranchDrive, ::testing::Values("tee_branch_
 // tee's centre before it rotates). Rolls every 15 deg over [-60, 60] deg cover every placement of
 // the three identical arms. Each drive: the catalog tee scenario with the near-equal network,
 // started 1.5 m in; lost between where the opening begins, less half a body, and the tee's centre:
-// unstable, or stuck with every wheel slipping (the stall named), which the 18 in branch drive at
-// -30 deg of roll ends in since the wheel motor's constants agree (issue 16 item 4).
+// unstable, or stuck: every wheel slipping (the stall named; the 18 in branch drive at -30 deg of
+// roll since the wheel motor's constants agree, issue 16 item 4) or wedged without progress (the
+// 14 in drives at -30 deg of roll since fused localization is the default, issue 15).
 struct NearEqualCase {
   const char* scenario;
   const char* network;
@@ -398,7 +399,9 @@ TEST_P(NearEqualTeeDrive, LostAtTheOpeningAtEveryRoll) {
     a.spec = sim::derive_run_spec(a);
     const sim::RunResult r = sim::run(a);
     if (r.outcome == sim::Outcome::stuck)
-      EXPECT_NE(r.outcome_detail.find("every wheel on the wall slipping"), std::string::npos) << r.outcome_detail;
+      EXPECT_TRUE(r.outcome_detail.find("every wheel on the wall slipping") != std::string::npos ||
+                  r.outcome_detail.find("monitor.stuck_min_progress") != std::string::npos)
+          << r.outcome_detail;
     else
       EXPECT_EQ(r.outcome, sim::Outcome::unstable) << r.outcome_detail;
     const double s_end = sc.start.axial_position_m + r.distance_m;
