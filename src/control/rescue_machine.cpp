@@ -315,16 +315,22 @@ void step_pass(const RescueParams& p, RescueState& s, const RescueInput& in, con
     const WheelClearance& c = in.clearance[i];
     if (s.arms[i] && c.obstacle_ahead && c.distance_m <= 0.0) over_obstacle = true;
   }
-  if (in.v_est_mps < p.pass_stall_speed_fraction * p.pass_speed_mps) {
-    if (std::isnan(s.slow_since_s)) s.slow_since_s = t;
-  } else {
-    s.slow_since_s = kNaN;
+  // The stall test by the travel over consecutive windows of pass_stall_s: the per-step speed
+  // estimate is too noisy to stay below a threshold for a second even while the robot stands.
+  bool stalled = false;
+  if (std::isnan(s.slow_since_s)) {
+    s.slow_since_s = t;
+    s.slow_from_s_m = in.s_est_m;
+  } else if (t - s.slow_since_s >= p.pass_stall_s - kTimeEps_s) {
+    stalled = in.s_est_m - s.slow_from_s_m < p.pass_stall_speed_fraction * p.pass_speed_mps * p.pass_stall_s;
+    s.slow_since_s = t;
+    s.slow_from_s_m = in.s_est_m;
   }
   if (over_budget(p, s, t)) {
     abort_retraction(s, t);
   } else if (in.s_est_m >= s.s_pass_end_m && !over_obstacle) {
     enter(s, RescueStateKind::extend, t);
-  } else if (!std::isnan(s.slow_since_s) && t - s.slow_since_s >= p.pass_stall_s - kTimeEps_s) {
+  } else if (stalled) {
     fail(p, s, in, FailureKind::obstacle, o);
   }
 }

@@ -286,6 +286,48 @@ TEST(RescueMachine, RecoverTimeoutRetriesWithoutBackingUp) {
   EXPECT_EQ(sc.events.back().attempt, 2);
 }
 
+// A pass that stalls while the speed estimate is quantized the way odometry from 1000-count
+// encoders on a 52 mm wheel is: 0 on most steps, one count (2 pi / 1000 x 0.052 m = 0.327 mm) per
+// step on a step where a count arrives (0.327 m/s at the run's 1 kHz, 0.0327 m/s at this script's
+// 10 ms). Here the robot creeps at 5 mm/s (below the stall speed, 0.2 x 0.05 = 10 mm/s): a count
+// every 65 ms, each step with one far above the stall speed. The stall (travel under 10 mm in a window of 1 s) fails the pass within 2 s; a
+// per-step speed test never saw one (the spikes kept restarting its timer). A pass that creeps at
+// 20 mm/s with the same kind of estimate is not a stall.
+TEST(RescueMachine, PassStallIsJudgedByTravelNotByTheNoisyStepSpeed) {
+  for (const double creep_mps : {0.005, 0.02}) {
+    Script sc;
+    sc.steps(50);
+    sc.in.wheel_current_A[1] = 1.0;
+    sc.in.v_est_mps = 0.05;
+    sc.steps(4);
+    sc.in.wheel_current_A[1] = 0.3;
+    sc.in.arm_angle_rad[1] = 27.697 * kDeg;  // retracted at once
+    sc.step();
+    ASSERT_EQ(sc.out.state, RescueStateKind::pass);
+    sc.st.s_pass_end_m = sc.in.s_est_m + 10.0;  // far: only a stall can end the pass
+    const double count_m = 2.0 * M_PI / 1000.0 * 0.052;
+    const double t0 = sc.in.t_s;
+    double travelled_m = 0.0, counted_m = 0.0;
+    while (sc.out.state == RescueStateKind::pass && sc.in.t_s < t0 + 4.0) {
+      // One 10 ms control step: the true travel accrues, the estimate moves by whole counts.
+      travelled_m += creep_mps * kDt;
+      const double counts = std::floor((travelled_m - counted_m) / count_m);
+      sc.in.v_est_mps = counts > 0.0 ? counts * count_m / kDt : 0.0;  // that step's estimate
+      counted_m += counts * count_m;
+      const double s_before = sc.in.s_est_m;
+      sc.step();
+      sc.in.s_est_m = s_before + counts * count_m;  // odometry integrates the counts
+    }
+    if (creep_mps < 0.2 * 0.05) {
+      EXPECT_EQ(sc.out.state, RescueStateKind::backup) << creep_mps;  // an obstacle failure
+      EXPECT_LE(sc.in.t_s - t0, 2.0 + 1e-9) << creep_mps;
+      EXPECT_GE(sc.in.t_s - t0, 1.0 - 1e-9) << creep_mps;
+    } else {
+      EXPECT_EQ(sc.out.state, RescueStateKind::pass) << creep_mps;
+    }
+  }
+}
+
 TEST(RescueMachine, PredictiveTriggersAtTheRightDistanceAndPasses) {
   Script sc;
   sc.p.mode = RescueMode::predictive;

@@ -122,6 +122,9 @@ struct RescueParams {
   // Assumed: after the wheel's contact reaches the obstacle's leading edge, about one wheel radius
   // (52 mm) more before the tyre has rolled over its top; rounded up.
   double pass_distance_m = 0.06;
+  // A pass stalls when the robot travels less than pass_stall_speed_fraction x pass_speed_mps x
+  // pass_stall_s in a window of pass_stall_s (travel, not the per-step speed: a 1 kHz odometry speed
+  // from quantized encoders comes in steps of one count per tick, docs/controllers.md section 5).
   double pass_stall_speed_fraction = 0.2;  // assumed
   double pass_stall_s = 1.0;               // assumed
 
@@ -236,7 +239,8 @@ struct RescueState {
   double s_pass_end_m = 0.0;
   double s_failure_m = 0.0;
   double v_plan_mps = 0.0;  // predictive: the speed at activation (at least pass_speed)
-  double slow_since_s = std::numeric_limits<double>::quiet_NaN();
+  double slow_since_s = std::numeric_limits<double>::quiet_NaN();  // pass: the stall window's start
+  double slow_from_s_m = 0.0;                                       // and s_est there
   double settled_since_s = std::numeric_limits<double>::quiet_NaN();
   bool failure_pending = false;  // an aborted retraction: fail when the extension ends
   int failed_attempts = 0;
