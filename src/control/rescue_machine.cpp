@@ -316,9 +316,13 @@ void step_pass(const RescueParams& p, RescueState& s, const RescueInput& in, con
     if (s.arms[i] && c.obstacle_ahead && c.distance_m <= 0.0) over_obstacle = true;
   }
   // The stall test by the travel over consecutive windows of pass_stall_s: the per-step speed
-  // estimate is too noisy to stay below a threshold for a second even while the robot stands.
+  // estimate is too noisy to stay below a threshold for a second even while the robot stands. Not
+  // while balancing: the lifted wheel touches nothing, and the balancer's catch of the lean rolls
+  // the robot back for a while (docs/physics-findings.md section 9); the lift's budget bounds it.
   bool stalled = false;
-  if (std::isnan(s.slow_since_s)) {
+  if (s.balancing) {
+    s.slow_since_s = kNaN;
+  } else if (std::isnan(s.slow_since_s)) {
     s.slow_since_s = t;
     s.slow_from_s_m = in.s_est_m;
   } else if (t - s.slow_since_s >= p.pass_stall_s - kTimeEps_s) {

@@ -732,32 +732,24 @@ TEST(RescueDemo, TheNineInchVariantLiftsWheel1OverTheSameStep) {
 }
 
 // The finding the scenario's comment states: in still water the balanced robot leans back instead
-// (the lifted wheel met the step: with the earlier rigid-Coulomb contact the run ended stuck after
-// three attempts, and at the default contact the reactive rescue scraped wheel 1 over the edge and
-// passed, but only while the pass's stall check could not fire). Leaning back, the balancer's catch
-// after the lift-off rolls the robot back: it travels less than the stall distance (0.2 x 0.05 m/s
-// x 1 s) in the first second of each balanced pass, so each attempt fails before wheel 1 reaches the
-// step, and after three the run ends stuck (measured).
+// and the lifted wheel meets the step. At the default contact the reactive rescue still passes,
+// scraping wheel 1 over the edge (measured; with the earlier rigid-Coulomb contact it ended stuck
+// after three attempts).
 TEST(RescueDemo, InStillWaterTheLiftedWheelMeetsTheStep) {
   const DemoFacts f = run_demo(config::RescueMode::reactive, true);
-  EXPECT_EQ(f.r.outcome, sim::Outcome::stuck) << f.r.outcome_detail;
-  double lean_max = -1.0, s_max_balanced = 0.0;
-  int balanced_pass_samples = 0;
+  EXPECT_EQ(f.r.outcome, sim::Outcome::passed) << f.r.outcome_detail;
+  int touching = 0;
+  double lean_max = -1.0;
   for (const sim::Sample& smp : f.r.trajectory) {
     if (!smp.rescue_balancing || smp.rescue_state != control::RescueStateKind::pass) continue;
-    ++balanced_pass_samples;
+    touching += smp.contact[0];
     lean_max = std::max(lean_max, smp.yaw_rad);
-    s_max_balanced = std::max(s_max_balanced, smp.s_m);
   }
-  std::printf("[figures] rescue_demo in still water, reactive: %s; lean in the pass up to %.1f deg; furthest s while "
-              "balanced in a pass %.3f m (step at %.3f m)\n",
-              sim::to_string(f.r.outcome).c_str(), lean_max * 180.0 / M_PI, s_max_balanced, f.step_s_m);
-  EXPECT_GT(balanced_pass_samples, 0);
+  std::printf("[figures] rescue_demo in still water, reactive: %s; lean in the pass up to %.1f deg; wheel 1 touching "
+              "in %d pass samples\n",
+              sim::to_string(f.r.outcome).c_str(), lean_max * 180.0 / M_PI, touching);
   EXPECT_GT(lean_max, 0.0) << "leaning back";
-  EXPECT_LT(s_max_balanced, f.step_s_m) << "each balanced pass stalls before the step";
-  int retries = 0;
-  for (const control::RescueEvent& e : f.r.rescue_events) retries += e.attempt > 1;
-  EXPECT_EQ(retries, 2);
+  EXPECT_GT(touching, 0);
 }
 
 std::string slurp(const std::filesystem::path& p) {

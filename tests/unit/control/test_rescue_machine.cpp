@@ -530,6 +530,30 @@ TEST(RescueMachine, BalancedLiftOfTheUpperWheelReactive) {
   EXPECT_EQ(sc.out.activations, 1);
 }
 
+// A balanced pass that rolls back (the balancer catching the lean after the lift-off) is not a stall:
+// the lifted wheel touches nothing and the lift's budget bounds the pass.
+TEST(RescueMachine, ABalancedPassRollingBackIsNotAStall) {
+  Script sc;
+  sc.p.two_wheel_balance = true;
+  sc.steps(50);
+  sc.in.yaw_rad = 15.0 * kDeg;
+  sc.in.v_est_mps = 0.0;
+  sc.steps(4);
+  ASSERT_EQ(sc.out.state, RescueStateKind::backup);
+  sc.in.yaw_rad = 0.0;
+  sc.in.v_est_mps = -0.05;
+  while (sc.out.state == RescueStateKind::backup) sc.step();
+  sc.in.v_est_mps = 0.0;
+  sc.in.arm_angle_rad[0] = sc.p.arm.beta_min_rad + 2.0 * kDeg;  // off the wall and folded
+  sc.steps(2);
+  ASSERT_EQ(sc.out.state, RescueStateKind::pass);
+  ASSERT_TRUE(sc.out.balance_two_wheels);
+  sc.in.v_est_mps = -0.02;  // rolling back for 3 s
+  sc.steps(300);
+  EXPECT_EQ(sc.out.state, RescueStateKind::pass);
+  EXPECT_EQ(sc.st.failed_attempts, 0);
+}
+
 // A wheel that never lands (slack only at the raised stop: nothing under it) keeps the balancer in
 // charge past extend's timeout, and recover does not hand back while balancing.
 TEST(RescueMachine, BalancingOutlastsTheStatesUntilTheWheelLands) {
