@@ -33,7 +33,7 @@ include(cmake/inpipe_dependencies.cmake)
 
 # The modules, bottom layer first; each is a static library inpipe::<module> whose public headers
 # live under src/<module>/include/inpipe/<module>/ (docs/architecture.md has the map).
-set(INPIPE_MODULES core stats network obstacles clearance robot control physics config sim report analysis study export)
+set(INPIPE_MODULES core stats network obstacles clearance robot control physics config sim report analysis study export design)
 if(INPIPE_WITH_VIEW)
   list(APPEND INPIPE_MODULES view)
 endif()

@@ -23,3 +23,6 @@ target_link_libraries(contact_probe PRIVATE inpipe::sim inpipe::config)
 # A physics tick on each contact path (mesh/analytic wall, Bullet's solver/the direct solve), side by side.
 add_executable(bench_contact bench_contact.cpp)
 target_link_libraries(bench_contact PRIVATE inpipe::sim inpipe::config)
+# The design study: a robot family searched with NLopt over the study runner (docs/design-study.md).
+add_executable(design_study design_study.cpp)
+target_link_libraries(design_study PRIVATE inpipe::design inpipe::study inpipe::config)

@@ -4,10 +4,12 @@
 set -euo pipefail
 packages=(cmake g++ make pkg-config libbullet-dev libeigen3-dev libyaml-cpp-dev
           nlohmann-json3-dev libgtest-dev liboctomap-dev libfcl-dev gnuplot-nox chromium libpng-dev
-          libmujoco-dev liburdfdom-tools pybind11-dev python3-dev python3-numpy python3-pytest)
+          libmujoco-dev liburdfdom-tools pybind11-dev python3-dev python3-numpy python3-pytest
+          libnlopt-dev)
 # libmujoco-dev and liburdfdom-tools: the export tests (MuJoCo loads the MJCF, check_urdf the URDF)
 # and the cross-engine check; pybind11-dev, python3-dev, python3-numpy, python3-pytest: the Python
 # bindings (python/) and their tests. Each is optional at build time: without it those parts skip.
+# libnlopt-dev: the design study's derivative-free search (src/design), required.
 # The viewer's build fetches three.js with npm: Debian's npm only when no npm is on the machine
 # (a Node.js from elsewhere brings its own, which Debian's package would conflict with).
 command -v npm >/dev/null 2>&1 || packages+=(npm)

@@ -23,6 +23,7 @@ add_library(inpipe_config STATIC
   load_robot.cpp
   load_network.cpp
   robot_schema.cpp
+  robot_design.cpp
   scenario_schema.cpp
   reference.cpp
   units.cpp
@@ -55,3 +56,4 @@ target_sources(inpipe_config PRIVATE load_study.cpp ${CMAKE_CURRENT_BINARY_DIR}/
 target_sources(inpipe_config PRIVATE load_mc_study.cpp)
 # Scenario-set studies: scenario files x seeds x variants of overrides (config/scenario_set.hpp).
 target_sources(inpipe_config PRIVATE load_scenario_set.cpp)
+target_sources(inpipe_config PRIVATE load_design_study.cpp)

@@ -24,7 +24,8 @@ robot::Source parse_source(const YAML::Node& n, const Where& w) {
   if (s == "paper") return robot::Source::paper;
   if (s == "inferred") return robot::Source::inferred;
   if (s == "assumed") return robot::Source::assumed;
-  w.fail("source must be paper, inferred or assumed, got \"" + s + "\"");
+  if (s == "designed") return robot::Source::designed;
+  w.fail("source must be paper, inferred, assumed or designed, got \"" + s + "\"");
 }
 
 // Reads {value, unit, source, note} at `w` (robot-relative key `key`), checks its unit and range,
@@ -148,10 +149,30 @@ void check_wheel_motor(const RobotParams& r, const Where& where) {
         " times the electrical power it draws");
 }
 
+// The robot's topology, optional in a robot file: `topology: {arms_per_ring: 3, rings: 1}`, the
+// paper's and the only one built. The stabilizer (eq. 6-23), the V stance and the rescue machine are
+// derived for one ring of three arms at 120 deg; other topologies are refused, not approximated.
+void check_topology(const YAML::Node& node, const Where& w) {
+  const Map m(node, w, {"arms_per_ring", "rings"});
+  const std::string why =
+      ": only the paper's topology is built (one ring of three arms at 120 deg); the stabilizer's model "
+      "(eq. 6-23), the V stance and the rescue machine are derived for it alone (docs/design-study.md)";
+  if (m.find("arms_per_ring") && to_integer(*m.find("arms_per_ring"), m.at("arms_per_ring"), 0, 1000) != 3)
+    m.at("arms_per_ring").fail("must be 3" + why);
+  if (m.find("rings") && to_integer(*m.find("rings"), m.at("rings"), 0, 1000) != 1)
+    m.at("rings").fail("must be 1" + why);
+}
+
 }  // namespace
 
-robot::RobotParams parse_robot(const YAML::Node& doc, const Where& where) {
+robot::RobotParams parse_robot(const YAML::Node& given, const Where& where) {
   RobotParams r;
+  YAML::Node doc = given;
+  if (given.IsMap() && given["topology"]) {
+    check_topology(given["topology"], where.key("topology"));
+    doc = YAML::Clone(given);
+    doc.remove("topology");
+  }
   read_section(doc, where, "", r);
 
   if (!(r.theta_min_rad < r.theta_max_rad))

@@ -125,6 +125,7 @@ const char* source_name(robot::Source s) {
     case robot::Source::paper: return "paper";
     case robot::Source::inferred: return "inferred";
     case robot::Source::assumed: return "assumed";
+    case robot::Source::designed: return "designed";
   }
   return "?";
 }

@@ -95,7 +95,7 @@ TEST(Errors, MissingNoteOrSource) {
   expect_robot_error("mass:        {value: 0.40, unit: kg, source: assumed, ", "mass: {value: 0.40, unit: kg, ",
                      "body.mass.source", "missing");
   expect_robot_error("source: assumed, note: \"small spool on the gearhead shaft\"", "source: guessed, note: \"x\"",
-                     "rescue.spool_radius.source", "paper, inferred or assumed");
+                     "rescue.spool_radius.source", "paper, inferred, assumed or designed");
   expect_robot_error("note: \"t = OA, Sec. III-A\"", "note: \"\"", "spring.t.note", "non-empty");
 }
 
@@ -306,7 +306,7 @@ TEST(Errors, RobotVariantKeysAreCheckedAndNamedInTheVariant) {
   const std::string typo = variant_file("typo", "base: " + base + "\nbody:\n  colour: {value: 1, unit: kg, source: assumed, note: x}\n");
   expect_error([&] { load_robot_file(typo); }, typo, "body.colour", "allowed keys are: mass, radius, length, friction");
   const std::string bad = variant_file("bad", "base: " + base + "\nwheel:\n  radius: {value: 30, unit: mm, source: guessed, note: x}\n");
-  expect_error([&] { load_robot_file(bad); }, bad, "wheel.radius.source", "must be paper, inferred or assumed");
+  expect_error([&] { load_robot_file(bad); }, bad, "wheel.radius.source", "must be paper, inferred, assumed or designed");
 }
 
 // Checks after loading (network::validate, obstacles::validate) name a value by its canonical key:

@@ -7,8 +7,9 @@
 
 namespace inpipe::robot {
 
-// Where a number came from, as the robot file states it.
-enum class Source { paper, inferred, assumed };
+// Where a number came from, as the robot file states it. `designed`: chosen by a design study
+// (src/design; the note names the study and the result), never the paper's value.
+enum class Source { paper, inferred, assumed, designed };
 
 struct Provenance {
   std::string key;      // dotted key path in the robot file
