@@ -10,7 +10,7 @@
 // and the trials' stores (initial/, local/NNNN/: resolved scenarios, rows.csv journals).
 // designs.csv and report.md are the same bytes on any number of threads and as merged shards.
 //
-// usage: design_study STUDY.yaml [--quick] [--threads N] [--shard K/N] [--out DIR] [--resume] [--robots DIR]
+// usage: design_study STUDY.yaml [--quick] [--threads N] [--shard K/N] [--out DIR] [--resume] [--robots DIR] [--statics-only]
 //        design_study merge STUDY.yaml DIR... --out DIR [--quick] [--threads N] [--robots DIR]
 #include <unistd.h>
 
@@ -30,7 +30,7 @@ namespace {
 using namespace inpipe;
 
 const char* const kUsage =
-    "usage: design_study STUDY.yaml [--quick] [--threads N] [--shard K/N] [--out DIR] [--resume] [--robots DIR] | "
+    "usage: design_study STUDY.yaml [--quick] [--threads N] [--shard K/N] [--out DIR] [--resume] [--robots DIR] [--statics-only] | "
     "design_study merge STUDY.yaml DIR... --out DIR [--quick] [--threads N] [--robots DIR]";
 
 struct Options {
@@ -56,6 +56,7 @@ Options parse_args(int argc, char** argv) {
     if (a == "--out") out = value("a directory");
     else if (a == "--robots") o.run.robots_dir = value("a directory");
     else if (a == "--quick") o.run.quick = true;
+    else if (!o.merge && a == "--statics-only") o.run.statics_only = true;
     else if (!o.merge && a == "--resume") o.resume = true;
     else if (a == "--threads") o.run.threads = study::parse_threads(a, value("an integer in [1, 256]"));
     else if (!o.merge && a == "--shard") o.run.shard = study::parse_shard(a, value("K/N, 0 <= K < N"));
@@ -75,7 +76,8 @@ Options parse_args(int argc, char** argv) {
   }
   o.run.out = out;
   // The replay line of the report and the robot files: the study as given, without --out, --threads or --shard.
-  command += (o.merge ? " merge " : " ") + o.study_file + (o.run.quick ? " --quick" : "") + " --out DIR";
+  command += " " + o.study_file + (o.run.quick ? " --quick" : "") +
+             (o.run.statics_only ? " --statics-only" : "") + " --out DIR";
   o.run.command = command;
   o.run.progress = ::isatty(STDERR_FILENO) == 1;
   return o;

@@ -108,15 +108,27 @@ DesignedRobot designed_robot(const config::DesignStudy& st, const std::vector<do
   return d;
 }
 
-Statics evaluate_statics(const config::DesignStudy& st, const robot::RobotParams& r, const std::vector<Case>& cases) {
+Statics evaluate_statics(const config::DesignStudy& st, const robot::RobotParams& r, const std::vector<Case>& cases,
+                         bool check_stance) {
   Statics s;
-  for (const config::DesignConstraint& c : st.constraints) {
-    const auto [v, scale] = constraint(st, c, r);
-    s.values.push_back(v);
-    if (v > 0) s.violation += v / scale;
+  try {
+    for (const config::DesignConstraint& c : st.constraints) {
+      const auto [v, scale] = constraint(st, c, r);
+      s.values.push_back(v);
+      if (v > 0) s.violation += v / scale;
+    }
+    s.wall_press_N = upper_wall_press_N(r, st.objective.press_module, st.objective.press_diameter_m);
+  } catch (const std::invalid_argument& e) {
+    // A robot file the loader accepts whose spring geometry cannot realise its stops (e.g.
+    // theta_min below atan(t/a), eq. 3): no arm angle exists, so the design is infeasible.
+    s.values.assign(st.constraints.size(), std::nan(""));
+    s.wall_press_N = std::nan("");
+    s.start_stance = 1.0;
+    s.stance_problem = std::string("spring geometry: ") + e.what();
+    s.violation += 1.0;
+    return s;
   }
-  s.wall_press_N = upper_wall_press_N(r, st.objective.press_module, st.objective.press_diameter_m);
-  if (s.violation > 0) return s;
+  if (s.violation > 0 || !check_stance) return s;
   // The start of each distinct case pipe must have a V stance for some module (sim's own check,
   // which refuses the scenario otherwise): built once per scenario file and once for the sweep.
   std::vector<std::string> seen;

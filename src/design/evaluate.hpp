@@ -44,7 +44,9 @@ struct Statics {
   double violation = 0.0;      // summed, each normalised by its limit (0 = feasible)
   bool feasible() const { return violation <= 0.0; }
 };
-Statics evaluate_statics(const config::DesignStudy& st, const robot::RobotParams& r, const std::vector<Case>& cases);
+// check_stance: also build each case's assets (sim's refusal of a pipe with no V stance).
+Statics evaluate_statics(const config::DesignStudy& st, const robot::RobotParams& r, const std::vector<Case>& cases,
+                         bool check_stance = true);
 std::string constraint_unit(const config::DesignConstraint& c);
 
 // A design's results, from its rows.

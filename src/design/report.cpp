@@ -157,7 +157,8 @@ std::vector<std::string> write_robots(const config::DesignStudy& st, const Desig
                                                          "design study " + st.name + ", design " + std::to_string(k), header);
     const std::filesystem::path file = dir / (d.name + ".yaml");
     write_text_file(file, text);
-    files.push_back(file.string());
+    // As the report names it: relative to the study directory, or as --robots gave it.
+    files.push_back(opt.robots_dir.empty() ? "robots/" + d.name + ".yaml" : file.string());
   }
   return files;
 }
@@ -189,11 +190,35 @@ void write_plot(const config::DesignStudy& st, const DesignStudyOptions& opt, co
   analysis::run_gnuplot(dir.string(), "pareto.gp", gp.str(), {"pareto.png"});
 }
 
+// The feasible design with the fewest parameters changed from the base robot's values (off by more
+// than their resolution), then the least normalised distance sum |value - base| / (upper - lower).
+struct Nearest {
+  std::ptrdiff_t index = -1;
+  int changed = 0;
+  double distance = 0.0;
+};
+Nearest nearest_feasible(const config::DesignStudy& st, const std::vector<DesignRecord>& designs) {
+  Nearest n;
+  for (const DesignRecord& d : designs) {
+    if (!d.statics.feasible()) continue;
+    double dist = 0.0;
+    int changed = 0;
+    for (std::size_t j = 0; j < st.parameters.size(); ++j) {
+      const config::DesignParameter& p = st.parameters[j];
+      dist += std::abs(d.values[j] - p.base) / (p.upper - p.lower);
+      changed += std::abs(d.values[j] - p.base) > p.resolution;
+    }
+    if (n.index < 0 || changed < n.changed || (changed == n.changed && dist < n.distance))
+      n = {static_cast<std::ptrdiff_t>(d.index), changed, dist};
+  }
+  return n;
+}
+
 }  // namespace
 
 void write_outputs(const config::DesignStudy& st, const DesignStudyOptions& opt, const std::vector<Case>& cases,
                    const std::vector<DesignRecord>& designs, const std::string& local_result, std::size_t ran,
-                   std::size_t resumed) {
+                   std::size_t resumed, const std::string& least_change_md) {
   write_text_file(opt.out / "designs.csv", designs_csv(st, designs));
   const std::vector<std::size_t> front = pareto_front(st, designs);
   const std::size_t best = best_design(st, designs);
@@ -202,6 +227,8 @@ void write_outputs(const config::DesignStudy& st, const DesignStudyOptions& opt,
     if (k != best) reported.push_back(k);
   const bool any = designs[best].simulated;
   if (!any) reported.clear();
+  const Nearest near = nearest_feasible(st, designs);
+  if (opt.statics_only && near.index >= 0) reported = {static_cast<std::size_t>(near.index)};
   const std::vector<std::string> files = write_robots(st, opt, designs, reported);
   std::string no_plot;
   try {
@@ -220,7 +247,8 @@ void write_outputs(const config::DesignStudy& st, const DesignStudyOptions& opt,
      << st.search.local_algorithm << " from the best stage-1 design: " << local_result
      << ". Every design is a row of `designs.csv` (a constraint holds at a value <= 0).\n\n";
   md << "## Best design\n\n";
-  if (!any) md << "No design satisfied every constraint; none was simulated.\n\n";
+  if (opt.statics_only) md << "--statics-only: the constraints alone, no trials; the robot file written is the nearest feasible design's (below).\n\n";
+  else if (!any) md << "No design satisfied every constraint; none was simulated.\n\n";
   else
     md << "Design " << best << " (" << designs[best].stage << "): " << design_line(st, designs[best]) << ".\n\n"
        << result_line(st, designs[best]) << ".\n\n";
@@ -234,6 +262,25 @@ void write_outputs(const config::DesignStudy& st, const DesignStudyOptions& opt,
   }
   if (any && !no_plot.empty()) md << "\n" << no_plot << "\n";
   else if (any) md << "\n![Pareto front](plots/pareto.png) (also `plots/pareto.svg`)\n";
+  md << "\n## The feasible design nearest the base robot\n\n"
+     << "Distance: the sum over parameters of |value - base| / (upper - lower); parameters changed: those off "
+        "the base by more than their resolution.\n\n";
+  {
+    const Nearest n = nearest_feasible(st, designs);
+    if (n.index < 0) md << "No evaluated design satisfies every constraint.\n";
+    else {
+      const DesignRecord& d = designs[static_cast<std::size_t>(n.index)];
+      md << "Design " << d.index << " (" << n.changed << " parameter(s) changed, distance " << num(n.distance) << "): "
+         << design_line(st, d) << ". Constraint values:";
+      for (std::size_t c = 0; c < st.constraints.size(); ++c) md << " " << st.constraints[c].name << " " << num(d.statics.values[c]) << ";";
+      md << "\n";
+    }
+  }
+  if (!least_change_md.empty())
+    md << "\n## The least change, one and two parameters at a time (`least_change.csv`)\n\n"
+       << "Each subset of one or two parameters varied over a grid of its box (201 points; 31 x 31), the others at "
+          "the base robot's values; the constraints alone.\n\n"
+       << least_change_md;
   md << "\n## Infeasible designs\n\n";
   int infeasible = 0;
   for (const DesignRecord& d : designs)
@@ -243,9 +290,10 @@ void write_outputs(const config::DesignStudy& st, const DesignStudyOptions& opt,
       for (std::size_t c = 0; c < st.constraints.size(); ++c)
         if (d.statics.values[c] > 0) why += (why.empty() ? "" : ", ") + st.constraints[c].name + " " + num(d.statics.values[c]);
       if (d.statics.start_stance > 0) why += (why.empty() ? "" : ", ") + std::string("start stance: ") + d.statics.stance_problem;
-      md << "- design " << d.index << ": " << why << "\n";
+      if (infeasible <= 40) md << "- design " << d.index << ": " << why << "\n";
     }
   if (!infeasible) md << "None.\n";
+  else if (infeasible > 40) md << "- ... " << infeasible << " infeasible designs in all (designs.csv has each).\n";
   md << "\nReplay: `" << opt.command << "`; the trials' resolved scenarios are under `initial/trials/` and `local/NNNN/trials/`.\n";
   write_text_file(opt.out / "report.md", md.str());
   std::printf("design_study %s: %zu designs, %zu trials run, %zu resumed; best design %zu (score %s); report %s\n",

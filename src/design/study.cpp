@@ -7,6 +7,7 @@
 #include <exception>
 #include <fstream>
 #include <map>
+#include <sstream>
 
 #include "evaluate.hpp"
 #include "inpipe/core/error.hpp"
@@ -66,7 +67,7 @@ class Study {
  public:
   Study(const config::DesignStudy& st, const DesignStudyOptions& opt)
       : st_(st), opt_(opt), cases_(make_cases(st, opt.quick)) {
-    if (cases_.empty()) throw InputError(st.source_file, "objective", "the objective gives no trials");
+    if (cases_.empty() && !opt.statics_only) throw InputError(st.source_file, "objective", "the objective gives no trials");
   }
 
   // Adds the design (or finds it in the cache); returns its index.
@@ -81,7 +82,7 @@ class Study {
     d.name = st_.name + "_" + std::to_string(d.index);
     d.robot = designed_robot(st_, values, d.name, std::filesystem::path(st_.base_robot_file).filename().string(),
                              "design study " + st_.name + ", design " + std::to_string(d.index));
-    d.statics = evaluate_statics(st_, d.robot.robot, cases_);
+    d.statics = evaluate_statics(st_, d.robot.robot, cases_, !opt_.statics_only);
     designs_.push_back(std::move(d));
     cache_[key] = designs_.back().index;
     return designs_.back().index;
@@ -98,7 +99,7 @@ class Study {
         robots.push_back(designs_[k].robot.robot);
         text += std::to_string(k) + " " + values_text(designs_[k].values) + "\n";
       }
-    if (run.empty()) return;
+    if (run.empty() || opt_.statics_only) return;
     const DesignTrials list(st_, cases_, run, robots, batch, text, opt_.quick);
     study::RunOptions ro;
     ro.out = dir;
@@ -211,14 +212,72 @@ std::string stage_two(const config::DesignStudy& st, Study& s, const DesignStudy
   return text + ", " + std::to_string(ls.evaluations) + " evaluations";
 }
 
+// The least change (--statics-only): for every subset of one and of two parameters, the others at
+// the base robot's values, a grid over the subset's box (201 points for one, 31 x 31 for two, each
+// rounded to the resolution); per subset the feasible grid design nearest the base (the summed
+// normalised distance). Geometry only: the start-stance check of the trials is not run.
+std::string least_change(const config::DesignStudy& st, const std::vector<Case>& cases, std::string& csv) {
+  const std::size_t d = st.parameters.size();
+  std::vector<double> base;
+  for (const config::DesignParameter& p : st.parameters) base.push_back(p.base);
+  std::ostringstream md, out;
+  out << "subset,feasible_points,grid_points";
+  for (const config::DesignParameter& p : st.parameters) out << "," << csv_field(p.key + " [" + p.unit + "]");
+  out << ",distance\n";
+  md << "| parameters varied | feasible grid points | nearest feasible design | distance |\n|---|---|---|---|\n";
+  std::vector<std::vector<std::size_t>> subsets;
+  for (std::size_t a = 0; a < d; ++a) subsets.push_back({a});
+  for (std::size_t a = 0; a < d; ++a)
+    for (std::size_t b = a + 1; b < d; ++b) subsets.push_back({a, b});
+  for (const std::vector<std::size_t>& sub : subsets) {
+    const int n = sub.size() == 1 ? 201 : 31;
+    const int total = sub.size() == 1 ? n : n * n;
+    int feasible = 0;
+    double best = -1.0;
+    std::vector<double> best_v;
+    for (int g = 0; g < total; ++g) {
+      std::vector<double> v = base;
+      for (std::size_t q = 0; q < sub.size(); ++q) {
+        const config::DesignParameter& p = st.parameters[sub[q]];
+        const int idx = q == 0 ? g % n : g / n;
+        v[sub[q]] = p.lower + (p.upper - p.lower) * idx / (n - 1.0);
+      }
+      v = rounded(st, v);
+      const Statics s = evaluate_statics(st, designed_robot(st, v, st.name + "_grid", std::filesystem::path(st.base_robot_file).filename().string(), "grid").robot, cases, false);
+      if (!s.feasible()) continue;
+      ++feasible;
+      double dist = 0.0;
+      for (std::size_t j = 0; j < d; ++j) dist += std::abs(v[j] - base[j]) / (st.parameters[j].upper - st.parameters[j].lower);
+      if (best < 0 || dist < best) best = dist, best_v = v;
+    }
+    std::string names, design = "-";
+    for (std::size_t q : sub) names += (names.empty() ? "" : " + ") + st.parameters[q].key;
+    if (best >= 0) {
+      design.clear();
+      for (std::size_t q : sub) design += (design.empty() ? "" : ", ") + st.parameters[q].key + " = " + format("%.6g", best_v[q]) + " " + st.parameters[q].unit;
+    }
+    md << "| " << names << " | " << feasible << " of " << total << " | " << design << " | " << (best >= 0 ? format("%.4g", best) : "-") << " |\n";
+    out << csv_field(names) << "," << feasible << "," << total;
+    for (std::size_t j = 0; j < d; ++j) out << "," << (best >= 0 ? format("%.6g", best_v[j]) : "nan");
+    out << "," << (best >= 0 ? format("%.6g", best) : "nan") << "\n";
+  }
+  csv = out.str();
+  return md.str();
+}
+
 void finish(const config::DesignStudy& st, const DesignStudyOptions& opt) {
   Study s(st, opt);
   const std::vector<std::size_t> initial = stage_one(st, s, opt);
   std::size_t best = initial.front();
   for (std::size_t k : initial)
     if (s.score(k) > s.score(best)) best = k;
-  const std::string local = stage_two(st, s, opt, best);
-  write_outputs(st, opt, s.cases(), s.designs(), local, s.ran(), s.resumed());
+  const std::string local = opt.statics_only ? "not run (--statics-only)" : stage_two(st, s, opt, best);
+  std::string least_md, least_csv;
+  if (opt.statics_only) {
+    least_md = least_change(st, s.cases(), least_csv);
+    write_text_file(opt.out / "least_change.csv", least_csv);
+  }
+  write_outputs(st, opt, s.cases(), s.designs(), local, s.ran(), s.resumed(), least_md);
 }
 
 }  // namespace

@@ -42,6 +42,7 @@ struct DesignStudyOptions {
   study::Shard shard;           // > 1 shards: stage 1 of this shard only (then `merge`)
   bool quick = false;           // the study's quick_* counts
   bool progress = false;
+  bool statics_only = false;    // evaluate the constraints only (no trials, no stage 2): a geometry answer
   std::string command;          // how the study was invoked, for the replay lines (no paths of the machine)
 };
 
