@@ -1,0 +1,48 @@
+// The negotiation gate of the reported designs (robots/designed/*.yaml): each robot file loads, and
+// run in its scenario at fixed seeds it gives the exact outcome counts docs/design-study.md reports
+// (measured with design_study; the commands are there). A change of the loop that moves a count
+// fails here and must be re-measured, as tests/negotiation does for the paper's robot.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "inpipe/config/load.hpp"
+#include "inpipe/sim/assets.hpp"
+#include "inpipe/sim/run.hpp"
+
+namespace {
+
+using namespace inpipe;
+
+const std::string kRoot = INPIPE_SOURCE_DIR;
+
+std::map<std::string, int> outcomes(const std::string& robot_file, const std::string& scenario_file,
+                                    const std::vector<std::uint64_t>& seeds) {
+  const robot::RobotParams r = config::load_robot_file(kRoot + "/robots/designed/" + robot_file);
+  bool designed = false;
+  for (const robot::Provenance& p : r.provenance) designed = designed || p.source == robot::Source::designed;
+  EXPECT_TRUE(designed) << robot_file;
+  std::map<std::string, int> n;
+  for (std::uint64_t seed : seeds) {
+    config::Scenario s = config::load_scenario_file(kRoot + "/benches/scenarios/" + scenario_file);
+    s.robot = r;
+    s.sim.seed = seed;
+    ++n[sim::to_string(sim::run(sim::build_assets(s)).outcome)];
+  }
+  return n;
+}
+
+// design_tee_branch_check_1: the least two-parameter change that fits the 12 in bore by the
+// geometry (theta_max 79.2 deg, OB 93 mm). The phase machine no longer blocks it; it is lost over
+// the tee's opening at every seed.
+TEST(DesignedGate, TeeBranchCheck1InTheTeeBranchScenario) {
+  const auto n = outcomes("design_tee_branch_check_1.yaml", "tee_branch_14x12in.yaml", {1, 2, 3, 4});
+  EXPECT_EQ(n.count("passed"), 0u);
+  EXPECT_EQ(n.count("stuck"), 0u);  // not blocked before the tee, as the paper's robot is
+  ASSERT_EQ(n.count("unstable"), 1u);
+  EXPECT_EQ(n.at("unstable"), 4);
+}
+
+}  // namespace
