@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "inpipe/config/load.hpp"
+#include "inpipe/config/study.hpp"
 #include "inpipe/sim/assets.hpp"
 #include "inpipe/sim/run.hpp"
 
@@ -43,6 +44,28 @@ TEST(DesignedGate, TeeBranchCheck1InTheTeeBranchScenario) {
   EXPECT_EQ(n.count("stuck"), 0u);  // not blocked before the tee, as the paper's robot is
   ASSERT_EQ(n.count("unstable"), 1u);
   EXPECT_EQ(n.at("unstable"), 4);
+}
+
+// The outcome at each height of a sweep file's trials (its seeds), with the robot file's robot
+// ("" = the sweep's own robot, the paper's).
+std::vector<std::string> sweep_outcomes(const std::string& robot_file, const std::string& sweep_file) {
+  const config::Study st = config::load_study_file(kRoot + "/benches/studies/" + sweep_file);
+  std::vector<std::string> out;
+  for (const config::TrialPoint& p : config::study_trials(st, false)) {
+    config::Scenario s = config::trial_scenario(st, p);
+    if (!robot_file.empty()) s.robot = config::load_robot_file(kRoot + "/robots/designed/" + robot_file);
+    out.push_back(sim::to_string(sim::run(sim::build_assets(s)).outcome));
+  }
+  return out;
+}
+
+// design_step_height's best design (19) and the paper's robot on the full-ring step at 2, 4, 6, 8,
+// 10, 15 mm, rescue off, the sweep's one seed per height (docs/design-study.md section 3.2).
+TEST(DesignedGate, StepHeight19AgainstThePapersRobot) {
+  const std::vector<std::string> best = sweep_outcomes("design_step_height_19.yaml", "design_sweep_step_off.yaml");
+  EXPECT_EQ(best, (std::vector<std::string>{"passed", "passed", "passed", "unstable", "stuck", "stuck"}));
+  const std::vector<std::string> paper = sweep_outcomes("", "design_sweep_step_off.yaml");
+  EXPECT_EQ(paper, (std::vector<std::string>{"passed", "stuck", "stuck", "stuck", "stuck", "stuck"}));
 }
 
 }  // namespace
