@@ -50,6 +50,9 @@ scenarios:
   - ../scenarios/tee_run_crown_18x17p46in.yaml
   - ../scenarios/tee_run_then_bend_14in.yaml
   - ../scenarios/weld_bead_stall_16in.yaml
+  # Issue 18 item 4, appended so that the earlier trials keep their indices.
+  - ../scenarios/extraction_14in_345mm.yaml
+  - ../scenarios/insertion_345mm_14in.yaml
 
 # Assumed: 16 seeds, the issue's count; 16/16 bounds the pass rate above 0.81 (Wilson 95 %).
 seeds: {first: 1, last: 16}

@@ -63,6 +63,15 @@ std::string to_string(RescueMode m) {
   return "?";
 }
 
+std::string to_string(InsertionMode m) {
+  switch (m) {
+    case InsertionMode::off: return "off";
+    case InsertionMode::insert: return "insert";
+    case InsertionMode::extract: return "extract";
+  }
+  return "?";
+}
+
 std::string to_string(Localization l) {
   switch (l) {
     case Localization::ground_truth: return "ground_truth";

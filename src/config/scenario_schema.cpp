@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "inpipe/core/text.hpp"
 #include "inpipe/obstacles/obstacle_spec.hpp"
 
 namespace inpipe::config::detail {
@@ -312,6 +313,82 @@ std::vector<Field<S>> rescue_fields() {
   };
 }
 
+// --- insertion (issue 18 item 4): its own block, for an easy merge ---
+const UnitKeys kNewtons{{"_N", si_unit("N")}};
+bool insertion_on(const S& s) { return s.insertion.mode != InsertionMode::off; }
+bool inserting(const S& s) { return s.insertion.mode == InsertionMode::insert; }
+bool extracting(const S& s) { return s.insertion.mode == InsertionMode::extract; }
+
+std::vector<Field<S>> insertion_fields() {
+  const auto written = [](const S& s) { return insertion_on(s); };
+  return {
+      enum_field<S, InsertionMode>("mode", 3, to_string, INPIPE_MEMBER(insertion.mode),
+                                   "Insertion or extraction through a launch fitting at the route's start "
+                                   "(sim/insertion.hpp; docs/design-study.md, Insertion and extraction): off (the "
+                                   "default), insert (start folded in the fitting, pushed into the main, strings "
+                                   "paid out, settle, drive goal.distance) or extract (drive, stop at stop_at, fold "
+                                   "every arm, pulled into the fitting; passes once the body centre is "
+                                   "goal.distance beyond the start)")
+          .written_if(written),
+      number_field<S>("push_force", kNewtons, open_closed(0, 200, si_unit("N")), INPIPE_MEMBER(insertion.push_force_N),
+                      "The external force along the route on the folded robot's body: an insertion rod's push "
+                      "(insert) or a tether's pull (extract). Default assumed: 12 N, about twice the fitted "
+                      "flow's drag at rest (6.3 N, paper Sec. IV-C), so that the folded robot moves at about "
+                      "0.17 m/s against that flow")
+          .only_if(insertion_on, "insertion.mode insert or extract only", [](const S&) {
+            return std::string("is only allowed with insertion.mode insert or extract");
+          })
+          .written_if(written),
+      number_field<S>("release_at", kMeters, open_closed(0, 1000, si_unit("m")), INPIPE_MEMBER(insertion.release_at_m),
+                      "insert: the true arc length of the body centre at which every string is paid out (the "
+                      "operator knows the rod's depth); beyond the fitting, in the main. No default: required "
+                      "with mode insert")
+          .only_if(inserting, "insertion.mode insert only", [](const S&) {
+            return std::string("is only allowed with insertion.mode insert");
+          })
+          .written_if(inserting)
+          .then([](const Map& m, const Field<S>& f, bool given, S& s) {
+            if (!inserting(s)) return;
+            if (!given) m.where().fail("missing insertion.release_at_m (required with insertion.mode insert)");
+            if (!(s.insertion.release_at_m > s.start.axial_position_m))
+              m.at(f.key).fail("must lie beyond start.axial_position (" + message_number(s.start.axial_position_m) +
+                               " m): the robot is pushed along the route before its strings are paid out");
+          }),
+      number_field<S>("stop_at", kMeters, open_closed(0, 1000, si_unit("m")), INPIPE_MEMBER(insertion.stop_at_m),
+                      "extract: the believed arc length at which the robot stops to fold, before the fitting. "
+                      "No default: required with mode extract")
+          .only_if(extracting, "insertion.mode extract only", [](const S&) {
+            return std::string("is only allowed with insertion.mode extract");
+          })
+          .written_if(extracting)
+          .then([](const Map& m, const Field<S>& f, bool given, S& s) {
+            if (!extracting(s)) return;
+            if (!given) m.where().fail("missing insertion.stop_at_m (required with insertion.mode extract)");
+            if (!(s.insertion.stop_at_m > s.start.axial_position_m &&
+                  s.insertion.stop_at_m < s.start.axial_position_m + s.goal.distance_m))
+              m.at(f.key).fail("must lie between start.axial_position (" + message_number(s.start.axial_position_m) +
+                               " m) and the withdrawn point start + goal.distance (" +
+                               message_number(s.start.axial_position_m + s.goal.distance_m) + " m)");
+          }),
+      number_field<S>("settle", kSeconds, open_closed(0, 60, si_unit("s")), INPIPE_MEMBER(insertion.settle_s),
+                      "insert: the zero-speed hold once every wheel is back on the wall, before the drive. "
+                      "Default assumed: 1 s, as start.settle")
+          .only_if(inserting, "insertion.mode insert only", [](const S&) {
+            return std::string("is only allowed with insertion.mode insert");
+          })
+          .written_if(inserting),
+      number_field<S>("step_timeout", kSeconds, open_closed(0, 600, si_unit("s")),
+                      INPIPE_MEMBER(insertion.step_timeout_s),
+                      "Each step of the sequence (push, release, stop, fold, withdraw) must end within this, or "
+                      "the run ends stuck naming the step. Default assumed: 20 s, a 2 m push at 0.1 m/s")
+          .only_if(insertion_on, "insertion.mode insert or extract only", [](const S&) {
+            return std::string("is only allowed with insertion.mode insert or extract");
+          })
+          .written_if(written),
+  };
+}
+// --- end insertion ---
+
 std::vector<ScenarioSection> make_sections() {
   const KeyDoc file{kFileKey, "a file, relative to this file's directory"};
   const KeyDoc inline_doc{kInlineKey, "the document itself, inline"};
@@ -368,6 +445,8 @@ std::vector<ScenarioSection> make_sections() {
   s.push_back({"controller", SectionKind::fields, "The stabilizer and the motion controller", controller_fields(), {}});
   s.push_back({"monitor", SectionKind::fields, "The rules that end a run with a named outcome", monitor_fields(), {}});
   s.push_back({"rescue", SectionKind::fields, "The self-rescue and its clearance look-ahead", rescue_fields(), {}});
+  s.push_back({"insertion", SectionKind::fields, "Insertion and extraction through a launch fitting (issue 18 item 4)",
+               insertion_fields(), {}});
   return s;
 }
 

@@ -185,10 +185,15 @@ std::string write_resolved_yaml(const Scenario& s) {
       case SectionKind::robot: write_robot_section(o, s, section); break;
       case SectionKind::network: write_network_section(o, s, section); break;
       case SectionKind::route: write_route_section(o, s, section); break;
-      case SectionKind::fields:
-        o << section.key << ":\n";
-        write_block(o, section.fields, s, "  ");
+      case SectionKind::fields: {
+        // A section none of whose fields is written (insertion with mode off) is left out, so that
+        // resolved files of runs that do not use it stay as they were.
+        std::ostringstream block;
+        write_block(block, section.fields, s, "  ");
+        if (block.str().empty()) break;
+        o << section.key << ":\n" << block.str();
         break;
+      }
       case SectionKind::sediment: write_sediment_section(o, s, section); break;
       case SectionKind::obstacles: write_obstacles_section(o, s, section); break;
     }

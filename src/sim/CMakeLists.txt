@@ -2,6 +2,6 @@
 # estimate, decide (with self_rescue), actuate, record, and the monitors.
 add_library(inpipe_sim STATIC stance.cpp assets.cpp run_spec.cpp run.cpp start.cpp sense.cpp estimate.cpp
             decide.cpp self_rescue.cpp actuate.cpp record.cpp monitors.cpp two_wheel.cpp wall_gaps.cpp
-            physics_drive.cpp analytic_wall.cpp route_map.cpp)
+            physics_drive.cpp analytic_wall.cpp route_map.cpp insertion.cpp folded.cpp)
 inpipe_module(sim)
 target_link_libraries(inpipe_sim PUBLIC inpipe::core inpipe::config inpipe::network inpipe::obstacles inpipe::robot inpipe::control inpipe::physics inpipe::clearance)

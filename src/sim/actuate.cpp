@@ -53,6 +53,9 @@ void actuate(const Assets& a, RunState& st) {
   const double v_rel = st.truth.speed_mps - a.flow_velocity_mps;
   st.drag_N = robot::drag_force_N(a.drag.coeff_N_s2_per_m2, v_rel);
   st.applied.base_force_W_N = st.drag_N * st.truth.X_WP.linear().col(0);
+  // An insertion rod's push or a tether's pull on the folded robot (insertion.hpp), along the axis.
+  if (st.insertion.push_force_N != 0.0)
+    st.applied.base_force_W_N += st.insertion.push_force_N * st.truth.X_WP.linear().col(0);
   st.world.add_base_force_W(st.applied.base_force_W_N);
 }
 

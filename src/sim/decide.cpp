@@ -49,7 +49,7 @@ control::JunctionAhead junction_ahead(const network::Route& route, double s_m) {
 void plan_speed(const Assets& a, RunState& st) {
   const RunPlan& plan = a.spec.plan;
   st.planned_mps = std::min(
-      plan.speed_mps, plan.acceleration_mps2 * static_cast<double>(st.tick - a.spec.clock.settle_ticks + 1) * a.dt_s);
+      plan.speed_mps, plan.acceleration_mps2 * static_cast<double>(st.tick - st.drive_start_tick + 1) * a.dt_s);
   if (!plan.phase_machine || !st.driving) return;
   control::PhaseInput pin;
   pin.t_s = static_cast<double>(st.tick) * a.dt_s;
@@ -79,8 +79,11 @@ void track_speed_reference(const Assets& a, RunState& st) {
     const double v = stab.speed_reference_mps();
     return v + std::clamp(target - v, -step_mps, step_mps);
   };
-  if (st.rescue_out.speed_override_mps) {
-    stab.track_speed_reference(toward(*st.rescue_out.speed_override_mps));
+  // The rescue's override, else the insertion sequence's (a stop before folding).
+  const std::optional<double>& override_mps =
+      st.rescue_out.speed_override_mps ? st.rescue_out.speed_override_mps : st.insertion.speed_override_mps;
+  if (override_mps) {
+    stab.track_speed_reference(toward(*override_mps));
     st.off_plan = true;
   } else if (st.off_plan) {
     const double v = toward(st.planned_mps);
@@ -126,6 +129,7 @@ void command_wheel_torques(const Assets& a, RunState& st) {
 void decide(const Assets& a, RunState& st) {
   plan_speed(a, st);
   if (a.spec.rescue.on && st.driving) self_rescue(a, st);
+  insertion_step(a, st);
   track_speed_reference(a, st);
   command_wheel_torques(a, st);
 }

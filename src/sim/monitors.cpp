@@ -69,6 +69,12 @@ std::optional<Verdict> junction_blocked(const Assets& a, const RunState& st) {
                      " mm, arm module " + a.arm_module.name + ") " + at_where(a, st)};
 }
 
+// A step of the insertion or extraction sequence that did not end in time (insertion.hpp).
+std::optional<Verdict> insertion_failed(const Assets& a, const RunState& st) {
+  if (st.insertion.failure.empty()) return std::nullopt;
+  return Verdict{Outcome::stuck, st.insertion.failure + " " + at_where(a, st)};
+}
+
 // A stabilizing angle (true pitch or yaw) beyond monitor.unstable_angle.
 std::optional<Verdict> unstable(const Assets& a, const RunState& st) {
   const double pitch_deg = std::abs(rad2deg(st.truth.euler.pitch_rad));
@@ -85,6 +91,8 @@ std::optional<Verdict> unstable(const Assets& a, const RunState& st) {
 
 // A wheel out of contact longer than monitor.lost_contact_s (the last such wheel is named).
 std::optional<Verdict> lost_contact(const Assets& a, const RunState& st) {
+  // With every string pulled a wheel off the wall is the point (insertion.hpp).
+  if (st.insertion.arms_folded) return std::nullopt;
   const std::array<std::int64_t, 3>& run = st.tally.no_contact_run;
   const std::int64_t limit_ticks = a.spec.monitor.lost_contact_ticks;
   if (!(std::max({run[0], run[1], run[2]}) > limit_ticks)) return std::nullopt;
@@ -99,6 +107,9 @@ std::optional<Verdict> lost_contact(const Assets& a, const RunState& st) {
 // The goal distance driven (true arc length since the drive began).
 std::optional<Verdict> passed(const Assets& a, const RunState& st) {
   if (!(st.driving && st.truth.s_m - st.s_drive_start_m >= a.spec.plan.goal_distance_m)) return std::nullopt;
+  // Extracting, the goal is the fitting, reached folded and pulled (insertion.hpp).
+  if (a.spec.insertion.mode == RunInsertionMode::extract && st.insertion.step != InsertionStep::withdraw)
+    return std::nullopt;
   return Verdict{Outcome::passed, format("%.3f m driven, ", st.truth.s_m - st.s_drive_start_m) +
                                       limit("goal.distance", a.spec.plan.goal_distance_m, "m") + ", " + at_where(a, st)};
 }
@@ -116,7 +127,9 @@ std::optional<Verdict> timeout(const Assets& a, const RunState& st) {
 // Less than monitor.stuck_min_progress_m over the window (record keeps it), looked at whenever
 // record adds a point (every kProgressEvery_ticks), once the window spans monitor.stuck_window_s.
 std::optional<Verdict> stuck(const Assets& a, const RunState& st) {
-  if (!st.driving || (st.tick - a.spec.clock.settle_ticks) % kProgressEvery_ticks != 0) return std::nullopt;
+  if (!st.driving || (st.tick - st.drive_start_tick) % kProgressEvery_ticks != 0) return std::nullopt;
+  // A deliberate stop before folding, and the fold, are not stuck (insertion.hpp).
+  if (st.insertion.step == InsertionStep::stop || st.insertion.step == InsertionStep::fold) return std::nullopt;
   const auto& progress = st.tally.progress;
   if (progress.empty()) return std::nullopt;
   if (!(progress.front().first <= st.tick - a.spec.monitor.stuck_window_ticks &&
@@ -132,7 +145,7 @@ std::optional<Verdict> stuck(const Assets& a, const RunState& st) {
 }
 
 // The order decides ties.
-constexpr Monitor kMonitors[] = {physics_fault, rescue_gave_up, junction_blocked, unstable,
+constexpr Monitor kMonitors[] = {physics_fault, rescue_gave_up, junction_blocked, insertion_failed, unstable,
                                  lost_contact,  passed,         timeout,          stuck};
 
 }  // namespace

@@ -29,7 +29,7 @@ void count_contacts(RunState& st) {
 void accumulate(const Assets& a, RunState& st) {
   RunTally& t = st.tally;
   RunResult& res = st.result;
-  const bool steady = st.driving && st.tick >= a.spec.clock.settle_ticks + a.spec.clock.transient_ticks;
+  const bool steady = st.driving && st.tick >= st.drive_start_tick + a.spec.clock.transient_ticks;
   const double pitch_deg = std::abs(rad2deg(st.truth.euler.pitch_rad));
   const double yaw_deg = std::abs(rad2deg(st.truth.euler.yaw_rad));
   res.max_abs_pitch_deg_all = std::max(res.max_abs_pitch_deg_all, pitch_deg);
@@ -60,7 +60,7 @@ void accumulate(const Assets& a, RunState& st) {
 void keep_progress_window(const Assets& a, RunState& st) {
   auto& progress = st.tally.progress;
   if (st.rescue_out.active) progress.clear();
-  if (!st.driving || (st.tick - a.spec.clock.settle_ticks) % kProgressEvery_ticks != 0) return;
+  if (!st.driving || (st.tick - st.drive_start_tick) % kProgressEvery_ticks != 0) return;
   progress.emplace_back(st.tick, st.truth.s_m);
   while (progress.size() > 1 && progress[1].first <= st.tick - a.spec.monitor.stuck_window_ticks) progress.pop_front();
 }
@@ -97,7 +97,9 @@ Sample sample_of(const Assets& a, const RunState& st) {
   }
   smp.drag_N = st.drag_N;
   smp.hull_contact = st.world.read_body_contact().points > 0 ? 1 : 0;
-  smp.phase = st.driving ? st.phase_label : "settle";
+  // An insertion's steps are named while the robot is not yet driving too (insertion.hpp).
+  const bool sequence = st.phase_label.rfind("insertion_", 0) == 0;
+  smp.phase = st.driving || sequence ? st.phase_label : "settle";
   const control::RescueOutput& r = st.rescue_out;
   smp.rescue_state = r.state;
   smp.rescue_activations = r.activations;

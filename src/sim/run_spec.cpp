@@ -2,8 +2,11 @@
 
 #include <cmath>
 
+#include "inpipe/core/error.hpp"
 #include "inpipe/core/euler.hpp"
+#include "inpipe/core/text.hpp"
 #include "inpipe/sim/assets.hpp"
+#include "inpipe/sim/folded.hpp"
 
 namespace inpipe::sim {
 
@@ -90,6 +93,27 @@ RunMonitor monitor_of(const config::MonitorConfig& m, int tick_hz) {
   return out;
 }
 
+RunInsertion insertion_of(const config::Scenario& sc, const Assets& a) {
+  RunInsertion out;
+  const config::InsertionConfig& c = sc.insertion;
+  switch (c.mode) {
+    case config::InsertionMode::off: out.mode = RunInsertionMode::off; break;
+    case config::InsertionMode::insert: out.mode = RunInsertionMode::insert; break;
+    case config::InsertionMode::extract: out.mode = RunInsertionMode::extract; break;
+  }
+  out.push_force_N = c.push_force_N;
+  out.release_at_m = c.release_at_m;
+  out.stop_at_m = c.stop_at_m;
+  out.settle_ticks = std::llround(c.settle_s * sc.sim.tick_hz);
+  out.step_timeout_ticks = std::llround(c.step_timeout_s * sc.sim.tick_hz);
+  out.fold_beta_rad = a.stance_geometry.beta_min_rad;
+  out.fold_tension_N = fold_tension_N(a);
+  if (out.mode == RunInsertionMode::insert && !(c.release_at_m < a.route.length_m()))
+    throw InputError(sc.source_file, "insertion.release_at_m",
+                     "must lie on the route (shorter than its " + message_number(a.route.length_m()) + " m)");
+  return out;
+}
+
 }  // namespace
 
 RunSpec derive_run_spec(const Assets& a) {
@@ -113,6 +137,7 @@ RunSpec derive_run_spec(const Assets& a) {
   spec.actuation.arm_damping_Nm_s_per_rad = sc.robot.arm_damping_Nm_s_per_rad;
   spec.actuation.contact_friction = sc.robot.wheel_friction * sc.pipe.wall_friction;
   spec.monitor = monitor_of(sc.monitor, sc.sim.tick_hz);
+  spec.insertion = insertion_of(sc, a);
   return spec;
 }
 

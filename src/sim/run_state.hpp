@@ -20,6 +20,7 @@
 #include "inpipe/physics/world.hpp"
 #include "inpipe/robot/winch.hpp"
 #include "inpipe/sim/run.hpp"
+#include "insertion.hpp"
 #include "route_map.hpp"
 
 namespace inpipe::sim {
@@ -118,6 +119,7 @@ struct RunState {
   double s_hint_m = 0.0;        // the last true arc length: the next search starts there
   bool driving = false;
   double s_drive_start_m = 0.0; // true arc length where the drive began
+  std::int64_t drive_start_tick = 0;  // the tick it began (clock.settle_ticks unless an insertion delays it)
 
   // sense (control ticks): the IMU's reading; estimate: the slip detector's step on it.
   SlipWatch slip;
@@ -154,6 +156,10 @@ struct RunState {
   std::array<double, 3> wheel_torque_Nm{}, wheel_current_A{}, string_tension_N{};  // this tick's
   double drag_N = 0.0;
   Actuation applied;
+
+  // decide (control ticks): the insertion or extraction sequence (insertion.hpp); actuate applies
+  // its push, sense waits for it before the drive, the monitors read its failure.
+  InsertionWatch insertion;
 
   // record (every tick, after the step): contacts, statistics, the trajectory.
   std::array<physics::WheelContact, 3> contacts{};

@@ -63,9 +63,11 @@ void sense(const Assets& a, RunState& st) {
   st.truth = sense_at(a, st.x, a.route.nearest_s(st.x.X_WB.translation(), st.s_hint_m, kSearchWindow_m));
   st.s_hint_m = st.truth.s_m;
   // Settle at zero speed, then drive; the distance driven counts from the true arc length here.
-  if (!st.driving && st.tick >= a.spec.clock.settle_ticks) {
+  // An insertion (insertion.hpp) holds the drive back until the robot has settled in the main.
+  if (!st.driving && st.tick >= a.spec.clock.settle_ticks && st.insertion.may_drive) {
     st.driving = true;
     st.s_drive_start_m = st.truth.s_m;
+    st.drive_start_tick = st.tick;
   }
   if (st.tick % a.spec.clock.control_every_ticks == 0) read_imu(a, st);
 }

@@ -50,6 +50,9 @@ physics::InitialState initial_state(const Assets& a) {
   physics::InitialState init;
   init.X_WB = a.route.frame_at(st.s_m) * X_PB;
   for (int i = 0; i < 3; ++i) init.beta_rad[i] = arms[i].beta_rad;
+  // insertion.mode insert: every string pulled, every arm on its fold stop (the lower arms already
+  // are in the V stance; the upper one leaves the wall).
+  if (a.spec.insertion.mode == RunInsertionMode::insert) init.beta_rad.fill(a.spec.insertion.fold_beta_rad);
   return init;
 }
 
@@ -94,12 +97,15 @@ RunState::RunState(const Assets& a)
   stabilizer.track_speed_reference(0.0);
   payout_length_m = robot::string_length_m(a.winch.geometry, a.multibody.beta_max_rad) + kSlack_m;
   const physics::RobotState x0 = world.read_state();
+  // Inserting, the strings start taut at the fold stop: they hold the arms from tick 0.
+  const double slack_m = a.spec.insertion.mode == RunInsertionMode::insert ? 0.0 : kSlack_m;
   for (int i = 0; i < 3; ++i)
-    winches.emplace_back(a.winch, robot::string_length_m(a.winch.geometry, x0.beta_rad[i]) + kSlack_m);
+    winches.emplace_back(a.winch, robot::string_length_m(a.winch.geometry, x0.beta_rad[i]) + slack_m);
   controls.winch_target_beta_rad.fill(std::numeric_limits<double>::quiet_NaN());
   controls.winch_tension_N.fill(std::numeric_limits<double>::quiet_NaN());
   controls.wheel_torque_Nm.fill(std::numeric_limits<double>::quiet_NaN());
   s_hint_m = a.spec.start.s_m;
+  drive_start_tick = a.spec.clock.settle_ticks;
   odometry.s_m = a.spec.start.s_m;
   s_estimate_m = a.spec.start.s_m;
 
@@ -108,6 +114,7 @@ RunState::RunState(const Assets& a)
   for (int i = 0; i < 3; ++i) result.settled_beta_deg[i] = rad2deg(a.stance.beta_rad[i]);
   result.settled_sag_mm = a.stance.sag_m * 1e3;
   design_balancer(a, *this);
+  start_insertion(a, *this);
 }
 
 }  // namespace inpipe::sim

@@ -1,5 +1,5 @@
 # Full-loop tests: the Bullet robot, the controller and the monitor together.
-add_executable(test_integration test_drive.cpp test_wheel_creep.cpp test_oracle.cpp test_recovery.cpp test_determinism.cpp test_rescue_actuator.cpp test_monitor.cpp test_forces.cpp test_networks.cpp test_rescue_loop.cpp test_wall_gaps.cpp test_slip_loop.cpp test_fused_loop.cpp)
+add_executable(test_integration test_drive.cpp test_wheel_creep.cpp test_oracle.cpp test_recovery.cpp test_determinism.cpp test_rescue_actuator.cpp test_monitor.cpp test_forces.cpp test_networks.cpp test_rescue_loop.cpp test_wall_gaps.cpp test_slip_loop.cpp test_fused_loop.cpp test_insertion.cpp)
 target_compile_definitions(test_integration PRIVATE INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   INPIPE_CLI_BINARY="$<TARGET_FILE:inpipe>")
 add_dependencies(test_integration inpipe)  # test_rescue_loop.cpp runs `inpipe run --rescue`

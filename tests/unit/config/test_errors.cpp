@@ -398,5 +398,35 @@ sediment:
   EXPECT_EQ(height("got 5 mmHg"), "got 5 mmHg (given as 5 mm)");
 }
 
+// --- insertion (issue 18 item 4): its own block ---
+TEST(ScenarioErrors, InsertionKeys) {
+  // A key of a mode that is not on is refused, naming what allows it.
+  expect_scenario_error("insertion: {push_force_N: 10}\n", "insertion.push_force_N",
+                        "only allowed with insertion.mode insert or extract");
+  expect_scenario_error("insertion: {mode: extract, stop_at_m: 1, release_at_m: 1}\n", "insertion.release_at_m",
+                        "only allowed with insertion.mode insert");
+  expect_scenario_error("insertion: {mode: insert, release_at_m: 1, stop_at_m: 1}\n", "insertion.stop_at_m",
+                        "only allowed with insertion.mode extract");
+  expect_scenario_error("insertion: {mode: push}\n", "insertion.mode", "insert");
+  // The arc lengths a mode needs are required and must lie after the start.
+  expect_scenario_error("insertion: {mode: insert}\n", "insertion", "missing insertion.release_at_m");
+  expect_scenario_error("insertion: {mode: extract}\n", "insertion", "missing insertion.stop_at_m");
+  expect_scenario_error("start: {axial_position_m: 0.5}\ninsertion: {mode: insert, release_at_m: 0.4}\n",
+                        "insertion.release_at", "must lie beyond start.axial_position (0.5 m)");
+  expect_scenario_error("start: {axial_position_m: 0.5}\ngoal: {distance_m: 2}\ninsertion: {mode: extract, stop_at_m: 3}\n",
+                        "insertion.stop_at", "and the withdrawn point start + goal.distance (2.5 m)");
+  expect_scenario_error("insertion: {mode: insert, release_at_m: 1, push_force_N: 0}\n", "insertion.push_force_N", "");
+  expect_scenario_error("insertion: {mode: insert, release_at_m: 1, step_timeout_s: -1}\n", "insertion.step_timeout_s", "");
+  // Given in full, the keys load in SI.
+  const Scenario s = load_scenario_text(
+      "robot: {file: smartcrawler.yaml}\ninsertion: {mode: insert, release_at_m: 1.2, push_force_N: 9, settle_s: 2}\n",
+      "test.yaml", kRobots);
+  EXPECT_EQ(s.insertion.mode, InsertionMode::insert);
+  EXPECT_EQ(s.insertion.release_at_m, 1.2);
+  EXPECT_EQ(s.insertion.push_force_N, 9.0);
+  EXPECT_EQ(s.insertion.settle_s, 2.0);
+}
+// --- end insertion ---
+
 }  // namespace
 }  // namespace inpipe::config

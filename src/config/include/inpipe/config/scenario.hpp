@@ -173,6 +173,22 @@ struct RescueConfig {
   bool slip_trigger = false;
 };
 
+// --- Insertion and extraction through a launch fitting (issue 18 item 4; sim/insertion.hpp) ---
+// insert: the robot starts with every string pulled (every arm on its fold stop) in the launch
+// fitting at the route's start, is pushed along the route, has its strings paid out at release_at_m,
+// settles and then drives goal.distance_m. extract: the robot drives in the main, stops at the
+// believed stop_at_m, folds every arm and is pulled along the route into the fitting; it passes once
+// the body centre is goal.distance_m beyond its start with the withdrawal under way.
+enum class InsertionMode { off, insert, extract };
+struct InsertionConfig {
+  InsertionMode mode = InsertionMode::off;
+  double push_force_N = 12.0;     // the external push (insert) or pull (extract) along the route, folded
+  double release_at_m = 0.0;      // insert: true body-centre arc length where the strings are paid out
+  double stop_at_m = 0.0;         // extract: believed arc length where the robot stops and folds
+  double settle_s = 1.0;          // insert: zero-speed hold once every wheel is back on the wall
+  double step_timeout_s = 20.0;   // each step of the sequence must end within this
+};
+
 // How the loaded files spell the keys that checks after loading name. Those checks run on the
 // loaded SI values (network::validate, obstacles::validate, the straight pipe's and the asset
 // builder's own) and name a value by its canonical key: the SI spelling (obstacles[0].height_m,
@@ -227,6 +243,7 @@ struct Scenario {
   ControllerConfig controller;
   MonitorConfig monitor;
   RescueConfig rescue;
+  InsertionConfig insertion;  // issue 18 item 4: its own block (sim/insertion.hpp)
   // How the scenario's files (itself, its network, obstacle and recipe files) spell the keys that
   // sim::build_assets' checks name canonically. Not part of the run: never written out.
   KeySpellings key_spellings;
@@ -237,5 +254,6 @@ std::string to_string(WallModel w);
 std::string to_string(ContactSolver c);
 std::string to_string(Localization l);
 std::string to_string(RescueMode m);
+std::string to_string(InsertionMode m);
 
 }  // namespace inpipe::config

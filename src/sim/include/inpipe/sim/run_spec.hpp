@@ -93,6 +93,20 @@ struct RunMonitor {
   double max_speed_mps = 0.0;           // body speed beyond: physics_fault
 };
 
+// --- Insertion and extraction (config InsertionConfig; sim/insertion.hpp), its own block ---
+enum class RunInsertionMode { off, insert, extract };
+struct RunInsertion {
+  RunInsertionMode mode = RunInsertionMode::off;
+  double push_force_N = 0.0;          // along the route's axis at the true s, toward the main (insert)
+                                      // or the fitting (extract, i.e. increasing s on its route too)
+  double release_at_m = 0.0;          // insert: true body-centre s where the strings are paid out
+  double stop_at_m = 0.0;             // extract: believed s where the robot stops and folds
+  std::int64_t settle_ticks = 0;      // insert: the zero-speed hold after the release
+  std::int64_t step_timeout_ticks = 0;
+  double fold_beta_rad = 0.0;         // the fold stop (beta_min): an arm within kFoldTolerance_rad is folded
+  double fold_tension_N = 0.0;        // every string pulled with this tension (sim/folded.hpp)
+};
+
 struct RunSpec {
   std::string source_file;  // the scenario's file: errors about the start pose name it
   std::uint64_t seed = 0;   // sim.seed: the noise streams derive from it (core/rng.hpp)
@@ -104,6 +118,7 @@ struct RunSpec {
   RunRescue rescue;
   RunActuation actuation;
   RunMonitor monitor;
+  RunInsertion insertion;
 };
 
 // The spec of assets.scenario for these assets (build_assets calls it). Who changes the run settings
