@@ -53,6 +53,7 @@ scenarios:
   # Issue 18 item 4, appended so that the earlier trials keep their indices.
   - ../scenarios/extraction_14in_345mm.yaml
   - ../scenarios/insertion_345mm_14in.yaml
+  - ../scenarios/insertion_lower_arms_345mm_14in.yaml
 
 # Assumed: 16 seeds, the issue's count; 16/16 bounds the pass rate above 0.81 (Wilson 95 %).
 seeds: {first: 1, last: 16}

@@ -72,6 +72,8 @@ std::string to_string(InsertionMode m) {
   return "?";
 }
 
+std::string to_string(InsertionFold f) { return f == InsertionFold::every_arm ? "every_arm" : "lower_arms"; }
+
 std::string to_string(Localization l) {
   switch (l) {
     case Localization::ground_truth: return "ground_truth";

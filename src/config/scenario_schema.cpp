@@ -330,6 +330,15 @@ std::vector<Field<S>> insertion_fields() {
                                    "every arm, pulled into the fitting; passes once the body centre is "
                                    "goal.distance beyond the start)")
           .written_if(written),
+      enum_field<S, InsertionFold>("fold", 2, to_string, INPIPE_MEMBER(insertion.fold),
+                                   "Which strings are pulled: every_arm (the default: the paper's control over the "
+                                   "outer diameter, every arm on its fold stop) or lower_arms (the upper string paid "
+                                   "out, its wheel on the wall under its spring: the robot rides the fitting in its "
+                                   "V stance)")
+          .only_if(insertion_on, "insertion.mode insert or extract only", [](const S&) {
+            return std::string("is only allowed with insertion.mode insert or extract");
+          })
+          .written_if(written),
       number_field<S>("push_force", kNewtons, open_closed(0, 200, si_unit("N")), INPIPE_MEMBER(insertion.push_force_N),
                       "The external force along the route on the folded robot's body: an insertion rod's push "
                       "(insert) or a tether's pull (extract). Default assumed: 12 N, about twice the fitted "

@@ -2,6 +2,7 @@
 // step commands.
 #include "insertion.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -30,7 +31,9 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Every string pulled with the fold tension (folded.hpp), or every string paid out.
-void fold_all(const Assets& a, RunState& st) { st.controls.winch_tension_N.fill(a.spec.insertion.fold_tension_N); }
+void fold_all(const Assets& a, RunState& st) {
+  for (int i = 0; i < 3; ++i) st.controls.winch_tension_N[i] = a.spec.insertion.folds[i] ? a.spec.insertion.fold_tension_N : kNaN;
+}
 void release_all(RunState& st) {
   st.controls.winch_tension_N.fill(kNaN);
   st.controls.winch_target_beta_rad.fill(kNaN);
@@ -48,6 +51,15 @@ void enter(RunState& st, InsertionStep s) {
 bool held(const Assets& a, RunState& st, bool condition, double hold_s) {
   st.insertion.held_ticks = condition ? st.insertion.held_ticks + 1 : 0;
   return static_cast<double>(st.insertion.held_ticks) * a.spec.clock.control_period_s >= hold_s;
+}
+
+// insertion.fold lower_arms: the robot rides the fitting in its V stance and moves on its own wheels
+// (the stabilizer's reference ramped at the goal's acceleration to kOwnWheelsSpeed_mps, then back to
+// 0 after the release), there being no folded robot to push. A free-wheeling robot in its V stance is
+// not held in yaw (the paper's robot needs its stabilizer, docs/controllers.md section 2).
+void own_wheels_toward(const Assets& a, RunState& st, double target_mps) {
+  const double v = st.stabilizer.speed_reference_mps();
+  st.stabilizer.track_speed_reference(v + std::clamp(target_mps - v, -a.spec.plan.speed_step_mps, a.spec.plan.speed_step_mps));
 }
 
 bool timed_out(const Assets& a, const RunState& st) {
@@ -77,11 +89,13 @@ void start_insertion(const Assets& a, RunState& st) {
     case RunInsertionMode::off: return;
     case RunInsertionMode::insert:
       enter(st, InsertionStep::push);
-      w.arms_folded = true;
+      w.arms_folded = a.spec.insertion.folds[0];
       w.may_drive = false;
       fold_all(a, st);
-      wheels_free(st);
-      w.push_force_N = a.spec.insertion.push_force_N;
+      if (a.spec.insertion.folds[0]) {
+        wheels_free(st);
+        w.push_force_N = a.spec.insertion.push_force_N;
+      }
       return;
     case RunInsertionMode::extract: enter(st, InsertionStep::drive); return;
   }
@@ -106,19 +120,21 @@ void insertion_step(const Assets& a, RunState& st) {
     case InsertionStep::none:
     case InsertionStep::done: return;
     case InsertionStep::push:
+      if (!p.folds[0]) own_wheels_toward(a, st, kOwnWheelsSpeed_mps);
       if (st.truth.s_m >= p.release_at_m) {
         enter(st, InsertionStep::release);
         release_all(st);
         wheels_stabilized(st);
         w.push_force_N = 0.0;
         // The stabilizer's integrals ran while the wheels were free: it starts afresh.
-        st.stabilizer.reset_integral();
+        if (p.folds[0]) st.stabilizer.reset_integral();
       } else if (timed_out(a, st)) {
         fail(a, st, format("the push did not bring the body centre to insertion.release_at %s m (s = %.3f m)",
                            message_number(p.release_at_m).c_str(), st.truth.s_m));
       }
       return;
     case InsertionStep::release: {
+      if (!p.folds[0]) own_wheels_toward(a, st, 0.0);
       bool all = true;
       for (int i = 0; i < 3; ++i) all = all && st.contacts[i].in_contact();
       if (held(a, st, all, kContactHold_s)) {
@@ -130,6 +146,7 @@ void insertion_step(const Assets& a, RunState& st) {
       return;
     }
     case InsertionStep::settle:
+      if (!p.folds[0]) own_wheels_toward(a, st, 0.0);
       if (st.tick - w.step_start_tick >= p.settle_ticks) {
         enter(st, InsertionStep::done);
         w.may_drive = true;
@@ -145,7 +162,7 @@ void insertion_step(const Assets& a, RunState& st) {
       if (held(a, st, std::abs(st.truth.speed_mps) < kStopSpeed_mps, kContactHold_s)) {
         enter(st, InsertionStep::fold);
         fold_all(a, st);
-        w.arms_folded = true;
+        w.arms_folded = p.folds[0];
         restart_progress_window(st);
       } else if (timed_out(a, st)) {
         fail(a, st, format("the robot did not stop (speed %.3f m/s)", st.truth.speed_mps));
@@ -153,7 +170,8 @@ void insertion_step(const Assets& a, RunState& st) {
       return;
     case InsertionStep::fold: {
       bool all = true;
-      for (int i = 0; i < 3; ++i) all = all && std::abs(st.x.beta_rad[i] - p.fold_beta_rad) <= kFoldTolerance_rad;
+      for (int i = 0; i < 3; ++i)
+        all = all && (!p.folds[i] || std::abs(st.x.beta_rad[i] - p.fold_beta_rad) <= kFoldTolerance_rad);
       if (all) {
         enter(st, InsertionStep::withdraw);
         wheels_free(st);

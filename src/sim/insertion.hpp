@@ -31,6 +31,9 @@ const char* to_string(InsertionStep s);
 constexpr double kFoldTolerance_rad = 1.0 * 3.14159265358979323846 / 180.0;
 constexpr double kContactHold_s = 0.2;
 constexpr double kStopSpeed_mps = 0.005;
+// insertion.fold lower_arms: the speed on its own wheels through the fitting. Assumed: the phase
+// machine's creep speed through junctions (docs/controllers.md section 4).
+constexpr double kOwnWheelsSpeed_mps = 0.05;
 
 struct InsertionWatch {
   InsertionStep step = InsertionStep::none;

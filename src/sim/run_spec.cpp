@@ -108,6 +108,7 @@ RunInsertion insertion_of(const config::Scenario& sc, const Assets& a) {
   out.step_timeout_ticks = std::llround(c.step_timeout_s * sc.sim.tick_hz);
   out.fold_beta_rad = a.stance_geometry.beta_min_rad;
   out.fold_tension_N = fold_tension_N(a);
+  out.folds = {c.fold == config::InsertionFold::every_arm, true, true};
   if (out.mode == RunInsertionMode::insert && !(c.release_at_m < a.route.length_m()))
     throw InputError(sc.source_file, "insertion.release_at_m",
                      "must lie on the route (shorter than its " + message_number(a.route.length_m()) + " m)");

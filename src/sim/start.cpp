@@ -52,7 +52,9 @@ physics::InitialState initial_state(const Assets& a) {
   for (int i = 0; i < 3; ++i) init.beta_rad[i] = arms[i].beta_rad;
   // insertion.mode insert: every string pulled, every arm on its fold stop (the lower arms already
   // are in the V stance; the upper one leaves the wall).
-  if (a.spec.insertion.mode == RunInsertionMode::insert) init.beta_rad.fill(a.spec.insertion.fold_beta_rad);
+  if (a.spec.insertion.mode == RunInsertionMode::insert)
+    for (int i = 0; i < 3; ++i)
+      if (a.spec.insertion.folds[i]) init.beta_rad[i] = a.spec.insertion.fold_beta_rad;
   return init;
 }
 
@@ -97,10 +99,13 @@ RunState::RunState(const Assets& a)
   stabilizer.track_speed_reference(0.0);
   payout_length_m = robot::string_length_m(a.winch.geometry, a.multibody.beta_max_rad) + kSlack_m;
   const physics::RobotState x0 = world.read_state();
-  // Inserting, the strings start taut at the fold stop: they hold the arms from tick 0.
-  const double slack_m = a.spec.insertion.mode == RunInsertionMode::insert ? 0.0 : kSlack_m;
-  for (int i = 0; i < 3; ++i)
-    winches.emplace_back(a.winch, robot::string_length_m(a.winch.geometry, x0.beta_rad[i]) + slack_m);
+  // Inserting, the strings the sequence pulls start taut at the fold stop (they hold the arms from
+  // tick 0), the others paid out (the upper one of insertion.fold lower_arms rides the wall).
+  const bool inserting = a.spec.insertion.mode == RunInsertionMode::insert;
+  for (int i = 0; i < 3; ++i) {
+    const double held_m = robot::string_length_m(a.winch.geometry, x0.beta_rad[i]);
+    winches.emplace_back(a.winch, !inserting ? held_m + kSlack_m : a.spec.insertion.folds[i] ? held_m : payout_length_m);
+  }
   controls.winch_target_beta_rad.fill(std::numeric_limits<double>::quiet_NaN());
   controls.winch_tension_N.fill(std::numeric_limits<double>::quiet_NaN());
   controls.wheel_torque_Nm.fill(std::numeric_limits<double>::quiet_NaN());

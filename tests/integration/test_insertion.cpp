@@ -122,6 +122,26 @@ TEST(Insertion, TheFoldedPapersRobotTipsInTheFitting) {
   EXPECT_EQ(r.trajectory.back().contact[0], 0);  // the upper wheel off the crown
 }
 
+// With the upper string paid out the upper wheel rides the fitting's crown (the V stance, held by
+// the stabilizer): the robot crosses the reducer on its own wheels, releases in the main, settles and
+// drives its goal; the upper wheel stays on the wall throughout.
+TEST(Insertion, WithTheUpperWheelOnTheWallTheRobotEntersTheMainAndDrives) {
+  const config::Scenario s = scenario("benches/scenarios/insertion_lower_arms_345mm_14in.yaml");
+  const RunResult r = run(build_assets(s));
+  EXPECT_EQ(r.outcome, Outcome::passed) << r.outcome_detail;
+  double released_at_m = -1.0;
+  std::string last_phase;
+  for (const Sample& x : r.trajectory) {
+    if (x.phase == "insertion_release" && released_at_m < 0) released_at_m = x.s_m;
+    if (x.phase.rfind("insertion_", 0) == 0) EXPECT_NEAR(x.beta_rad[1], r.trajectory.front().beta_rad[1], 0.5 * kDeg);
+    last_phase = x.phase;
+  }
+  EXPECT_GE(released_at_m, s.insertion.release_at_m);
+  EXPECT_LT(released_at_m, s.insertion.release_at_m + 0.01);
+  EXPECT_EQ(last_phase, "drive");
+  EXPECT_GT(r.contact_fraction[0], 0.99);
+}
+
 // Extraction: the robot stops near the believed stop point, and tips once the fold lifts its upper
 // wheel (the same two-wheel statics), short of the fitting.
 TEST(Extraction, ThePapersRobotStopsFoldsAndTips) {

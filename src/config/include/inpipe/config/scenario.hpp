@@ -180,8 +180,12 @@ struct RescueConfig {
 // believed stop_at_m, folds every arm and is pulled along the route into the fitting; it passes once
 // the body centre is goal.distance_m beyond its start with the withdrawal under way.
 enum class InsertionMode { off, insert, extract };
+// Which strings the sequence pulls: every arm's (the paper's "self-control over its outer diameter"),
+// or the lower arms' only, the upper wheel staying on the wall under its spring.
+enum class InsertionFold { every_arm, lower_arms };
 struct InsertionConfig {
   InsertionMode mode = InsertionMode::off;
+  InsertionFold fold = InsertionFold::every_arm;
   double push_force_N = 12.0;     // the external push (insert) or pull (extract) along the route, folded
   double release_at_m = 0.0;      // insert: true body-centre arc length where the strings are paid out
   double stop_at_m = 0.0;         // extract: believed arc length where the robot stops and folds
@@ -255,5 +259,6 @@ std::string to_string(ContactSolver c);
 std::string to_string(Localization l);
 std::string to_string(RescueMode m);
 std::string to_string(InsertionMode m);
+std::string to_string(InsertionFold f);
 
 }  // namespace inpipe::config

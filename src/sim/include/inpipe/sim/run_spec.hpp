@@ -2,6 +2,7 @@
 // RunSpec: every number and switch the fixed-step loop needs, in SI and in ticks, derived once from
 // the scenario when the assets are built (the loop never reads the scenario itself). It is the
 // compiled half of the mjModel / mjData split: const during a run, shared by runs and threads.
+#include <array>
 #include <cstdint>
 #include <string>
 
@@ -105,6 +106,7 @@ struct RunInsertion {
   std::int64_t step_timeout_ticks = 0;
   double fold_beta_rad = 0.0;         // the fold stop (beta_min): an arm within kFoldTolerance_rad is folded
   double fold_tension_N = 0.0;        // every string pulled with this tension (sim/folded.hpp)
+  std::array<bool, 3> folds{};        // the strings the sequence pulls (insertion.fold)
 };
 
 struct RunSpec {
