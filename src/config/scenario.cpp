@@ -63,6 +63,17 @@ std::string to_string(RescueMode m) {
   return "?";
 }
 
+std::string to_string(InsertionMode m) {
+  switch (m) {
+    case InsertionMode::off: return "off";
+    case InsertionMode::insert: return "insert";
+    case InsertionMode::extract: return "extract";
+  }
+  return "?";
+}
+
+std::string to_string(InsertionFold f) { return f == InsertionFold::every_arm ? "every_arm" : "lower_arms"; }
+
 std::string to_string(Localization l) {
   switch (l) {
     case Localization::ground_truth: return "ground_truth";

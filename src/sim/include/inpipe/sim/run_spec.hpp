@@ -2,6 +2,7 @@
 // RunSpec: every number and switch the fixed-step loop needs, in SI and in ticks, derived once from
 // the scenario when the assets are built (the loop never reads the scenario itself). It is the
 // compiled half of the mjModel / mjData split: const during a run, shared by runs and threads.
+#include <array>
 #include <cstdint>
 #include <string>
 
@@ -93,6 +94,21 @@ struct RunMonitor {
   double max_speed_mps = 0.0;           // body speed beyond: physics_fault
 };
 
+// --- Insertion and extraction (config InsertionConfig; sim/insertion.hpp), its own block ---
+enum class RunInsertionMode { off, insert, extract };
+struct RunInsertion {
+  RunInsertionMode mode = RunInsertionMode::off;
+  double push_force_N = 0.0;          // along the route's axis at the true s, toward the main (insert)
+                                      // or the fitting (extract, i.e. increasing s on its route too)
+  double release_at_m = 0.0;          // insert: true body-centre s where the strings are paid out
+  double stop_at_m = 0.0;             // extract: believed s where the robot stops and folds
+  std::int64_t settle_ticks = 0;      // insert: the zero-speed hold after the release
+  std::int64_t step_timeout_ticks = 0;
+  double fold_beta_rad = 0.0;         // the fold stop (beta_min): an arm within kFoldTolerance_rad is folded
+  double fold_tension_N = 0.0;        // every string pulled with this tension (sim/folded.hpp)
+  std::array<bool, 3> folds{};        // the strings the sequence pulls (insertion.fold)
+};
+
 struct RunSpec {
   std::string source_file;  // the scenario's file: errors about the start pose name it
   std::uint64_t seed = 0;   // sim.seed: the noise streams derive from it (core/rng.hpp)
@@ -104,6 +120,7 @@ struct RunSpec {
   RunRescue rescue;
   RunActuation actuation;
   RunMonitor monitor;
+  RunInsertion insertion;
 };
 
 // The spec of assets.scenario for these assets (build_assets calls it). Who changes the run settings
