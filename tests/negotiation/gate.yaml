@@ -11,6 +11,10 @@ rescue: [off, reactive, predictive]
 obstacle_at_s_m: 1.2
 goal_past_obstacle_m: 1.0
 timeout_margin_s: 10
+# The gate pins the recorded outcomes, which the artefact check never changes (it only adds columns
+# and a report section; the sweep's own tests check it): off here, so the label does not pay for the
+# reruns of every failure (about 2.2 x the sweep's time, docs/studies.md).
+artefact_check: false
 obstacles:
   # Sediment under the floor wheel (robot rolled 60 deg): at the default contact (analytic wall,
   # direct solve, creep) the 10 mm and 25 mm mounds are negotiated in every mode. With the earlier
