@@ -1,6 +1,7 @@
 # Answer 3 (docs/design-study.md): does the paper's self-rescue raise the negotiated full-ring
 # step for the best designs of design_step_height.yaml? The base robot and the two best designs
-# found there (designs 19 and 8 of its designs.csv), over the design sweep's step at 1-20 mm with
+# found there (design 19 of its first run, at odometry and the earlier wheel motor, and design 8,
+# the best at the defaults since), over the design sweep's step at 1-20 mm with
 # rescue off, reactive and predictive, 2 seeds per height and mode (the same seeds in every mode
 # and design: paired draws). A height counts when every height up to it has a Wilson 95 % lower
 # bound >= 0.3 (2 of 2 passes give 0.34). No search: the designs only.

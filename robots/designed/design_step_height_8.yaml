@@ -1,5 +1,5 @@
 # Designed by the design study design_step_height (design_step_height.yaml), design 8.
-# Result: largest step height with Wilson lower bound >= 0.2 (rescue off): 4 mm; sweep trials passed 2/6; upper wheel's wall press 4.39755 N.
+# Result: largest step height with Wilson lower bound >= 0.2 (rescue off): 6 mm; sweep trials passed 3/6; upper wheel's wall press 4.39755 N.
 # Every value below is source designed: chosen by the study, not the paper's; the rest is the base robot's.
 # Replay: build/benches/design_study benches/studies/design_step_height.yaml --out DIR  (its designs.csv row 8; the trials' resolved scenarios,
 # with this robot inline, are initial/trials/000030.yaml and the following files there; `inpipe run FILE` runs one).

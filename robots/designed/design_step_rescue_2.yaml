@@ -1,5 +1,5 @@
 # Designed by the design study design_step_rescue (design_step_rescue.yaml), design 2.
-# Result: largest step height with Wilson lower bound >= 0.3 (rescue off): 4 mm; largest step height with Wilson lower bound >= 0.3 (rescue reactive): 3 mm; largest step height with Wilson lower bound >= 0.3 (rescue predictive): 1 mm; sweep trials passed 16/54; upper wheel's wall press 4.39755 N.
+# Result: largest step height with Wilson lower bound >= 0.3 (rescue off): 1 mm; largest step height with Wilson lower bound >= 0.3 (rescue reactive): 2 mm; largest step height with Wilson lower bound >= 0.3 (rescue predictive): 1 mm; sweep trials passed 13/54; upper wheel's wall press 4.39755 N.
 # Every value below is source designed: chosen by the study, not the paper's; the rest is the base robot's.
 # Replay: build/benches/design_study benches/studies/design_step_rescue.yaml --out DIR  (its designs.csv row 2; the trials' resolved scenarios,
 # with this robot inline, are initial/trials/000108.yaml and the following files there; `inpipe run FILE` runs one).

@@ -59,10 +59,10 @@ std::vector<std::string> sweep_outcomes(const std::string& robot_file, const std
   return out;
 }
 
-// design_step_height's best design (19) and the paper's robot on the full-ring step at 2, 4, 6, 8,
+// design_step_height's best design (8) and the paper's robot on the full-ring step at 2, 4, 6, 8,
 // 10, 15 mm, rescue off, the sweep's one seed per height (docs/design-study.md section 3.2).
-TEST(DesignedGate, StepHeight19AgainstThePapersRobot) {
-  const std::vector<std::string> best = sweep_outcomes("design_step_height_19.yaml", "design_sweep_step_off.yaml");
+TEST(DesignedGate, StepHeight8AgainstThePapersRobot) {
+  const std::vector<std::string> best = sweep_outcomes("design_step_height_8.yaml", "design_sweep_step_off.yaml");
   EXPECT_EQ(best, (std::vector<std::string>{"passed", "passed", "passed", "unstable", "stuck", "stuck"}));
   const std::vector<std::string> paper = sweep_outcomes("", "design_sweep_step_off.yaml");
   EXPECT_EQ(paper, (std::vector<std::string>{"passed", "stuck", "stuck", "stuck", "stuck", "stuck"}));
