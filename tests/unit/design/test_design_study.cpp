@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
 
 namespace {
 
@@ -91,8 +93,17 @@ TEST(DesignStudyQuick, ThreadsShardsResumeAndRobotFiles) {
 TEST(DesignStudyBadInput, ExitsTwoNamingTheKey) {
   const fs::path dir = scratch() / "bad";
   fs::create_directories(dir);
-  const fs::path bad = fs::path(INPIPE_SOURCE_DIR) / "benches/studies" / ("test_bad_" + std::to_string(::getpid()) + ".yaml");
+  // The bad study goes into the scratch folder, its relative paths made absolute (never into
+  // benches/studies, which other tests and the fuzz replay list while they run).
+  const fs::path bad = dir / "bad.yaml";
   std::string text = slurp(kStudy);
+  const std::string root = INPIPE_SOURCE_DIR;
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"base_robot: ../../robots/", "base_robot: " + root + "/robots/"},
+                                 {"sweep: design_sweep_", "sweep: " + root + "/benches/studies/design_sweep_"}}) {
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  }
   text += "designs:\n  - {wheel.friction: 0.95}\n";
   {
     std::ofstream o(bad);

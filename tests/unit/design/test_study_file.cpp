@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <string>
+#include <utility>
 
 #include <unistd.h>
 
@@ -24,19 +26,34 @@ std::string tiny_text() {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-// Loads `text` as a study file beside the real ones (its relative paths resolve the same).
+// design_tiny.yaml's text with its two relative paths made absolute, so that a copy loads the same
+// from a scratch folder (never written into benches/studies, which other tests and the fuzz
+// replay list while they run).
+std::string absolute_paths(std::string t) {
+  const std::string root = INPIPE_SOURCE_DIR;
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"base_robot: ../../robots/", "base_robot: " + root + "/robots/"},
+                                 {"sweep: design_sweep_", "sweep: " + kStudies + "/design_sweep_"}}) {
+    const std::size_t at = t.find(from);
+    if (at != std::string::npos) t.replace(at, from.size(), to);
+  }
+  return t;
+}
+
+// Loads `text` (design_tiny.yaml's, edited) as a study file in a scratch folder.
 config::DesignStudy load_text(const std::string& text) {
-  const fs::path p = fs::path(kStudies) / ("test_design_" + std::to_string(::getpid()) + ".yaml");
+  const fs::path dir = fs::temp_directory_path() / ("inpipe_test_design_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path p = dir / "study.yaml";
   {
     std::ofstream o(p);
-    o << text;
+    o << absolute_paths(text);
   }
   try {
     config::DesignStudy st = config::load_design_study_file(p.string());
-    fs::remove(p);
+    fs::remove_all(dir);
     return st;
   } catch (...) {
-    fs::remove(p);
+    fs::remove_all(dir);
     throw;
   }
 }
