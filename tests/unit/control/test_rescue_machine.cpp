@@ -102,6 +102,17 @@ struct Script {
   void steps(int n) {
     for (int k = 0; k < n; ++k) step();
   }
+  // A strike on lower wheel 2 (index 1) whose arm is retracted at once: after it the machine
+  // should be in pass (the callers assert it).
+  void strike_retracted_at_once() {
+    steps(50);
+    in.wheel_current_A[1] = 1.0;
+    in.v_est_mps = 0.05;
+    steps(4);
+    in.wheel_current_A[1] = 0.3;
+    in.arm_angle_rad[1] = 27.697 * kDeg;
+    step();
+  }
 };
 
 // A strike on lower wheel 2 (index 1): its current jumps to 1 A while the speed drops to 0.05 m/s.
@@ -265,13 +276,7 @@ TEST(RescueMachine, WithoutBackupDistanceARetryRetractsInPlace) {
 
 TEST(RescueMachine, RecoverTimeoutRetriesWithoutBackingUp) {
   Script sc;
-  sc.steps(50);
-  sc.in.wheel_current_A[1] = 1.0;
-  sc.in.v_est_mps = 0.05;
-  sc.steps(4);
-  sc.in.wheel_current_A[1] = 0.3;
-  sc.in.arm_angle_rad[1] = 27.697 * kDeg;  // retracted at once
-  sc.step();
+  sc.strike_retracted_at_once();
   ASSERT_EQ(sc.out.state, RescueStateKind::pass);
   sc.in.v_est_mps = 0.05;
   while (sc.out.state == RescueStateKind::pass) sc.step();
@@ -296,13 +301,7 @@ TEST(RescueMachine, RecoverTimeoutRetriesWithoutBackingUp) {
 TEST(RescueMachine, PassStallIsJudgedByTravelNotByTheNoisyStepSpeed) {
   for (const double creep_mps : {0.005, 0.02}) {
     Script sc;
-    sc.steps(50);
-    sc.in.wheel_current_A[1] = 1.0;
-    sc.in.v_est_mps = 0.05;
-    sc.steps(4);
-    sc.in.wheel_current_A[1] = 0.3;
-    sc.in.arm_angle_rad[1] = 27.697 * kDeg;  // retracted at once
-    sc.step();
+    sc.strike_retracted_at_once();
     ASSERT_EQ(sc.out.state, RescueStateKind::pass);
     sc.st.s_pass_end_m = sc.in.s_est_m + 10.0;  // far: only a stall can end the pass
     const double count_m = 2.0 * M_PI / 1000.0 * 0.052;
