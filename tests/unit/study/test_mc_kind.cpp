@@ -52,6 +52,23 @@ RunOptions options(const fs::path& out, int threads, Shard shard = {}) {
   return o;
 }
 
+// Runs `st` on 1 thread (into dir/one), on 2 threads and as two shards merged (into dir/r): the
+// rows, trials.csv and report.md are the same each time. Returns the 1-thread run's summary.
+RunSummary expect_same_files_on_threads_and_shards(const config::McStudy& st, const fs::path& dir) {
+  const fs::path r = dir / "r";
+  const RunSummary one = run_monte_carlo(st, 0, options(r, 1));
+  fs::rename(r, dir / "one");
+  const RunSummary two = run_monte_carlo(st, 0, options(r, 2));
+  EXPECT_EQ(one.rows, two.rows);
+  for (const char* f : {"trials.csv", "report.md"}) EXPECT_EQ(read_text(r / f), read_text(dir / "one" / f)) << f;
+  fs::rename(r, dir / "two");
+  run_monte_carlo(st, 0, options(dir / "s0", 2, Shard{0, 2}));
+  run_monte_carlo(st, 0, options(dir / "s1", 1, Shard{1, 2}));
+  EXPECT_EQ(merge_monte_carlo({dir / "s0", dir / "s1"}, r), one.rows);
+  for (const char* f : {"trials.csv", "report.md"}) EXPECT_EQ(read_text(r / f), read_text(dir / "one" / f)) << f;
+  return one;
+}
+
 TEST(McKind, RowsAreTheDrawsAndDirectRunsAndMergeToTheSameFiles) {
   const fs::path dir = fresh_dir();
   const config::McStudy st = config::load_mc_study_text(kTinyStudy, "tiny_mc.yaml", dir.string());
@@ -150,17 +167,7 @@ TEST(McKind, AMorrisDesignRunsItsPointsAndMergesToTheSameFiles) {
   }
   EXPECT_EQ(list.scenario(0).sim.seed, list.scenario(2).sim.seed);  // one trajectory, one seed
   // Into the same path each time (report.md's replay commands name it).
-  const fs::path r = dir / "r";
-  const RunSummary one = run_monte_carlo(st, 0, options(r, 1));
-  fs::rename(r, dir / "one");
-  const RunSummary two = run_monte_carlo(st, 0, options(r, 2));
-  EXPECT_EQ(one.rows, two.rows);
-  for (const char* f : {"trials.csv", "report.md"}) EXPECT_EQ(read_text(r / f), read_text(dir / "one" / f)) << f;
-  fs::rename(r, dir / "two");
-  run_monte_carlo(st, 0, options(dir / "s0", 2, Shard{0, 2}));
-  run_monte_carlo(st, 0, options(dir / "s1", 1, Shard{1, 2}));
-  EXPECT_EQ(merge_monte_carlo({dir / "s0", dir / "s1"}, r), one.rows);
-  for (const char* f : {"trials.csv", "report.md"}) EXPECT_EQ(read_text(r / f), read_text(dir / "one" / f)) << f;
+  const RunSummary one = expect_same_files_on_threads_and_shards(st, dir);
   const std::string md = read_text(dir / "one/report.md");
   EXPECT_NE(md.find("## Sensitivity"), std::string::npos);
   EXPECT_NE(md.find("Morris elementary effects"), std::string::npos);
@@ -204,17 +211,7 @@ TEST(McKind, ASensitivityDesignRunsAfterThePlainSample) {
   EXPECT_EQ(McTrials(st, 5).identity().trials, 5u + 16u);
   EXPECT_EQ(McTrials(st, 5).values(5), list.values(3));
 
-  const fs::path r = dir / "r";
-  const RunSummary one = run_monte_carlo(st, 0, options(r, 1));
-  fs::rename(r, dir / "one");
-  const RunSummary two = run_monte_carlo(st, 0, options(r, 2));
-  EXPECT_EQ(one.rows, two.rows);
-  for (const char* f : {"trials.csv", "report.md"}) EXPECT_EQ(read_text(r / f), read_text(dir / "one" / f)) << f;
-  fs::rename(r, dir / "two");
-  run_monte_carlo(st, 0, options(dir / "s0", 2, Shard{0, 2}));
-  run_monte_carlo(st, 0, options(dir / "s1", 1, Shard{1, 2}));
-  EXPECT_EQ(merge_monte_carlo({dir / "s0", dir / "s1"}, r), one.rows);
-  for (const char* f : {"trials.csv", "report.md"}) EXPECT_EQ(read_text(r / f), read_text(dir / "one" / f)) << f;
+  const RunSummary one = expect_same_files_on_threads_and_shards(st, dir);
   // A design point's row never carries an artefact verdict.
   for (const auto& [i, row] : one.rows)
     if (i >= 3) EXPECT_EQ(csv_fields(row).at(25), "-") << row;
