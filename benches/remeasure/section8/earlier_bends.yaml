@@ -1,0 +1,19 @@
+# The outcomes of section 8 that moved, on the earlier path beside today's, to tell the contact's
+# part from the localization's: the earlier contact (meshed wall, rigid Coulomb, Bullet's 30
+# iterations) with ground truth (as the earlier runs) and with fused localization, and today's
+# contact with ground truth. The robot file's wheel motor is today's (a robot key cannot be
+# overridden; section 5: the drive is unchanged by it). Seeds 1-4. Run by benches/remeasure/explore8.sh.
+kind: scenario_set
+name: s8_earlier_bends
+scenarios:
+  - ../../scenarios/bend_90_1p5D_18in.yaml
+seeds: {first: 1, last: 4}
+overrides: {controller.phase_machine: false}
+variants:
+  speed:
+    ramp010: {goal.speed_mps: 0.1}
+    ramp020: {goal.speed_mps: 0.2}
+  path:
+    earlier_truth: {pipe.wall_model: mesh, pipe.wheel_lateral: coulomb, sim.contact_solver: bullet, sim.solver_iterations: 30, sensors.localization: ground_truth}
+    earlier_fused: {pipe.wall_model: mesh, pipe.wheel_lateral: coulomb, sim.contact_solver: bullet, sim.solver_iterations: 30}
+    today_truth: {sensors.localization: ground_truth}
