@@ -10,7 +10,8 @@
 # scenario-set study (benches/remeasure/section8/PART.yaml) written to OUT_DIR/PART/ (report.md,
 # trials.csv, trials/*.yaml to replay a trial); the table printed is section8/summarize.py's.
 # bend_roll also replays every trial for the roll at its end; crown_flow replays seed 1 of each
-# flow for the balancer's trim. About 1-3 min a part on 2 threads, 20 min in all (2026-12-21).
+# flow for the balancer's trim; earlier replays its bend-roll trials likewise. About 0.5-4 min a
+# part on 2 threads (earlier: 7 min), about 30 min in all (2026-12-21, machine load 2-9).
 set -eu
 out=${1:-out/explore8}
 [ $# -gt 0 ] && shift
@@ -32,8 +33,8 @@ replay() {
     f=$(printf '%06d' "$n")
     build/inpipe run "$out/$part/trials/$f.yaml" --out "$dir" --quiet
     case $what in
-      roll) python3 -c "import csv,sys; r=list(csv.DictReader(open(sys.argv[1]))); print(sys.argv[2], 'seed', sys.argv[3], 'roll at the end %.2f deg' % float(r[-1]['roll_deg']))" \
-              "$dir/trajectory.csv" "$case" "$seed" ;;
+      roll) python3 -c "import csv,sys; r=list(csv.DictReader(open(sys.argv[1]))); print(sys.argv[2], sys.argv[4], 'seed', sys.argv[3], 'roll at the end %.2f deg' % float(r[-1]['roll_deg']))" \
+              "$dir/trajectory.csv" "$case" "$seed" "$variant" ;;
       trim) python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(sys.argv[2], sys.argv[3], 'trim %.1f deg, lift refused %s' % (d['rescue_balance_trim_tilt_deg'], d['rescue_balanced_lift_refused']))" \
               "$dir/summary.json" "$case" "$variant" ;;
     esac
