@@ -30,13 +30,11 @@ goal:
   timeout_s: 80
 
 # Body centre 0.5 m into the pipe, aligned; settle 1 s at zero speed before driving.
-# Roll -25 deg: measured window (seed 1, this file otherwise unchanged) in which the run passes with
-# |pitch|, |yaw| under 2 deg: -34 to -15 deg (wheel 3 below the opening's lower tip, wheel 1 above its
-# upper one, or a few degrees inside, where the gap is short). Lost (unstable) at -35 and beyond and
-# at -14 and above, roll 0 included: a lower wheel or the upper wheel crosses the opening, the body
-# loses that wheel's support, sinks toward the opening, the upper wheel unloads and spins up, and
-# the flow pushes the robot back while it yaws (docs/physics-findings.md section 8). Near the edges
-# the outcome depends on the seed (-37: lost at seed 3, passed at seed 2 with a 4 deg yaw excursion).
+# Roll -25 deg: inside the measured roll window in which the run passes (wheel 3 below the
+# opening's lower tip, wheel 1 above its upper one). Outside it, roll 0 included, a lower wheel or
+# the upper wheel crosses the opening, the body loses that wheel's support and the robot is lost.
+# The window's edges over seeds: docs/physics-findings.md section 8 (benches/remeasure/explore8.sh
+# tee_windows).
 start:
   axial_position_m: 0.5
   settle_s: 1

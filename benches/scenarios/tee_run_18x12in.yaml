@@ -30,10 +30,9 @@ goal:
   timeout_s: 80
 
 # Body centre 0.5 m into the pipe, aligned; settle 1 s at zero speed before driving.
-# Roll -25 deg: measured window (seed 1, this file otherwise unchanged) in which the run passes with
-# |pitch|, |yaw| under 2 deg: -50 to -2 deg. Lost (unstable) at -53 and beyond and at 0 and above:
-# the lower wheel on the branch's side (roll 0) or the upper wheel (roll -53) crosses the opening
-# (docs/physics-findings.md section 8).
+# Roll -25 deg: inside the measured roll window in which the run passes. Outside it the lower wheel
+# on the branch's side or the upper wheel crosses the opening and the robot is lost. The window's
+# edges over seeds: docs/physics-findings.md section 8 (benches/remeasure/explore8.sh tee_windows).
 start:
   axial_position_m: 0.5
   settle_s: 1

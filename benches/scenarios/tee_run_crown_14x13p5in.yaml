@@ -1,9 +1,9 @@
 # Straight through a near-equal tee whose branch leaves upward (pipes/tee_near_equal_up_14in.yaml:
 # 14 x 13.5 in, a riser tee), against a low 0.2 m/s flow, with the predictive rescue and the
 # balanced lift. `inpipe run benches/scenarios/tee_run_crown_14x13p5in.yaml --rescue off|reactive|predictive`.
-# Outcomes (seed 1; predictive seeds 1-8): off lost_contact at s = 2.79 m, reactive unstable at
-# 2.79 m, predictive passed with one activation (tests/integration/test_rescue_loop.cpp CrownTee.*,
-# docs/physics-findings.md section 8).
+# Outcomes: predictive passes (the catalog's count over seeds 1-16, tests/catalog/outcomes.csv); off
+# and reactive are lost over the opening (CrownTee.* in tests/integration/test_rescue_loop.cpp; the
+# outcomes over seeds in docs/physics-findings.md section 8).
 #
 # The opening spans 2 asin(13.5/14) = 149 deg of the run's wall around the crown: in the upright V
 # stance (roll 0) it lies across the track of wheel 1, the upper wheel, from s = 2.729 to 3.071 m
@@ -27,12 +27,10 @@
 # past it, lands at s = 3.16 m on the far side; the stabilizer takes over, its angles within 0.11
 # deg after the tee.
 #
-# Where it stops working (measured, seed 1): at the fitted 0.43 m/s flow no wheel can be lifted
-# (section 9): the balancer's trim at the pass speed, -54.6 deg, lies beyond monitor.unstable_angle,
-# so the run refuses the lift and the machine runs as the paper's; the run ends stuck (from 0.5 m
-# in: at s = 2.77 m, no activation). Against 0.25 and 0.28 m/s the lift is made (trim -21, -27 deg)
-# and the robot is lost while balanced, the lean overshooting past 30 deg; 0-0.2 m/s pass (seeds
-# 1-4). In still water it passes, with two activations. Started rolled: the window below.
+# Where it stops working: against the fitted flow the balancer's trim at the pass speed lies beyond
+# monitor.unstable_angle, the lift is refused and the run ends stuck; at flows a little above this
+# file's the lift is made and the robot is lost while balanced; in still water it passes. The flow
+# table over seeds: docs/physics-findings.md section 8 (benches/remeasure/explore8.sh crown_flow).
 name: tee_run_crown_14x13p5in
 
 robot: {file: ../../robots/smartcrawler.yaml, arm_module: auto}
@@ -61,11 +59,10 @@ goal:
   timeout_s: 80
 
 # Body centre 0.5 m into the pipe, aligned; settle 1 s at zero speed before driving.
-# Roll 0: wheel 1 under the branch. Roll window (seed 1, predictive, this file otherwise unchanged,
-# at -40, -30 to 30 every 5 deg, and 40): passed from -20 to 20 deg with |pitch| under 0.22 deg; at
-# +-25 unstable (the robot, balanced on two wheels that no longer straddle the crown, rolls on);
-# -30 passed with pitch up to 17.9 deg, 30 unstable; +-40 lost_contact. Roll is unactuated, the
-# balancer holds tilt and heading only (docs/physics-findings.md section 8).
+# Roll 0: wheel 1 under the branch. Started rolled, the robot rolls on while balanced on two wheels
+# (roll is unactuated; the balancer holds tilt and heading only) and wheel 1 may not land again: the
+# roll window over seeds is in docs/physics-findings.md section 8 (benches/remeasure/explore8.sh
+# crown_roll).
 start:
   axial_position_m: 0.5
   settle_s: 1

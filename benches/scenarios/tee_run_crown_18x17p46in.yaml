@@ -1,17 +1,14 @@
 # Straight through a near-equal tee whose branch leaves upward (pipes/tee_near_equal_up_18in.yaml:
 # 18 x 17.46 in) with the 18 in arm module, against a low 0.2 m/s flow, with the predictive rescue
 # and the balanced lift: tee_run_crown_14x13p5in.yaml's case in a second diameter (its comment has
-# the physics). Outcomes (seed 1; predictive seeds 1-8): off stuck at s = 2.74 m (wheel 1 hangs in
-# the opening on its string, the robot yawed 10 deg), reactive lost_contact at 2.69 m, predictive
-# passed with one activation (tests/integration/test_rescue_loop.cpp CrownTee.*).
+# the physics). Outcomes: predictive passes (the catalog's count over seeds 1-16); off and reactive
+# are lost over the opening (CrownTee.*; docs/physics-findings.md section 8).
 #
 # The opening spans 2 asin(0.97) = 152 deg around the crown, across wheel 1's track from s = 2.678
-# to 3.122 m. Balanced across it the robot leans down to -20 deg, the lower wheels pressed with up
-# to 44 N; wheel 1 touches nothing over the opening and lands at s = 3.17 m; angles within 0.09 deg
-# after the tee. Against other flows (seeds 1-4): 0-0.2 m/s passed; 0.25 and 0.28 m/s lost while
-# balanced (trim -22, -28 deg); from 0.3 m/s the lift is refused (trim beyond monitor.unstable_angle):
-# at 0.3 m/s the paper's machine then tips the robot (unstable at s = 2.70 m), at 0.35 m/s and the
-# fitted flow it ends stuck (2.53 m) (docs/physics-findings.md section 8).
+# to 3.122 m. Balanced across it the robot leans down and the lower wheels carry it; wheel 1 touches
+# nothing over the opening and lands past it. Against higher flows the lift is lost while balanced
+# or refused (the trim beyond monitor.unstable_angle); the flow table over seeds is in
+# docs/physics-findings.md section 8 (benches/remeasure/explore8.sh crown_flow).
 name: tee_run_crown_18x17p46in
 
 robot: {file: ../../robots/smartcrawler.yaml, arm_module: auto}
@@ -40,10 +37,9 @@ goal:
   timeout_s: 80
 
 # Body centre 0.5 m into the pipe, aligned; settle 1 s at zero speed before driving.
-# Roll 0: wheel 1 under the branch. Roll window (seed 1, predictive, this file otherwise unchanged,
-# at -40, -30 to 30 every 5 deg, and 40): passed from -15 to 15 deg with |pitch| under 0.27 deg; at
-# +-20, -25, +-30 passed with pitch up to 12-16 deg, at 25 and +-40 unstable. Roll is unactuated,
-# the balancer holds tilt and heading only (docs/physics-findings.md section 8).
+# Roll 0: wheel 1 under the branch. Started rolled, the robot rolls on while balanced on two wheels
+# (roll is unactuated; the balancer holds tilt and heading only): the roll window over seeds is in
+# docs/physics-findings.md section 8 (benches/remeasure/explore8.sh crown_roll).
 start:
   axial_position_m: 0.5
   settle_s: 1

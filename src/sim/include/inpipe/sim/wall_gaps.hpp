@@ -23,7 +23,8 @@ Eigen::Vector2d body_offset_from_arms(const Assets& a, const std::array<double, 
 // over it) while that end is within the look-ahead horizon, until the contact is one wheel radius
 // past the far end (assumed: the landing wheel, a sphere of radius r_w, then clears the far rim).
 // Gaps shorter than a wheel diameter are not reported (assumed: the tyre bridges them; the 14 x 12 in
-// tee's roll window brackets it, docs/physics-findings.md section 8).
+// tee's measured roll window says it bridges a little more, so the threshold errs on the safe side,
+// docs/physics-findings.md section 8).
 // Like the phase machine, this works from where the robot believes it is: arc length s_est (the
 // wheels' contact plane), roll, and the body's offset from the pipe's axis (body_offset_from_arms).
 // Wheel i's track line is where the ray from the body's axis along u_i meets the circle of the
