@@ -13,11 +13,16 @@ foreach(m IN LISTS INPIPE_MODULES)
   endif()
 endforeach()
 # `--target unit_tests`: the unit tests alone (.ci/run's sanitizer step); ScenarioReference runs inpipe.
+# Every target a unit directory defines (a module may have more than its test_<m>, e.g. design's
+# test_design_study): a test executable left out would be discovered as <name>_NOT_BUILT and fail.
 add_custom_target(unit_tests)
 add_dependencies(unit_tests inpipe)
 foreach(m IN LISTS INPIPE_MODULES)
-  if(TARGET test_${m})
-    add_dependencies(unit_tests test_${m})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${m}/CMakeLists.txt)
+    get_property(unit_targets DIRECTORY unit/${m} PROPERTY BUILDSYSTEM_TARGETS)
+    if(unit_targets)
+      add_dependencies(unit_tests ${unit_targets})
+    endif()
   endif()
 endforeach()
 add_subdirectory(integration)
