@@ -144,6 +144,11 @@ std::vector<std::string> write_robots(const config::DesignStudy& st, const Desig
   std::vector<std::string> files;
   for (std::size_t k : reported) {
     const DesignRecord& d = designs[k];
+    // The base design is the base robot itself: no file that would mark its values `designed`.
+    if (d.stage == "base") {
+      files.push_back("the base robot, " + std::filesystem::path(st.base_robot_file).filename().string());
+      continue;
+    }
     std::vector<config::RobotOverride> ov;
     for (std::size_t j = 0; j < st.parameters.size(); ++j) ov.push_back({st.parameters[j].key, d.values[j], st.parameters[j].unit});
     const std::string header =

@@ -4,6 +4,7 @@
 // fails here and must be re-measured, as tests/negotiation does for the paper's robot.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -66,6 +67,51 @@ TEST(DesignedGate, StepHeight8AgainstThePapersRobot) {
   EXPECT_EQ(best, (std::vector<std::string>{"passed", "passed", "passed", "unstable", "stuck", "stuck"}));
   const std::vector<std::string> paper = sweep_outcomes("", "design_sweep_step_off.yaml");
   EXPECT_EQ(paper, (std::vector<std::string>{"passed", "stuck", "stuck", "stuck", "stuck", "stuck"}));
+}
+
+// The outcomes, in replicate order, of one (height, rescue mode) point of a sweep file at every
+// replicate (the sweep's seeds: the same as in the design study that measured it), with the robot
+// file's robot ("" = the sweep's own robot, the paper's).
+std::vector<std::string> point_outcomes(const std::string& robot_file, const std::string& sweep_file, double height_mm,
+                                        config::RescueMode mode) {
+  const config::Study st = config::load_study_file(kRoot + "/benches/studies/" + sweep_file);
+  std::vector<std::string> out;
+  for (const config::TrialPoint& p : config::study_trials(st, false)) {
+    if (std::abs(p.height_m * 1000.0 - height_mm) > 1e-9 || p.mode != mode) continue;
+    config::Scenario s = config::trial_scenario(st, p);
+    if (!robot_file.empty()) s.robot = config::load_robot_file(kRoot + "/robots/designed/" + robot_file);
+    out.push_back(sim::to_string(sim::run(sim::build_assets(s)).outcome));
+  }
+  EXPECT_EQ(out.size(), static_cast<std::size_t>(st.seeds)) << sweep_file << " " << height_mm << " mm";
+  return out;
+}
+
+const std::vector<std::string> kAllPassed(8, "passed");
+
+// design_step_seeds_4, the full-ring step's best design over 8 seeds (docs/design-study.md 3.2):
+// every seed passes 3 mm, 6 of 8 pass 4 mm; the reactive rescue loses the 2 mm step at 5 seeds
+// that the predictive mode passes (3.3). The paper's robot loses 3 mm at every seed.
+TEST(DesignedGate, StepSeeds4OverEightSeeds) {
+  const std::string f = "design_step_seeds_4.yaml", sweep = "design_sweep_step_seeds.yaml";
+  using config::RescueMode;
+  EXPECT_EQ(point_outcomes(f, sweep, 3, RescueMode::off), kAllPassed);
+  EXPECT_EQ(point_outcomes(f, sweep, 4, RescueMode::off),
+            (std::vector<std::string>{"passed", "passed", "passed", "unstable", "passed", "passed", "unstable", "passed"}));
+  EXPECT_EQ(point_outcomes(f, sweep, 2, RescueMode::reactive),
+            (std::vector<std::string>{"stuck", "passed", "stuck", "passed", "stuck", "stuck", "passed", "stuck"}));
+  EXPECT_EQ(point_outcomes(f, sweep, 2, RescueMode::predictive), kAllPassed);
+  EXPECT_EQ(point_outcomes("", sweep, 3, RescueMode::off), std::vector<std::string>(8, "stuck"));
+}
+
+// design_block_seeds_3, the paper's block's best design over 8 seeds (3.2): every seed passes the
+// 10 mm block and tips at 11 mm; the paper's robot passes 6 mm and tips at 7 mm.
+TEST(DesignedGate, BlockSeeds3OverEightSeeds) {
+  const std::string f = "design_block_seeds_3.yaml", sweep = "design_sweep_block_seeds.yaml";
+  using config::RescueMode;
+  EXPECT_EQ(point_outcomes(f, sweep, 10, RescueMode::off), kAllPassed);
+  EXPECT_EQ(point_outcomes(f, sweep, 11, RescueMode::off), std::vector<std::string>(8, "unstable"));
+  EXPECT_EQ(point_outcomes("", sweep, 6, RescueMode::off), kAllPassed);
+  EXPECT_EQ(point_outcomes("", sweep, 7, RescueMode::off), std::vector<std::string>(8, "unstable"));
 }
 
 }  // namespace
