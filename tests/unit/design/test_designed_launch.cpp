@@ -71,8 +71,10 @@ struct Reported {
   double theta_max_deg, a_m, pivot_m, wheel_m;
 };
 
-// docs/design-study.md 3.2-3.3: the step's best design over seeds and the block's.
+// docs/design-study.md 3.2-3.3: the step's two best designs over seeds (every seed to 3 mm; the
+// highest pass rate to 6 mm) and the block's.
 const Reported kStep{"design_step_seeds_4.yaml", "launch_328p2mm_to_14in.yaml", 70.3, 0.083, 0.061, 0.071};
+const Reported kStepMore{"design_step_seeds_more_3.yaml", "launch_334p2mm_to_14in.yaml", 70.3, 0.083, 0.061, 0.074};
 const Reported kBlock{"design_block_seeds_3.yaml", "launch_326p5mm_to_14in.yaml", 65.6, 0.105, 0.058, 0.057};
 
 void expect_folded(const Reported& d) {
@@ -118,6 +120,7 @@ std::map<std::string, int> insertion_outcomes(const std::string& scenario, const
 }
 
 TEST(DesignedLaunch, StepDesignFoldedDiameterAndLaunchTube) { expect_folded(kStep); }
+TEST(DesignedLaunch, StepMoreDesignFoldedDiameterAndLaunchTube) { expect_folded(kStepMore); }
 TEST(DesignedLaunch, BlockDesignFoldedDiameterAndLaunchTube) { expect_folded(kBlock); }
 
 // In its smallest tube each design enters as the paper's robot does in 340.3 mm: with the upper
@@ -134,6 +137,7 @@ void expect_insertion(const Reported& d) {
 }
 
 TEST(DesignedLaunch, StepDesignInItsSmallestTubeSeeds1To4) { expect_insertion(kStep); }
+TEST(DesignedLaunch, StepMoreDesignInItsSmallestTubeSeeds1To4) { expect_insertion(kStepMore); }
 TEST(DesignedLaunch, BlockDesignInItsSmallestTubeSeeds1To4) { expect_insertion(kBlock); }
 
 }  // namespace

@@ -1,0 +1,23 @@
+# Designed by the design study design_step_seeds_more (design_step_seeds_more.yaml), design 2.
+# Result: largest step height with Wilson lower bound >= 0.65 (rescue off): 2 mm; sweep trials passed 44/64; upper wheel's wall press 5.29596 N.
+# Every value below is source designed: chosen by the study, not the paper's; the rest is the base robot's.
+# Replay: build/benches/design_study benches/studies/design_step_seeds_more.yaml --out DIR  (its designs.csv row 2; the trials' resolved scenarios,
+# with this robot inline, are initial/trials/000128.yaml and the following files there; `inpipe run FILE` runs one).
+base: "../smartcrawler.yaml"
+name: "design_step_seeds_more_2"
+arm:
+  length: {value: 83, unit: "mm", source: designed, note: "design study design_step_seeds_more, design 2"}
+  modules:
+    - {name: "12in", pivot_radius: {value: 55, unit: "mm", source: assumed, note: "for 12 in pipes"}}
+    - {name: "14in", pivot_radius: {value: 61, unit: "mm", source: designed, note: "design study design_step_seeds_more, design 2"}}
+    - {name: "16in", pivot_radius: {value: 105, unit: "mm", source: assumed, note: "for 16 in pipes"}}
+    - {name: "18in", pivot_radius: {value: 130, unit: "mm", source: assumed, note: "for 18 in pipes"}}
+    - {name: "20in", pivot_radius: {value: 155, unit: "mm", source: assumed, note: "for 20 in pipes"}}
+    - {name: "22in", pivot_radius: {value: 180, unit: "mm", source: assumed, note: "for 22 in pipes"}}
+spring:
+  stiffness: {value: 3, unit: "N/mm", source: designed, note: "design study design_step_seeds_more, design 2"}
+  a: {value: 83, unit: "mm", source: designed, note: "design study design_step_seeds_more, design 2"}
+  theta_max: {value: 70.3, unit: "deg", source: designed, note: "design study design_step_seeds_more, design 2"}
+wheel:
+  radius: {value: 74, unit: "mm", source: designed, note: "design study design_step_seeds_more, design 2"}
+  friction: {value: 0.73, unit: "1", source: designed, note: "design study design_step_seeds_more, design 2"}
