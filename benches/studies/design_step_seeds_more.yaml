@@ -2,7 +2,7 @@
 # designs of design_step_height.yaml that passed 6 mm at its one seed (its local-stage designs 17,
 # 20 and 22: design 8 with a stiffer spring and a 73-74 mm wheel), as designs 1-3 here, and the
 # paper's robot (design 0), on design_step_seeds.yaml's step at 1-8 mm with the same 8 seeds per
-# height, rescue off (design_sweep_step_seeds_off.yaml). The level as in design_step_seeds.yaml:
+# height, rescue off, reactive and predictive (design_sweep_step_seeds.yaml). The level as in design_step_seeds.yaml:
 # a Wilson 95 % lower bound >= 0.65, which with 8 seeds only 8 of 8 passes meet.
 kind: design_study
 name: design_step_seeds_more
@@ -30,7 +30,7 @@ constraints:
   - {name: length, kind: length_budget, max_mm: 300}
 
 objective:
-  sweep: design_sweep_step_seeds_off.yaml
+  sweep: design_sweep_step_seeds.yaml
   obstacle: step
   seeds: 8
   quick_seeds: 1

@@ -1,8 +1,8 @@
 # Designed by the design study design_step_seeds_more (design_step_seeds_more.yaml), design 2.
-# Result: largest step height with Wilson lower bound >= 0.65 (rescue off): 2 mm; sweep trials passed 44/64; upper wheel's wall press 5.29596 N.
+# Result: largest step height with Wilson lower bound >= 0.65 (rescue off): 2 mm; largest step height with Wilson lower bound >= 0.65 (rescue reactive): 1 mm; largest step height with Wilson lower bound >= 0.65 (rescue predictive): 1 mm; sweep trials passed 69/192; upper wheel's wall press 5.29596 N.
 # Every value below is source designed: chosen by the study, not the paper's; the rest is the base robot's.
 # Replay: build/benches/design_study benches/studies/design_step_seeds_more.yaml --out DIR  (its designs.csv row 2; the trials' resolved scenarios,
-# with this robot inline, are initial/trials/000128.yaml and the following files there; `inpipe run FILE` runs one).
+# with this robot inline, are initial/trials/000384.yaml and the following files there; `inpipe run FILE` runs one).
 base: "../smartcrawler.yaml"
 name: "design_step_seeds_more_2"
 arm:

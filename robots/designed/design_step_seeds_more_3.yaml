@@ -1,8 +1,8 @@
 # Designed by the design study design_step_seeds_more (design_step_seeds_more.yaml), design 3.
-# Result: largest step height with Wilson lower bound >= 0.65 (rescue off): 1 mm; sweep trials passed 46/64; upper wheel's wall press 5.13578 N.
+# Result: largest step height with Wilson lower bound >= 0.65 (rescue off): 1 mm; largest step height with Wilson lower bound >= 0.65 (rescue reactive): 1 mm; largest step height with Wilson lower bound >= 0.65 (rescue predictive): 1 mm; sweep trials passed 71/192; upper wheel's wall press 5.13578 N.
 # Every value below is source designed: chosen by the study, not the paper's; the rest is the base robot's.
 # Replay: build/benches/design_study benches/studies/design_step_seeds_more.yaml --out DIR  (its designs.csv row 3; the trials' resolved scenarios,
-# with this robot inline, are initial/trials/000192.yaml and the following files there; `inpipe run FILE` runs one).
+# with this robot inline, are initial/trials/000576.yaml and the following files there; `inpipe run FILE` runs one).
 base: "../smartcrawler.yaml"
 name: "design_step_seeds_more_3"
 arm:

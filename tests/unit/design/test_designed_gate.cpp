@@ -106,7 +106,7 @@ TEST(DesignedGate, StepSeeds4OverEightSeeds) {
 // design_step_seeds_more_3 (74 mm wheel, 2.9 N/mm), the highest pass rate over 1-6 mm (3.2):
 // every seed passes the 6 mm step and none the 7 mm one, but one seed of 8 tips at 2 mm.
 TEST(DesignedGate, StepSeedsMore3OverEightSeeds) {
-  const std::string f = "design_step_seeds_more_3.yaml", sweep = "design_sweep_step_seeds_off.yaml";
+  const std::string f = "design_step_seeds_more_3.yaml", sweep = "design_sweep_step_seeds.yaml";
   using config::RescueMode;
   EXPECT_EQ(point_outcomes(f, sweep, 6, RescueMode::off), kAllPassed);
   EXPECT_EQ(point_outcomes(f, sweep, 7, RescueMode::off), std::vector<std::string>(8, "unstable"));
