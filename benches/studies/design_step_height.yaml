@@ -5,7 +5,7 @@
 # seed per height (common random numbers: the same seed for every design, so the score is a
 # deterministic function of the design). A height counts when its trial passed and every lower
 # one did (the Wilson lower bound of 1 of 1 is 0.21 >= the level 0.2): a search criterion, not a
-# rate; design_step_rescue.yaml reruns the best designs over seeds and rescue modes.
+# rate; design_step_seeds.yaml reruns the best designs over seeds and rescue modes.
 kind: design_study
 name: design_step_height
 base_robot: ../../robots/smartcrawler.yaml

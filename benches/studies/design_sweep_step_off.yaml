@@ -1,6 +1,6 @@
 # design_step_height.yaml's search set: design_sweep_14in.yaml's full-ring step, rescue off,
 # heights 2-15 mm (the cost of a search on a shared machine; the rescue modes are compared on the
-# best designs by design_step_rescue.yaml).
+# best designs over 8 seeds by design_step_seeds.yaml).
 name: design_sweep_step_off
 
 base_scenario: default
