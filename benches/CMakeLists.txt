@@ -26,3 +26,6 @@ target_link_libraries(bench_contact PRIVATE inpipe::sim inpipe::config)
 # The design study: a robot family searched with NLopt over the study runner (docs/design-study.md).
 add_executable(design_study design_study.cpp)
 target_link_libraries(design_study PRIVATE inpipe::design inpipe::study inpipe::config)
+# Compliant retraction over seeds (docs/physics-findings.md section 9; benches/remeasure/run.sh explore9).
+add_executable(compliance_sweep remeasure/compliance_sweep.cpp)
+target_link_libraries(compliance_sweep PRIVATE inpipe::sim inpipe::config)

@@ -1,18 +1,22 @@
 #!/bin/sh
-# Regenerates the tables of docs/physics-findings.md sections 3, 3.1, 9 (the mounds), 10 and 11 at
+# Regenerates the tables of docs/physics-findings.md sections 3, 3.1, 9, 10 and 11 at
 # the repository's defaults (whatever contact, wheel motor and localization they are when it runs).
 # Run from the repository root after building (README's first command):
 #   benches/remeasure/run.sh [OUT_DIR] [PART...]
-# PARTs: drive friction mounds s10 s11 (default: all). Each study writes OUT_DIR/<name>/report.md,
-# whose "largest height negotiated" table and counts are what the sections quote. On 2 threads:
-# drive ~2 min, friction ~1 min, mounds ~2 min, s10 ~6 min, s11 ~20 min (2026-12-21, loaded machine).
+# PARTs: drive friction mounds s10 s11 explore9 (default: all). Each study writes
+# OUT_DIR/<name>/report.md, whose "largest height negotiated" table and counts are what the sections
+# quote. On 2 threads: drive ~2 min, friction ~1 min, mounds ~2 min, s10 ~6 min, s11 ~20 min,
+# explore9 ~15 min (2026-12-21, loaded machine). explore9 is section 9's rescue_demo in its three
+# modes and in still water, its seed-1 explorations over seeds 1-4 (benches/remeasure/explore9_*.yaml,
+# compliance_sweep), and the [figures] lines of the compliance, two-wheel and rescue_demo tests.
 set -eu
 out=${1:-out/remeasure}
 [ $# -gt 0 ] && shift
-parts=${*:-drive friction mounds s10 s11}
+parts=${*:-drive friction mounds s10 s11 explore9}
 mkdir -p "$out"
 here=$(dirname "$0")
 sweep() { build/benches/obstacle_sweep "$1" --threads 2 --out "$out/$2" | sed -n '/^Negotiation rate/,/^Critical/p'; }
+set_run() { build/benches/monte_carlo "$1" --threads 2 --out "$out/$2" > "$out/$2.log"; cat "$out/$2/report.md"; }
 for part in $parts; do
   case $part in
     drive)  # section 3: the [figures] lines of the drive and climb tests at the default contact
@@ -32,6 +36,14 @@ for part in $parts; do
                nine_inch_crown_step nine_inch_crown_step_no_balance; do
         sweep "benches/studies/$s.yaml" "$s"
       done ;;
-    *) echo "run.sh: unknown part '$part' (allowed: drive friction mounds s10 s11)" >&2; exit 2 ;;
+    explore9)  # section 9: rescue_demo's modes, the seed-1 explorations over seeds 1-4, the tests' figures
+      set_run "$here/rescue_demo_modes.yaml" rescue_demo_modes
+      set_run "$here/rescue_demo_still_water.yaml" rescue_demo_still_water
+      set_run "$here/explore9_catalog.yaml" explore9_catalog
+      for s in strike strike_slow strike_0p1 largest; do sweep "$here/explore9_$s.yaml" "explore9_$s"; done
+      build/benches/compliance_sweep "$PWD/benches/scenarios" 4 | tee "$out/compliance_sweep.txt"
+      ctest --test-dir build -R 'RescueCompliance|TwoWheelBalanceLoop|RescueDemo' -V \
+        | grep '\[figures\]' > "$out/explore9_figures.txt"; cat "$out/explore9_figures.txt" ;;
+    *) echo "run.sh: unknown part '$part' (allowed: drive friction mounds s10 s11 explore9)" >&2; exit 2 ;;
   esac
 done
