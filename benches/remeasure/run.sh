@@ -5,8 +5,8 @@
 #   benches/remeasure/run.sh [OUT_DIR] [PART...]
 # PARTs: drive friction mounds s10 s11 explore9 (default: all). Each study writes
 # OUT_DIR/<name>/report.md, whose "largest height negotiated" table and counts are what the sections
-# quote. On 2 threads: drive ~2 min, friction ~1 min, mounds ~2 min, s10 ~6 min, s11 ~20 min,
-# explore9 ~15 min (2026-12-21, loaded machine). explore9 is section 9's rescue_demo in its three
+# quote. On 2 threads: drive ~2 min, friction ~1 min, mounds ~2 min, s10 ~15 min, s11 ~25 min,
+# explore9 ~12 min (2026-12-21, machine load about 7). explore9 is section 9's rescue_demo in its three
 # modes and in still water, its seed-1 explorations over seeds 1-4 (benches/remeasure/explore9_*.yaml,
 # compliance_sweep), and the [figures] lines of the compliance, two-wheel and rescue_demo tests.
 set -eu
