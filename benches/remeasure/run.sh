@@ -6,9 +6,11 @@
 # PARTs: drive friction mounds s10 s11 explore9 (default: all). Each study writes
 # OUT_DIR/<name>/report.md, whose "largest height negotiated" table and counts are what the sections
 # quote. On 2 threads: drive ~2 min, friction ~1 min, mounds ~2 min, s10 ~15 min, s11 ~25 min,
-# explore9 ~12 min (2026-12-21, machine load about 7). explore9 is section 9's rescue_demo in its three
-# modes and in still water, its seed-1 explorations over seeds 1-4 (benches/remeasure/explore9_*.yaml,
-# compliance_sweep), and the [figures] lines of the compliance, two-wheel and rescue_demo tests.
+# explore9 ~13 min (2026-12-21, machine load about 7). explore9 is section 9's rescue_demo in its three
+# modes, in still water and at 0.2 m/s cruise, its seed-1 explorations over seeds 1-4
+# (benches/remeasure/explore9_*.yaml; compliance_sweep, every compliance row but the two with a
+# torque-proportional tension, ~1.5 min), and the [figures] lines of the compliance, two-wheel and
+# rescue_demo tests.
 set -eu
 out=${1:-out/remeasure}
 [ $# -gt 0 ] && shift
