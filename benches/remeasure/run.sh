@@ -41,6 +41,7 @@ for part in $parts; do
     explore9)  # section 9: rescue_demo's modes, the seed-1 explorations over seeds 1-4, the tests' figures
       set_run "$here/rescue_demo_modes.yaml" rescue_demo_modes
       set_run "$here/rescue_demo_still_water.yaml" rescue_demo_still_water
+      set_run "$here/rescue_demo_cruise_0p2.yaml" rescue_demo_cruise_0p2
       set_run "$here/explore9_catalog.yaml" explore9_catalog
       for s in strike strike_slow strike_0p1 largest; do sweep "$here/explore9_$s.yaml" "explore9_$s"; done
       build/benches/compliance_sweep "$PWD/benches/scenarios" 4 | tee "$out/compliance_sweep.txt"
