@@ -29,3 +29,6 @@ target_link_libraries(design_study PRIVATE inpipe::design inpipe::study inpipe::
 # Compliant retraction over seeds (docs/physics-findings.md section 9; benches/remeasure/run.sh explore9).
 add_executable(compliance_sweep remeasure/compliance_sweep.cpp)
 target_link_libraries(compliance_sweep PRIVATE inpipe::sim inpipe::config)
+# Balancing on two wheels over seeds (docs/physics-findings.md section 9; benches/remeasure/balance.sh).
+add_executable(balance_sweep remeasure/balance_sweep.cpp)
+target_link_libraries(balance_sweep PRIVATE inpipe::sim inpipe::config inpipe::control)

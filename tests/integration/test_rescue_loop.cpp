@@ -36,6 +36,7 @@
 #include "inpipe/sim/assets.hpp"
 #include "inpipe/sim/run.hpp"
 #include "inpipe/sim/two_wheel.hpp"
+#include "two_wheel_balance_run.hpp"
 
 namespace inpipe {
 namespace {
@@ -177,32 +178,11 @@ TEST(RescueLoop, PredictiveRetractsBeforeTheWheelReachesTheObstacleWithinTheTens
 // winch in tension mode, robot::RescueWinch::command_tension_N) from t = kTensionOn_s on, while the
 // stabilizer drives at 0.05 m/s (the rescue's pass speed) in the default 14 in pipe.
 
-constexpr double kTensionOn_s = 5.0;  // 4 s after the drive starts: at s = 0.69 m, speed settled
-
-struct Drive {
-  double speed_mps = 0.05;
-  bool still_water = false;      // flow speed 0 instead of the drag fit's
-  double flow_mps = std::nan("");  // else this flow speed (against the robot), when set
-  std::string obstacle;          // an inline obstacles entry, or none
-  double distance_m = 1.0;
-};
+using balance_run::Drive;
+using balance_run::kTensionOn_s;  // 4 s after the drive starts: at s = 0.69 m, speed settled
 
 config::Scenario drive_scenario(const Drive& d) {
-  std::ostringstream y;
-  y << "name: rescue_compliance\n"
-       "robot: {file: ../../robots/smartcrawler.yaml, arm_module: auto}\n"
-       "network: {file: ../../pipes/straight_14in.yaml}\n";
-  if (!d.obstacle.empty()) y << "obstacles:\n  - " << d.obstacle << "\n";
-  if (d.still_water) y << "flow: {speed_mps: 0}\n";
-  else if (!std::isnan(d.flow_mps)) y << "flow: {speed_mps: " << d.flow_mps << "}\n";
-  y << "goal: {distance_m: " << d.distance_m << ", speed_mps: " << d.speed_mps
-    << ", acceleration_mps2: 0.2, timeout_s: 40}\n"
-       "start: {axial_position_m: 0.5, settle_s: 1}\n"
-       "sensors: {imu_angle_noise_deg: 0.05, imu_rate_noise_deg_s: 0.2, speed_noise_mps: 0.002}\n";
-  config::Scenario sc = config::load_scenario_text(y.str(), "rescue_compliance.yaml",
-                                                   std::string(INPIPE_SOURCE_DIR) + "/benches/scenarios");
-  sc.rescue.mode = config::RescueMode::off;
-  return sc;
+  return balance_run::drive_scenario(d, std::string(INPIPE_SOURCE_DIR) + "/benches/scenarios");
 }
 
 LoopRun run_with_tension(const Drive& d, double tension_N) {
@@ -372,92 +352,12 @@ TEST(RunHooks, AWheelTorqueCommandReplacesTheStabilizersThroughTheMotorLimits) {
 // with the two-wheel balancer (designed on sim::two_wheel_balance_params at that arm angle, the
 // scenario's IMU noise on its inputs) and wheel 1 with 0 N m. After kHold_s the string is released;
 // 0.1 s after wheel 1 is back on the wall the stabilizer takes over again.
-constexpr double kHold_s = 3.0;
-
-struct BalanceRun {
-  LoopRun loop;
-  double t_off_s = std::nan("");      // wheel 1 left the wall
-  double longest_off_s = 0.0;         // longest stretch with wheel 1 off the wall
-  double t_handback_s = std::nan("");
-  double tilt_min_rad = 1e9, tilt_max_rad = -1e9, heading_max_rad = 0.0;  // settled: 1 s after engaging .. release
-  double speed_sum_mps = 0.0;
-  int settled_ticks = 0;
-  double trim_tilt_rad = 0.0;
-};
-
-// The lift: from kTensionOn_s for kHold_s, or (lift_from_s_m set) while the body's arc length is
-// in [lift_from_s_m, lift_to_s_m).
-struct Lift {
-  double from_s_m = std::nan(""), to_s_m = std::nan("");
-};
+using balance_run::BalanceRun;
+using balance_run::kHold_s;
+using balance_run::Lift;
 
 BalanceRun run_balancing(bool balance, std::uint64_t seed = 1, Drive d = Drive{}, Lift lift = Lift{}) {
-  if (std::isnan(d.flow_mps)) d.still_water = true;
-  config::Scenario sc = drive_scenario(d);
-  sc.monitor.lost_contact_s = 10.0;  // wheel 1 is off the wall on purpose
-  sc.sim.seed = seed;
-  BalanceRun br{{sim::build_assets(sc), {}, {}}};
-  const sim::Assets& a = br.loop.assets;
-  const double dt = a.dt_s;
-  const double beta_up = a.multibody.beta_min_rad;
-  control::TwoWheelBalancer balancer(sim::two_wheel_balance_params(a, beta_up), dt, d.speed_mps, a.torque_limit_Nm);
-  br.trim_tilt_rad = balancer.trim().tilt_rad;
-  Rng noise(derive_seed(seed, 100));
-  physics::RobotState x;
-  bool have = false, contact1 = true, engaged = false;
-  double t_engaged = std::nan(""), contact_since = 0.0, off_since = 0.0;
-  sim::RunHooks hooks;
-  hooks.after_step = [&](std::int64_t tick, const physics::PhysicsWorld& w) {
-    x = w.read_state();
-    have = true;
-    const double t = static_cast<double>(tick + 1) * dt;
-    const bool c = w.read_wheel_contacts()[0].in_contact();
-    if (!c && contact1) off_since = t;
-    if (c && !contact1) contact_since = t;
-    if (!c) br.longest_off_s = std::max(br.longest_off_s, t - off_since);
-    if (!c && std::isnan(br.t_off_s) && t > kTensionOn_s) br.t_off_s = t;
-    contact1 = c;
-  };
-  hooks.before_actuation = [&](std::int64_t tick, sim::RunControls& c) {
-    const double t = static_cast<double>(tick) * dt;
-    bool holding = t >= kTensionOn_s && t < kTensionOn_s + kHold_s;
-    if (!std::isnan(lift.from_s_m)) {
-      const double s_m = have ? a.route.nearest_s(x.X_WB.translation()) : 0.0;
-      holding = lift.from_s_m <= s_m && s_m < lift.to_s_m;
-    }
-    c.winch_target_beta_rad[0] = holding ? beta_up : std::numeric_limits<double>::quiet_NaN();
-    if (balance && holding && !contact1 && !engaged && std::isnan(t_engaged)) {
-      engaged = true;
-      t_engaged = t;
-    }
-    if (engaged && !holding && contact1 && t - contact_since >= 0.1) {
-      engaged = false;
-      br.t_handback_s = t;
-    }
-    c.wheel_torque_Nm.fill(std::numeric_limits<double>::quiet_NaN());
-    if (!engaged || !have) return;
-    const Eigen::Isometry3d X_WP = a.route.frame_at(a.route.nearest_s(x.X_WB.translation()));
-    const Euler123 e = euler123_from_rotation(X_WP.linear().transpose() * x.X_WB.linear());
-    const Eigen::Vector3d rates = euler123_rate_matrix(e).inverse() * (x.X_WB.linear().transpose() * x.w_WB_W);
-    const double v = x.v_WB_W.dot(X_WP.linear().col(0));
-    control::TwoWheelObservation o;
-    o.tilt_rad = e.yaw_rad + noise.normal(0.0, a.scenario.sensors.imu_angle_noise_rad);
-    o.tilt_rate_rad_s = rates.z() + noise.normal(0.0, a.scenario.sensors.imu_rate_noise_rad_s);
-    o.heading_rad = e.pitch_rad + noise.normal(0.0, a.scenario.sensors.imu_angle_noise_rad);
-    o.heading_rate_rad_s = rates.y() + noise.normal(0.0, a.scenario.sensors.imu_rate_noise_rad_s);
-    o.forward_speed_mps = v + noise.normal(0.0, a.scenario.sensors.speed_noise_mps);
-    const Eigen::Vector3d tau = balancer.torques(o);
-    c.wheel_torque_Nm = {tau(0), tau(1), tau(2)};
-    if (holding && t >= t_engaged + 1.0) {
-      br.tilt_min_rad = std::min(br.tilt_min_rad, e.yaw_rad);
-      br.tilt_max_rad = std::max(br.tilt_max_rad, e.yaw_rad);
-      br.heading_max_rad = std::max(br.heading_max_rad, std::abs(e.pitch_rad));
-      br.speed_sum_mps += v;
-      ++br.settled_ticks;
-    }
-  };
-  br.loop.result = sim::run(a, hooks);
-  return br;
+  return balance_run::run_balancing(balance, std::string(INPIPE_SOURCE_DIR) + "/benches/scenarios", seed, d, lift);
 }
 
 // The model's numbers for this robot: the mass is the robot's, G lies ahead of and above the lower
