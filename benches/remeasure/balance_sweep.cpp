@@ -13,12 +13,14 @@
 // stabilizer, the body's sag below the axis (2 s before the pull, settled), the lower arms' angle and
 // wheels' normal and friction force and balancer torque (settled means) and the run's outcome detail. "Settled": from 1 s after the balancer engaged to the
 // release.
-//   balance_sweep SCENARIO_DIR [SEEDS] [--earlier] [PART...]
+//   balance_sweep SCENARIO_DIR [SEEDS] [--earlier[=PIECES]] [PART...]
 // SCENARIO_DIR: the repository's benches/scenarios; PARTs: flow speed crown, default all. --earlier:
-// the earlier contact (meshed wall, rigid Coulomb sideways, Bullet's solver at 30 iterations) and
-// odometry, for the comparison; the robot file's wheel motor stays today's.
+// the earlier path's pieces, for the comparison: wall (the meshed wall), lateral (rigid Coulomb
+// sideways), solver (Bullet's solver at 30 iterations), odometry; comma-separated, default all four.
+// The robot file's wheel motor stays today's.
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <cstdlib>
 #include <functional>
 #include <string>
@@ -74,7 +76,7 @@ Case timed_case(const char* name, double speed_mps, double flow_mps, double hold
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: balance_sweep SCENARIO_DIR [SEEDS] [--earlier] [PART...]  (PARTs: flow speed crown)\n");
+    std::fprintf(stderr, "usage: balance_sweep SCENARIO_DIR [SEEDS] [--earlier[=wall,lateral,solver,odometry]] [PART...]  (PARTs: flow speed crown)\n");
     return 2;
   }
   const std::string dir = argv[1];
@@ -84,21 +86,36 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::vector<std::string> parts;
-  bool earlier = false;
+  std::string earlier;  // the earlier path's pieces to restore, comma-separated, or empty
   for (int i = 3; i < argc; ++i) {
-    if (std::string(argv[i]) == "--earlier") earlier = true;
-    else parts.push_back(argv[i]);
+    const std::string arg = argv[i];
+    if (arg == "--earlier") earlier = "wall,lateral,solver,odometry";
+    else if (arg.rfind("--earlier=", 0) == 0) earlier = arg.substr(10) + ",";
+    else parts.push_back(arg);
+  }
+  bool wall = false, lateral = false, solver = false, odometry = false;
+  for (std::size_t b = 0; b < earlier.size();) {
+    const std::size_t e = std::min(earlier.find(',', b), earlier.size());
+    const std::string piece = earlier.substr(b, e - b);
+    if (piece == "wall") wall = true;
+    else if (piece == "lateral") lateral = true;
+    else if (piece == "solver") solver = true;
+    else if (piece == "odometry") odometry = true;
+    else if (!piece.empty()) {
+      std::fprintf(stderr, "balance_sweep: unknown --earlier piece '%s' (allowed: wall lateral solver odometry)\n",
+                   piece.c_str());
+      return 2;
+    }
+    b = e + 1;
   }
   std::function<void(inpipe::config::Scenario&)> adjust;
-  if (earlier)
-    adjust = [](inpipe::config::Scenario& sc) {
-      sc.pipe.wall_model = inpipe::config::WallModel::mesh;
-      sc.pipe.wheel_lateral.kind = inpipe::physics::WheelLateral::coulomb;
-      sc.sim.contact_solver = inpipe::config::ContactSolver::bullet;
-      sc.sim.solver_iterations = 30;
-      sc.sensors.localization = inpipe::config::Localization::odometry;
+  if (wall || lateral || solver || odometry)
+    adjust = [=](inpipe::config::Scenario& sc) {
+      if (wall) sc.pipe.wall_model = inpipe::config::WallModel::mesh;
+      if (lateral) sc.pipe.wheel_lateral.kind = inpipe::physics::WheelLateral::coulomb;
+      if (solver) sc.sim.contact_solver = inpipe::config::ContactSolver::bullet, sc.sim.solver_iterations = 30;
+      if (odometry) sc.sensors.localization = inpipe::config::Localization::odometry;
     };
-  if (parts.empty()) parts = {"flow", "speed", "crown"};
   const double still = std::nan("");
   std::vector<Case> cases;
   for (const std::string& p : parts) {
