@@ -11,5 +11,7 @@ set -eu
 out=${1:-out/remeasure}
 [ $# -gt 0 ] && shift
 mkdir -p "$out"
-build/benches/balance_sweep "$PWD/benches/scenarios" 4 "$@" | tee "$out/balance_sweep.txt"
+name=balance_sweep
+case " $* " in *" --earlier"*) name=balance_sweep_earlier ;; esac
+build/benches/balance_sweep "$PWD/benches/scenarios" 4 "$@" | tee "$out/$name.txt"
 ctest --test-dir build -R 'TwoWheelBalanceLoop\.' -V | grep '\[figures\]' | tee "$out/balance_figures.txt"
