@@ -11,6 +11,8 @@
 # (benches/remeasure/explore9_*.yaml; compliance_sweep, every compliance row but the two with a
 # torque-proportional tension, ~1.5 min), and the [figures] lines of the compliance, two-wheel and
 # rescue_demo tests.
+# Section 9's balancing paragraph: benches/remeasure/balance.sh; section 8's explorations:
+# benches/remeasure/explore8.sh.
 set -eu
 out=${1:-out/remeasure}
 [ $# -gt 0 ] && shift
