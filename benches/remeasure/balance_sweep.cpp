@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "../../tests/integration/two_wheel_balance_run.hpp"
+#include "inpipe/core/error.hpp"
 
 namespace {
 
@@ -74,7 +75,7 @@ Case timed_case(const char* name, double speed_mps, double flow_mps, double hold
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int sweep_main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr, "usage: balance_sweep SCENARIO_DIR [SEEDS] [--earlier[=wall,lateral,solver,odometry]] [PART...]  (PARTs: flow speed crown)\n");
     return 2;
@@ -173,4 +174,17 @@ int main(int argc, char** argv) {
     }
   }
   return 0;
+}
+
+// Bad input (a scenario directory or file that does not load) exits 2 with the loader's message.
+int main(int argc, char** argv) {
+  try {
+    return sweep_main(argc, argv);
+  } catch (const inpipe::InputError& e) {
+    std::fprintf(stderr, "balance_sweep: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "balance_sweep: internal error: %s\n", e.what());
+    return 1;
+  }
 }

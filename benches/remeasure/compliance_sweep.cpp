@@ -20,6 +20,7 @@
 #include "inpipe/config/load.hpp"
 #include "inpipe/sim/assets.hpp"
 #include "inpipe/sim/run.hpp"
+#include "inpipe/core/error.hpp"
 
 namespace {
 
@@ -66,7 +67,7 @@ double mean_press(const inpipe::sim::RunResult& r, double t0, double t1) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int sweep_main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr, "usage: compliance_sweep SCENARIO_DIR [SEEDS [FIRST_CASE [LAST_CASE]]]\n");
     return 2;
@@ -177,4 +178,17 @@ int main(int argc, char** argv) {
     }
   }
   return 0;
+}
+
+// Bad input (a scenario directory or file that does not load) exits 2 with the loader's message.
+int main(int argc, char** argv) {
+  try {
+    return sweep_main(argc, argv);
+  } catch (const inpipe::InputError& e) {
+    std::fprintf(stderr, "compliance_sweep: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "compliance_sweep: internal error: %s\n", e.what());
+    return 1;
+  }
 }
