@@ -3,11 +3,13 @@
 // stabilizer drives at 0.05 m/s in the default 14 in pipe, the scenario of
 // tests/integration/test_rescue_loop.cpp's RescueCompliance tests, at the defaults, for each case,
 // tension and seed. The first three cases pull from t = 5 s (s = 0.69 m), as the tests; the
-// section's other obstacle rows from s = 1.0 m (the obstacle at 1.2 m), as their seed-1 runs did.
+// section's other obstacle rows from s = 1.0 m (the obstacle at 1.2 m), as their seed-1 runs did;
+// the last two pull with a tension proportional to wheel 1's torque (Case::per_torque).
 // Prints one line per run: case, tension, seed, outcome, wheel 1's mean press over the 2 s before
 // the pull and from 1 s after it (the first three cases), the run's end time and its detail.
 //   compliance_sweep SCENARIO_DIR [SEEDS [FIRST_CASE [LAST_CASE]]]
 // (SCENARIO_DIR: the repository's benches/scenarios; cases numbered from 0 as listed below.)
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -34,6 +36,10 @@ struct Case {
   double distance_m;
   std::vector<double> tensions_N;
   bool pull_at_s = false;  // pull from s = kObstacleTensionOn_s_m instead of t = kTensionOn_s
+  // tensions_N are gains (N of string per N m of wheel 1's applied torque, the last tick's; a
+  // driving torque only) instead of constant tensions: the pull cancels the press that wheel 1's
+  // traction adds through its arm (section 9's torque-proportional rows).
+  bool per_torque = false;
   double speed_mps = 0.05;
   double roll_deg = 0.0;
   inpipe::config::RescueMode mode = inpipe::config::RescueMode::off;
@@ -141,6 +147,13 @@ static int sweep_main(int argc, char** argv) {
   for (const int h : {20, 22})
     add("rolled 60, " + std::to_string(h) + " mm 60-span step under wheel 1", rolled_step(h), {0, 2, 4}, 0.05, 60,
         M::off);
+  // The two rows whose tension follows wheel 1's torque (last in the list, so the numbering above
+  // is kept): the 6 mm crown step at 27, 40 and 53 N per N m, the rolled 22 mm step at 15.
+  add("6 mm crown step, tension per wheel-1 torque", crown_step(6), {27, 40, 53}, 0.05, 0, M::off);
+  cases.back().per_torque = true;
+  add("rolled 60, 22 mm 60-span step under wheel 1, tension per wheel-1 torque", rolled_step(22), {15}, 0.05,
+      60, M::off);
+  cases.back().per_torque = true;
   for (std::size_t i = 0; i < names.size(); ++i) {
     cases[base_cases.size() + i].name = names[i].c_str();
     cases[base_cases.size() + i].obstacle = obstacles[i].c_str();
@@ -151,13 +164,14 @@ static int sweep_main(int argc, char** argv) {
     std::fprintf(stderr, "compliance_sweep: cases are 0-%zu, got %d-%d\n", cases.size() - 1, first, last);
     return 2;
   }
-  std::printf("case | tension (N) | seed | outcome | wheel 1 press before -> after (N) | t end (s) | detail\n");
+  std::printf("case | tension (N, or N per N m) | seed | outcome | wheel 1 press before -> after (N) | t end (s) | detail\n");
   for (int ci = first; ci <= last; ++ci) {
     const Case& c = cases[static_cast<std::size_t>(ci)];
     for (const double tension : c.tensions_N) {
       for (int seed = 1; seed <= seeds; ++seed) {
         const inpipe::sim::Assets a = inpipe::sim::build_assets(scenario(c, dir, static_cast<std::uint64_t>(seed)));
         inpipe::sim::RunHooks hooks;
+        double wheel1_torque_Nm = 0.0;  // wheel 1's applied torque, the last tick's
         bool reached = false;  // the body centre past kObstacleTensionOn_s_m (read after each step)
         hooks.after_step = [&](std::int64_t, const inpipe::physics::PhysicsWorld& w) {
           if (c.pull_at_s && !reached)
@@ -165,7 +179,11 @@ static int sweep_main(int argc, char** argv) {
         };
         hooks.before_actuation = [&](std::int64_t tick, inpipe::sim::RunControls& ctl) {
           const bool on = c.pull_at_s ? reached : static_cast<double>(tick) * a.dt_s >= kTensionOn_s;
-          if (tension > 0.0 && on) ctl.winch_tension_N[0] = tension;
+          const double pull_N = c.per_torque ? tension * std::max(0.0, wheel1_torque_Nm) : tension;
+          if (pull_N > 0.0 && on) ctl.winch_tension_N[0] = pull_N;
+        };
+        hooks.after_actuation = [&](std::int64_t, const inpipe::sim::Actuation& act) {
+          wheel1_torque_Nm = act.wheel_torque_Nm[0];
         };
         const inpipe::sim::RunResult r = inpipe::sim::run(a, hooks);
         const double press_before = c.pull_at_s ? std::nan("") : mean_press(r, kTensionOn_s - 2.0, kTensionOn_s);

@@ -8,8 +8,8 @@
 # quote. On 2 threads: drive ~2 min, friction ~1 min, mounds ~2 min, s10 ~15 min, s11 ~25 min,
 # explore9 ~13 min (2026-12-21, machine load about 7). explore9 is section 9's rescue_demo in its three
 # modes, in still water and at 0.2 m/s cruise, its seed-1 explorations over seeds 1-4
-# (benches/remeasure/explore9_*.yaml; compliance_sweep, every compliance row but the two with a
-# torque-proportional tension, ~1.5 min), and the [figures] lines of the compliance, two-wheel and
+# (benches/remeasure/explore9_*.yaml; compliance_sweep, every compliance row, ~1.5 min), and the
+# [figures] lines of the compliance, two-wheel and
 # rescue_demo tests.
 # Section 9's balancing paragraph: benches/remeasure/balance.sh; section 8's explorations:
 # benches/remeasure/explore8.sh.
