@@ -32,3 +32,6 @@ target_link_libraries(compliance_sweep PRIVATE inpipe::sim inpipe::config)
 # Balancing on two wheels over seeds (docs/physics-findings.md section 9; benches/remeasure/balance.sh).
 add_executable(balance_sweep remeasure/balance_sweep.cpp)
 target_link_libraries(balance_sweep PRIVATE inpipe::sim inpipe::config inpipe::control)
+# An arm held by its string across a tee's opening (docs/physics-findings.md section 8, "Tees").
+add_executable(held_arm remeasure/held_arm.cpp)
+target_link_libraries(held_arm PRIVATE inpipe::sim inpipe::config)

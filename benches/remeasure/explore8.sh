@@ -1,11 +1,12 @@
 #!/bin/sh
 # Regenerates the single-run explorations of docs/physics-findings.md section 8 at the repository's
 # defaults (whatever contact, wheel motor and localization they are when it runs), seeds 1-4 each.
-# Run from the repository root after building inpipe and monte_carlo (README's first command, then
-# `cmake --build build -j2 --target inpipe monte_carlo`):
+# Run from the repository root after building inpipe, monte_carlo and held_arm (README's first
+# command, then `cmake --build build -j2 --target inpipe monte_carlo held_arm`):
 #   benches/remeasure/explore8.sh [OUT_DIR] [PART...]
 # PARTs (named after section 8's tables): sediment beads bends bend_roll tee_windows near_equal
-# crown_modes crown_flow crown_roll riser riser_rolled, and earlier (the outcomes that moved, on the
+# crown_modes crown_flow crown_roll riser riser_rolled, held_arm (benches/remeasure/held_arm.cpp: an
+# arm held by its string across the 14 x 12 in tee's opening at roll 0), and earlier (the outcomes that moved, on the
 # earlier path beside today's: section8/earlier_*.yaml) (default: all, one after another). Each is a
 # scenario-set study (benches/remeasure/section8/PART.yaml) written to OUT_DIR/PART/ (report.md,
 # trials.csv, trials/*.yaml to replay a trial); the table printed is section8/summarize.py's.
@@ -15,7 +16,7 @@
 set -eu
 out=${1:-out/explore8}
 [ $# -gt 0 ] && shift
-parts=${*:-sediment beads bends bend_roll tee_windows near_equal crown_modes crown_flow crown_roll riser riser_rolled earlier}
+parts=${*:-sediment beads bends bend_roll tee_windows near_equal crown_modes crown_flow crown_roll riser riser_rolled held_arm earlier}
 here=$(dirname "$0")/section8
 mkdir -p "$out"
 study() {
@@ -46,7 +47,8 @@ for part in $parts; do
     sediment|beads|bends|tee_windows|near_equal|crown_modes|crown_roll|riser|riser_rolled) study "$part" ;;
     bend_roll) study bend_roll; replay bend_roll 1 roll ;;
     crown_flow) study crown_flow; replay crown_flow '$4 == 1' trim ;;
+    held_arm) mkdir -p "$out/held_arm"; build/benches/held_arm "$PWD/benches/scenarios" 4 | tee "$out/held_arm/table.txt" ;;
     earlier) study earlier_beads; study earlier_bends; study earlier_tees; study earlier_bend_roll; replay earlier_bend_roll 1 roll ;;
-    *) echo "explore8.sh: unknown part '$part' (allowed: sediment beads bends bend_roll tee_windows near_equal crown_modes crown_flow crown_roll riser riser_rolled earlier)" >&2; exit 2 ;;
+    *) echo "explore8.sh: unknown part '$part' (allowed: sediment beads bends bend_roll tee_windows near_equal crown_modes crown_flow crown_roll riser riser_rolled held_arm earlier)" >&2; exit 2 ;;
   esac
 done
