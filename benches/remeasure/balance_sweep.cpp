@@ -138,6 +138,9 @@ static int sweep_main(int argc, char** argv) {
         std::snprintf(buf, sizeof buf, "still water, %.2f m/s, 5 s lift", v);
         cases.push_back(timed_case(buf, v, still, 5.0));
       }
+      // Handing back to the stabilizer at wheel 1's first touch instead of 0.1 s after it.
+      cases.push_back(timed_case("still water, 0.05 m/s, 5 s lift, hand-back at the first touch", 0.05, still, 5.0));
+      cases.back().lift.handback_after_contact_s = 0.0;
     } else if (p == "crown") {
       for (const double h : {10.0, 12.0, 15.0, 16.0, 17.0, 20.0})
         for (const bool on : {false, true}) cases.push_back(step_case("still water, 0.05 m/s", h, 0.05, still, on));

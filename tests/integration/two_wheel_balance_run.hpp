@@ -64,6 +64,7 @@ struct Lift {
   double from_s_m = std::nan(""), to_s_m = std::nan("");
   double hold_s = kHold_s;
   double lost_contact_s = 10.0;  // the monitor's limit on wheel 1 off the wall (off on purpose)
+  double handback_after_contact_s = 0.1;  // the stabilizer takes over this long after wheel 1 is back
 };
 
 struct BalanceRun {
@@ -149,7 +150,7 @@ inline BalanceRun run_balancing(bool balance, const std::string& scenario_dir, s
       engaged = true;
       t_engaged = t;
     }
-    if (engaged && !holding && contact1 && t - contact_since >= 0.1) {
+    if (engaged && !holding && contact1 && t - contact_since >= lift.handback_after_contact_s) {
       engaged = false;
       br.t_handback_s = t;
     }
