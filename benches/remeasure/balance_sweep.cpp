@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "../../tests/integration/two_wheel_balance_run.hpp"
-#include "inpipe/core/error.hpp"
+#include "guarded_main.hpp"
 
 namespace {
 
@@ -179,15 +179,6 @@ static int sweep_main(int argc, char** argv) {
   return 0;
 }
 
-// Bad input (a scenario directory or file that does not load) exits 2 with the loader's message.
 int main(int argc, char** argv) {
-  try {
-    return sweep_main(argc, argv);
-  } catch (const inpipe::InputError& e) {
-    std::fprintf(stderr, "balance_sweep: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "balance_sweep: internal error: %s\n", e.what());
-    return 1;
-  }
+  return inpipe::remeasure::guarded_main("balance_sweep", [&] { return sweep_main(argc, argv); });
 }

@@ -22,7 +22,7 @@
 #include "inpipe/config/load.hpp"
 #include "inpipe/sim/assets.hpp"
 #include "inpipe/sim/run.hpp"
-#include "inpipe/core/error.hpp"
+#include "guarded_main.hpp"
 
 namespace {
 
@@ -198,15 +198,6 @@ static int sweep_main(int argc, char** argv) {
   return 0;
 }
 
-// Bad input (a scenario directory or file that does not load) exits 2 with the loader's message.
 int main(int argc, char** argv) {
-  try {
-    return sweep_main(argc, argv);
-  } catch (const inpipe::InputError& e) {
-    std::fprintf(stderr, "compliance_sweep: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "compliance_sweep: internal error: %s\n", e.what());
-    return 1;
-  }
+  return inpipe::remeasure::guarded_main("compliance_sweep", [&] { return sweep_main(argc, argv); });
 }

@@ -13,9 +13,9 @@
 #include <string>
 
 #include "inpipe/config/load.hpp"
-#include "inpipe/core/error.hpp"
 #include "inpipe/sim/assets.hpp"
 #include "inpipe/sim/run.hpp"
+#include "guarded_main.hpp"
 
 namespace {
 
@@ -78,15 +78,6 @@ int sweep_main(int argc, char** argv) {
 
 }  // namespace
 
-// Bad input (a scenario directory or file that does not load) exits 2 with the loader's message.
 int main(int argc, char** argv) {
-  try {
-    return sweep_main(argc, argv);
-  } catch (const inpipe::InputError& e) {
-    std::fprintf(stderr, "held_arm: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "held_arm: internal error: %s\n", e.what());
-    return 1;
-  }
+  return inpipe::remeasure::guarded_main("held_arm", [&] { return sweep_main(argc, argv); });
 }
