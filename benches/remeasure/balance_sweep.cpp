@@ -94,6 +94,7 @@ static int sweep_main(int argc, char** argv) {
     else if (arg.rfind("--earlier=", 0) == 0) earlier = arg.substr(10) + ",";
     else parts.push_back(arg);
   }
+  if (parts.empty()) parts = {"flow", "speed", "crown"};  // the usage's default: every part
   bool wall = false, lateral = false, solver = false, odometry = false;
   for (std::size_t b = 0; b < earlier.size();) {
     const std::size_t e = std::min(earlier.find(',', b), earlier.size());
