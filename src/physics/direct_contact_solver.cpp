@@ -95,8 +95,8 @@ void DirectContactSolver::gather(btPersistentManifold** manifolds, int numManifo
       pt.collider = robot;
       pt.robot_is_a = robot_is_a;
       pt.link = robot->m_link;
-      for (int w = 0; w < 3; ++w)
-        if (pt.link == wheel_links_[w]) pt.wheel = w;
+      for (std::size_t w = 0; w < wheel_links_.size(); ++w)
+        if (pt.link == wheel_links_[w]) pt.wheel = static_cast<int>(w);
       pt.p = eig(robot_is_a ? cp.getPositionWorldOnA() : cp.getPositionWorldOnB());
       pt.n = (robot_is_a ? 1.0 : -1.0) * eig(cp.m_normalWorldOnB);
       pt.mu = cp.m_combinedFriction;
@@ -170,7 +170,7 @@ void DirectContactSolver::merge_duplicates() {
 }
 
 void DirectContactSolver::choose_directions(const btContactSolverInfo& info) {
-  std::array<int, 3> creep_points{};
+  std::vector<int> creep_points(wheel_links_.size(), 0);
   for (Point& pt : points_) {
     bool rolling = false;
     if (pt.wheel >= 0) {

@@ -35,6 +35,7 @@
 // anything else in the island is a std::logic_error.
 #include <array>
 #include <vector>
+#include <vector>
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
@@ -59,7 +60,7 @@ class DirectContactSolver : public btMultiBodyConstraintSolver {
  public:
   DirectContactSolver(const WheelLateralModel& lateral, const ContactSolveSettings& settings);
   // The multibody and the link indices of its wheels (whose joint axis is the axle).
-  void attach(btMultiBody* body, const std::array<int, 3>& wheel_links) {
+  void attach(btMultiBody* body, const std::vector<int>& wheel_links) {
     body_ = body;
     wheel_links_ = wheel_links;
   }
@@ -110,7 +111,7 @@ class DirectContactSolver : public btMultiBodyConstraintSolver {
   WheelLateralModel lateral_;
   ContactSolver solver_;
   btMultiBody* body_ = nullptr;
-  std::array<int, 3> wheel_links_{};
+  std::vector<int> wheel_links_;
   ArticulatedBody art_;
   std::vector<int> manifold_order_;
   std::vector<Point> points_;

@@ -1,5 +1,6 @@
 #include "wheel_creep_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -42,7 +43,7 @@ void WheelCreepSolver::check_solver_info(const btContactSolverInfo& info) const 
 }
 
 int WheelCreepSolver::wheel_of(const btMultiBodySolverConstraint& c, bool& on_a) const {
-  for (int w = 0; w < 3; ++w) {
+  for (int w = 0; w < static_cast<int>(wheel_links_.size()); ++w) {
     if (c.m_multiBodyA == body_ && c.m_linkA == wheel_links_[w] && !c.m_multiBodyB) {
       on_a = true;
       return w;
@@ -75,9 +76,9 @@ int WheelCreepSolver::creep_wheel(const btMultiBodySolverConstraint& c, bool& on
   return w;
 }
 
-std::array<int, 3> WheelCreepSolver::creep_points_per_wheel() const {
+std::vector<int> WheelCreepSolver::creep_points_per_wheel() const {
   const auto& rows = m_multiBodyFrictionContactConstraints;
-  std::array<int, 3> points{};
+  std::vector<int> points(wheel_links_.size(), 0);
   for (int j = 0; j + 1 < rows.size(); j += 2) {
     if (rows[j].m_frictionIndex != rows[j + 1].m_frictionIndex ||
         rows[j].m_originalContactPoint != rows[j + 1].m_originalContactPoint)
@@ -132,8 +133,8 @@ void WheelCreepSolver::apply_creep(const btContactSolverInfo& info) {
   check_solver_info(info);
   // Contact points per wheel that get the creep row this step (the damping is the wheel's, shared
   // by its points).
-  const std::array<int, 3> points = creep_points_per_wheel();
-  if (points[0] + points[1] + points[2] == 0) return;
+  const std::vector<int> points = creep_points_per_wheel();
+  if (std::all_of(points.begin(), points.end(), [](int n) { return n == 0; })) return;
 
   // Wheel centre velocities (the wheel link's frame origin is its centre of mass, the axle centre).
   const int links = body_->getNumLinks();

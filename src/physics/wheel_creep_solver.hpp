@@ -21,6 +21,7 @@
 // vectors. Contacts whose normal is within ~11 deg of the axle (a wheel's side against an
 // obstacle face) keep Coulomb rows: there is no rolling direction to speak of.
 #include <array>
+#include <vector>
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
@@ -33,7 +34,7 @@ class WheelCreepSolver : public btMultiBodyConstraintSolver {
  public:
   explicit WheelCreepSolver(const WheelLateralModel& model) : model_(model) {}
   // The multibody and the link indices of its wheels (whose local z is the axle).
-  void attach(btMultiBody* body, const std::array<int, 3>& wheel_links) {
+  void attach(btMultiBody* body, const std::vector<int>& wheel_links) {
     body_ = body;
     wheel_links_ = wheel_links;
   }
@@ -60,7 +61,7 @@ class WheelCreepSolver : public btMultiBodyConstraintSolver {
   // direction), with on_a and roll; -1 for a row left as Bullet made it.
   int creep_wheel(const btMultiBodySolverConstraint& c, bool& on_a, btVector3& roll) const;
   // How many contact points of each wheel get the creep law this step.
-  std::array<int, 3> creep_points_per_wheel() const;
+  std::vector<int> creep_points_per_wheel() const;
   // Rotates a friction row pair by (c, s) in the tangent plane: directions, lever arms, angular
   // components, and the Jacobians and unit-impulse responses at offsets ja, jb (ndof entries).
   void rotate_pair(btMultiBodySolverConstraint& ra, btMultiBodySolverConstraint& rb, double c, double s, int ja,
@@ -71,7 +72,7 @@ class WheelCreepSolver : public btMultiBodyConstraintSolver {
 
   WheelLateralModel model_;
   btMultiBody* body_ = nullptr;
-  std::array<int, 3> wheel_links_{};
+  std::vector<int> wheel_links_;
 };
 
 }  // namespace inpipe::physics

@@ -132,8 +132,9 @@ struct PhysicsWorld::Impl {
   std::unique_ptr<btCapsuleShapeX> body_shape;
   std::unique_ptr<btSphereShape> wheel_shape;
   std::unique_ptr<btMultiBodyLinkCollider> base_collider;
-  std::array<std::unique_ptr<btMultiBodyLinkCollider>, 3> wheel_colliders;
-  std::array<std::unique_ptr<btMultiBodyJointLimitConstraint>, 3> limits;
+  int arms = 3;  // 3 + MultibodySpec::more_arms.size(): links 0..arms-1 arms, arms..2 arms-1 wheels
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> wheel_colliders;
+  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
 
   // The construction steps, in the order the constructor calls them (Bullet's results depend on
   // the order objects are added in).
@@ -222,12 +223,13 @@ void PhysicsWorld::Impl::add_wall(std::shared_ptr<const Wall> shared_wall) {
   }
 }
 
-// Robot multibody: base + 3 arms + 3 wheels. No sleeping.
+// Robot multibody: base + N arms + N wheels (N = 3 for the paper's robot). No sleeping.
 void PhysicsWorld::Impl::build_body(const MultibodySpec& r) {
-  body = std::make_unique<btMultiBody>(6, r.base_mass_kg, bt(r.base_inertia_kgm2), r.fixed_base, false);
+  arms = 3 + static_cast<int>(r.more_arms.size());
+  body = std::make_unique<btMultiBody>(2 * arms, r.base_mass_kg, bt(r.base_inertia_kgm2), r.fixed_base, false);
   btMultiBody* mb = body.get();
-  for (int i = 0; i < 3; ++i) {
-    const ArmSpec& arm = r.arms[i];
+  for (int i = 0; i < arms; ++i) {
+    const ArmSpec& arm = i < 3 ? r.arms[i] : r.more_arms[i - 3];
     // Arm frame axes in the body frame: (x, u_i, w_i) with u_i radial at mu_i, w_i = x cross u_i,
     // i.e. Rx(mu_i). Bullet wants the rotation that maps parent coordinates into this frame.
     const btQuaternion parent_to_arm(btVector3(1, 0, 0), -arm.mu_rad);
@@ -236,7 +238,7 @@ void PhysicsWorld::Impl::build_body(const MultibodySpec& r) {
                       btVector3(0, 0, -1), bt(arm.pivot_B),
                       btVector3(-r.arm_com_from_pivot_m, 0, 0), true);
     // Wheel on the arm tip; its axle is +w_i so that a positive rate rolls the robot forward.
-    mb->setupRevolute(3 + i, r.wheel_mass_kg, bt(r.wheel_inertia_kgm2), i, btQuaternion::getIdentity(),
+    mb->setupRevolute(arms + i, r.wheel_mass_kg, bt(r.wheel_inertia_kgm2), i, btQuaternion::getIdentity(),
                       btVector3(0, 0, 1),
                       btVector3(-(r.arm_length_m - r.arm_com_from_pivot_m), 0, 0),
                       btVector3(0, 0, 0), true);
@@ -258,11 +260,14 @@ void PhysicsWorld::Impl::set_initial_state(const InitialState& init) {
   mb->setWorldToBaseRot(btQuaternion(q_WB.x(), q_WB.y(), q_WB.z(), q_WB.w()).inverse());
   mb->setBaseVel(bt(init.v_WB_W));
   mb->setBaseOmega(btVector3(0, 0, 0));
-  for (int i = 0; i < 3; ++i) {
-    mb->setJointPos(i, init.beta_rad[i]);
+  if (static_cast<int>(init.more_beta_rad.size()) != arms - 3)
+    throw std::invalid_argument("InitialState: " + std::to_string(init.more_beta_rad.size()) +
+                                " more_beta_rad for " + std::to_string(arms - 3) + " more arms");
+  for (int i = 0; i < arms; ++i) {
+    mb->setJointPos(i, i < 3 ? init.beta_rad[i] : init.more_beta_rad[i - 3]);
     mb->setJointVel(i, 0.0);
-    mb->setJointPos(3 + i, 0.0);
-    mb->setJointVel(3 + i, 0.0);
+    mb->setJointPos(arms + i, 0.0);
+    mb->setJointVel(arms + i, 0.0);
   }
 }
 
@@ -283,9 +288,10 @@ void PhysicsWorld::Impl::add_colliders(const MultibodySpec& r) {
   world->addCollisionObject(base_collider.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::StaticFilter);
   mb->setBaseCollider(base_collider.get());
   wheel_shape = std::make_unique<btSphereShape>(r.wheel_radius_m);
-  for (int i = 0; i < 3; ++i) {
+  wheel_colliders.resize(arms);
+  for (int i = 0; i < arms; ++i) {
     auto& col = wheel_colliders[i];
-    col = std::make_unique<btMultiBodyLinkCollider>(mb, 3 + i);
+    col = std::make_unique<btMultiBodyLinkCollider>(mb, arms + i);
     col->setCollisionShape(wheel_shape.get());
     col->setFriction(r.wheel_friction);
     col->setRollingFriction(0.0);
@@ -294,7 +300,7 @@ void PhysicsWorld::Impl::add_colliders(const MultibodySpec& r) {
     col->setActivationState(DISABLE_DEACTIVATION);
     world->addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter,
                               btBroadphaseProxy::StaticFilter | (analytic ? kAnalyticGroup : 0));
-    mb->getLink(3 + i).m_collider = col.get();
+    mb->getLink(arms + i).m_collider = col.get();
   }
 }
 
@@ -302,12 +308,15 @@ void PhysicsWorld::Impl::add_colliders(const MultibodySpec& r) {
 void PhysicsWorld::Impl::add_body_to_world() {
   btMultiBody* mb = body.get();
   world->addMultiBody(mb);
-  if (auto* creep = dynamic_cast<WheelCreepSolver*>(solver.get())) creep->attach(mb, {3, 4, 5});
-  if (auto* direct = dynamic_cast<DirectContactSolver*>(solver.get())) direct->attach(mb, {3, 4, 5});
+  std::vector<int> wheel_links;
+  for (int i = 0; i < arms; ++i) wheel_links.push_back(arms + i);
+  if (auto* creep = dynamic_cast<WheelCreepSolver*>(solver.get())) creep->attach(mb, wheel_links);
+  if (auto* direct = dynamic_cast<DirectContactSolver*>(solver.get())) direct->attach(mb, wheel_links);
 }
 
 void PhysicsWorld::Impl::add_joint_limits(const MultibodySpec& r) {
-  for (int i = 0; i < 3; ++i) {
+  limits.resize(arms);
+  for (int i = 0; i < arms; ++i) {
     limits[i] = std::make_unique<btMultiBodyJointLimitConstraint>(body.get(), i, r.beta_min_rad, r.beta_max_rad);
     world->addMultiBodyConstraint(limits[i].get());
   }
@@ -337,9 +346,10 @@ PhysicsWorld::PhysicsWorld(const MultibodySpec& r, std::shared_ptr<const Wall> w
 
 PhysicsWorld::~PhysicsWorld() = default;
 
+int PhysicsWorld::arm_count() const { return impl_->arms; }
 void PhysicsWorld::add_arm_torque(int arm, double torque_Nm) { impl_->body->addJointTorque(arm, torque_Nm); }
 void PhysicsWorld::add_wheel_torque(int wheel, double torque_Nm) {
-  impl_->body->addJointTorque(3 + wheel, torque_Nm);
+  impl_->body->addJointTorque(impl_->arms + wheel, torque_Nm);
 }
 void PhysicsWorld::add_base_force_W(const Eigen::Vector3d& f) { impl_->body->addBaseForce(bt(f)); }
 
@@ -359,27 +369,46 @@ RobotState PhysicsWorld::read_state() const {
   s.X_WB.translation() = eig(mb->getBasePos());
   s.v_WB_W = eig(mb->getBaseVel());
   s.w_WB_W = eig(mb->getBaseOmega());
+  const int n = impl_->arms;
   for (int i = 0; i < 3; ++i) {
     s.beta_rad[i] = mb->getJointPos(i);
     s.beta_rate_rad_s[i] = mb->getJointVel(i);
-    s.wheel_angle_rad[i] = mb->getJointPos(3 + i);
-    s.wheel_rate_rad_s[i] = mb->getJointVel(3 + i);
+    s.wheel_angle_rad[i] = mb->getJointPos(n + i);
+    s.wheel_rate_rad_s[i] = mb->getJointVel(n + i);
     s.wheel_centre_W[i] = eig(impl_->wheel_colliders[i]->getWorldTransform().getOrigin());
     s.arm_pivot_W[i] = eig(mb->localPosToWorld(i, mb->getLink(i).m_dVector * -1.0));
   }
   return s;
 }
 
+ArmStates PhysicsWorld::read_arm_states() const {
+  const btMultiBody* mb = impl_->body.get();
+  const int n = impl_->arms;
+  ArmStates s;
+  for (int i = 0; i < n; ++i) {
+    s.beta_rad.push_back(mb->getJointPos(i));
+    s.beta_rate_rad_s.push_back(mb->getJointVel(i));
+    s.wheel_angle_rad.push_back(mb->getJointPos(n + i));
+    s.wheel_rate_rad_s.push_back(mb->getJointVel(n + i));
+    s.wheel_centre_W.push_back(eig(impl_->wheel_colliders[i]->getWorldTransform().getOrigin()));
+    s.arm_pivot_W.push_back(eig(mb->localPosToWorld(i, mb->getLink(i).m_dVector * -1.0)));
+  }
+  return s;
+}
+
 Eigen::Vector3d PhysicsWorld::read_base_velocity_W() const { return eig(impl_->body->getBaseVel()); }
 
-std::array<WheelContact, 3> PhysicsWorld::read_wheel_contacts() const {
-  std::array<WheelContact, 3> out{};
-  const Impl& m = *impl_;
-  const int n = m.dispatcher.getNumManifolds();
+namespace {
+
+// The contacts of wheels 0..wheels-1 into out[0..wheels-1] (zeroed by the caller).
+void sum_wheel_contacts(const btCollisionDispatcher& dispatcher,
+                        const std::vector<std::unique_ptr<btMultiBodyLinkCollider>>& wheel_colliders, double dt_s,
+                        int wheels, WheelContact* out) {
+  const int n = dispatcher.getNumManifolds();
   for (int k = 0; k < n; ++k) {
-    const btPersistentManifold* pm = m.dispatcher.getManifoldByIndexInternal(k);
-    for (int i = 0; i < 3; ++i) {
-      const btCollisionObject* wheel = m.wheel_colliders[i].get();
+    const btPersistentManifold* pm = dispatcher.getManifoldByIndexInternal(k);
+    for (int i = 0; i < wheels; ++i) {
+      const btCollisionObject* wheel = wheel_colliders[i].get();
       if (pm->getBody0() != wheel && pm->getBody1() != wheel) continue;
       btVector3 lateral(0, 0, 0), normal(0, 0, 0);
       // Bullet's normal points from body B toward body A; the force on the wheel points away from
@@ -389,15 +418,28 @@ std::array<WheelContact, 3> PhysicsWorld::read_wheel_contacts() const {
         const btManifoldPoint& cp = pm->getContactPoint(p);
         if (cp.getAppliedImpulse() <= 0.0) continue;  // a point the solver did not push on
         ++out[i].points;
-        out[i].normal_force_N += cp.getAppliedImpulse() / step_.dt_s;
-        normal += cp.m_normalWorldOnB * (cp.getAppliedImpulse() / step_.dt_s);
+        out[i].normal_force_N += cp.getAppliedImpulse() / dt_s;
+        normal += cp.m_normalWorldOnB * (cp.getAppliedImpulse() / dt_s);
         lateral += (cp.m_appliedImpulseLateral1 * cp.m_lateralFrictionDir1 +
-                    cp.m_appliedImpulseLateral2 * cp.m_lateralFrictionDir2) / step_.dt_s;
+                    cp.m_appliedImpulseLateral2 * cp.m_lateralFrictionDir2) / dt_s;
       }
       out[i].friction_force_N += lateral.length();
       out[i].force_W += sign * (eig(normal) + eig(lateral));
     }
   }
+}
+
+}  // namespace
+
+std::array<WheelContact, 3> PhysicsWorld::read_wheel_contacts() const {
+  std::array<WheelContact, 3> out{};
+  sum_wheel_contacts(impl_->dispatcher, impl_->wheel_colliders, step_.dt_s, 3, out.data());
+  return out;
+}
+
+std::vector<WheelContact> PhysicsWorld::read_all_wheel_contacts() const {
+  std::vector<WheelContact> out(impl_->arms);
+  sum_wheel_contacts(impl_->dispatcher, impl_->wheel_colliders, step_.dt_s, impl_->arms, out.data());
   return out;
 }
 
@@ -423,7 +465,7 @@ std::vector<ContactPoint> PhysicsWorld::read_contact_points() const {
   const Impl& m = *impl_;
   const auto robot_collider = [&](const btCollisionObject* o) {
     if (o == m.base_collider.get()) return -1;
-    for (int i = 0; i < 3; ++i)
+    for (int i = 0; i < m.arms; ++i)
       if (o == m.wheel_colliders[i].get()) return i;
     return -2;
   };

@@ -3,8 +3,11 @@
 // (static triangle meshes with internal-edge information) and the robot as a btMultiBody.
 // It is not shared between threads. Double-precision Bullet (bullet-float64) is required.
 //
-// The multibody: base = central processor; links 0..2 = arms on revolute joints at the pivots O_i;
-// links 3..5 = wheels on revolute joints at the arm tips (wheel i+3 on arm i).
+// The multibody: base = central processor; links 0..N-1 = arms on revolute joints at the pivots O_i;
+// links N..2N-1 = wheels on revolute joints at the arm tips (wheel N+i on arm i). N = 3 for the
+// paper's robot (links 0..2 arms, 3..5 wheels); MultibodySpec::more_arms adds arms beyond those
+// three (designed topologies: a fourth arm, a second ring), which only read_arm_states and
+// read_all_wheel_contacts report in full.
 // Arm joint coordinate = beta (the paper's angle between the arm and the robot's axis, Fig. 2):
 // beta = 0 is the arm lying along -x (trailing), increasing beta raises the wheel toward the wall.
 // Wheel joint coordinate: positive rate rolls the robot forward (+x) when the wheel touches the wall.
@@ -83,6 +86,7 @@ struct MultibodySpec {
   double body_length_m = 0.0;        // overall length (tip to tip)
   double body_friction = 0.0;
   std::array<ArmSpec, 3> arms;
+  std::vector<ArmSpec> more_arms;    // arms 4, 5, ... (designed topologies); empty for the paper's
   double arm_length_m = 0.0;         // pivot to wheel axle
   double arm_mass_kg = 0.0;
   double arm_com_from_pivot_m = 0.0;
@@ -137,6 +141,7 @@ struct StepSpec {
 struct InitialState {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  // base pose
   std::array<double, 3> beta_rad{};                      // arm angles
+  std::vector<double> more_beta_rad;                     // of MultibodySpec::more_arms, one each
   Eigen::Vector3d v_WB_W = Eigen::Vector3d::Zero();      // base velocity
 };
 
@@ -148,6 +153,12 @@ struct RobotState {
   std::array<double, 3> wheel_angle_rad{}, wheel_rate_rad_s{};
   std::array<Eigen::Vector3d, 3> wheel_centre_W;
   std::array<Eigen::Vector3d, 3> arm_pivot_W;
+};
+
+// Every arm and wheel, indexed as the links (0..2 as in RobotState, then MultibodySpec::more_arms).
+struct ArmStates {
+  std::vector<double> beta_rad, beta_rate_rad_s, wheel_angle_rad, wheel_rate_rad_s;
+  std::vector<Eigen::Vector3d> wheel_centre_W, arm_pivot_W;
 };
 
 struct WheelContact {
@@ -166,7 +177,7 @@ struct BodyContact {
 // One manifold point between a robot collider and a wall chunk, for diagnostics (which triangle a
 // wheel touches, with what normal and impulse). Points the solver did not push on are included.
 struct ContactPoint {
-  int collider = 0;                  // 0..2: wheel i+1; -1: the hull
+  int collider = 0;                  // 0..N-1: wheel i+1; -1: the hull
   int chunk = -1;                    // index into WallSpec::chunks
   int triangle = -1;                 // triangle index within the chunk
   Eigen::Vector3d point_on_wall_W = Eigen::Vector3d::Zero();
@@ -184,7 +195,10 @@ class PhysicsWorld {
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
 
-  // Actuate (valid for the next step only).
+  // Arms (and wheels) of the multibody: 3 + MultibodySpec::more_arms.size().
+  int arm_count() const;
+
+  // Actuate (valid for the next step only). arm and wheel in 0..arm_count()-1.
   void add_arm_torque(int arm, double torque_Nm);
   void add_wheel_torque(int wheel, double torque_Nm);
   void add_base_force_W(const Eigen::Vector3d& force_N);
@@ -196,7 +210,10 @@ class PhysicsWorld {
   RobotState read_state() const;
   // read_state().v_WB_W alone (the monitor's speed check, without the rest of read_state's work).
   Eigen::Vector3d read_base_velocity_W() const;
-  std::array<WheelContact, 3> read_wheel_contacts() const;
+  std::array<WheelContact, 3> read_wheel_contacts() const;  // wheels 1-3
+  // Every arm's state and every wheel's contact (arm_count() entries).
+  ArmStates read_arm_states() const;
+  std::vector<WheelContact> read_all_wheel_contacts() const;
   BodyContact read_body_contact() const;
   // Every manifold point between the robot and the wall, in manifold order (diagnostics).
   std::vector<ContactPoint> read_contact_points() const;
