@@ -39,8 +39,9 @@ void check_topology(const Map& root) {
   if (!n) return;
   const Map m(*n, root.at("topology"), {"arms_per_ring", "rings"});
   const std::string why =
-      ": only the paper's topology is built (one ring of three arms at 120 deg); the stabilizer's model "
-      "(eq. 6-23), the V stance and the rescue machine are derived for it alone (docs/design-study.md)";
+      ": a study runs the controller stack, whose stabilizer (eq. 6-23), V stance and rescue machine are "
+      "derived for the paper's topology alone (one ring of three arms at 120 deg); other topologies run "
+      "without them in build/benches/topology_drive (docs/design-study.md, \"Topologies\")";
   if (m.find("arms_per_ring") && to_integer(*m.find("arms_per_ring"), m.at("arms_per_ring"), 0, 1000) != 3)
     m.at("arms_per_ring").fail("must be 3" + why);
   if (m.find("rings") && to_integer(*m.find("rings"), m.at("rings"), 0, 1000) != 1) m.at("rings").fail("must be 1" + why);

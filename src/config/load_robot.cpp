@@ -149,18 +149,48 @@ void check_wheel_motor(const RobotParams& r, const Where& where) {
         " times the electrical power it draws");
 }
 
-// The robot's topology, optional in a robot file: `topology: {arms_per_ring: 3, rings: 1}`, the
-// paper's and the only one built. The stabilizer (eq. 6-23), the V stance and the rescue machine are
-// derived for one ring of three arms at 120 deg; other topologies are refused, not approximated.
-void check_topology(const YAML::Node& node, const Where& w) {
-  const Map m(node, w, {"arms_per_ring", "rings"});
-  const std::string why =
-      ": only the paper's topology is built (one ring of three arms at 120 deg); the stabilizer's model "
-      "(eq. 6-23), the V stance and the rescue machine are derived for it alone (docs/design-study.md)";
-  if (m.find("arms_per_ring") && to_integer(*m.find("arms_per_ring"), m.at("arms_per_ring"), 0, 1000) != 3)
-    m.at("arms_per_ring").fail("must be 3" + why);
-  if (m.find("rings") && to_integer(*m.find("rings"), m.at("rings"), 0, 1000) != 1)
-    m.at("rings").fail("must be 1" + why);
+// The robot's topology, optional in a robot file (robot::Topology): `topology: {arms_per_ring: 3 or
+// 4, rings: 1 or 2}`, and with rings: 2 also ring_spacing and ring_roll_offset, each {value, unit,
+// source, note} with a source other than paper (the paper has one ring). Counts are plain integers;
+// they are recorded with source paper when they are the paper's, designed otherwise. Whether a
+// topology can run is the consumer's check: the full controller stack refuses any but the paper's
+// (sim::build_assets), the passive drive runs them all.
+void read_topology(const YAML::Node& node, const Where& w, RobotParams& r) {
+  const Map m(node, w, {"arms_per_ring", "rings", "ring_spacing", "ring_roll_offset"});
+  robot::Topology& t = r.topology;
+  if (m.find("arms_per_ring")) {
+    const long long n = to_integer(*m.find("arms_per_ring"), m.at("arms_per_ring"), 0, 1000);
+    if (n != 3 && n != 4)
+      m.at("arms_per_ring").fail("must be 3 (the paper's ring, arms at 120 deg) or 4 (designed, arms at 90 deg), got " +
+                                 std::to_string(n));
+    t.arms_per_ring = static_cast<int>(n);
+  }
+  if (m.find("rings")) {
+    const long long n = to_integer(*m.find("rings"), m.at("rings"), 0, 1000);
+    if (n != 1 && n != 2)
+      m.at("rings").fail("must be 1 (the paper's) or 2 (designed: a second ring behind the first), got " + std::to_string(n));
+    t.rings = static_cast<int>(n);
+  }
+  const auto count = [&](const std::string& key, int value, int paper) {
+    r.provenance.push_back({"topology." + key, static_cast<double>(value), "1",
+                            value == paper ? robot::Source::paper : robot::Source::designed,
+                            value == paper ? "the paper's robot (Sec. II: one ring of three arms at 120 deg)"
+                                           : "a topology beyond the paper's (one ring of three arms)"});
+  };
+  count("arms_per_ring", t.arms_per_ring, 3);
+  count("rings", t.rings, 1);
+  const auto ring_param = [&](const std::string& key, const Dimension& dim, const Range& range, double& si) {
+    if (t.rings == 1) {
+      if (m.find(key)) m.at(key).fail("is for a second ring only (rings: 2); this robot has one ring");
+      return;
+    }
+    const std::string what = "required with rings: 2 ({value, unit, source, note})";
+    si = read_param(m.need(key, what), m.at(key), "topology." + key, dim, range, r);
+    if (r.provenance.back().source == robot::Source::paper)
+      m.at(key).key("source").fail("cannot be paper: the paper's robot has one ring (designed, assumed or inferred)");
+  };
+  ring_param("ring_spacing", length_dimension(), positive(length_dimension().units.front()), t.ring_spacing_m);
+  ring_param("ring_roll_offset", angle_dimension(), closed(-180, 180, angle_dimension().units[1]), t.ring_roll_offset_rad);
 }
 
 }  // namespace
@@ -168,12 +198,15 @@ void check_topology(const YAML::Node& node, const Where& w) {
 robot::RobotParams parse_robot(const YAML::Node& given, const Where& where) {
   RobotParams r;
   YAML::Node doc = given;
-  if (given.IsMap() && given["topology"]) {
-    check_topology(given["topology"], where.key("topology"));
+  const bool has_topology = given.IsMap() && given["topology"];
+  YAML::Node topology;
+  if (has_topology) {
+    topology = given["topology"];
     doc = YAML::Clone(given);
     doc.remove("topology");
   }
   read_section(doc, where, "", r);
+  if (has_topology) read_topology(topology, where.key("topology"), r);
 
   if (!(r.theta_min_rad < r.theta_max_rad))
     where.key("spring.theta_max").fail("must be greater than spring.theta_min (0 < theta_min < theta_max < 90 deg)");

@@ -100,6 +100,7 @@ const std::vector<RobotParam>& robot_params() {
 }  // namespace
 
 const Dimension& length_dimension() { return kLength; }
+const Dimension& angle_dimension() { return kAngle; }
 
 const RobotParam* find_robot_param(const std::string& key) {
   const auto& params = robot_params();

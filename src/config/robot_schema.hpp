@@ -15,6 +15,7 @@ struct Dimension {
   std::vector<Unit> units;
 };
 const Dimension& length_dimension();
+const Dimension& angle_dimension();
 
 // One scalar robot parameter: {value, unit, source, note} at `key`, stored in SI in `field`.
 struct RobotParam {

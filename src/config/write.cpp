@@ -70,6 +70,15 @@ void write_robot(std::ostream& o, robot::RobotParams& r, const std::string& pref
       write_robot(o, r, rel, indent + "  ");
     }
   }
+  // A topology block, when the file had one (load_robot.cpp records its counts' provenance).
+  if (prefix.empty() && has_provenance(r, "topology.rings")) {
+    const robot::Topology& t = r.topology;
+    o << indent << "topology:\n" << indent << "  arms_per_ring: " << t.arms_per_ring << "\n"
+      << indent << "  rings: " << t.rings << "\n";
+    if (t.rings == 2)
+      o << indent << "  ring_spacing: " << param(r, "topology.ring_spacing", t.ring_spacing_m, "m") << "\n"
+        << indent << "  ring_roll_offset: " << param(r, "topology.ring_roll_offset", t.ring_roll_offset_rad, "rad") << "\n";
+  }
 }
 
 // One network chain, as a YAML block list, at `indent`: each segment a flow map, except a tee with a

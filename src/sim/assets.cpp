@@ -438,6 +438,16 @@ Assets assemble(const config::Scenario& s) {
 }  // namespace
 
 Assets build_assets(const config::Scenario& s) {
+  // The controller stack (stabilizer eq. 6-23, V stance, rescue machine) is derived for the paper's
+  // ring; another topology runs in the passive drive only (passive_drive.hpp).
+  if (!s.robot.topology.is_paper())
+    throw InputError(s.source_file, "robot.topology",
+                     "arms_per_ring " + std::to_string(s.robot.topology.arms_per_ring) + ", rings " +
+                         std::to_string(s.robot.topology.rings) +
+                         ": the controller stack runs only the paper's topology (arms_per_ring 3, rings 1): its "
+                         "stabilizer (eq. 6-23), V stance and rescue machine are derived for one ring of three arms "
+                         "at 120 deg. Other topologies run without them in build/benches/topology_drive "
+                         "(docs/design-study.md, \"Topologies\")");
   // The checks here (the network's, the obstacles', the deposits', this file's) name a value by its
   // canonical key; the file may spell it otherwise (height_mm, radius_D, branch_segments[0]).
   try {

@@ -120,14 +120,41 @@ TEST(RobotDesign, BadKeysUnitsAndValuesNameTheKey) {
   expect_input_error([] { designed({{"wheel.friction", 2.5, "1"}}); }, "wheel.friction", "must be");
 }
 
-TEST(RobotDesign, OnlyThePapersTopology) {
-  const std::string text = "base: smartcrawler.yaml\ntopology: {arms_per_ring: 4, rings: 1}\n";
-  expect_input_error([&] { config::load_robot_text(text, kRobots + "/t.yaml"); }, "topology.arms_per_ring", "must be 3");
-  const std::string two = "base: smartcrawler.yaml\ntopology: {arms_per_ring: 3, rings: 2}\n";
-  expect_input_error([&] { config::load_robot_text(two, kRobots + "/t.yaml"); }, "topology.rings", "must be 1");
-  const robot::RobotParams ok = config::load_robot_text("base: smartcrawler.yaml\ntopology: {arms_per_ring: 3, rings: 1}\n",
-                                                        kRobots + "/t.yaml");
+// A robot file's topology block (load_robot.cpp): 3 or 4 arms per ring, 1 or 2 rings, a second
+// ring's spacing and roll never of source paper; the counts' provenance says whose they are.
+TEST(RobotDesign, TopologyBlock) {
+  const auto load = [](const std::string& topology) {
+    return config::load_robot_text("base: smartcrawler.yaml\ntopology: " + topology + "\n", kRobots + "/t.yaml");
+  };
+  expect_input_error([&] { load("{arms_per_ring: 5, rings: 1}"); }, "topology.arms_per_ring",
+                     "must be 3 (the paper's ring, arms at 120 deg) or 4");
+  expect_input_error([&] { load("{arms_per_ring: 3, rings: 3}"); }, "topology.rings", "must be 1 (the paper's) or 2");
+  expect_input_error([&] { load("{arms_per_ring: 3, rings: 2}"); }, "topology.ring_spacing", "required with rings: 2");
+  const std::string spacing = "ring_spacing: {value: 450, unit: mm, source: designed, note: n}";
+  const std::string offset = "ring_roll_offset: {value: 60, unit: deg, source: designed, note: n}";
+  expect_input_error([&] { load("{rings: 1, " + spacing + "}"); }, "topology.ring_spacing", "is for a second ring only");
+  expect_input_error([&] { load("{rings: 2, ring_spacing: {value: 450, unit: mm, source: paper, note: n}, " + offset + "}"); },
+                     "topology.ring_spacing.source", "cannot be paper");
+  expect_input_error([&] { load("{rings: 2, " + spacing + ", ring_roll_offset: {value: 200, unit: deg, source: designed, note: n}}"); },
+                     "topology.ring_roll_offset", "must be");
+  expect_input_error([&] { load("{rings: 2, " + spacing + ", " + offset + ", arms: 3}"); }, "topology", "arms_per_ring, rings");
+
+  const robot::RobotParams four = load("{arms_per_ring: 4, rings: 1}");
+  EXPECT_EQ(four.topology.arms_per_ring, 4);
+  EXPECT_FALSE(four.topology.is_paper());
+  EXPECT_EQ(prov(four, "topology.arms_per_ring").source, robot::Source::designed);
+  EXPECT_EQ(prov(four, "topology.rings").source, robot::Source::paper);
+
+  const robot::RobotParams two = load("{rings: 2, " + spacing + ", " + offset + "}");
+  EXPECT_EQ(two.topology.rings, 2);
+  EXPECT_DOUBLE_EQ(two.topology.ring_spacing_m, 0.45);
+  EXPECT_DOUBLE_EQ(two.topology.ring_roll_offset_rad, M_PI / 3.0);
+  EXPECT_EQ(two.topology.arms(), 6);
+
+  const robot::RobotParams ok = load("{arms_per_ring: 3, rings: 1}");
+  EXPECT_TRUE(ok.topology.is_paper());
   EXPECT_EQ(ok.arm_length_m, paper().arm_length_m);
+  EXPECT_TRUE(paper().topology.is_paper());
 }
 
 }  // namespace

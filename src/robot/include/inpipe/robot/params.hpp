@@ -39,8 +39,26 @@ struct ArmModule {
   double pivot_radius_m = 0.0;  // distance from the robot's axis to the arm pivot O
 };
 
+// How the arm modules are arranged. The paper's robot: one ring of three arms at 120 deg (Sec. II).
+// Anything else is a topology beyond the paper (a robot file's `topology:` block, provenance
+// designed or assumed): the physics builds it, but the stabilizer (eq. 6-23), the V stance and the
+// rescue machine are derived for the paper's ring alone, so the full controller stack refuses it and
+// only the passive drive runs it (sim/passive_drive.hpp; docs/design-study.md, "Topologies").
+// Ring 1 is the paper's ring (its arm k at mu = k 360 deg / arms_per_ring, pivots at
+// arm.pivot_axial_offset); ring 2 has the same arms, its pivots ring_spacing_m behind ring 1's and
+// its arm k at mu = k 360 deg / arms_per_ring + ring_roll_offset_rad.
+struct Topology {
+  int arms_per_ring = 3;
+  int rings = 1;
+  double ring_spacing_m = 0.0;
+  double ring_roll_offset_rad = 0.0;
+  bool is_paper() const { return arms_per_ring == 3 && rings == 1; }
+  int arms() const { return arms_per_ring * rings; }
+};
+
 struct RobotParams {
   std::string name;
+  Topology topology;
 
   // Central processor (the multibody base): a cylinder with hemispherical ends (eq. 14).
   double body_mass_kg = 0.0;
