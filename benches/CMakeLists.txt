@@ -35,3 +35,7 @@ target_link_libraries(balance_sweep PRIVATE inpipe::sim inpipe::config inpipe::c
 # An arm held by its string across a tee's opening (docs/physics-findings.md section 8, "Tees").
 add_executable(held_arm remeasure/held_arm.cpp)
 target_link_libraries(held_arm PRIVATE inpipe::sim inpipe::config)
+# Robots of any topology (a fourth arm, a second ring) driven without the stabilizer
+# (sim/passive_drive.hpp; docs/design-study.md, "Topologies").
+add_executable(topology_drive topology_drive.cpp)
+target_link_libraries(topology_drive PRIVATE inpipe::sim inpipe::config)

@@ -1,5 +1,5 @@
 # Full-loop tests: the Bullet robot, the controller and the monitor together.
-add_executable(test_integration test_drive.cpp test_wheel_creep.cpp test_oracle.cpp test_recovery.cpp test_determinism.cpp test_rescue_actuator.cpp test_monitor.cpp test_forces.cpp test_networks.cpp test_rescue_loop.cpp test_wall_gaps.cpp test_slip_loop.cpp test_fused_loop.cpp test_insertion.cpp)
+add_executable(test_integration test_drive.cpp test_wheel_creep.cpp test_oracle.cpp test_recovery.cpp test_determinism.cpp test_rescue_actuator.cpp test_monitor.cpp test_forces.cpp test_networks.cpp test_rescue_loop.cpp test_wall_gaps.cpp test_slip_loop.cpp test_fused_loop.cpp test_insertion.cpp test_topology.cpp)
 target_compile_definitions(test_integration PRIVATE INPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   INPIPE_CLI_BINARY="$<TARGET_FILE:inpipe>")
 add_dependencies(test_integration inpipe)  # test_rescue_loop.cpp runs `inpipe run --rescue`
@@ -14,7 +14,7 @@ target_compile_definitions(test_cli PRIVATE INPIPE_CLI_BINARY="$<TARGET_FILE:inp
 add_dependencies(test_cli inpipe)
 # `inpipe --version` and every bench's --help (test_cli.cpp).
 target_compile_definitions(test_cli PRIVATE INPIPE_PROJECT_VERSION="${PROJECT_VERSION}" INPIPE_BENCH_DIR="${PROJECT_BINARY_DIR}/benches")
-add_dependencies(test_cli obstacle_sweep monte_carlo bench_tick bench_mesh bench_clearance bench_network_tick bench_trials contact_probe)
+add_dependencies(test_cli obstacle_sweep monte_carlo bench_tick bench_mesh bench_clearance bench_network_tick bench_trials contact_probe topology_drive)
 gtest_discover_tests(test_cli PROPERTIES LABELS integration)
 if(INPIPE_WITH_VIEW)
   # `inpipe view` as a user runs it: the page, its screenshot in headless Chromium (skipped when

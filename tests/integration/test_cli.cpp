@@ -377,7 +377,7 @@ TEST_F(Cli, VersionPrintsTheProjectVersionAndExitsZero) {
 TEST_F(Cli, BenchesHelpExitsZero) {
   const std::string benches = INPIPE_BENCH_DIR;
   for (const char* bench : {"obstacle_sweep", "monte_carlo", "bench_tick", "bench_mesh", "bench_clearance",
-                            "bench_network_tick", "bench_trials", "contact_probe"}) {
+                            "bench_network_tick", "bench_trials", "contact_probe", "topology_drive"}) {
     const fs::path exe = fs::path(benches) / bench;
     ASSERT_TRUE(fs::exists(exe)) << exe;
     const std::string cmd = sh_quote(exe.string()) + " --help >" + sh_quote((dir_ / "help.out").string()) + " 2>" +

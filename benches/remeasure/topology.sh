@@ -1,0 +1,33 @@
+#!/bin/sh
+# Regenerates docs/design-study.md's "Topologies" tables: the passive drive (sim/passive_drive.hpp)
+# of the paper's robot and of the designed topologies (robots/designed/four_arm_ring.yaml,
+# two_ring_3x2.yaml, two_ring_4x2.yaml) through five scenarios, at rolls -60 to 60 deg every 15 deg,
+# on today's contact and (--earlier) on the earlier path. The passive drive draws no noise, so the
+# variation is the roll and the contact, not a seed. Run from the repository root after building
+# topology_drive (`cmake --build build -j2 --target topology_drive`):
+#   benches/remeasure/topology.sh [OUT_DIR]
+# Writes OUT_DIR/<scenario>.<robot>.<path>.txt (one line per roll) and prints one summary line
+# each: the outcome counts and the rolls that passed. About 3 min in all (2026-12-21, load ~2).
+set -eu
+out=${1:-out/topology}
+mkdir -p "$out"
+scenarios="benches/scenarios/default.yaml benches/remeasure/section8/near_equal_run_14in.yaml
+benches/scenarios/tee_run_14x12in.yaml benches/scenarios/tee_run_18x12in.yaml
+benches/scenarios/bend_90_1p5D_14in.yaml"
+robots="robots/smartcrawler.yaml robots/designed/four_arm_ring.yaml robots/designed/two_ring_3x2.yaml
+robots/designed/two_ring_4x2.yaml"
+for sc in $scenarios; do
+  for robot in $robots; do
+    for path in today earlier; do
+      flag=""
+      [ "$path" = earlier ] && flag="--earlier"
+      file="$out/$(basename "$sc" .yaml).$(basename "$robot" .yaml).$path.txt"
+      build/benches/topology_drive $flag "$sc" "$robot" > "$file"
+      awk -F' [|] ' -v sc="$(basename "$sc" .yaml)" -v robot="$(basename "$robot" .yaml)" -v path="$path" '
+        NR > 1 { n[$4]++; if ($4 == "passed") rolls = rolls (rolls == "" ? "" : ",") $3 }
+        END { line = sc " | " robot " | " path " |"; split("passed stuck unstable lost_contact timeout physics_fault", o, " ");
+              for (i = 1; i <= 6; ++i) if (n[o[i]] > 0) line = line " " o[i] " " n[o[i]];
+              print line " | passed at " (rolls == "" ? "none" : rolls) }' "$file"
+    done
+  done
+done
