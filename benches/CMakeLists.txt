@@ -38,4 +38,4 @@ target_link_libraries(held_arm PRIVATE inpipe::sim inpipe::config)
 # Robots of any topology (a fourth arm, a second ring) driven without the stabilizer
 # (sim/passive_drive.hpp; docs/design-study.md, "Topologies").
 add_executable(topology_drive topology_drive.cpp)
-target_link_libraries(topology_drive PRIVATE inpipe::sim inpipe::config)
+target_link_libraries(topology_drive PRIVATE inpipe::sim inpipe::config inpipe::stats)

@@ -1,6 +1,9 @@
 // The passive drive (sim/passive_drive.hpp) of a robot of any topology through a scenario's network,
 // at a list of start rolls: no stabilizer, no phase machine, no rescue. One line per roll.
-//   topology_drive [--earlier] SCENARIO.yaml ROBOT.yaml [ROLL_DEG ...]   (default rolls -60 to 60 every 15 deg)
+//   topology_drive [--earlier] SCENARIO.yaml ROBOT.yaml [ROLL_DEG ... | --seeds N]
+// Rolls: the listed ones (default -60 to 60 every 15 deg), or with --seeds N one roll per seed
+// 1..N, uniform over the ring's period (360 deg / arms_per_ring, centred on 0) from the seed's
+// initial-state stream; the last line then counts the passes with their Wilson 95 % interval.
 // --earlier: the earlier contact path (meshed wall, Coulomb wheel friction, Bullet's solver at 30
 // iterations) instead of the scenario's, as physics-findings' earlier-path rows use it.
 // The scenario gives the network, start, goal, flow, contact and monitor limits; the robot file
@@ -14,12 +17,14 @@
 
 #include "inpipe/config/load.hpp"
 #include "inpipe/core/error.hpp"
+#include "inpipe/core/rng.hpp"
 #include "inpipe/core/text.hpp"
 #include "inpipe/sim/passive_drive.hpp"
+#include "inpipe/stats/rates.hpp"
 
 namespace {
 
-constexpr const char* kUsage = "usage: topology_drive [--earlier] SCENARIO.yaml ROBOT.yaml [ROLL_DEG ...]\n";
+constexpr const char* kUsage = "usage: topology_drive [--earlier] SCENARIO.yaml ROBOT.yaml [ROLL_DEG ... | --seeds N]\n";
 
 int drive_main(int argc, char** argv) {
   if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
@@ -36,6 +41,17 @@ int drive_main(int argc, char** argv) {
     return 2;
   }
   std::vector<double> rolls_deg;
+  int seeds = 0;
+  if (argc == 5 && std::string(argv[3]) == "--seeds") {
+    char* end = nullptr;
+    const long n = std::strtol(argv[4], &end, 10);
+    if (end == argv[4] || *end != '\0' || n < 1 || n > 100000) {
+      std::fprintf(stderr, "topology_drive: --seeds must be an integer in [1, 100000], got '%s'\n", argv[4]);
+      return 2;
+    }
+    seeds = static_cast<int>(n);
+    argc = 3;
+  }
   for (int i = 3; i < argc; ++i) {
     char* end = nullptr;
     const double v = std::strtod(argv[i], &end);
@@ -45,7 +61,7 @@ int drive_main(int argc, char** argv) {
     }
     rolls_deg.push_back(v);
   }
-  if (rolls_deg.empty())
+  if (rolls_deg.empty() && seeds == 0)
     for (int r = -60; r <= 60; r += 15) rolls_deg.push_back(r);
   inpipe::config::Scenario sc = inpipe::config::load_scenario_file(argv[1]);
   sc.robot = inpipe::config::load_robot_file(argv[2]);
@@ -57,15 +73,31 @@ int drive_main(int argc, char** argv) {
   }
   const inpipe::sim::Assets a = inpipe::sim::build_passive_assets(sc);
   const inpipe::robot::Topology& t = a.scenario.robot.topology;
-  std::printf("robot | arms per ring x rings | roll (deg) | outcome | s end (m) | driven (m) | max |pitch|,|yaw| "
-              "while driving (deg) | fewest wheels on the wall | detail\n");
-  for (const double roll : rolls_deg) {
+  for (int seed = 1; seed <= seeds; ++seed) {
+    inpipe::Rng rng(inpipe::derive_seed(static_cast<std::uint64_t>(seed),
+                                        static_cast<std::uint64_t>(inpipe::RngStream::initial_state)));
+    rolls_deg.push_back((rng.uniform01() - 0.5) * 360.0 / t.arms_per_ring);
+  }
+  std::printf("robot | arms per ring x rings | seed | roll (deg) | outcome | s end (m) | driven (m) | largest pitch or yaw "
+              "while driving (deg) | fewest wheels on the wall | arm angles at the end (deg; * off the wall) | detail\n");
+  int passed = 0;
+  for (std::size_t k = 0; k < rolls_deg.size(); ++k) {
+    const double roll = rolls_deg[k];
     const inpipe::sim::PassiveDriveResult r = inpipe::sim::passive_drive(a, roll * M_PI / 180.0);
-    std::printf("%s | %d x %d | %s | %s | %.3f | %.3f | %.2f | %d of %d | %s\n", sc.robot.name.c_str(),
-                t.arms_per_ring, t.rings, inpipe::message_number(roll).c_str(),
+    passed += r.outcome == inpipe::sim::Outcome::passed ? 1 : 0;
+    std::string arms;
+    for (std::size_t i = 0; i < r.final_beta_rad.size(); ++i)
+      arms += inpipe::format(i == 0 ? "%.1f%s" : " %.1f%s", r.final_beta_rad[i] * 180.0 / M_PI, r.final_on_wall[i] ? "" : "*");
+    const std::string seed = seeds > 0 ? std::to_string(k + 1) : "-";
+    std::printf("%s | %d x %d | %s | %s | %s | %.3f | %.3f | %.2f | %d of %d | %s | %s\n", sc.robot.name.c_str(),
+                t.arms_per_ring, t.rings, seed.c_str(), inpipe::format("%.2f", roll).c_str(),
                 inpipe::sim::to_string(r.outcome).c_str(), r.s_end_m, r.distance_m, r.max_tilt_deg,
-                r.min_wheels_on_wall, r.arms, r.detail.c_str());
+                r.min_wheels_on_wall, r.arms, arms.c_str(), r.detail.c_str());
     std::fflush(stdout);
+  }
+  if (seeds > 0) {
+    const inpipe::stats::RateInterval w = inpipe::stats::wilson_interval(passed, seeds);
+    std::printf("passed %d of %d (Wilson 95 %% %.2f-%.2f)\n", passed, seeds, w.low, w.high);
   }
   return 0;
 }

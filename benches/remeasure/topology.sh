@@ -1,13 +1,13 @@
 #!/bin/sh
 # Regenerates docs/design-study.md's "Topologies" tables: the passive drive (sim/passive_drive.hpp)
 # of the paper's robot and of the designed topologies (robots/designed/four_arm_ring.yaml,
-# two_ring_3x2.yaml, two_ring_4x2.yaml) through five scenarios, at rolls -60 to 60 deg every 15 deg,
-# on today's contact and (--earlier) on the earlier path. The passive drive draws no noise, so the
-# variation is the roll and the contact, not a seed. Run from the repository root after building
+# two_ring_3x2.yaml, two_ring_4x2.yaml) through five scenarios, at seeds 1-16 (each seed draws the
+# start roll uniformly over the ring's period: the passive drive draws no other noise), on today's
+# contact and (--earlier) on the earlier path. Run from the repository root after building
 # topology_drive (`cmake --build build -j2 --target topology_drive`):
 #   benches/remeasure/topology.sh [OUT_DIR]
-# Writes OUT_DIR/<scenario>.<robot>.<path>.txt (one line per roll) and prints one summary line
-# each: the outcome counts and the rolls that passed. About 3 min in all (2026-12-21, load ~2).
+# Writes OUT_DIR/<scenario>.<robot>.<path>.txt (one line per seed) and prints one summary line
+# each: the outcome counts, the passes' Wilson 95 % interval and the rolls that passed.
 set -eu
 out=${1:-out/topology}
 mkdir -p "$out"
@@ -22,12 +22,13 @@ for sc in $scenarios; do
       flag=""
       [ "$path" = earlier ] && flag="--earlier"
       file="$out/$(basename "$sc" .yaml).$(basename "$robot" .yaml).$path.txt"
-      build/benches/topology_drive $flag "$sc" "$robot" > "$file"
+      build/benches/topology_drive $flag "$sc" "$robot" --seeds 16 > "$file"
       awk -F' [|] ' -v sc="$(basename "$sc" .yaml)" -v robot="$(basename "$robot" .yaml)" -v path="$path" '
-        NR > 1 { n[$4]++; if ($4 == "passed") rolls = rolls (rolls == "" ? "" : ",") $3 }
+        /^passed [0-9]+ of/ { wilson = $0; next }
+        NR > 1 { n[$5]++; if ($5 == "passed") rolls = rolls (rolls == "" ? "" : ",") $4 }
         END { line = sc " | " robot " | " path " |"; split("passed stuck unstable lost_contact timeout physics_fault", o, " ");
               for (i = 1; i <= 6; ++i) if (n[o[i]] > 0) line = line " " o[i] " " n[o[i]];
-              print line " | passed at " (rolls == "" ? "none" : rolls) }' "$file"
+              print line " | " wilson " | passed at " (rolls == "" ? "none" : rolls) }' "$file"
     done
   done
 done

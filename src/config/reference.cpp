@@ -246,11 +246,22 @@ std::string scenario_reference_markdown() {
        "marked optional: the wheel motor's electrical constants, all three or none, checked against its\n"
        "mechanical constants when given) and is\n"
        "`{value, unit, source, note}`: the value in one of the units listed, its source one of `paper`,\n"
-       "`inferred` or `assumed`, and a non-empty note saying where it comes from. A file may start from\n"
+       "`inferred`, `assumed` or `designed` (chosen by a design or a design study, never the paper's), and a\n"
+       "non-empty note saying where it comes from. A file may start from\n"
        "another with `base: PATH`: the keys it gives replace the base's. The resolved file writes every\n"
        "value in the first (SI) unit.\n\n"
        "| key | units | range |\n|---|---|---|\n";
   robot_rows(o, "");
+  o << "| `topology.arms_per_ring` | - | optional, a plain integer: 3 (the default, the paper's ring) or 4 "
+       "(designed) |\n"
+       "| `topology.rings` | - | optional, a plain integer: 1 (the default, the paper's) or 2 (designed) |\n"
+       "| `topology.ring_spacing` | a length: `m`, `mm`, `in` | > 0 m; with rings: 2 only, and its source not "
+       "`paper` |\n"
+       "| `topology.ring_roll_offset` | an angle: `rad`, `deg` | [-180, 180] deg; with rings: 2 only, and its "
+       "source not `paper` |\n\n"
+       "A topology other than the paper's (one ring of three arms) is built by the physics but runs only in\n"
+       "`build/benches/topology_drive` (sim/passive_drive.hpp, without the stabilizer); `inpipe run`, the\n"
+       "studies and the design study refuse it with exit 2 (docs/design-study.md, \"Topologies\").\n";
   o << "\n## Monte Carlo fields\n\n"
        "The scenario fields a Monte Carlo study's parameter may perturb (`field:`), in the unit its\n"
        "name carries, and the support its distribution must lie in. A trial's scenario is checked by\n"

@@ -99,6 +99,8 @@ PassiveDriveResult passive_drive(const Assets& a, double roll_rad, const Passive
     res.detail = std::move(detail) + format(" at t = %.3f s, s = %.3f m", static_cast<double>(tick) * dt, s_m);
     res.s_end_m = s_m;
     res.sim_time_s = static_cast<double>(tick + 1) * dt;
+    res.final_beta_rad = world.read_arm_states().beta_rad;
+    for (const physics::WheelContact& c : world.read_all_wheel_contacts()) res.final_on_wall.push_back(c.in_contact());
     return res;
   };
   for (std::int64_t tick = 0;; ++tick) {

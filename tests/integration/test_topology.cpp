@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "inpipe/config/load.hpp"
+#include "inpipe/config/write.hpp"
 #include "inpipe/core/error.hpp"
 #include "inpipe/robot/spring.hpp"
 #include "inpipe/sim/assets.hpp"
@@ -51,6 +52,20 @@ TEST(Topology, PassiveAssetsRefuseARingBeyondTheHull) {
   EXPECT_NE(e.find("at most 0.625 m"), std::string::npos) << e;
   sc.robot.topology.ring_spacing_m = 0.62;
   EXPECT_NO_THROW(sim::build_passive_assets(sc));
+}
+
+// The resolved file writes the topology block back, and reading it gives the same topology.
+TEST(Topology, ResolvedFileKeepsTheTopology) {
+  const config::Scenario sc = with_robot("benches/scenarios/default.yaml", "robots/designed/two_ring_3x2.yaml");
+  const std::string text = config::write_resolved_yaml(sc);
+  const config::Scenario back = config::load_scenario_text(text, "resolved.yaml", kSource + "/robots");
+  EXPECT_EQ(back.robot.topology.arms_per_ring, 3);
+  EXPECT_EQ(back.robot.topology.rings, 2);
+  EXPECT_DOUBLE_EQ(back.robot.topology.ring_spacing_m, 0.45);
+  EXPECT_NEAR(back.robot.topology.ring_roll_offset_rad, M_PI / 3.0, 1e-15);
+  // The paper's robot writes no block.
+  const config::Scenario paper = config::load_scenario_file(kSource + "/benches/scenarios/default.yaml");
+  EXPECT_EQ(config::write_resolved_yaml(paper).find("topology"), std::string::npos);
 }
 
 // With the base held on the axis and no gravity, every arm rests where its wheel touches the wall:

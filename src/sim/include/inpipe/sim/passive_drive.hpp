@@ -46,6 +46,9 @@ struct PassiveDriveResult {
   double max_tilt_deg = 0.0;     // largest |pitch| or |yaw| relative to the route while driving
   int min_wheels_on_wall = 0;    // fewest wheels in contact at once while driving
   int arms = 0;
+  // At the end, per arm (ring 1's first): its angle and whether its wheel touched the wall.
+  std::vector<double> final_beta_rad;
+  std::vector<bool> final_on_wall;
 };
 
 // The assets of a scenario whose robot may have any topology: the scenario's wall, route, flow and
