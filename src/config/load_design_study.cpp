@@ -223,6 +223,12 @@ DesignStudy load_design_study_file(const std::string& path) {
   std::string hashed = "inpipe-design-study-v1\n" + text;
   st.base_robot_file = resolve(dir, to_text(root.need("base_robot", "a robot file, relative to this file"), root.at("base_robot")));
   st.base_robot = load_robot_file(st.base_robot_file);
+  if (!st.base_robot.topology.is_paper())
+    root.at("base_robot").fail("has the topology arms_per_ring " + std::to_string(st.base_robot.topology.arms_per_ring) +
+                               ", rings " + std::to_string(st.base_robot.topology.rings) +
+                               ": a study runs the controller stack, which runs the paper's topology only "
+                               "(arms_per_ring 3, rings 1); other topologies run in build/benches/topology_drive "
+                               "(docs/design-study.md, \"Topologies\")");
   hashed += "\n" + read_file(st.base_robot_file, "file");
 
   const YAML::Node& params = root.need("parameters", "a list of {key, unit, lower, upper}");

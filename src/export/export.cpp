@@ -50,6 +50,12 @@ config::Scenario export_scenario(const std::string& robot_file, const std::optio
   config::Scenario sc = scenario_file ? config::load_scenario_file(*scenario_file) : config::default_scenario();
   sc.robot = config::load_robot_file(robot_file);
   sc.robot_file = robot_file;
+  // The description (export/description.hpp) is the paper's ring of three arms.
+  if (!sc.robot.topology.is_paper())
+    throw InputError(robot_file, "topology",
+                     "arms_per_ring " + std::to_string(sc.robot.topology.arms_per_ring) + ", rings " +
+                         std::to_string(sc.robot.topology.rings) +
+                         ": the export writes the paper's topology only (arms_per_ring 3, rings 1)");
   if (scenario_file) {
     if (pipe_in) throw InputError("<command line>", "--pipe-in", "only without a scenario (the scenario gives the pipe)");
     return sc;

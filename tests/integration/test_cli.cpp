@@ -424,6 +424,17 @@ TEST_F(Cli, UnknownRobotKeyNamesTheRobotFile) {
                    {"unknown key", "gear_ratio"});
 }
 
+// A topology the controller stack cannot run (a designed two-ring robot) exits 2 naming the
+// scenario's robot.topology, what is allowed and where such a robot runs.
+TEST_F(Cli, ATopologyTheStabilizerCannotRunExits2) {
+  const fs::path scenario = dir_ / "two_ring_scenario.yaml";
+  write_text(scenario, "name: cli_two_ring\nrobot: {file: " + kRepo + "/robots/designed/two_ring_3x2.yaml}\n"
+                       "pipe: {inner_diameter_in: 14, length_m: 2}\ngoal: {distance_m: 0.2}\nstart: {axial_position_m: 0.5, settle_s: 0.2}\n");
+  expect_bad_input({"run", scenario.string()}, scenario.string(), "robot.topology",
+                   {"arms_per_ring 3, rings 2", "runs only the paper's topology (arms_per_ring 3, rings 1)",
+                    "topology_drive"});
+}
+
 TEST_F(Cli, BadSensorSettingsExit2NamingTheKey) {
   // A negative noise and an unknown localization, each in a scenario of this test's directory.
   const std::string head = "name: cli_bad_sensors\nrobot: {file: " + kRepo + "/robots/smartcrawler.yaml}\n" +

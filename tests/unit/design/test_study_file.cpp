@@ -100,6 +100,9 @@ TEST(DesignStudyFile, AConstraintNamingAnUnknownParameter) {
 TEST(DesignStudyFile, ATopologyTheStabilizerCannotHandle) {
   expect_error(replaced("arms_per_ring: 3", "arms_per_ring: 4"), "topology.arms_per_ring", "must be 3");
   expect_error(replaced("rings: 1", "rings: 2"), "topology.rings", "must be 1");
+  // A base robot of another topology (robots/designed/two_ring_3x2.yaml) is refused too.
+  expect_error(replaced("base_robot: ../../robots/smartcrawler.yaml", "base_robot: ../../robots/designed/two_ring_3x2.yaml"),
+               "base_robot", "runs the paper's topology only");
 }
 
 TEST(DesignStudyFile, OtherRefusals) {
