@@ -1,11 +1,12 @@
 // The passive drive (sim/passive_drive.hpp) of a robot of any topology through a scenario's network,
 // at a list of start rolls: no stabilizer, no phase machine, no rescue. One line per roll.
-//   topology_drive [--earlier] SCENARIO.yaml ROBOT.yaml [ROLL_DEG ... | --seeds N]
+//   topology_drive [--earlier] [--gains KP KI] SCENARIO.yaml ROBOT.yaml [ROLL_DEG ... | --seeds N]
 // Rolls: the listed ones (default -60 to 60 every 15 deg), or with --seeds N one roll per seed
 // 1..N, uniform over the ring's period (360 deg / arms_per_ring, centred on 0) from the seed's
 // initial-state stream; the last line then counts the passes with their Wilson 95 % interval.
 // --earlier: the earlier contact path (meshed wall, Coulomb wheel friction, Bullet's solver at 30
 // iterations) instead of the scenario's, as physics-findings' earlier-path rows use it.
+// --gains KP KI: the wheels' speed loop (N m s/rad, N m/rad) instead of PassiveDriveTuning's.
 // The scenario gives the network, start, goal, flow, contact and monitor limits; the robot file
 // replaces its robot and may carry a topology: block (robots/designed/two_ring_*.yaml).
 // docs/design-study.md, "Topologies", has what it measured and the commands.
@@ -24,7 +25,19 @@
 
 namespace {
 
-constexpr const char* kUsage = "usage: topology_drive [--earlier] SCENARIO.yaml ROBOT.yaml [ROLL_DEG ... | --seeds N]\n";
+constexpr const char* kUsage =
+    "usage: topology_drive [--earlier] [--gains KP KI] SCENARIO.yaml ROBOT.yaml [ROLL_DEG ... | --seeds N]\n";
+
+// A positive finite number from the command line, or exit 2 naming what it is.
+bool positive_number(const char* text, const char* what, double& out) {
+  char* end = nullptr;
+  out = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !(out > 0.0 && out < 1e6)) {
+    std::fprintf(stderr, "topology_drive: %s must be a positive number, got '%s'\n", what, text);
+    return false;
+  }
+  return true;
+}
 
 int drive_main(int argc, char** argv) {
   if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
@@ -35,6 +48,14 @@ int drive_main(int argc, char** argv) {
   if (earlier) {
     --argc;
     ++argv;
+  }
+  inpipe::sim::PassiveDriveTuning tuning;
+  if (argc > 1 && std::string(argv[1]) == "--gains") {
+    if (argc < 4 || !positive_number(argv[2], "--gains KP", tuning.speed_gain_Nm_s_per_rad) ||
+        !positive_number(argv[3], "--gains KI", tuning.integral_gain_Nm_per_rad))
+      return 2;
+    argc -= 3;
+    argv += 3;
   }
   if (argc < 3) {
     std::fprintf(stderr, "%s", kUsage);
@@ -83,7 +104,7 @@ int drive_main(int argc, char** argv) {
   int passed = 0;
   for (std::size_t k = 0; k < rolls_deg.size(); ++k) {
     const double roll = rolls_deg[k];
-    const inpipe::sim::PassiveDriveResult r = inpipe::sim::passive_drive(a, roll * M_PI / 180.0);
+    const inpipe::sim::PassiveDriveResult r = inpipe::sim::passive_drive(a, roll * M_PI / 180.0, tuning);
     passed += r.outcome == inpipe::sim::Outcome::passed ? 1 : 0;
     std::string arms;
     for (std::size_t i = 0; i < r.final_beta_rad.size(); ++i)

@@ -146,7 +146,9 @@ TEST(Topology, SecondRingCrossesTheNearEqualTeeWhereOneRingIsLost) {
             "passed passed passed passed stuck stuck stuck passed passed");
 }
 
-TEST(Topology, OneRingWithoutItsStabilizerTipsInAStraightPipe) {
+// The straight pipe at the default speed loop: the paper's ring without its stabilizer tips at some
+// rolls (a stiffer loop holds it: docs/design-study.md, "Topologies"), two rings hold at every roll.
+TEST(Topology, StraightPipeAtTheDefaultSpeedLoop) {
   const std::string straight = "benches/scenarios/default.yaml";
   EXPECT_EQ(outcomes(straight, "robots/smartcrawler.yaml"),
             "passed unstable unstable passed passed passed unstable unstable passed");
