@@ -170,7 +170,7 @@ void DirectContactSolver::merge_duplicates() {
 }
 
 void DirectContactSolver::choose_directions(const btContactSolverInfo& info) {
-  std::vector<int> creep_points(wheel_links_.size(), 0);
+  std::fill(creep_points_.begin(), creep_points_.end(), 0);
   for (Point& pt : points_) {
     bool rolling = false;
     if (pt.wheel >= 0) {
@@ -189,7 +189,7 @@ void DirectContactSolver::choose_directions(const btContactSolverInfo& info) {
     }
     // The creep law needs a rolling direction and the pipe wall.
     pt.creep = pt.creep && rolling && lateral_.kind == WheelLateral::creep;
-    if (pt.creep) ++creep_points[pt.wheel];
+    if (pt.creep) ++creep_points_[pt.wheel];
   }
   // Creep compliance of each lateral row: 1 / (c dt), the wheel's damping c shared by its points.
   compliance_.setZero(3 * static_cast<int>(points_.size()) + static_cast<int>(stops_.size()));
@@ -202,7 +202,7 @@ void DirectContactSolver::choose_directions(const btContactSolverInfo& info) {
     compliance_[3 * k + 2] = cfm_friction;
     if (!pt.creep) continue;
     const double travel_mps = art_.com_velocity(pt.link, qd).dot(pt.t1);
-    const double damping = creep_damping_N_s_per_m(lateral_, travel_mps) / creep_points[pt.wheel];
+    const double damping = creep_damping_N_s_per_m(lateral_, travel_mps) / creep_points_[pt.wheel];
     compliance_[3 * k + 2] += 1.0 / (damping * info.m_timeStep);
   }
   for (std::size_t s = 0; s < stops_.size(); ++s)

@@ -63,6 +63,7 @@ class DirectContactSolver : public btMultiBodyConstraintSolver {
   void attach(btMultiBody* body, const std::vector<int>& wheel_links) {
     body_ = body;
     wheel_links_ = wheel_links;
+    creep_points_.assign(wheel_links.size(), 0);
   }
   const ContactSolveStats& stats() const { return stats_; }
 
@@ -112,6 +113,7 @@ class DirectContactSolver : public btMultiBodyConstraintSolver {
   ContactSolver solver_;
   btMultiBody* body_ = nullptr;
   std::vector<int> wheel_links_;
+  std::vector<int> creep_points_;  // per wheel, this step's creep points (choose_directions)
   ArticulatedBody art_;
   std::vector<int> manifold_order_;
   std::vector<Point> points_;
