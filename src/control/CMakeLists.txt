@@ -4,6 +4,7 @@ add_library(inpipe_control STATIC
   linearize.cpp
   riccati.cpp
   stabilizer.cpp
+  wheel_layout.cpp
   odometry.cpp
   phase_machine.cpp
   rescue_machine.cpp

@@ -37,20 +37,29 @@ LinearModel linearize(const RigidBodyModelParams& p, double speed_mps, const Eig
 }
 
 StabilizerPlant reduce(const LinearModel& lin) {
+  const ReducedPlant r = reduce(lin.A, lin.B);
+  StabilizerPlant plant;
+  plant.A = r.A;
+  plant.B = r.B;
+  return plant;
+}
+
+ReducedPlant reduce(const Eigen::Matrix<double, 12, 12>& A, const Eigen::MatrixXd& B) {
+  check(B.rows() == 12, "reduce: B must have 12 rows");
   // Dropped states must not drive the kept ones (tolerance: finite-difference rounding).
-  const double scale = std::max(1.0, lin.A.cwiseAbs().maxCoeff());
+  const double scale = std::max(1.0, A.cwiseAbs().maxCoeff());
   for (int r : kKept) {
     for (int c = 0; c < 12; ++c) {
       if (std::find(kKept.begin(), kKept.end(), c) != kKept.end()) continue;
-      check(std::abs(lin.A(r, c)) <= 1e-6 * scale, "reduce: a dropped state couples into the stabilizer plant");
+      check(std::abs(A(r, c)) <= 1e-6 * scale, "reduce: a dropped state couples into the stabilizer plant");
     }
   }
-  StabilizerPlant plant;
+  ReducedPlant plant;
   plant.A.setZero();
-  plant.B.setZero();
+  plant.B = Eigen::MatrixXd::Zero(6, B.cols());
   for (int i = 0; i < 5; ++i) {
-    for (int j = 0; j < 5; ++j) plant.A(i, j) = lin.A(kKept[i], kKept[j]);
-    plant.B.row(i) = lin.B.row(kKept[i]);
+    for (int j = 0; j < 5; ++j) plant.A(i, j) = A(kKept[i], kKept[j]);
+    plant.B.row(i) = B.row(kKept[i]);
   }
   // d/dt integral(v - v_ref) = v - v_ref.
   plant.A(5, 4) = 1.0;

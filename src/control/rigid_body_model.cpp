@@ -75,9 +75,12 @@ Eigen::Vector3d angular_momentum_P_Nms(const RigidBodyModelParams& p, const Rigi
 RigidBodyState state_derivative(const RigidBodyModelParams& p, const RigidBodyState& x,
                                 const Eigen::Vector3d& tau_Nm, const Eigen::Vector3d& tension_N) {
   check_params(p);
+  return derivative_from_wrench(p, x, external_wrench(p, x, tau_Nm, tension_N));
+}
+
+RigidBodyState derivative_from_wrench(const RigidBodyModelParams& p, const RigidBodyState& x, const Wrench& w) {
   const Euler123 e = angles_of(x);
   check(std::abs(std::cos(e.pitch_rad)) > 1e-6, "rigid body: Euler 1-2-3 singular at pitch = +-90 deg");
-  const Wrench w = external_wrench(p, x, tau_Nm, tension_N);
   const Eigen::Vector3d eta_dot = x.segment<3>(9);
 
   // Rotational mass matrix J = E' I E and its partials dJ/deta_k.

@@ -3,6 +3,7 @@ add_executable(test_control
   test_linearize.cpp
   test_riccati.cpp
   test_stabilizer.cpp
+  test_wheel_layout.cpp
   test_odometry.cpp
   test_phase_machine.cpp
   test_rescue_machine.cpp

@@ -30,5 +30,12 @@ struct StabilizerPlant {
 // appends the speed-error integrator. Roll, the radial position and their rates do not enter those
 // rows at a straight-pipe trim (checked: throws std::logic_error if they do beyond rounding).
 StabilizerPlant reduce(const LinearModel& lin);
+// The same for any number of inputs (B: 12 x N, the result's B: 6 x N): a wheel layout of another
+// topology (control/wheel_layout.hpp).
+struct ReducedPlant {
+  Eigen::Matrix<double, 6, 6> A;
+  Eigen::MatrixXd B;
+};
+ReducedPlant reduce(const Eigen::Matrix<double, 12, 12>& A, const Eigen::MatrixXd& B);
 
 }  // namespace inpipe::control

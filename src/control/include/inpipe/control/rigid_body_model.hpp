@@ -59,6 +59,10 @@ RigidBodyState state_derivative(const RigidBodyModelParams& p, const RigidBodySt
                                 const Eigen::Vector3d& tau_Nm,
                                 const Eigen::Vector3d& tension_N = Eigen::Vector3d::Zero());
 
+// The same from a given net wrench (eq. 18): the dynamics without the wheel forces, for models that
+// place other wheels (control/wheel_layout.hpp). Uses p's mass and inertia only.
+RigidBodyState derivative_from_wrench(const RigidBodyModelParams& p, const RigidBodyState& x, const Wrench& w);
+
 // Classic RK4 over `steps` steps of dt_s with constant string tensions. simulate_with_law evaluates
 // tau_of(t_s, x) at the start of each step (t_s from 0) and holds it over the step.
 using TorqueLaw = std::function<Eigen::Vector3d(double t_s, const RigidBodyState& x)>;

@@ -35,6 +35,13 @@ struct StabilizerObservation {
   double forward_speed_mps = 0.0;
 };
 
+// The stabilizer's LQR design on a reduced plant (linearize.hpp) with any number of wheel torques:
+// ZOH over dt_s, the speed-error and angle integrators appended (s of Stabilizer::kStates), Bryson's
+// weights from `tuning`, the discrete Riccati equation. Returns K (inputs x 8); `lqr` gets the
+// solver's figures when given.
+Eigen::MatrixXd design_stabilizer_gains(const Eigen::Matrix<double, 6, 6>& A, const Eigen::MatrixXd& B, double dt_s,
+                                        const StabilizerTuning& tuning, LqrResult* lqr = nullptr);
+
 class Stabilizer {
  public:
   // s = [pitch, yaw, pitch_rate, yaw_rate, v - v_ref, integral of (v - v_ref),
