@@ -1,12 +1,14 @@
 // The passive drive (sim/passive_drive.hpp) of a robot of any topology through a scenario's network,
 // at a list of start rolls: no stabilizer, no phase machine, no rescue. One line per roll.
-//   topology_drive [--earlier] [--gains KP KI] SCENARIO.yaml ROBOT.yaml [ROLL_DEG ... | --seeds N]
+//   topology_drive [--earlier] [--gains KP KI | --stabilized] SCENARIO.yaml ROBOT.yaml [ROLL_DEG ... | --seeds N]
 // Rolls: the listed ones (default -60 to 60 every 15 deg), or with --seeds N one roll per seed
 // 1..N, uniform over the ring's period (360 deg / arms_per_ring, centred on 0) from the seed's
 // initial-state stream; the last line then counts the passes with their Wilson 95 % interval.
 // --earlier: the earlier contact path (meshed wall, Coulomb wheel friction, Bullet's solver at 30
 // iterations) instead of the scenario's, as physics-findings' earlier-path rows use it.
 // --gains KP KI: the wheels' speed loop (N m s/rad, N m/rad) instead of PassiveDriveTuning's.
+// --stabilized: the stabilizer re-derived for the topology's wheels instead of the speed loops
+// (PassiveDriveTuning::stabilized, control/wheel_layout.hpp).
 // The scenario gives the network, start, goal, flow, contact and monitor limits; the robot file
 // replaces its robot and may carry a topology: block (robots/designed/two_ring_*.yaml).
 // docs/design-study.md, "Topologies", has what it measured and the commands.
@@ -26,7 +28,8 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: topology_drive [--earlier] [--gains KP KI] SCENARIO.yaml ROBOT.yaml [ROLL_DEG ... | --seeds N]\n";
+    "usage: topology_drive [--earlier] [--gains KP KI | --stabilized] SCENARIO.yaml ROBOT.yaml [ROLL_DEG ... | "
+    "--seeds N]\n";
 
 // A positive finite number from the command line, or exit 2 naming what it is.
 bool positive_number(const char* text, const char* what, double& out) {
@@ -56,6 +59,10 @@ int drive_main(int argc, char** argv) {
       return 2;
     argc -= 3;
     argv += 3;
+  } else if (argc > 1 && std::string(argv[1]) == "--stabilized") {
+    tuning.stabilized = true;
+    --argc;
+    ++argv;
   }
   if (argc < 3) {
     std::fprintf(stderr, "%s", kUsage);

@@ -4,12 +4,15 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <optional>
 
+#include "inpipe/control/wheel_layout.hpp"
 #include "inpipe/core/error.hpp"
 #include "inpipe/core/euler.hpp"
 #include "inpipe/core/text.hpp"
 #include "inpipe/robot/drag.hpp"
 #include "inpipe/robot/gear_motor.hpp"
+#include "inpipe/robot/mass_properties.hpp"
 #include "inpipe/robot/spring.hpp"
 #include "phases.hpp"
 
@@ -25,6 +28,46 @@ physics::ArmSpec ring_arm(const robot::RobotParams& r, const StanceGeometry& g, 
   const double x = g.pivot_axial_offset_m - (ring == 1 ? t.ring_spacing_m : 0.0);
   arm.pivot_B = Eigen::Vector3d(x, g.pivot_radius_m * std::cos(arm.mu_rad), g.pivot_radius_m * std::sin(arm.mu_rad));
   return arm;
+}
+
+// The stabilizer's design model of the topology (PassiveDriveTuning::stabilized) on the centred pose
+// with every arm at beta0: the parts as rigid_body_model in assets.cpp builds them, for every arm.
+control::WheelLayoutModel layout_model(const Assets& a, double beta0_rad) {
+  const robot::RobotParams& r = a.scenario.robot;
+  const physics::MultibodySpec& mb = a.multibody;
+  std::vector<physics::ArmSpec> arms(mb.arms.begin(), mb.arms.end());
+  arms.insert(arms.end(), mb.more_arms.begin(), mb.more_arms.end());
+  std::vector<robot::MassComponent> parts{robot::make_component(
+      mb.base_mass_kg, mb.base_inertia_kgm2.asDiagonal().toDenseMatrix(), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero())};
+  std::vector<Eigen::Vector3d> wheel_centres;
+  for (const physics::ArmSpec& arm : arms) {
+    const Eigen::Vector3d u(0.0, std::cos(arm.mu_rad), std::sin(arm.mu_rad));
+    const Eigen::Vector3d dir = Eigen::Vector3d(-std::cos(beta0_rad), 0.0, 0.0) + std::sin(beta0_rad) * u;
+    Eigen::Matrix3d R_arm;
+    R_arm.col(0) = dir;
+    R_arm.col(2) = Eigen::Vector3d::UnitX().cross(u);
+    R_arm.col(1) = R_arm.col(2).cross(R_arm.col(0));
+    parts.push_back(robot::make_component(r.arm_mass_kg, mb.arm_inertia_kgm2.asDiagonal().toDenseMatrix(), R_arm,
+                                          arm.pivot_B + r.arm_com_from_pivot_m * dir));
+    const Eigen::Vector3d wc = arm.pivot_B + r.arm_length_m * dir;
+    Eigen::Matrix3d R_wheel;
+    R_wheel.col(2) = Eigen::Vector3d::UnitX().cross(u);
+    R_wheel.col(0) = Eigen::Vector3d::UnitX();
+    R_wheel.col(1) = R_wheel.col(2).cross(R_wheel.col(0));
+    parts.push_back(robot::make_component(r.wheel_mass_kg, mb.wheel_inertia_kgm2.asDiagonal().toDenseMatrix(), R_wheel, wc));
+    wheel_centres.push_back(wc);
+  }
+  const robot::MassProperties whole = robot::combine(parts);
+  control::WheelLayoutModel m;
+  m.body = a.model;  // gravity, drag and flow as the paper's model at the start
+  m.body.mass_kg = whole.mass_kg;
+  m.body.inertia_G_kgm2 = whole.inertia_about_com_kgm2;
+  m.body.wheel_radius_m = r.wheel_radius_m;
+  m.body.contact_radius_m = a.stance_geometry.pipe_radius_m;
+  const double press_N = robot::normal_force_N(a.spring, beta0_rad, 0.0);
+  for (std::size_t i = 0; i < arms.size(); ++i)
+    m.wheels.push_back({arms[i].mu_rad, wheel_centres[i].x() - whole.com_B.x(), press_N});
+  return m;
 }
 
 // Fewer wheels on the wall than this, for longer than monitor.lost_contact: lost_contact.
@@ -91,6 +134,13 @@ PassiveDriveResult passive_drive(const Assets& a, double roll_rad, const Passive
   res.arms = n;
   res.min_wheels_on_wall = n;
   std::vector<double> angle_error_rad(n, 0.0);
+  std::optional<control::LayoutStabilizer> stabilizer;
+  Eigen::VectorXd stabilizer_torques = Eigen::VectorXd::Zero(n);
+  if (tuning.stabilized) {
+    stabilizer.emplace(layout_model(a, beta0), a.spec.clock.control_period_s, a.spec.plan.speed_mps, a.torque_limit_Nm,
+                       a.tuning);
+    stabilizer->track_speed_reference(0.0);
+  }
   double s_hint = a.spec.start.s_m, s_drive_start = 0.0, v_ref = 0.0;
   std::int64_t few_wheels_ticks = 0;
   std::deque<std::pair<std::int64_t, double>> progress;  // (tick, s) every kProgressEvery_ticks
@@ -112,10 +162,24 @@ PassiveDriveResult passive_drive(const Assets& a, double roll_rad, const Passive
     if (tick == clock.settle_ticks) s_drive_start = truth.s_m;
     if (driving) v_ref = std::min(a.spec.plan.speed_mps, v_ref + a.spec.plan.acceleration_mps2 * dt);
     const double w_ref = v_ref / mb.wheel_radius_m;
+    if (stabilizer && tick % clock.control_every_ticks == 0) {
+      stabilizer->track_speed_reference(v_ref);
+      control::StabilizerObservation obs;
+      obs.pitch_rad = truth.euler.pitch_rad;
+      obs.yaw_rad = truth.euler.yaw_rad;
+      obs.pitch_rate_rad_s = truth.euler_rates(1);
+      obs.yaw_rate_rad_s = truth.euler_rates(2);
+      obs.forward_speed_mps = truth.speed_mps;
+      stabilizer_torques = stabilizer->torques(obs);
+    }
     for (int i = 0; i < n; ++i) {
       const double beta = arms.beta_rad[i];
       world.add_arm_torque(i, robot::spring_moment_Nm(a.spring, beta) -
                                   a.spec.actuation.arm_damping_Nm_s_per_rad * arms.beta_rate_rad_s[i]);
+      if (stabilizer) {
+        world.add_wheel_torque(i, robot::apply_limits_Nm(a.wheel_motor, stabilizer_torques(i), arms.wheel_rate_rad_s[i]));
+        continue;
+      }
       const double e = w_ref - arms.wheel_rate_rad_s[i];
       const double wanted = tuning.speed_gain_Nm_s_per_rad * e + tuning.integral_gain_Nm_per_rad * angle_error_rad[i];
       const double applied = robot::apply_limits_Nm(a.wheel_motor, wanted, arms.wheel_rate_rad_s[i]);

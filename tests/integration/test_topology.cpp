@@ -128,11 +128,13 @@ TEST(Topology, EveryWheelPressesAsEq4AtRest) {
 
 // The passive drive's outcomes at rolls -60 to 60 deg every 15 deg: a regression gate on the figures
 // of docs/design-study.md ("Topologies"), exact, as the design gates are.
-std::string outcomes(const std::string& scenario, const std::string& robot) {
+std::string outcomes(const std::string& scenario, const std::string& robot, bool stabilized = false) {
   const sim::Assets a = sim::build_passive_assets(with_robot(scenario, robot));
+  sim::PassiveDriveTuning tuning;
+  tuning.stabilized = stabilized;
   std::string out;
   for (int roll = -60; roll <= 60; roll += 15) {
-    const sim::PassiveDriveResult r = sim::passive_drive(a, roll * M_PI / 180.0);
+    const sim::PassiveDriveResult r = sim::passive_drive(a, roll * M_PI / 180.0, tuning);
     out += (out.empty() ? "" : " ") + sim::to_string(r.outcome);
   }
   return out;
@@ -144,6 +146,17 @@ TEST(Topology, SecondRingCrossesTheNearEqualTeeWhereOneRingIsLost) {
             "unstable unstable unstable unstable unstable unstable unstable unstable unstable");
   EXPECT_EQ(outcomes(tee, "robots/designed/two_ring_3x2.yaml"),
             "passed passed passed passed stuck stuck stuck passed passed");
+}
+
+// With the stabilizer re-derived for each topology's wheels (control/wheel_layout.hpp) in place of
+// the speed loops: two rings of four cross the near-equal tee at every roll; the paper's ring
+// passes at one.
+TEST(Topology, ReDerivedStabilizerCarriesTwoRingsOfFourAcrossTheNearEqualTee) {
+  const std::string tee = "benches/remeasure/section8/near_equal_run_14in.yaml";
+  EXPECT_EQ(outcomes(tee, "robots/smartcrawler.yaml", true),
+            "unstable unstable passed unstable unstable unstable unstable unstable unstable");
+  EXPECT_EQ(outcomes(tee, "robots/designed/two_ring_4x2.yaml", true),
+            "passed passed passed passed passed passed passed passed passed");
 }
 
 // The straight pipe at the default speed loop: the paper's ring without its stabilizer tips at some

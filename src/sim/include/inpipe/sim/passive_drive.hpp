@@ -1,15 +1,17 @@
 #pragma once
 // The passive drive: a robot of any topology (robot::Topology: 3 or 4 arms per ring, 1 or 2 rings)
-// driven through a scenario's network with no stabilizer, no phase machine and no rescue. Every
-// wheel's motor tracks the same wheel speed (the cruise speed over the wheel radius) with its own
-// PI speed loop, through the motor's speed-torque limits; every arm carries its spring (eq. 1-3)
+// driven through a scenario's network with no phase machine and no rescue. Every wheel's motor
+// tracks the same wheel speed (the cruise speed over the wheel radius) with its own PI speed loop,
+// through the motor's speed-torque limits, or (PassiveDriveTuning::stabilized) takes the torques
+// of the stabilizer re-derived for the topology's wheels; every arm carries its spring (eq. 1-3)
 // and damping; the flow's drag acts on the body as in the full loop.
 //
 // Why this loop exists: the stabilizer (eq. 6-23) is derived for one ring of three wheels at 120
-// deg and holds pitch and yaw by differential traction. A topology beyond the paper's would need
-// that model re-derived; instead this loop runs every topology without it, so that the question
-// "which topology holds its attitude by itself" is measured, not assumed. The paper's topology runs
-// here too, as the control. docs/design-study.md, "Topologies", has the results.
+// deg and holds pitch and yaw by differential traction. A topology beyond the paper's needs that
+// model re-derived (control/wheel_layout.hpp does, for any wheel layout); this loop runs every
+// topology with the speed loops alone, so that "which topology holds its attitude by itself" is
+// measured, not assumed, and with the re-derived stabilizer. The paper's topology runs here too,
+// as the control. docs/design-study.md, "Topologies", has the results.
 //
 // Start: the body on the pipe axis at start.axial_position_m, rolled by roll_rad, every arm at the
 // angle at which its wheel touches the wall (clamped to its stops); then start.settle_s with every
@@ -35,6 +37,13 @@ namespace inpipe::sim {
 struct PassiveDriveTuning {
   double speed_gain_Nm_s_per_rad = 0.05;  // proportional, on the wheel's speed error
   double integral_gain_Nm_per_rad = 0.5;  // integral, on the wheel's angle error
+  // Instead of the speed loops: the stabilizer re-derived for the topology's wheels
+  // (control/wheel_layout.hpp), on the true pitch, yaw, their rates and the axial speed at every
+  // control tick, its torques through the motors' limits. Designed at the cruise speed on the
+  // centred pose (every arm at its wall-touching angle, each wheel pressing as eq. 4 with W_arm = 0;
+  // whole-robot mass and inertia from the hull, arms and wheels there), with the scenario's
+  // controller tolerances; the reference ramps as the speed loops' does.
+  bool stabilized = false;
 };
 
 struct PassiveDriveResult {
