@@ -1,4 +1,4 @@
-// The passive drive (passive_drive.hpp): any topology, no stabilizer.
+// The passive drive (passive_drive.hpp): any topology, with speed loops or the re-derived stabilizer.
 #include "inpipe/sim/passive_drive.hpp"
 
 #include <algorithm>
