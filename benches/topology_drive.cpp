@@ -1,5 +1,6 @@
 // The passive drive (sim/passive_drive.hpp) of a robot of any topology through a scenario's network,
-// at a list of start rolls: no stabilizer, no phase machine, no rescue. One line per roll.
+// at a list of start rolls: no phase machine, no rescue, no sensors; speed loops or the re-derived
+// stabilizer on true attitude. One line per roll.
 //   topology_drive [--earlier] [--gains KP KI | --stabilized] SCENARIO.yaml ROBOT.yaml [ROLL_DEG ... | --seeds N]
 // Rolls: the listed ones (default -60 to 60 every 15 deg), or with --seeds N one roll per seed
 // 1..N, uniform over the ring's period (360 deg / arms_per_ring, centred on 0) from the seed's
