@@ -148,9 +148,8 @@ TEST(Topology, SecondRingCrossesTheNearEqualTeeWhereOneRingIsLost) {
             "passed passed passed passed stuck stuck stuck passed passed");
 }
 
-// With the stabilizer re-derived for each topology's wheels (control/wheel_layout.hpp) in place of
-// the speed loops: two rings of four cross the near-equal tee at every roll; the paper's ring
-// passes at one.
+// The same with the stabilizer re-derived for each topology's wheels (control/wheel_layout.hpp) in
+// place of the speed loops (docs/design-study.md, "Topologies", the gates' list).
 TEST(Topology, ReDerivedStabilizerCarriesTwoRingsOfFourAcrossTheNearEqualTee) {
   const std::string tee = "benches/remeasure/section8/near_equal_run_14in.yaml";
   EXPECT_EQ(outcomes(tee, "robots/smartcrawler.yaml", true),
@@ -159,8 +158,8 @@ TEST(Topology, ReDerivedStabilizerCarriesTwoRingsOfFourAcrossTheNearEqualTee) {
             "passed passed passed passed passed passed passed passed passed");
 }
 
-// The straight pipe at the default speed loop: the paper's ring without its stabilizer tips at some
-// rolls (a stiffer loop holds it: docs/design-study.md, "Topologies"), two rings hold at every roll.
+// The straight pipe at the default speed loop, where the paper's ring without its stabilizer depends
+// on the loop's gains (docs/design-study.md, "Topologies").
 TEST(Topology, StraightPipeAtTheDefaultSpeedLoop) {
   const std::string straight = "benches/scenarios/default.yaml";
   EXPECT_EQ(outcomes(straight, "robots/smartcrawler.yaml"),
