@@ -8,8 +8,8 @@
 # topology_drive (`cmake --build build -j2 --target topology_drive`):
 #   benches/remeasure/topology.sh [OUT_DIR] [CONTROL...]   (CONTROL: speed_loops stabilized; default both)
 # Writes OUT_DIR/<scenario>.<robot>.<path>.<control>.txt (one line per seed) and prints one summary
-# line each: the outcome counts, the passes' Wilson 95 % interval and the rolls that passed. About
-# 9 min per control on one core (2026-12-21).
+# line each: the outcome counts, the passes' Wilson 95 % interval and the rolls that passed. Its
+# run time is in docs/design-study.md section 4.
 set -eu
 out=${1:-out/topology}
 [ $# -gt 0 ] && shift

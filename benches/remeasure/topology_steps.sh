@@ -6,7 +6,7 @@
 # Run from the repository root after building topology_drive:
 #   benches/remeasure/topology_steps.sh [OUT_DIR]
 # Writes the step scenarios to OUT_DIR/step_<h>mm.yaml and prints one line per robot, control and
-# contact path: the passes out of 8 at each height. About 12 min on one core (2026-12-21).
+# contact path: the passes out of 8 at each height. Its run time is in docs/design-study.md section 4.
 set -eu
 out=${1:-out/topology_steps}
 mkdir -p "$out"

@@ -67,19 +67,8 @@ void Stabilizer::track_speed_reference(double speed_mps) {
 }
 
 Eigen::Vector3d Stabilizer::torques(const StabilizerObservation& obs) {
-  const double speed_error_mps = obs.forward_speed_mps - speed_reference_mps_;
-  Eigen::Matrix<double, kStates, 1> s;
-  s << obs.pitch_rad, obs.yaw_rad, obs.pitch_rate_rad_s, obs.yaw_rate_rad_s, speed_error_mps, integral_m_,
-      pitch_integral_rad_s_, yaw_integral_rad_s_;
-  const Eigen::Vector3d tau = tau_trim_Nm_ - K_ * s;
-  const Eigen::Vector3d clamped = tau.cwiseMax(-torque_limit_Nm_).cwiseMin(torque_limit_Nm_);
-  // Anti-windup: integrate only while no wheel is saturated.
-  if (clamped == tau) {
-    integral_m_ += dt_s_ * speed_error_mps;
-    pitch_integral_rad_s_ += dt_s_ * obs.pitch_rad;
-    yaw_integral_rad_s_ += dt_s_ * obs.yaw_rad;
-  }
-  return clamped;
+  return stabilizer_law(K_, tau_trim_Nm_, obs, speed_reference_mps_, torque_limit_Nm_, dt_s_, integral_m_,
+                        pitch_integral_rad_s_, yaw_integral_rad_s_);
 }
 
 }  // namespace inpipe::control

@@ -105,18 +105,8 @@ void LayoutStabilizer::track_speed_reference(double speed_mps) {
 }
 
 Eigen::VectorXd LayoutStabilizer::torques(const StabilizerObservation& obs) {
-  const double speed_error_mps = obs.forward_speed_mps - speed_reference_mps_;
-  Eigen::Matrix<double, Stabilizer::kStates, 1> s;
-  s << obs.pitch_rad, obs.yaw_rad, obs.pitch_rate_rad_s, obs.yaw_rate_rad_s, speed_error_mps, integral_m_,
-      pitch_integral_rad_s_, yaw_integral_rad_s_;
-  const Eigen::VectorXd tau = tau_trim_Nm_ - K_ * s;
-  const Eigen::VectorXd clamped = tau.cwiseMax(-torque_limit_Nm_).cwiseMin(torque_limit_Nm_);
-  if (clamped == tau) {
-    integral_m_ += dt_s_ * speed_error_mps;
-    pitch_integral_rad_s_ += dt_s_ * obs.pitch_rad;
-    yaw_integral_rad_s_ += dt_s_ * obs.yaw_rad;
-  }
-  return clamped;
+  return stabilizer_law(K_, tau_trim_Nm_, obs, speed_reference_mps_, torque_limit_Nm_, dt_s_, integral_m_,
+                        pitch_integral_rad_s_, yaw_integral_rad_s_);
 }
 
 }  // namespace inpipe::control

@@ -319,6 +319,32 @@ void flow_and_gravity(Assets& a) {
   a.gravity_W = Eigen::Vector3d(0.0, -kGravity_mps2, 0.0);
 }
 
+}  // namespace
+
+ArmMass arm_mass(const robot::RobotParams& r, const physics::MultibodySpec& mb, const physics::ArmSpec& arm,
+                 double beta_rad) {
+  const Eigen::Vector3d u(0.0, std::cos(arm.mu_rad), std::sin(arm.mu_rad));
+  const Eigen::Vector3d along(-std::cos(beta_rad), 0.0, 0.0);
+  const Eigen::Vector3d dir = along + std::sin(beta_rad) * u;  // unit arm direction
+  Eigen::Matrix3d R_arm;  // principal axes: along the arm, radial-ish, tangential
+  R_arm.col(0) = dir;
+  R_arm.col(2) = Eigen::Vector3d::UnitX().cross(u);
+  R_arm.col(1) = R_arm.col(2).cross(R_arm.col(0));
+  ArmMass m;
+  m.arm = robot::make_component(r.arm_mass_kg, mb.arm_inertia_kgm2.asDiagonal().toDenseMatrix(), R_arm,
+                                arm.pivot_B + r.arm_com_from_pivot_m * dir);
+  m.wheel_centre_B = arm.pivot_B + r.arm_length_m * dir;
+  Eigen::Matrix3d R_wheel;
+  R_wheel.col(2) = Eigen::Vector3d::UnitX().cross(u);
+  R_wheel.col(0) = Eigen::Vector3d::UnitX();
+  R_wheel.col(1) = R_wheel.col(2).cross(R_wheel.col(0));
+  m.wheel = robot::make_component(r.wheel_mass_kg, mb.wheel_inertia_kgm2.asDiagonal().toDenseMatrix(), R_wheel,
+                                  m.wheel_centre_B);
+  return m;
+}
+
+namespace {
+
 // The paper's rigid-body model at the settled stance: whole-robot mass and inertia (eq. 14),
 // contact ring, normal forces (eq. 4 for the upper arm, eq. 5 for the lower ones). The model is the
 // paper's for a straight pipe; it is built for the start, with the inclination of the route's axis
@@ -331,23 +357,10 @@ control::RigidBodyModelParams rigid_body_model(const Assets& a, const std::vecto
   std::vector<robot::MassComponent> parts = hull;
   double contact_radius_sum = 0.0, contact_x_sum = 0.0;
   for (int i = 0; i < 3; ++i) {
-    const double beta = a.stance.beta_rad[i];
-    const Eigen::Vector3d u(0.0, std::cos(mb.arms[i].mu_rad), std::sin(mb.arms[i].mu_rad));
-    const Eigen::Vector3d along(-std::cos(beta), 0.0, 0.0);
-    const Eigen::Vector3d dir = along + std::sin(beta) * u;  // unit arm direction
-    Eigen::Matrix3d R_arm;  // principal axes: along the arm, radial-ish, tangential
-    R_arm.col(0) = dir;
-    R_arm.col(2) = Eigen::Vector3d::UnitX().cross(u);
-    R_arm.col(1) = R_arm.col(2).cross(R_arm.col(0));
-    parts.push_back(robot::make_component(r.arm_mass_kg, mb.arm_inertia_kgm2.asDiagonal().toDenseMatrix(), R_arm,
-                                          mb.arms[i].pivot_B + r.arm_com_from_pivot_m * dir));
-    const Eigen::Vector3d wc = wheel_centre_B(a.stance_geometry, i, beta);
-    Eigen::Matrix3d R_wheel;
-    R_wheel.col(2) = Eigen::Vector3d::UnitX().cross(u);
-    R_wheel.col(0) = Eigen::Vector3d::UnitX();
-    R_wheel.col(1) = R_wheel.col(2).cross(R_wheel.col(0));
-    parts.push_back(robot::make_component(r.wheel_mass_kg, mb.wheel_inertia_kgm2.asDiagonal().toDenseMatrix(),
-                                          R_wheel, wc));
+    const ArmMass m = arm_mass(r, mb, mb.arms[i], a.stance.beta_rad[i]);
+    parts.push_back(m.arm);
+    parts.push_back(m.wheel);
+    const Eigen::Vector3d& wc = m.wheel_centre_B;
     contact_radius_sum += std::hypot(wc.y(), wc.z()) + r.wheel_radius_m;
     contact_x_sum += wc.x();
   }

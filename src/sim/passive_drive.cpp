@@ -31,7 +31,7 @@ physics::ArmSpec ring_arm(const robot::RobotParams& r, const StanceGeometry& g, 
 }
 
 // The stabilizer's design model of the topology (PassiveDriveTuning::stabilized) on the centred pose
-// with every arm at beta0: the parts as rigid_body_model in assets.cpp builds them, for every arm.
+// with every arm at beta0: the hull and each arm's parts (assets.hpp's arm_mass), for every arm.
 control::WheelLayoutModel layout_model(const Assets& a, double beta0_rad) {
   const robot::RobotParams& r = a.scenario.robot;
   const physics::MultibodySpec& mb = a.multibody;
@@ -41,21 +41,10 @@ control::WheelLayoutModel layout_model(const Assets& a, double beta0_rad) {
       mb.base_mass_kg, mb.base_inertia_kgm2.asDiagonal().toDenseMatrix(), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero())};
   std::vector<Eigen::Vector3d> wheel_centres;
   for (const physics::ArmSpec& arm : arms) {
-    const Eigen::Vector3d u(0.0, std::cos(arm.mu_rad), std::sin(arm.mu_rad));
-    const Eigen::Vector3d dir = Eigen::Vector3d(-std::cos(beta0_rad), 0.0, 0.0) + std::sin(beta0_rad) * u;
-    Eigen::Matrix3d R_arm;
-    R_arm.col(0) = dir;
-    R_arm.col(2) = Eigen::Vector3d::UnitX().cross(u);
-    R_arm.col(1) = R_arm.col(2).cross(R_arm.col(0));
-    parts.push_back(robot::make_component(r.arm_mass_kg, mb.arm_inertia_kgm2.asDiagonal().toDenseMatrix(), R_arm,
-                                          arm.pivot_B + r.arm_com_from_pivot_m * dir));
-    const Eigen::Vector3d wc = arm.pivot_B + r.arm_length_m * dir;
-    Eigen::Matrix3d R_wheel;
-    R_wheel.col(2) = Eigen::Vector3d::UnitX().cross(u);
-    R_wheel.col(0) = Eigen::Vector3d::UnitX();
-    R_wheel.col(1) = R_wheel.col(2).cross(R_wheel.col(0));
-    parts.push_back(robot::make_component(r.wheel_mass_kg, mb.wheel_inertia_kgm2.asDiagonal().toDenseMatrix(), R_wheel, wc));
-    wheel_centres.push_back(wc);
+    const ArmMass m = arm_mass(r, mb, arm, beta0_rad);
+    parts.push_back(m.arm);
+    parts.push_back(m.wheel);
+    wheel_centres.push_back(m.wheel_centre_B);
   }
   const robot::MassProperties whole = robot::combine(parts);
   control::WheelLayoutModel m;
@@ -112,20 +101,33 @@ Assets build_passive_assets(const config::Scenario& scenario) {
   return a;
 }
 
-PassiveDriveResult passive_drive(const Assets& a, double roll_rad, const PassiveDriveTuning& tuning) {
-  const physics::MultibodySpec& mb = a.multibody;
-  const int n = 3 + static_cast<int>(mb.more_arms.size());
-  const StanceGeometry& g = a.stance_geometry;
-  // Every wheel on the wall with the body centred: pivot radius + a sin(beta) = R - r_wheel.
+namespace {
+
+// Every wheel on the wall with the body centred: pivot radius + a sin(beta) = R - r_wheel, within
+// the stops.
+double wall_touching_beta_rad(const StanceGeometry& g) {
   const double reach = (g.pipe_radius_m - g.wheel_radius_m - g.pivot_radius_m) / g.arm_length_m;
-  const double beta0 = std::clamp(std::asin(std::clamp(reach, -1.0, 1.0)), g.beta_min_rad, g.beta_max_rad);
+  return std::clamp(std::asin(std::clamp(reach, -1.0, 1.0)), g.beta_min_rad, g.beta_max_rad);
+}
+
+// The body on the axis at the start, rolled by roll_rad, every one of its n arms at beta0.
+physics::InitialState centred_start(const Assets& a, double roll_rad, int n, double beta0_rad) {
   physics::InitialState init;
   Eigen::Isometry3d X_PB = Eigen::Isometry3d::Identity();
   X_PB.linear() = Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitX()).toRotationMatrix();
   init.X_WB = a.route.frame_at(a.spec.start.s_m) * X_PB;
-  init.beta_rad = {beta0, beta0, beta0};
-  init.more_beta_rad.assign(n - 3, beta0);
-  physics::PhysicsWorld world(mb, a.wall, a.spec.step, init);
+  init.beta_rad = {beta0_rad, beta0_rad, beta0_rad};
+  init.more_beta_rad.assign(n - 3, beta0_rad);
+  return init;
+}
+
+}  // namespace
+
+PassiveDriveResult passive_drive(const Assets& a, double roll_rad, const PassiveDriveTuning& tuning) {
+  const physics::MultibodySpec& mb = a.multibody;
+  const int n = 3 + static_cast<int>(mb.more_arms.size());
+  const double beta0 = wall_touching_beta_rad(a.stance_geometry);
+  physics::PhysicsWorld world(mb, a.wall, a.spec.step, centred_start(a, roll_rad, n, beta0));
 
   const RunClock& clock = a.spec.clock;
   const RunMonitor& mon = a.spec.monitor;
@@ -153,10 +155,13 @@ PassiveDriveResult passive_drive(const Assets& a, double roll_rad, const Passive
     for (const physics::WheelContact& c : world.read_all_wheel_contacts()) res.final_on_wall.push_back(c.in_contact());
     return res;
   };
+  // The state after a tick's step is the next tick's: read once per tick, after the step.
+  const auto sensed = [&](const physics::RobotState& x) {
+    return sense_at(a, x, a.route.nearest_s(x.X_WB.translation(), s_hint, kSearchWindow_m));
+  };
+  Sensed truth = sensed(world.read_state());
+  physics::ArmStates arms = world.read_arm_states();
   for (std::int64_t tick = 0;; ++tick) {
-    const physics::RobotState x = world.read_state();
-    const physics::ArmStates arms = world.read_arm_states();
-    const Sensed truth = sense_at(a, x, a.route.nearest_s(x.X_WB.translation(), s_hint, kSearchWindow_m));
     s_hint = truth.s_m;
     const bool driving = tick >= clock.settle_ticks;
     if (tick == clock.settle_ticks) s_drive_start = truth.s_m;
@@ -192,7 +197,7 @@ PassiveDriveResult passive_drive(const Assets& a, double roll_rad, const Passive
 
     // The monitors, on the state after the step.
     const physics::RobotState after = world.read_state();
-    const Sensed now = sense_at(a, after, a.route.nearest_s(after.X_WB.translation(), s_hint, kSearchWindow_m));
+    const Sensed now = sensed(after);
     if (!world.state_is_finite()) return finish(Outcome::physics_fault, "non-finite state", tick, now.s_m);
     if (after.v_WB_W.norm() > mon.max_speed_mps)
       return finish(Outcome::physics_fault, format("body speed %.3f m/s beyond monitor.max_speed", after.v_WB_W.norm()),
@@ -229,6 +234,8 @@ PassiveDriveResult passive_drive(const Assets& a, double roll_rad, const Passive
                              static_cast<double>(tick - progress.front().first) * dt),
                       tick, now.s_m);
     }
+    truth = now;
+    arms = world.read_arm_states();
   }
 }
 

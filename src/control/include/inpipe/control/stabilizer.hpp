@@ -42,11 +42,35 @@ struct StabilizerObservation {
 Eigen::MatrixXd design_stabilizer_gains(const Eigen::Matrix<double, 6, 6>& A, const Eigen::MatrixXd& B, double dt_s,
                                         const StabilizerTuning& tuning, LqrResult* lqr = nullptr);
 
+// The stabilizer's state vector length (Stabilizer::kStates).
+constexpr int kStabilizerStates = 8;
+
+// The stabilizer's law, shared by Stabilizer (three wheels, fixed-size) and LayoutStabilizer (any
+// number, control/wheel_layout.hpp): tau = trim - K s, clamped to +-limit_Nm; the speed-error,
+// pitch and yaw integrals advance by one period of dt_s only while no wheel saturates (anti-windup).
+template <class Torques, class Gains>
+Torques stabilizer_law(const Gains& K, const Torques& trim_Nm, const StabilizerObservation& obs,
+                       double speed_reference_mps, double limit_Nm, double dt_s, double& speed_integral_m,
+                       double& pitch_integral_rad_s, double& yaw_integral_rad_s) {
+  const double speed_error_mps = obs.forward_speed_mps - speed_reference_mps;
+  Eigen::Matrix<double, kStabilizerStates, 1> s;
+  s << obs.pitch_rad, obs.yaw_rad, obs.pitch_rate_rad_s, obs.yaw_rate_rad_s, speed_error_mps, speed_integral_m,
+      pitch_integral_rad_s, yaw_integral_rad_s;
+  const Torques tau = trim_Nm - K * s;
+  const Torques clamped = tau.cwiseMax(-limit_Nm).cwiseMin(limit_Nm);
+  if (clamped == tau) {
+    speed_integral_m += dt_s * speed_error_mps;
+    pitch_integral_rad_s += dt_s * obs.pitch_rad;
+    yaw_integral_rad_s += dt_s * obs.yaw_rad;
+  }
+  return clamped;
+}
+
 class Stabilizer {
  public:
   // s = [pitch, yaw, pitch_rate, yaw_rate, v - v_ref, integral of (v - v_ref),
   //      integral of pitch, integral of yaw]
-  static constexpr int kStates = 8;
+  static constexpr int kStates = kStabilizerStates;
   // dt_s: control period (the torques are held over it); torque_limit_Nm: hard limit |tau_i| <= limit.
   Stabilizer(const RigidBodyModelParams& params, double dt_s, double speed_reference_mps,
              double torque_limit_Nm, const StabilizerTuning& tuning = StabilizerTuning{});

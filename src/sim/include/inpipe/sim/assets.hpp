@@ -19,6 +19,7 @@
 #include "inpipe/physics/world.hpp"
 #include "inpipe/robot/drag.hpp"
 #include "inpipe/robot/gear_motor.hpp"
+#include "inpipe/robot/mass_properties.hpp"
 #include "inpipe/robot/spring.hpp"
 #include "inpipe/robot/winch.hpp"
 #include "inpipe/sim/run_spec.hpp"
@@ -79,6 +80,15 @@ struct Assets {
   // (derive_run_spec, run_spec.hpp).
   RunSpec spec;
 };
+
+// One arm and its wheel as mass components in the body frame (eq. 14's parts), the arm at beta_rad:
+// the arm a thin rod along its direction, the wheel a disc on its axle; and the wheel's centre.
+struct ArmMass {
+  robot::MassComponent arm, wheel;
+  Eigen::Vector3d wheel_centre_B = Eigen::Vector3d::Zero();
+};
+ArmMass arm_mass(const robot::RobotParams& r, const physics::MultibodySpec& mb, const physics::ArmSpec& arm,
+                 double beta_rad);
 
 // Throws InputError (file = scenario source, key path named) when the scenario is physically
 // impossible for the robot, e.g. a pipe the chosen arm module cannot span, or its pieces do not fit
